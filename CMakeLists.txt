@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.20)
+project(eyetooth VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(EYETOOTH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(EYETOOTH_BUILD_EDITOR "Build the ImGui/GLFW editor into the eyetooth executable" ON)
+
+include(cmake/Dependencies.cmake)
+include(cmake/EmbedShaders.cmake)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(EYETOOTH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,17 @@
+add_library(eyetooth_cli STATIC cli_args.cpp look_args.cpp)
+target_include_directories(eyetooth_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eyetooth_cli PUBLIC eyetooth_render)
+
+set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_preset.cpp)
+if(EYETOOTH_BUILD_EDITOR)
+  list(APPEND EYETOOTH_APP_SOURCES cmd_edit.cpp)
+else()
+  list(APPEND EYETOOTH_APP_SOURCES cmd_edit_stub.cpp)
+endif()
+
+add_executable(eyetooth ${EYETOOTH_APP_SOURCES})
+target_compile_definitions(eyetooth PRIVATE EYETOOTH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(eyetooth PRIVATE eyetooth_cli)
+if(EYETOOTH_BUILD_EDITOR)
+  target_link_libraries(eyetooth PRIVATE eyetooth_editor)
+endif()

@@ -1,0 +1,82 @@
+// eyetooth render: one image of a look, headless.
+#include <chrono>
+#include <cstdio>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "app/look_args.h"
+#include "render/gl_context.h"
+#include "render/gl_debug.h"
+#include "render/image.h"
+#include "render/renderer.h"
+#include "render/shader_program.h"
+
+namespace eyetooth {
+
+int cmdRender(const std::vector<std::string>& argv) {
+  std::vector<cli::OptionSpec> specs = {
+      {"out", "FILE", "Output image: .png/.jpg (tone-mapped sRGB) or .exr (linear half float); default eyetooth.png"},
+      {"size", "WxH", "Image size in pixels (default 1280x720)"},
+      {"help", "", "Show this help"},
+  };
+  for (auto& s : lookOptionSpecs()) specs.push_back(s);
+  cli::ParsedArgs args;
+  if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) {
+    printError("render: " + e);
+    return kExitUsage;
+  }
+  if (args.has("help")) {
+    std::printf("usage: eyetooth render [--out FILE] [--size WxH] [--preset FILE] [--set NAME=VALUE]...\n\n"
+                "Renders one image of the look headless and writes it atomically.\n\noptions:\n%s",
+                cli::formatOptions(specs).c_str());
+    return kExitOk;
+  }
+  const std::string out = args.get("out", "eyetooth.png");
+  int w = 1280, h = 720;
+  if (auto e = cli::parseSize(args.get("size", "1280x720"), kMaxImageDim, w, h); !e.empty()) {
+    printError("render: " + e);
+    return kExitUsage;
+  }
+  if (auto e = checkWritableImagePath(out); !e.empty()) {
+    printError("render: " + e);
+    return kExitUsage;
+  }
+  HeadlessOptions gl;
+  if (args.has("gl") && !parseHeadlessPlatform(args.get("gl"), gl.platform)) {
+    printError("render: --gl '" + args.get("gl") + "' is not one of auto, device, surfaceless");
+    return kExitUsage;
+  }
+  Look look;
+  if (auto e = lookFromArgs(args, look); !e.empty()) {
+    printError(e);
+    return kExitUsage;
+  }
+  const bool verbose = args.has("verbose");
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto context = createHeadlessContext(gl);
+#ifndef NDEBUG
+    enableGlDebug();
+#endif
+    if (verbose) {
+      const GlInfo info = queryGlInfo();
+      std::fprintf(stderr, "eyetooth: GL %s | %s | %s (%s)\n", info.vendor.c_str(), info.renderer.c_str(),
+                   info.version.c_str(), context->platform().c_str());
+    }
+    ShaderLibrary shaders(ShaderSources::fromEnvironment());
+    Renderer renderer(shaders);
+    renderer.render(look, w, h);
+    const ImageFileKind kind = imageFileKindFor(out);
+    const Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
+    writeImage(out, img);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("wrote %s (%dx%d)\n", out.c_str(), w, h);
+    if (verbose) std::fprintf(stderr, "eyetooth: total %.1f ms\n", ms);
+  } catch (const std::exception& e) {
+    printError(std::string("render: ") + e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace eyetooth

@@ -1,0 +1,26 @@
+// Subcommands of the eyetooth executable. Each returns a process exit code:
+// 0 success, 1 failure while working, 2 bad usage or bad input.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace eyetooth {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>& args);
+};
+
+int cmdRender(const std::vector<std::string>& args);
+int cmdPreset(const std::vector<std::string>& args);
+int cmdEdit(const std::vector<std::string>& args);
+
+// Prints "eyetooth: <msg>" to stderr.
+void printError(const std::string& msg);
+
+}  // namespace eyetooth

@@ -1,0 +1,57 @@
+// eyetooth: look development for real-time eyes and teeth (Chiang & Fyffe 2010).
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+
+#ifndef EYETOOTH_VERSION
+#define EYETOOTH_VERSION "0.0.0"
+#endif
+
+namespace eyetooth {
+
+void printError(const std::string& msg) { std::fprintf(stderr, "eyetooth: %s\n", msg.c_str()); }
+
+namespace {
+
+const Command kCommands[] = {
+    {"render", "Render one image of a look (headless)", cmdRender},
+    {"edit", "Open the look-development editor", cmdEdit},
+    {"preset", "Validate or show preset files", cmdPreset},
+};
+
+void printUsage(FILE* f) {
+  std::fprintf(f,
+               "usage: eyetooth <command> [options]\n\n"
+               "Realistic real-time eyes and teeth (Chiang & Fyffe 2010): a look-development tool.\n\n"
+               "commands:\n");
+  for (auto& c : kCommands) std::fprintf(f, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(f, "\nRun 'eyetooth <command> --help' for a command's options.\n"
+                  "  --help       this message\n  --version    print the version\n");
+}
+
+}  // namespace
+}  // namespace eyetooth
+
+int main(int argc, char** argv) {
+  using namespace eyetooth;
+  if (argc < 2) {
+    printUsage(stderr);
+    return kExitUsage;
+  }
+  const std::string first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") {
+    printUsage(stdout);
+    return kExitOk;
+  }
+  if (first == "--version") {
+    std::printf("eyetooth %s\n", EYETOOTH_VERSION);
+    return kExitOk;
+  }
+  for (auto& c : kCommands)
+    if (first == c.name) return c.run(std::vector<std::string>(argv + 2, argv + argc));
+  printError("unknown command '" + first + "' (see eyetooth --help)");
+  return kExitUsage;
+}

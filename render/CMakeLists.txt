@@ -1,0 +1,29 @@
+eyetooth_embed_shaders(EMBEDDED_SHADERS_CPP)
+
+add_library(eyetooth_render STATIC
+  camera.cpp
+  frame_targets.cpp
+  gl_context_egl.cpp
+  gl_debug.cpp
+  gl_objects.cpp
+  image.cpp
+  mesh.cpp
+  params.cpp
+  preset.cpp
+  atomic_file.cpp
+  pass_surface.cpp
+  pass_tonemap.cpp
+  renderer.cpp
+  scene.cpp
+  shader_program.cpp
+  shader_source.cpp
+  ${EMBEDDED_SHADERS_CPP}
+)
+target_include_directories(eyetooth_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(eyetooth_render
+  PUBLIC GLM_FORCE_CTOR_INIT
+  PRIVATE EYETOOTH_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+          EYETOOTH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(eyetooth_render PUBLIC
+  PkgConfig::EPOXY PkgConfig::GLM PkgConfig::NLOHMANN
+  PkgConfig::OIIO PkgConfig::OPENEXR Threads::Threads)

@@ -1,0 +1,45 @@
+// CPU images and their files. Pixels are float RGBA, row 0 at the top.
+// Linear images hold scene-referred radiance; display images hold sRGB-encoded
+// values in [0,1] (what an 8-bit file stores).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace eyetooth {
+
+struct Image {
+  int width = 0, height = 0, channels = 4;
+  std::vector<float> pixels;  // width * height * channels
+  Image() = default;
+  Image(int w, int h, int c = 4) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.0f) {}
+  float* at(int x, int y) { return &pixels[(size_t(y) * width + x) * channels]; }
+  const float* at(int x, int y) const { return &pixels[(size_t(y) * width + x) * channels]; }
+};
+
+enum class ImageFileKind { Exr, Png, Jpeg, Hdr, Unknown };
+// From the file extension (case-insensitive).
+ImageFileKind imageFileKindFor(const std::string& path);
+// True for kinds that store 8-bit display-encoded values.
+inline bool isDisplayKind(ImageFileKind k) { return k == ImageFileKind::Png || k == ImageFileKind::Jpeg; }
+
+struct ImageWriteOptions {
+  std::string exrCompression = "zip";   // none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab
+};
+
+// Writes atomically: to a temporary file in the same directory, then renamed
+// over `path`, so a failed or interrupted write never leaves a partial file
+// under the final name. EXR: half float, linear Rec.709 (oiio:ColorSpace =
+// "Linear"). PNG/JPEG: 8-bit, values taken as already display-encoded.
+// Throws std::runtime_error with a one-line message naming the file.
+void writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options = {});
+
+// Checks that `path` could be written (known extension, existing writable
+// directory) without creating it; returns an error message or "".
+std::string checkWritableImagePath(const std::string& path);
+
+// Reads any image OIIO can read into float RGBA (missing channels filled:
+// grey to RGB, alpha 1). Refuses images wider or taller than maxDim.
+// Throws std::runtime_error naming the file.
+Image readImage(const std::string& path, int maxDim = 16384);
+
+}  // namespace eyetooth

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs every build, run and test dependency of eyetooth from Debian 12 packages.
+# Idempotent: packages already present are skipped, and apt is not touched when
+# nothing is missing. Usage: scripts/install-deps.sh [--with-optional]
+set -euo pipefail
+
+required=(
+  build-essential cmake pkg-config git
+  libimgui-dev          # Dear ImGui 1.86 (static lib includes GLFW + OpenGL3 backends)
+  libglfw3-dev          # GLFW 3.3 (editor window)
+  libglm-dev            # GLM
+  libopenimageio-dev    # OpenImageIO 2.4 (image I/O, compare)
+  openimageio-tools     # oiiotool/iinfo (used by scripts and for inspection)
+  libopenexr-dev        # OpenEXR 3.1
+  nlohmann-json3-dev    # nlohmann-json 3.11
+  libgtest-dev          # GoogleTest
+  libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri  # EGL/GL + Mesa llvmpipe
+  libepoxy-dev          # GL function loading for EGL and GLX contexts
+  xvfb xauth            # editor tests run a real GLFW window under Xvfb
+)
+optional=(
+  ffmpeg                # MP4 turntables
+)
+
+want=("${required[@]}")
+if [[ "${1:-}" == "--with-optional" ]]; then want+=("${optional[@]}"); fi
+
+missing=()
+for p in "${want[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#want[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
