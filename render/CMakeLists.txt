@@ -2,6 +2,7 @@ eyetooth_embed_shaders(EMBEDDED_SHADERS_CPP)
 
 add_library(eyetooth_render STATIC
   camera.cpp
+  cpu_reference.cpp
   frame_targets.cpp
   gl_context_egl.cpp
   gl_debug.cpp

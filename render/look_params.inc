@@ -30,6 +30,7 @@ ET_FLOAT(surface, specular_exponent, 50.0, 1.0, 2000.0, "", "Blinn-Phong exponen
 ET_FLOAT(surface, ior, 1.4, 1.0, 3.0, "", "Index of refraction i of the Schlick Fresnel term (spec 1.3.1)")
 
 // ---- shading -----------------------------------------------------------------------
+ET_ENUM (shading, debug_view, 0, "beauty|diffuse|specular|normals", "What the viewport shows: the full shading, only D, only S, or the shading normal (0.5 + 0.5 n)")
 ET_ENUM (shading, diffuse_model, 0, "soft_terminator|lambert", "Point-light diffuse: the spec's soft shadow terminator (1.2.1) or Lambert for comparison")
 
 // ---- lights: up to ET_MAX_LIGHTS (shaders/common_constants.h) ------------------------------

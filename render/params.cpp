@@ -154,6 +154,14 @@ std::string suggestParam(std::string_view name) {
   return best;
 }
 
+std::string suggestName(std::string_view name, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t bestD = std::max<size_t>(3, name.size() / 3) + 1;
+  for (const auto& c : candidates)
+    if (size_t d = editDistance(name, c); d < bestD) { bestD = d; best = c; }
+  return best;
+}
+
 std::vector<std::string> paramGroups() {
   std::vector<std::string> g;
   for (const auto& d : paramTable())

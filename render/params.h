@@ -69,6 +69,8 @@ const ParamDesc& paramDesc(P id);
 std::optional<P> findParam(std::string_view name);
 // Closest known name (edit distance) for "did you mean" messages; empty if none close.
 std::string suggestParam(std::string_view name);
+// Closest of `candidates` to `name`, or "" when none is close.
+std::string suggestName(std::string_view name, const std::vector<std::string>& candidates);
 // Groups in table order.
 std::vector<std::string> paramGroups();
 

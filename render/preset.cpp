@@ -138,7 +138,7 @@ std::vector<PresetProblem> parsePreset(const std::string& text, Look& out) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> keep the part after the tag
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
@@ -165,7 +165,7 @@ std::vector<PresetProblem> parsePreset(const std::string& text, Look& out) {
     if (g == "format" || g == "version") continue;
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) {
       std::string msg = "unknown key";
-      if (auto s = suggestParam(g); !s.empty()) msg += " (did you mean '" + s.substr(0, s.find('.')) + "'?)";
+      if (auto s = suggestName(g, groups); !s.empty()) msg += " (did you mean '" + s + "'?)";
       problems.push_back({g, msg});
       continue;
     }

@@ -56,6 +56,8 @@ bool expand(const std::string& name, const std::string& text, const ReadFn& read
   }
   const int fileId = int(out.files.size());
   out.files.push_back(name);
+  // The top-level text starts with #version, which must stay the first line.
+  if (depth > 0) out.text += "#line 1 " + std::to_string(fileId) + "\n";
   static const std::regex includeRe(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
   std::istringstream in(text);
   std::string line;

@@ -21,6 +21,8 @@ vec3 shadeLight(LightSample ls, mat3 nd, vec3 ns, vec3 ng, vec3 v, vec3 albedo, 
   vec3 d = albedo * vec3(diffuseTerm(dot(nd[0], ls.l)), diffuseTerm(dot(nd[1], ls.l)),
                          diffuseTerm(dot(nd[2], ls.l)));
   float s = specAlbedo * specularLobe(ns, ng, ls.l, v, k, ior);
+  if (shading.debug_view == SHADING_DEBUG_VIEW_DIFFUSE) s = 0.0;
+  if (shading.debug_view == SHADING_DEBUG_VIEW_SPECULAR) d = vec3(0.0);
   return ls.irradiance * (d + vec3(s));
 }
 
@@ -39,5 +41,6 @@ void main() {
   if (light1.enabled) c += shadeLight(sampleLight(ET_LIGHT_ARGS(light1), vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior);
   if (light2.enabled) c += shadeLight(sampleLight(ET_LIGHT_ARGS(light2), vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior);
   if (light3.enabled) c += shadeLight(sampleLight(ET_LIGHT_ARGS(light3), vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior);
+  if (shading.debug_view == SHADING_DEBUG_VIEW_NORMALS) c = 0.5 + 0.5 * ns;
   outLinear = vec4(c, 1.0);
 }

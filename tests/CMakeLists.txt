@@ -1,0 +1,33 @@
+include(GoogleTest)
+
+set(TEST_DEFS
+  EYETOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EYETOOTH_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+  EYETOOTH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  EYETOOTH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+add_library(eyetooth_testlib STATIC image_compare.cpp)
+target_include_directories(eyetooth_testlib PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(eyetooth_testlib PUBLIC ${TEST_DEFS})
+target_link_libraries(eyetooth_testlib PUBLIC eyetooth_render eyetooth_cli GTest::gtest)
+
+# CPU tests: analytic checks, tables, JSON, parsing. Always run.
+file(GLOB CPU_TESTS CONFIGURE_DEPENDS cpu/*.cpp)
+add_executable(eyetooth_tests_cpu ${CPU_TESTS})
+target_link_libraries(eyetooth_tests_cpu PRIVATE eyetooth_testlib GTest::gtest_main)
+gtest_discover_tests(eyetooth_tests_cpu PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+
+# GL tests: need a headless GL 4.5 context (Mesa llvmpipe in CI). Label: gl.
+file(GLOB GL_TESTS CONFIGURE_DEPENDS gl/*.cpp)
+add_executable(eyetooth_tests_gl gl_main.cpp ${GL_TESTS})
+target_link_libraries(eyetooth_tests_gl PRIVATE eyetooth_testlib)
+gtest_discover_tests(eyetooth_tests_gl PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+
+# CLI tests: the eyetooth executable as a user runs it. Label: cli.
+add_test(NAME cli.render_and_errors
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.render_and_errors PROPERTIES LABELS cli)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt AND EYETOOTH_BUILD_EDITOR)
+  add_subdirectory(editor)
+endif()

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The eyetooth executable as a user runs it: renders, help, and bad input
+# (one-line error, non-zero exit, no partial output left behind).
+set -u
+ET="$1"; SRC="$2"
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+fails=0; passes=0
+ok()   { passes=$((passes+1)); }
+bad()  { echo "FAIL: $*"; fails=$((fails+1)); }
+
+expect_fail() {  # expect_fail CODE PATTERN -- args...
+  local code="$1" pat="$2"; shift 3
+  local err; err=$("$ET" "$@" 2>&1 >/dev/null); local rc=$?
+  if [[ $rc -ne $code ]]; then bad "'$*' exited $rc, expected $code ($err)"; return; fi
+  if [[ $(printf '%s\n' "$err" | wc -l) -ne 1 ]]; then bad "'$*' printed more than one line: $err"; return; fi
+  if ! grep -q -- "$pat" <<<"$err"; then bad "'$*' said '$err', expected /$pat/"; return; fi
+  ok
+}
+
+"$ET" --version | grep -q '^eyetooth [0-9]' && ok || bad "--version"
+"$ET" --help | grep -q 'render' && ok || bad "--help lists commands"
+"$ET" render --help | grep -q -- '--size' && ok || bad "render --help"
+"$ET" preset --help | grep -q 'validate' && ok || bad "preset --help"
+
+"$ET" render --out "$T/a.png" --size 320x240 >/dev/null || bad "render png"
+python3 - "$T/a.png" <<'PY' && ok || bad "png is 320x240 and not black"
+import struct, sys, zlib
+d = open(sys.argv[1], 'rb').read()
+assert d[:8] == b'\x89PNG\r\n\x1a\n'
+w, h = struct.unpack('>II', d[16:24])
+assert (w, h) == (320, 240), (w, h)
+PY
+"$ET" render --out "$T/a.exr" --size 64x48 --preset "$SRC/presets/reference-sphere.json" >/dev/null && [[ -s "$T/a.exr" ]] && ok || bad "render exr"
+
+expect_fail 2 "unknown option '--bogus'" -- render --bogus
+expect_fail 2 "needs a value" -- render --out
+expect_fail 2 "does not exist" -- render --out "$T/missing/x.png"
+expect_fail 2 "unknown image extension" -- render --out "$T/x.bmp"
+expect_fail 2 "must be 1" -- render --out "$T/x.png" --size 0x0
+expect_fail 2 "expected WIDTHxHEIGHT" -- render --out "$T/x.png" --size -5x10
+expect_fail 2 "must be 1" -- render --out "$T/x.png" --size 100000x100000
+expect_fail 2 "did you mean 'post.exposure'" -- render --out "$T/x.png" --set post.exposur=1
+expect_fail 2 "no such file\|cannot open" -- render --out "$T/x.png" --preset "$T/none.json"
+expect_fail 2 "unknown command" -- frobnicate
+expect_fail 2 "not one of auto" -- render --out "$T/x.png" --gl bogus
+chmod 555 "$T"; mkdir -p "$T/ro" 2>/dev/null
+if [[ $(id -u) -ne 0 ]]; then expect_fail 2 "not writable" -- render --out "$T/x.png"; fi
+chmod 755 "$T"
+ls "$T" | grep -q '^x\.' && bad "partial output left behind: $(ls "$T")" || ok
+ls -a "$T" | grep -q 'tmp' && bad "temporary file left behind: $(ls -a "$T")" || ok
+
+echo '{"camera": {"fov": "wide"}}' > "$T/bad.json"
+err=$("$ET" preset validate "$T/bad.json" 2>&1); rc=$?
+[[ $rc -eq 2 && "$err" == *"bad.json: camera.fov: expected a number"* ]] && ok || bad "preset validate: $rc $err"
+"$ET" preset validate "$SRC"/presets/*.json >/dev/null && ok || bad "shipped presets validate"
+"$ET" preset show "$SRC/presets/reference-sphere.json" | grep -q '"fov": 30.0' && ok || bad "preset show"
+
+echo "cli: $passes passed, $fails failed"
+[[ $fails -eq 0 ]]

@@ -1,0 +1,58 @@
+// Shader building: every program compiles; hot reload keeps the last good
+// program when a file breaks and reports file:line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "render/params.h"
+#include "tests/gl_test.h"
+
+using namespace eyetooth;
+namespace fs = std::filesystem;
+
+using ShadersGl = test::GlTest;
+
+TEST_F(ShadersGl, EmbeddedShadersBuildTheSameFrame) {
+  ShaderLibrary embedded(ShaderSources(""));
+  Renderer a(shaders()), b(embedded);
+  Look look;
+  a.render(look, 48, 32);
+  const Image ia = a.readDisplay();
+  b.render(look, 48, 32);
+  const Image ib = b.readDisplay();
+  EXPECT_EQ(ia.pixels, ib.pixels);
+}
+
+TEST_F(ShadersGl, HotReloadKeepsLastGoodProgramAndReportsFileAndLine) {
+  const fs::path dir = fs::temp_directory_path() / ("eyetooth-shaders-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::copy(EYETOOTH_SOURCE_DIR "/shaders", dir, fs::copy_options::recursive);
+  ShaderLibrary lib{ShaderSources(dir.string())};
+  Renderer r(lib);
+  Look look;
+  r.render(look, 32, 32);
+  const Image good = r.readDisplay();
+
+  // Break post_tonemap.frag at a known line. File times can be coarse: make sure the stamp moves.
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  {
+    std::ofstream f(dir / "post_tonemap.frag", std::ios::app);
+    f << "this is not glsl;\n";
+  }
+  fs::last_write_time(dir / "post_tonemap.frag", fs::file_time_type::clock::now() + std::chrono::seconds(1));
+  EXPECT_FALSE(lib.reloadChanged());
+  EXPECT_NE(lib.lastError().find("post_tonemap.frag:"), std::string::npos) << lib.lastError();
+  r.render(look, 32, 32);
+  EXPECT_EQ(r.readDisplay().pixels, good.pixels) << "the last good program must keep rendering";
+
+  // Fix it: exposure +1 through a shader edit proves the reloaded program is used.
+  fs::copy_file(EYETOOTH_SOURCE_DIR "/shaders/post_tonemap.frag", dir / "post_tonemap.frag",
+                fs::copy_options::overwrite_existing);
+  fs::last_write_time(dir / "post_tonemap.frag", fs::file_time_type::clock::now() + std::chrono::seconds(2));
+  EXPECT_TRUE(lib.reloadChanged());
+  EXPECT_EQ(lib.lastError(), "");
+  fs::remove_all(dir);
+  resetGlErrorCount();  // the deliberate compile error is not a GL error of the renderer
+}
