@@ -2,6 +2,31 @@ add_library(eyetooth_cli STATIC cli_args.cpp look_args.cpp)
 target_include_directories(eyetooth_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eyetooth_cli PUBLIC eyetooth_render)
 
+# The editor (ImGui + GLFW): app/editor/, docs/EDITOR.md. render/ never sees either.
+if(EYETOOTH_BUILD_EDITOR)
+  add_library(eyetooth_editor STATIC
+    editor/camera_controls.cpp
+    editor/compare_pass.cpp
+    editor/curve_edit.cpp
+    editor/curve_widget.cpp
+    editor/document.cpp
+    editor/editor_actions.cpp
+    editor/editor_app.cpp
+    editor/editor_settings.cpp
+    editor/editor_ui.cpp
+    editor/file_browser.cpp
+    editor/glfw_context.cpp
+    editor/input_injection.cpp
+    editor/look_history.cpp
+    editor/param_panel.cpp
+    editor/script.cpp
+    editor/viewport.cpp)
+  target_include_directories(eyetooth_editor PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
+  # GLFW_INCLUDE_NONE: GL comes from libepoxy (render/gl.h), never GL/gl.h.
+  target_compile_definitions(eyetooth_editor PRIVATE EYETOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)
+  target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli)
+endif()
+
 set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_preset.cpp)
 if(EYETOOTH_BUILD_EDITOR)
   list(APPEND EYETOOTH_APP_SOURCES cmd_edit.cpp)

@@ -1,0 +1,61 @@
+// eyetooth edit: the look-development editor (app/editor/, docs/EDITOR.md).
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "app/editor/editor_app.h"
+#include "render/renderer.h"
+
+namespace eyetooth {
+
+int cmdEdit(const std::vector<std::string>& argv) {
+  const std::vector<cli::OptionSpec> specs = {
+      {"set", "NAME=VALUE", "Override one look parameter after loading, e.g. --set post.exposure=1", true},
+      {"script", "FILE", "Run an action script, one action per frame (docs/EDITOR.md)"},
+      {"size", "WxH", "Window size in pixels (default: as last time, else 1600x900)"},
+      {"no-config", "", "Neither read nor write $XDG_CONFIG_HOME/eyetooth/editor.ini (tests)"},
+      {"verbose", "", "Print the GL renderer"},
+      {"help", "", "Show this help"},
+  };
+  cli::ParsedArgs args;
+  if (auto e = cli::parseArgs(specs, argv, args, 1); !e.empty()) {
+    printError("edit: " + e);
+    return kExitUsage;
+  }
+  if (args.has("help")) {
+    std::printf("usage: eyetooth edit [preset.json] [--script FILE] [--size WxH] [--set NAME=VALUE]...\n\n"
+                "Opens the look-development editor (needs a display; see docs/EDITOR.md).\n\noptions:\n%s",
+                cli::formatOptions(specs).c_str());
+    return kExitOk;
+  }
+  editor::EditorOptions opt;
+  if (!args.positionals.empty()) opt.presetPath = args.positionals[0];
+  opt.overrides = args.all("set");
+  opt.noConfig = args.has("no-config");
+  opt.verbose = args.has("verbose");
+  if (args.has("size")) {
+    if (auto e = cli::parseSize(args.get("size"), kMaxImageDim, opt.width, opt.height); !e.empty()) {
+      printError("edit: " + e);
+      return kExitUsage;
+    }
+  }
+  if (args.has("script")) {
+    opt.scriptName = args.get("script");
+    std::ifstream in(opt.scriptName, std::ios::binary);
+    if (!in) {
+      printError("edit: cannot open script " + opt.scriptName);
+      return kExitUsage;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (auto e = editor::parseScript(text.str(), opt.scriptName, opt.script); !e.empty()) {
+      printError("edit: " + e);
+      return kExitUsage;
+    }
+  }
+  return editor::runEditor(opt);
+}
+
+}  // namespace eyetooth

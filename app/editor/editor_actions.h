@@ -1,0 +1,49 @@
+// The editor's commands. The menus, shortcuts, drops and the action script
+// (script.h) all call these, so a scripted run goes through the same code as
+// a person clicking.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "app/editor/editor_state.h"
+
+namespace eyetooth::editor {
+
+// Opens a preset now; on error shows every problem and leaves the look as it was.
+bool openPreset(EditorState& s, const std::string& path);
+// Asks about unsaved changes first, then opens / starts a new look / quits.
+void requestOpen(EditorState& s, const std::string& path);
+void requestNew(EditorState& s);
+void requestQuit(EditorState& s);
+// Runs the pending action once the prompt was answered.
+void confirmDiscard(EditorState& s);
+void cancelPending(EditorState& s);
+
+// Saves (path "" = the current file; untitled opens Save As). False on error.
+bool savePreset(EditorState& s, const std::string& path = "");
+void saveAs(EditorState& s);
+// Browse for a preset to open (checks unsaved changes when one is picked).
+void browseOpen(EditorState& s);
+
+// Screenshot of the viewport (what it shows, A/B included) as PNG; "" picks
+// eyetooth-<name>-<time>.png in the working directory.
+void requestScreenshot(EditorState& s, const std::string& path = "");
+
+void snapshotB(EditorState& s);
+bool loadB(EditorState& s, const std::string& path);
+
+// Dropped files: a .json opens (with the prompt), an image sets the Path
+// parameter under the mouse, else the first Path parameter named "*env*".
+void dropFiles(EditorState& s, const std::vector<std::string>& paths);
+
+// The first Path parameter whose name contains "env", or -1.
+int findEnvPathParam();
+
+void showMessage(EditorState& s, const std::string& text, bool error = false);
+void showError(EditorState& s, const std::string& title, const std::string& text);
+
+// Directories the preset browser lists: presets/ of the source tree and the
+// current preset's directory (deduplicated, existing only).
+std::vector<std::string> presetDirectories(const EditorState& s);
+
+}  // namespace eyetooth::editor

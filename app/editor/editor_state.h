@@ -1,0 +1,61 @@
+// Everything the editor's panels read and write, as plain data. Panels are
+// functions of this state (no class owns the UI); GL resources live in
+// ViewportRenderers (viewport.h).
+#pragma once
+#include <glm/vec4.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app/editor/curve_widget.h"
+#include "app/editor/document.h"
+#include "app/editor/editor_settings.h"
+#include "app/editor/file_browser.h"
+#include "app/editor/input_injection.h"
+
+namespace eyetooth::editor {
+
+enum class ViewMode { A, Split, Difference };
+
+struct CompareState {
+  bool hasB = false;
+  Look b;
+  std::string bLabel;        // "snapshot" or the preset's file name
+  ViewMode mode = ViewMode::A;
+  float split = 0.5f;        // divider position, fraction of the viewport width
+  float diffGain = 4.0f;     // difference view amplification
+};
+
+// What waits for the "unsaved changes" prompt.
+struct PendingAction {
+  enum Kind { None, Open, New, Quit } kind = None;
+  std::string path;          // Open
+};
+
+struct EditorState {
+  Document doc;
+  CompareState compare;
+  EditorSettings settings;
+  FileBrowser browser;
+  PendingAction pending;
+  bool confirmRequested = false;        // open the unsaved-changes prompt
+  std::string errorTitle, errorText;    // a modal with one line per problem
+  std::string message;                  // status line, last event
+  bool messageIsError = false;
+  std::string screenshotPath;           // written after this frame's viewport render
+  std::string windowShotPath;           // the whole window (docs, tests), read before the swap
+  bool quit = false;
+  bool noConfig = false;                // tests: no ini read or written
+  std::string sourceDir;                // the source tree (for presets/), may be ""
+  std::map<int, CurveWidgetState> curves;  // per Curve parameter
+  int hoveredPathParam = -1;            // a Path widget under the mouse (drop target)
+  // Where widgets were drawn last frame (x0, y0, x1, y1 in pixels), for injected input.
+  std::map<int, glm::vec4> widgetRects;  // by int(P)
+  glm::vec4 viewportRect{0.0f};
+  int revealParam = -1;                  // scroll the panel to this parameter (int(P)) once
+  InputInjector input;
+  bool showCurveSandbox = false;
+  Curve sandboxCurve{{0.0f, 0.0f}, {0.4f, 0.7f}, {1.0f, 1.0f}};
+};
+
+}  // namespace eyetooth::editor

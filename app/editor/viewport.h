@@ -1,0 +1,36 @@
+// The viewport: the look rendered by render/'s Renderer (the same code as
+// `eyetooth render`) at the viewport's pixel size, mouse navigation, and the
+// A/B split / difference view with a second Renderer sharing the shaders.
+#pragma once
+#include <string>
+
+#include "app/editor/compare_pass.h"
+#include "app/editor/editor_state.h"
+#include "render/renderer.h"
+
+namespace eyetooth::editor {
+
+struct ViewportRenderers {
+  explicit ViewportRenderers(ShaderLibrary& shaders) : shaders(shaders), a(shaders), b(shaders) {}
+  ShaderLibrary& shaders;
+  Renderer a, b;
+  ComparePass compare;
+  // What a and b last rendered, so an unchanged look is not rendered again.
+  Look lastA, lastB;
+  int aw = 0, ah = 0, bw = 0, bh = 0;
+  bool validA = false, validB = false;
+  std::string renderError;   // why the last frame could not render ("" when fine)
+  double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
+  int width = 0, height = 0; // viewport image size in pixels
+  void invalidate() { validA = validB = false; }
+};
+
+// Draws into the current ImGui window: toolbar, image, overlays. Writes the
+// requested screenshot after rendering.
+void drawViewport(EditorState& s, ViewportRenderers& r);
+
+// Renders A (and B when comparing) at w×h if anything changed; returns the
+// texture the viewport shows. Throws what Renderer::render throws.
+const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int h);
+
+}  // namespace eyetooth::editor

@@ -1,0 +1,21 @@
+// A/B comparison of two display-encoded images for the editor viewport:
+// u_mode 0 shows A left of u_split (a fraction of the width) and B right of it;
+// u_mode 1 shows |A - B| * u_gain, per channel, in display values.
+in vec2 vUv;
+uniform sampler2D u_a;
+uniform sampler2D u_b;
+uniform int u_mode;
+uniform float u_split;
+uniform float u_gain;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec3 a = texelFetch(u_a, p, 0).rgb;
+  vec3 b = texelFetch(u_b, p, 0).rgb;
+  if (u_mode == 1) {
+    outColor = vec4(clamp(abs(a - b) * u_gain, 0.0, 1.0), 1.0);
+  } else {
+    outColor = vec4(gl_FragCoord.x < u_split * float(textureSize(u_a, 0).x) ? a : b, 1.0);
+  }
+}

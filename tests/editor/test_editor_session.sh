@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# The editor as a user runs it, in a real GLFW window under Xvfb (Mesa): an
+# action script (the same code paths as the widgets) edits, undoes, saves and
+# takes screenshots; the files are then checked with the CLI and oiiotool.
+set -u
+ET=$(realpath "$1"); SRC=$(realpath "$2")
+if ! command -v xvfb-run >/dev/null; then echo "xvfb-run not installed: skipping"; exit 77; fi
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+mkdir -p "$T/work" "$T/config"
+cd "$T/work"
+export XDG_CONFIG_HOME="$T/config"
+fails=0; passes=0
+ok()  { passes=$((passes+1)); }
+bad() { echo "FAIL: $*"; fails=$((fails+1)); }
+
+# The window is 1280x800 on a 1280x800 screen: the viewport's size follows from the layout.
+edit() { timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$ET" edit --size 1280x800 "$@"; }
+stat_of() { oiiotool --stats "$1" | sed -n "s/^ *Stats $2: //p" | awk '{print $1, $2, $3}'; }
+png_size() { python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); assert d[:8]==b'\x89PNG\r\n\x1a\n'; print('%dx%d' % struct.unpack('>II', d[16:24]))" "$1"; }
+
+# ---- 1. edit, undo/redo, save, screenshots ---------------------------------------------
+cat > "$T/session.txt" <<SCRIPT
+wait 2
+expect post.exposure 0
+set post.exposure 1.5
+expect-undo 1
+screenshot $T/bright.png
+undo
+expect post.exposure 0
+expect-dirty no
+screenshot $T/base.png
+redo
+expect post.exposure 1.5
+expect-dirty yes
+save $T/saved.json
+expect-dirty no
+# A bad preset reports every problem and leaves the look as it was.
+open-bad-placeholder
+quit
+SCRIPT
+printf '{"camera": {"fov": "wide"}, "post": {"exposur": 1}}' > "$T/bad.json"
+sed -i "s|^open-bad-placeholder\$|drop $T/bad.json\nexpect-error camera.fov: expected a number\nexpect post.exposure 1.5\nexpect-dirty no|" "$T/session.txt"
+out=$(edit "$SRC/presets/default.json" --no-config --script "$T/session.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "session exited $rc: $out"
+grep -q "bad.json: post.exposur: unknown key" <<<"$out" && ok || bad "every preset problem is reported: $out"
+
+"$ET" preset validate "$T/saved.json" >/dev/null && ok || bad "saved preset validates"
+"$ET" preset show "$T/saved.json" | grep -q '"exposure": 1.5' && ok || bad "saved preset has post.exposure 1.5"
+
+size=$(sed -n "s|^screenshot $T/bright.png (\([0-9]*x[0-9]*\))\$|\1|p" <<<"$out")
+[[ -n "$size" ]] && ok || bad "screenshot reported its size: $out"
+w=${size%x*}; h=${size#*x}
+[[ -n "$size" && $w -ge 700 && $h -ge 600 ]] && ok || bad "viewport screenshot is most of the window: $size"
+[[ "$(png_size "$T/bright.png")" == "$size" && "$(png_size "$T/base.png")" == "$size" ]] && ok || bad "PNGs are $size"
+read -r r g b <<<"$(stat_of "$T/base.png" StdDev)"
+awk -v r="$r" 'BEGIN { exit !(r > 5) }' && ok || bad "screenshot is not blank (stddev $r)"
+read -r r1 _ _ <<<"$(stat_of "$T/bright.png" Avg)"; read -r r0 _ _ <<<"$(stat_of "$T/base.png" Avg)"
+awk -v a="$r1" -v b="$r0" 'BEGIN { exit !(a > b + 5) }' && ok || bad "exposure +1.5 brightens the viewport ($r0 -> $r1)"
+
+# Same preset + camera + size -> the same pixels as the CLI (both llvmpipe on this machine;
+# 1/255 allows rounding differences between the GLX and EGL paths).
+"$ET" render --preset "$T/saved.json" --size "$size" --out "$T/cli.png" >/dev/null
+idiff -fail 0.004 -failpercent 0.1 "$T/bright.png" "$T/cli.png" >/dev/null && ok || bad "editor viewport == eyetooth render ($(idiff "$T/bright.png" "$T/cli.png" | tail -3 | tr '\n' ' '))"
+
+ls -A "$T/work" | grep -q . && bad "files written to the working directory: $(ls -A "$T/work")" || ok
+[[ -z "$(ls -A "$T/config")" ]] && ok || bad "--no-config wrote $(ls -R "$T/config")"
+
+# ---- 2. A/B comparison and camera controls ---------------------------------------------
+cat > "$T/ab.txt" <<SCRIPT
+snapshot-b
+view diff
+screenshot $T/diff_same.png
+set post.exposure 2
+orbit 40 10
+zoom 2
+focal 85
+screenshot $T/diff.png
+view split
+split 0.5
+screenshot $T/split.png
+expect-undo 4
+quit
+SCRIPT
+out=$(edit "$SRC/presets/default.json" --no-config --script "$T/ab.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "A/B session exited $rc: $out"
+read -r m _ _ <<<"$(stat_of "$T/diff_same.png" Max)"
+[[ "$m" == "0" ]] && ok || bad "difference of identical looks is black (max $m)"
+read -r m _ _ <<<"$(stat_of "$T/diff.png" Max)"
+[[ -n "$m" && "$m" -gt 20 ]] && ok || bad "difference of different looks is visible (max $m)"
+[[ -s "$T/split.png" ]] && ok || bad "split screenshot"
+
+# ---- 3. real input through ImGui (legacy io): a slider drag is one undo step; the shortcuts --
+cat > "$T/input.txt" <<SCRIPT
+drag post.exposure 40 0
+expect-not post.exposure 0
+expect-undo 1
+key ctrl+z
+expect post.exposure 0
+key ctrl+shift+z
+expect-not post.exposure 0
+key ctrl+y
+expect-undo 1
+drag viewport 80 -20
+expect-undo 2
+expect-not camera.position 0,0,4
+key ctrl+z
+expect camera.position 0,0,4
+quit
+SCRIPT
+out=$(edit "$SRC/presets/default.json" --no-config --script "$T/input.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "input session exited $rc: $out"
+
+# ---- 4. settings persist under XDG_CONFIG_HOME, never in the working directory --------
+printf 'quit\n' > "$T/quit.txt"
+edit --script "$T/quit.txt" >/dev/null 2>&1 && ok || bad "plain session"
+[[ -f "$T/config/eyetooth/editor.ini" ]] && grep -q '^\[Eyetooth\]\[State\]' "$T/config/eyetooth/editor.ini" && ok \
+  || bad "editor.ini in \$XDG_CONFIG_HOME/eyetooth"
+ls -A "$T/work" | grep -q . && bad "files written to the working directory: $(ls -A "$T/work")" || ok
+
+# ---- 5. bad scripts and arguments ------------------------------------------------------
+printf 'set post.exposure 1\nfrobnicate\n' > "$T/badscript.txt"
+err=$("$ET" edit --script "$T/badscript.txt" 2>&1); rc=$?
+[[ $rc -eq 2 && "$err" == *"badscript.txt:2: unknown action 'frobnicate'"* ]] && ok || bad "bad script: $rc $err"
+printf 'set post.exposur 1\n' > "$T/badparam.txt"
+err=$(edit --no-config --script "$T/badparam.txt" 2>&1); rc=$?
+[[ $rc -eq 1 && "$err" == *"did you mean 'post.exposure'"* ]] && ok || bad "bad parameter in script: $rc $err"
+err=$("$ET" edit "$T/bad.json" 2>&1); rc=$?
+[[ $rc -eq 2 && "$err" == *"camera.fov"* ]] && ok || bad "bad preset on the command line: $rc $err"
+
+echo "editor: $passes passed, $fails failed"
+[[ $fails -eq 0 ]]
