@@ -1,6 +1,16 @@
+# The turntable exporter (docs/TURNTABLE.md): shared by the CLI, the bench and the editor.
+add_library(eyetooth_export STATIC
+  export/frame_encoder.cpp
+  export/frame_pattern.cpp
+  export/turntable_exporter.cpp
+  export/turntable_settings.cpp)
+target_include_directories(eyetooth_export PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(eyetooth_export PRIVATE EYETOOTH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(eyetooth_export PUBLIC eyetooth_render)
+
 add_library(eyetooth_cli STATIC cli_args.cpp look_args.cpp)
 target_include_directories(eyetooth_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eyetooth_cli PUBLIC eyetooth_render)
+target_link_libraries(eyetooth_cli PUBLIC eyetooth_render eyetooth_export)
 
 # The editor (ImGui + GLFW): app/editor/, docs/EDITOR.md. render/ never sees either.
 if(EYETOOTH_BUILD_EDITOR)
@@ -27,7 +37,7 @@ if(EYETOOTH_BUILD_EDITOR)
   target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli)
 endif()
 
-set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_preset.cpp)
+set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp)
 if(EYETOOTH_BUILD_EDITOR)
   list(APPEND EYETOOTH_APP_SOURCES cmd_edit.cpp)
 else()

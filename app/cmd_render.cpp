@@ -1,6 +1,7 @@
 // eyetooth render: one image of a look, headless.
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
@@ -65,12 +66,24 @@ int cmdRender(const std::vector<std::string>& argv) {
     }
     ShaderLibrary shaders(ShaderSources::fromEnvironment());
     Renderer renderer(shaders);
+    renderer.updatePupil(look, -1.0);  // a still image shows the settled pupil
     renderer.render(look, w, h);
+    const EnvironmentGpu& env = renderer.environment();
+    if (!env.error().empty()) throw std::runtime_error(env.error());
+    if (!env.warning().empty()) std::fprintf(stderr, "eyetooth: warning: %s\n", env.warning().c_str());
+    if (verbose && env.valid()) {
+      const EnvironmentTiming& t = env.timing();
+      std::fprintf(stderr, "eyetooth: environment %s: %d^2 cube, prefilter %.1f ms (upload %.1f, cube %.1f, E_d %.1f, E_k %.1f)\n",
+                   env.sourceName().c_str(), env.sourceFaceSize(), t.totalMs(), t.uploadMs, t.cubeMs, t.diffuseMs,
+                   t.specularMs);
+    }
     const ImageFileKind kind = imageFileKindFor(out);
     const Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
     writeImage(out, img);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("wrote %s (%dx%d)\n", out.c_str(), w, h);
+    if (verbose && look.i(P::scene_model) == 1)
+      std::fprintf(stderr, "eyetooth: pupil %.2f mm\n", renderer.pupilDiameterMm());
     if (verbose) std::fprintf(stderr, "eyetooth: total %.1f ms\n", ms);
   } catch (const std::exception& e) {
     printError(std::string("render: ") + e.what());

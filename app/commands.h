@@ -19,6 +19,8 @@ struct Command {
 int cmdRender(const std::vector<std::string>& args);
 int cmdPreset(const std::vector<std::string>& args);
 int cmdEdit(const std::vector<std::string>& args);
+int cmdTurntable(const std::vector<std::string>& args);  // app/cmd_turntable.cpp
+int cmdBench(const std::vector<std::string>& args);      // app/cmd_bench.cpp
 
 // Prints "eyetooth: <msg>" to stderr.
 void printError(const std::string& msg);

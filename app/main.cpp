@@ -20,6 +20,8 @@ const Command kCommands[] = {
     {"render", "Render one image of a look (headless)", cmdRender},
     {"edit", "Open the look-development editor", cmdEdit},
     {"preset", "Validate or show preset files", cmdPreset},
+    {"turntable", "Render a turntable frame sequence (EXR layers, PNG, MP4)", cmdTurntable},
+    {"bench", "Measure render-only versus export time per frame (JSON)", cmdBench},
 };
 
 void printUsage(FILE* f) {

@@ -82,7 +82,9 @@ void writeImage(const std::string& path, const Image& image, const ImageWriteOpt
   }
 }
 
-Image readImage(const std::string& path, int maxDim) {
+Image readImage(const std::string& path, int maxDim) { return readImage(path, maxDim, maxDim); }
+
+Image readImage(const std::string& path, int maxWidth, int maxHeight) {
   auto in = ImageInput::open(path);
   if (!in) {
     std::string e = OIIO::geterror();
@@ -92,9 +94,10 @@ Image readImage(const std::string& path, int maxDim) {
   const ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw std::runtime_error("'" + path + "': image has no pixels");
-  if (spec.width > maxDim || spec.height > maxDim)
+  if (spec.width > maxWidth || spec.height > maxHeight)
     throw std::runtime_error("'" + path + "': image is " + std::to_string(spec.width) + "x" +
-                             std::to_string(spec.height) + ", larger than the limit " + std::to_string(maxDim));
+                             std::to_string(spec.height) + ", larger than the limit " + std::to_string(maxWidth) +
+                             "x" + std::to_string(maxHeight));
   // Look channels up by name: EXR channel order is not the written order.
   auto find = [&](const char* n) {
     for (int i = 0; i < spec.nchannels; ++i)

@@ -41,5 +41,7 @@ std::string checkWritableImagePath(const std::string& path);
 // grey to RGB, alpha 1). Refuses images wider or taller than maxDim.
 // Throws std::runtime_error naming the file.
 Image readImage(const std::string& path, int maxDim = 16384);
+// Same with separate limits; also refuses 0-size images. Checked before reading pixels.
+Image readImage(const std::string& path, int maxWidth, int maxHeight);
 
 }  // namespace eyetooth

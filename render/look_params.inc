@@ -15,7 +15,7 @@
 // Scene units: millimetres for the face assets; the reference sphere is unit-less.
 
 // ---- scene -------------------------------------------------------------------------
-ET_ENUM (scene, model, 0, "sphere", "What is rendered: the reference sphere")
+ET_ENUM (scene, model, 0, "sphere|eyes|teeth|eyes_teeth", "What is rendered: the reference sphere, a pair of eyes, the dentition, or both as in a face (millimetres)")
 ET_FLOAT(scene, rotation_y, 0.0, -360.0, 360.0, "deg", "Model rotation about the vertical axis (turntables turn this)")
 
 // ---- camera ------------------------------------------------------------------------
@@ -28,9 +28,89 @@ ET_COLOR(surface, diffuse_albedo, 0.25, 0.2, 0.15, "Diffuse albedo alpha_d (spec
 ET_FLOAT(surface, specular_albedo, 1.0, 0.0, 1.0, "", "Specular albedo alpha_s (spec 1.3.1)")
 ET_FLOAT(surface, specular_exponent, 50.0, 1.0, 2000.0, "", "Blinn-Phong exponent k (spec 1.3.1)")
 ET_FLOAT(surface, ior, 1.4, 1.0, 3.0, "", "Index of refraction i of the Schlick Fresnel term (spec 1.3.1)")
+ET_ENUM (surface, normal_space, 0, "tangent|object", "Space of the hybrid normal maps (spec 1.2.2) bound to this material; without maps all four normals are the geometry normal")
+
+// ---- eye: generic eye geometry (REFERENCES.md: Nishino & Nayar 2004; ANATOMY.md) ----------
+ET_FLOAT(eye, sclera_radius, 12.0, 10.0, 14.0, "mm", "Eyeball (sclera sphere) radius; adult axial length ≈ 24 mm")
+ET_FLOAT(eye, cornea_apex_radius, 7.8, 6.5, 9.5, "mm", "Radius of curvature of the cornea at its apex (Nishino & Nayar: 7.8)")
+ET_FLOAT(eye, cornea_eccentricity, 0.5, 0.0, 0.8, "", "Eccentricity e of the corneal ellipsoid, p = 1 - e^2 (Nishino & Nayar: 0.5)")
+ET_FLOAT(eye, limbus_radius, 5.5, 4.5, 6.5, "mm", "Radius of the limbus, where cornea meets sclera; also the visible iris radius")
+ET_FLOAT(eye, iris_depth, 3.0, 1.5, 4.0, "mm", "Distance from the corneal apex back to the iris plane (anterior chamber depth)")
+ET_FLOAT(eye, interpupillary_distance, 63.0, 50.0, 75.0, "mm", "Distance between the two eyeball centres")
+ET_FLOAT(eye, right_yaw, 0.0, -40.0, 40.0, "deg", "Gaze of the subject's right eye (image left): + looks to image right")
+ET_FLOAT(eye, right_pitch, 0.0, -30.0, 30.0, "deg", "Gaze of the subject's right eye: + looks up")
+ET_FLOAT(eye, left_yaw, 0.0, -40.0, 40.0, "deg", "Gaze of the subject's left eye (image right): + looks to image right")
+ET_FLOAT(eye, left_pitch, 0.0, -30.0, 30.0, "deg", "Gaze of the subject's left eye: + looks up")
+ET_INT  (eye, texture_size, 1024, 256, 4096, "px", "Resolution of the generated iris and sclera textures (cached on disk)")
+
+// ---- sclera (spec 1.2.4, 1.5) --------------------------------------------------------
+ET_FLOAT(sclera, scatter_blend, 0.1, 0.0, 1.0, "", "Scattering blend weight w: n_d = normalize(w n_f + (1-w) n_g) (spec 1.2.4: 0.1)")
+ET_FLOAT(sclera, specular_exponent, 50.0, 1.0, 2000.0, "", "Blinn-Phong exponent k of the wet conjunctiva (spec 1.3.1: 50)")
+ET_FLOAT(sclera, ior, 1.33, 1.0, 2.0, "", "IOR of the sclera's Fresnel term (spec 1.3.1: 1.33)")
+ET_FLOAT(sclera, specular_albedo, 1.0, 0.0, 1.0, "", "Specular albedo (spec 1.5: 1)")
+ET_FLOAT(sclera, bump_strength, 1.0, 0.0, 4.0, "", "Conjunctiva bump on the specular normals (structured noise + vessel relief)")
+ET_FLOAT(sclera, vascularity, 0.5, 0.0, 1.0, "", "Amount of blood vessels in the conjunctiva")
+ET_COLOR(sclera, tint, 1.0, 1.0, 1.0, "Multiplier on the generated sclera colour")
+ET_INT  (sclera, seed, 7, 0, 1000000, "", "Seed of the vessel and bump generator")
+
+// ---- cornea (spec 1.5: corneal refraction) ---------------------------------------------
+ET_FLOAT(cornea, ior, 1.336, 1.0, 1.6, "", "Refractive index for the view ray entering the eye (aqueous humour 1.336; cornea 1.376)")
+ET_FLOAT(cornea, specular_exponent, 1500.0, 50.0, 5000.0, "", "Blinn-Phong exponent of the smooth tear film on the cornea")
+ET_FLOAT(cornea, specular_ior, 1.33, 1.0, 2.0, "", "IOR of the cornea's reflection Fresnel term")
+
+// ---- iris (spec 1.5) -------------------------------------------------------------------
+ET_ENUM (iris, color, 0, "brown|blue|green|hazel|grey", "Pigmentation of the generated iris texture")
+ET_INT  (iris, seed, 1, 0, 1000000, "", "Seed of the iris texture generator")
+ET_COLOR(iris, tint, 1.0, 1.0, 1.0, "Multiplier on the generated iris colour")
+ET_CURVE(iris, darkening, "0 1; 0.55 0.97; 0.8 0.85; 0.93 0.6; 1 0.35", "Iris brightness over normalized iris radius (pupil 0 to limbus 1), approximating Francois et al. 2009's refraction darkening")
+ET_FLOAT(iris, caustic_blend, 0.5, 0.0, 1.0, "", "How far the iris diffuse normal moves towards the concave normal (spec 1.5: half-way)")
+ET_FLOAT(iris, caustic_z_scale, 0.3, 0.0, 1.0, "", "Scale of the corneal normal's z in the concave normal")
+ET_FLOAT(iris, limbal_ring, 0.6, 0.0, 1.0, "", "Darkness of the limbal ring where iris meets sclera")
+
+// ---- pupil: adapts to light (Watson & Yellott 2012) --------------------------------------------
+ET_ENUM (pupil, mode, 0, "auto|manual", "auto: diameter follows the light reaching the eye; manual: pupil.diameter")
+ET_FLOAT(pupil, diameter, 4.0, 1.5, 8.5, "mm", "Pupil diameter in manual mode")
+ET_FLOAT(pupil, luminance_scale, 200.0, 0.001, 100000.0, "cd/m^2", "Luminance of scene radiance 1 (absolute scale for the pupil formula)")
+ET_FLOAT(pupil, field_area, 2827.0, 1.0, 20000.0, "deg^2", "Adapting field area a of Watson & Yellott (2827 = a 60° wide field)")
+ET_FLOAT(pupil, age, 30.0, 20.0, 83.0, "years", "Observer age y in Watson & Yellott's formula")
+ET_FLOAT(pupil, constriction_time, 0.3, 0.01, 5.0, "s", "Time constant when the pupil constricts (fast, Pamplona et al. 2009)")
+ET_FLOAT(pupil, dilation_time, 1.5, 0.01, 20.0, "s", "Time constant when the pupil dilates (several times slower)")
+
+// ---- teeth (spec 1.2.4, 1.6; ANATOMY.md) --------------------------------------------------
+ET_VEC3 (teeth, position, 0.0, -62.0, 2.0, -500.0, 500.0, "mm", "Where the dental arch's incisal midpoint sits relative to the midpoint between the eyes")
+ET_FLOAT(teeth, arch_width, 52.0, 40.0, 65.0, "mm", "Upper inter-molar width of the dental arch (lower arch: 0.93x)")
+ET_FLOAT(teeth, arch_depth, 28.0, 20.0, 36.0, "mm", "Arch depth, incisors to the line of the first molars")
+ET_FLOAT(teeth, arch_shape, 2.2, 1.5, 4.0, "", "Arch curve exponent: 2 parabolic, higher U-shaped")
+ET_FLOAT(teeth, variation, 1.0, 0.0, 2.0, "", "Per-tooth random rotation and size (about ±3°, ±3% at 1)")
+ET_FLOAT(teeth, wear, 0.2, 0.0, 1.0, "", "Flattening of incisal edges and cusps")
+ET_INT  (teeth, seed, 3, 0, 1000000, "", "Seed of the per-tooth variation")
+ET_FLOAT(teeth, scatter_blend, 0.9, 0.0, 1.0, "", "Scattering blend weight w: n_d = normalize(w n_c + (1-w) n_g), n_c the fitted cylinder's normal (spec 1.2.4: 0.9)")
+ET_FLOAT(teeth, specular_exponent, 800.0, 1.0, 4000.0, "", "Blinn-Phong exponent k of enamel (spec 1.3.1: 800)")
+ET_FLOAT(teeth, ior, 1.4, 1.0, 2.0, "", "IOR of the enamel's Fresnel term (spec 1.3.1: 1.4)")
+ET_FLOAT(teeth, specular_albedo, 1.0, 0.0, 1.0, "", "Specular albedo (spec 1.6: 1)")
+ET_COLOR(teeth, enamel_color, 0.56, 0.51, 0.41, "Albedo of the enamel (a shade near Vita A2)")
+ET_COLOR(teeth, dentin_color, 0.55, 0.40, 0.22, "Albedo of the dentin showing through near the gum line")
+ET_FLOAT(teeth, edge_translucency, 0.5, 0.0, 1.0, "", "Bluish-grey translucency of the incisal edges")
+ET_FLOAT(teeth, stain, 0.0, 0.0, 1.0, "", "Yellow-brown stain towards the gum line and between teeth")
+
+// ---- gums ---------------------------------------------------------------------------
+ET_COLOR(gums, color, 0.40, 0.10, 0.095, "Albedo of the gingiva (pink-red)")
+ET_FLOAT(gums, scatter_blend, 0.5, 0.0, 1.0, "", "Blend of the geometry normal towards the view-independent cylinder normal, softening the gums' diffuse shading like the teeth's")
+ET_FLOAT(gums, specular_exponent, 60.0, 1.0, 2000.0, "", "Blinn-Phong exponent of the wet gums")
+ET_FLOAT(gums, ior, 1.4, 1.0, 2.0, "", "IOR of the gums' Fresnel term")
+ET_FLOAT(gums, specular_albedo, 0.6, 0.0, 1.0, "", "Specular albedo of the wet gums")
+
+// ---- ao: screen-space ambient occlusion (spec 1.2.3), horizon-based -------------------------
+ET_BOOL (ao, enabled, true, "Screen-space ambient occlusion on eyes, teeth, gums (never on skin: baked into its hybrid normals, spec 1.4)")
+ET_FLOAT(ao, radius, 3.0, 0.01, 100.0, "scene units", "World-space radius of the occlusion search (mm for the face assets)")
+ET_FLOAT(ao, intensity, 1.5, 0.0, 4.0, "", "Strength: AO term = max(0, 1 - intensity * occlusion)")
+ET_INT  (ao, directions, 8, 2, 16, "", "Screen-space directions per pixel")
+ET_INT  (ao, steps, 6, 1, 16, "", "Samples along each direction")
+ET_FLOAT(ao, bias, 0.05, 0.0, 0.5, "", "Angle bias (sine) ignoring tessellation and tangent-plane samples")
+ET_BOOL (ao, blur, true, "Edge-aware (depth and normal) 5x5 blur of the AO term")
 
 // ---- shading -----------------------------------------------------------------------
-ET_ENUM (shading, debug_view, 0, "beauty|diffuse|specular|normals", "What the viewport shows: the full shading, only D, only S, or the shading normal (0.5 + 0.5 n)")
+ET_ENUM (shading, debug_view, 0, "beauty|diffuse|specular|normals|iris_hit|ao|mask", "What the viewport shows: the full shading, only D, only S, the shading normal (0.5 + 0.5 n), the refracted iris-plane hit (x, y in mm; z = 1 on the cornea), the ambient occlusion term, or the AO mask (white: AO applied; material colours)")
 ET_ENUM (shading, diffuse_model, 0, "soft_terminator|lambert", "Point-light diffuse: the spec's soft shadow terminator (1.2.1) or Lambert for comparison")
 
 // ---- lights: up to ET_MAX_LIGHTS (shaders/common_constants.h) ------------------------------
@@ -55,8 +135,15 @@ ET_COLOR(light3, color, 1.0, 1.0, 1.0, "Light colour (linear)")
 ET_FLOAT(light3, intensity, 20.0, 0.0, 10000.0, "W/m^2 (dir) or W/sr (point)", "Irradiance of a directional light at normal incidence, or radiant intensity of a point light")
 ET_VEC3 (light3, position, 0.0, 4.0, -3.0, -10000.0, 10000.0, "scene units", "Point light position, or direction towards a directional light")
 
+// ---- env: image-based lighting (spec 1.1, 1.2.1, 1.3.1; docs/ENVIRONMENT.md) ---------------
+ET_PATH (env, path, "", "Equirectangular HDR/EXR environment (+y up, image centre = -z); empty: the built-in procedural studio")
+ET_BOOL (env, enabled, true, "Environment lighting on (D = alpha_d E_d(n_d), S = alpha_s E_k(r) F); off: point lights only, background.color behind")
+ET_FLOAT(env, intensity, 0.0, -16.0, 16.0, "stops", "Environment radiance scale 2^intensity (lighting and background)")
+ET_FLOAT(env, rotation, 0.0, -360.0, 360.0, "deg", "Environment rotation about +y (counter-clockwise seen from above)")
+
 // ---- background --------------------------------------------------------------------
-ET_COLOR(background, color, 0.0, 0.0, 0.0, "Background colour (linear)")
+ET_ENUM (background, mode, 0, "environment|blurred|color", "Behind the scene: the environment, a blurred environment (the k = 64 prefilter level), or background.color")
+ET_COLOR(background, color, 0.0, 0.0, 0.0, "Background colour (linear); also behind the scene when env.enabled is off")
 
 // ---- post: exposure and display ------------------------------------------------------
 ET_FLOAT(post, exposure, 0.0, -16.0, 16.0, "stops", "Exposure: linear colour is scaled by 2^exposure (EXR and PNG)")

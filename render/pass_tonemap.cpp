@@ -12,7 +12,7 @@ void runTonemapPass(ShaderLibrary& shaders, const Look& look, FrameTargets& t) {
   ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "post_tonemap.frag", {}});
   glUseProgram(prog.id());
   prog.uploadLook(look);
-  glBindTextureUnit(ET_TEX_SOURCE, t.linear.id());
+  glBindTextureUnit(ET_TEX_SOURCE, t.composited.id());
   glUniform1i(prog.uniform("u_source"), ET_TEX_SOURCE);
   drawFullscreenTriangle();
 }

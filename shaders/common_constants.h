@@ -20,10 +20,42 @@
 
 // Texture units.
 #define ET_TEX_SOURCE 0
+#define ET_TEX_IRIS 4
+#define ET_TEX_SCLERA 5
+#define ET_TEX_DEPTH 1
+#define ET_TEX_NORMAL_MATERIAL 2
+#define ET_TEX_AO 3
+
+// Environment lighting (render/environment_gpu.cpp, shaders/common_env.glsl, docs/ENVIRONMENT.md).
+#define ET_TEX_ENV_DIFFUSE 8      // samplerCube: E_d, irradiance / pi
+#define ET_TEX_ENV_SPECULAR 9     // samplerCubeArray: E_k levels (layer = level % 4, mip = level / 4)
+#define ET_TEX_ENV_SOURCE 10      // samplerCube: the unfiltered environment (background, prefilter input)
+// Hybrid normal maps (spec 1.2.2): per-channel diffuse normals and the specular normal.
+#define ET_TEX_NORMAL_DIFFUSE_R 12
+#define ET_TEX_NORMAL_DIFFUSE_G 13
+#define ET_TEX_NORMAL_DIFFUSE_B 14
+#define ET_TEX_NORMAL_SPECULAR 15
+// Values of the per-material normal_space enums (surface.normal_space).
+#define ET_NORMAL_SPACE_TANGENT 0
+#define ET_NORMAL_SPACE_OBJECT 1
+// Specular prefilter chain: level j holds the Blinn-Phong exponent k_j = ET_ENV_K_MAX / 2^(j/2),
+// j = 0 .. ET_ENV_SPEC_LEVELS-1 (k from 2048 down to 1, a factor sqrt(2) apart), stored at
+// layer j % ET_ENV_SPEC_LAYERS, mip j / ET_ENV_SPEC_LAYERS of one cube-map array.
+#define ET_ENV_K_MAX 2048.0
+#define ET_ENV_SPEC_LEVELS 23
+#define ET_ENV_SPEC_LAYERS 4
+#define ET_ENV_SPEC_SIZE 128      // face size of mip 0 of the specular chain
+#define ET_ENV_DIFFUSE_SIZE 32    // face size of E_d (2.8 deg texels)
+#define ET_ENV_SOURCE_MAX_SIZE 512 // face size of the unfiltered cube: map width / 4 as a power of 2, 64..this
+#define ET_BACKGROUND_BLUR_K 64.0 // background.mode = blurred shows E_k at this k
 
 // Material ids written to the material-id target (for AO masks and AOVs).
 #define ET_MATERIAL_NONE 0
 #define ET_MATERIAL_SURFACE 1
+#define ET_MATERIAL_EYE 2
+#define ET_MATERIAL_TEETH 3
+#define ET_MATERIAL_GUMS 4
+#define ET_MATERIAL_SKIN 5
 
 // Tone map ids match the order of post.tonemap's options.
 #define ET_TONEMAP_NONE 0

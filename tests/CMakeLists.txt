@@ -6,7 +6,7 @@ set(TEST_DEFS
   EYETOOTH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   EYETOOTH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
-add_library(eyetooth_testlib STATIC image_compare.cpp)
+add_library(eyetooth_testlib STATIC image_compare.cpp golden.cpp)
 target_include_directories(eyetooth_testlib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eyetooth_testlib PUBLIC ${TEST_DEFS})
 target_link_libraries(eyetooth_testlib PUBLIC eyetooth_render eyetooth_cli GTest::gtest)
@@ -27,6 +27,9 @@ gtest_discover_tests(eyetooth_tests_gl PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60
 add_test(NAME cli.render_and_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.render_and_errors PROPERTIES LABELS cli)
+add_test(NAME cli.turntable
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_turntable.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.turntable PROPERTIES LABELS cli TIMEOUT 300)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt AND EYETOOTH_BUILD_EDITOR)
   add_subdirectory(editor)

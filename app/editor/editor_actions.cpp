@@ -76,8 +76,16 @@ bool openPreset(EditorState& s, const std::string& path) {
 void requestOpen(EditorState& s, const std::string& path) { request(s, {PendingAction::Open, path}); }
 void requestNew(EditorState& s) { request(s, {PendingAction::New, ""}); }
 void requestQuit(EditorState& s) { request(s, {PendingAction::Quit, ""}); }
-void confirmDiscard(EditorState& s) { runPending(s); }
 void cancelPending(EditorState& s) { s.pending = {}; }
+bool promptPending(const EditorState& s) { return s.pending.kind != PendingAction::None; }
+
+void answerPrompt(EditorState& s, PromptAnswer a) {
+  switch (a) {
+    case PromptAnswer::Save: savePreset(s); break;
+    case PromptAnswer::Discard: runPending(s); break;
+    case PromptAnswer::Cancel: cancelPending(s); break;
+  }
+}
 
 bool savePreset(EditorState& s, const std::string& path) {
   if (path.empty() && s.doc.path().empty()) {

@@ -15,8 +15,11 @@ bool openPreset(EditorState& s, const std::string& path);
 void requestOpen(EditorState& s, const std::string& path);
 void requestNew(EditorState& s);
 void requestQuit(EditorState& s);
-// Runs the pending action once the prompt was answered.
-void confirmDiscard(EditorState& s);
+// The unsaved-changes prompt's buttons. Save continues with the pending
+// action once saved (untitled: after Save As); Discard runs it; Cancel drops it.
+enum class PromptAnswer { Save, Discard, Cancel };
+void answerPrompt(EditorState& s, PromptAnswer a);
+bool promptPending(const EditorState& s);  // an action waits for the answer
 void cancelPending(EditorState& s);
 
 // Saves (path "" = the current file; untitled opens Save As). False on error.

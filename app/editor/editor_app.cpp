@@ -168,7 +168,7 @@ int runEditor(const EditorOptions& opt) {
       size_t scriptPos = 0;
       int waitFrames = 0;
       std::string title;
-      auto lastFrame = Clock::now(), lastReload = Clock::now(), lastEvent = Clock::now();
+      auto lastReload = Clock::now(), lastEvent = Clock::now();
       while (!s.quit) {
         const bool scripting = scriptPos < opt.script.size() || s.input.busy();
         const bool busy = scripting || ImGui::IsAnyItemActive() ||
@@ -180,6 +180,7 @@ int runEditor(const EditorOptions& opt) {
           glfwWaitEventsTimeout(kIdleWait);
           if (std::chrono::duration<double>(Clock::now() - t0).count() < kIdleWait * 0.9) lastEvent = Clock::now();
         }
+        const auto frameStart = Clock::now();  // frame time excludes waiting for events
         if (!gDropped.empty()) {
           dropFiles(s, gDropped);
           gDropped.clear();
@@ -218,7 +219,8 @@ int runEditor(const EditorOptions& opt) {
         handleShortcuts(s);
         drawEditorUi(s, renderers, info);
         // A gesture whose widget vanished (collapsed, popup closed) ends here.
-        if (s.doc.inGesture() && !ImGui::IsAnyItemActive()) s.doc.endGesture();
+        if (s.doc.inGesture() && !ImGui::IsAnyItemActive() && ImGui::GetTime() > s.wheelGestureEnd)
+          s.doc.endGesture();
 
         if (const std::string t = windowTitle(s); t != title) {
           glfwSetWindowTitle(window, t.c_str());
@@ -235,9 +237,7 @@ int runEditor(const EditorOptions& opt) {
         if (!s.windowShotPath.empty()) writeWindowShot(s, fbw, fbh);
         glfwSwapBuffers(window);
 
-        const auto now = Clock::now();
-        const double ms = std::chrono::duration<double, std::milli>(now - lastFrame).count();
-        lastFrame = now;
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
         info.frameMs = info.frameMs == 0.0 ? ms : info.frameMs * 0.9 + ms * 0.1;
       }
       s.settings.window = ctx.geometry();

@@ -52,7 +52,9 @@ struct EditorState {
   // Where widgets were drawn last frame (x0, y0, x1, y1 in pixels), for injected input.
   std::map<int, glm::vec4> widgetRects;  // by int(P)
   glm::vec4 viewportRect{0.0f};
-  int revealParam = -1;                  // scroll the panel to this parameter (int(P)) once
+  int revealParam = -1;
+  std::string paramFilter;               // the panel's filter box
+  double wheelGestureEnd = 0.0;          // ImGui time until which wheel zooming is one gesture                  // scroll the panel to this parameter (int(P)) once
   InputInjector input;
   bool showCurveSandbox = false;
   Curve sandboxCurve{{0.0f, 0.0f}, {0.4f, 0.7f}, {1.0f, 1.0f}};

@@ -187,20 +187,14 @@ void modals(EditorState& s) {
     ImGui::Text("%s has unsaved changes.", name.c_str());
     ImGui::TextUnformatted("Save them before continuing?");
     ImGui::Spacing();
-    if (ImGui::Button("Save", ImVec2(90, 0))) {
-      ImGui::CloseCurrentPopup();
-      savePreset(s);  // continues with the pending action; untitled: Save As first
-    }
+    if (ImGui::Button("Save", ImVec2(90, 0))) answerPrompt(s, PromptAnswer::Save);
     ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(90, 0))) {
-      ImGui::CloseCurrentPopup();
-      confirmDiscard(s);
-    }
+    if (ImGui::Button("Discard", ImVec2(90, 0))) answerPrompt(s, PromptAnswer::Discard);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-      ImGui::CloseCurrentPopup();
-      cancelPending(s);
-    }
+    if (ImGui::Button("Cancel", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      answerPrompt(s, PromptAnswer::Cancel);
+    // Closes however it was answered (buttons, a script); Save As may still be open.
+    if (!promptPending(s) || s.browser.requestOpen) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   if (!s.errorText.empty() && !ImGui::IsPopupOpen("###error")) ImGui::OpenPopup((s.errorTitle + "###error").c_str());

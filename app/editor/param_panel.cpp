@@ -205,10 +205,11 @@ std::string fieldTitle(const std::string& f) {
 }
 
 void drawParamPanel(EditorState& s) {
+  if (s.paramFilter.size() > 255) s.paramFilter.resize(255);  // ImGuiTextFilter's buffer
   s.hoveredPathParam = -1;  // set again below by the Path widget under the mouse
-  static ImGuiTextFilter filter;
   ImGui::SetNextItemWidth(-1.0f);
-  filter.Draw("##filter");
+  ImGui::InputText("##filter", &s.paramFilter);
+  const ImGuiTextFilter filter(s.paramFilter.c_str());
   if (!filter.IsActive() && !ImGui::IsItemActive()) {
     const ImVec2 r = ImGui::GetItemRectMin();
     ImGui::GetWindowDrawList()->AddText(ImVec2(r.x + ImGui::GetStyle().FramePadding.x, r.y +

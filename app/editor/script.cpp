@@ -24,6 +24,7 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"drop", {1, -1}},       {"wait", {1, 1}},       {"expect", {2, -1}},     {"expect-dirty", {1, 1}},
       {"expect-undo", {1, 1}}, {"new", {0, 0}},        {"quit", {0, 0}},
       {"window-screenshot", {1, -1}}, {"expect-error", {1, -1}}, {"expect-not", {2, -1}},
+      {"close", {0, 0}},       {"answer", {1, 1}},     {"expect-prompt", {1, 1}}, {"filter", {0, -1}},
       {"drag", {3, 3}},        {"click", {1, 1}},      {"key", {1, 1}},
   };
   return v;
@@ -191,6 +192,20 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     else queueClick(s.input, target);
   } else if (v == "key") {
     if (auto e = queueKey(s.input, a.args[0]); !e.empty()) return fail(e);
+  } else if (v == "close") {
+    requestQuit(s);  // the window's close button: asks when there are unsaved changes
+  } else if (v == "answer") {
+    if (!promptPending(s)) return fail("answer: no unsaved-changes prompt is open");
+    const std::string& w = a.args[0];
+    if (w == "save") answerPrompt(s, PromptAnswer::Save);
+    else if (w == "discard") answerPrompt(s, PromptAnswer::Discard);
+    else if (w == "cancel") answerPrompt(s, PromptAnswer::Cancel);
+    else return fail("answer: expected save, discard or cancel");
+  } else if (v == "expect-prompt") {
+    if (promptPending(s) != (a.args[0] == "yes"))
+      return fail(std::string("expected ") + (a.args[0] == "yes" ? "an" : "no") + " unsaved-changes prompt");
+  } else if (v == "filter") {
+    s.paramFilter = a.rest;
   } else if (v == "expect-error") {
     if (s.errorText.find(a.rest) == std::string::npos)
       return fail("expected an error containing '" + a.rest + "', have '" + s.errorText + "'");

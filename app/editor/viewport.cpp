@@ -65,6 +65,9 @@ void navigate(EditorState& s, float viewportHeight) {
   }
   if (ImGui::IsItemDeactivated()) s.doc.endGesture();
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f && !ImGui::IsItemActive()) {
+    // Notches in quick succession are one undo step.
+    s.doc.beginGesture();
+    s.wheelGestureEnd = ImGui::GetTime() + 0.4;
     Look l = s.doc.look();
     zoomCamera(l, io.MouseWheel);
     s.doc.applyLook(l);

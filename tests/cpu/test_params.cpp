@@ -90,7 +90,8 @@ TEST(Params, GlslDeclarationsCoverEveryUniformParameter) {
   const std::string glsl = lookGlslDeclarations();
   for (const auto& d : paramTable()) {
     if (d.type == ParamType::Path) continue;
-    EXPECT_NE(glsl.find(" " + d.field + ";"), std::string::npos) << d.name;
+    const std::string member = d.type == ParamType::Curve ? " " + d.field + "[ET_CURVE_SAMPLES];" : " " + d.field + ";";
+    EXPECT_NE(glsl.find(member), std::string::npos) << d.name;
     EXPECT_NE(glsl.find("uniform Look_" + d.group + " " + d.group + ";"), std::string::npos) << d.group;
   }
   EXPECT_NE(glsl.find("#define POST_TONEMAP_FILMIC 1"), std::string::npos);

@@ -49,6 +49,7 @@ class ReferenceSphere : public test::GlTest, public ::testing::WithParamInterfac
 TEST_P(ReferenceSphere, MatchesCpuReference) {
   Look look;
   look.setI(P::post_tonemap, 0);
+  look.setI(P::env_enabled, 0);  // point lights only; environment light: test_environment.cpp
   look.setV3(P::surface_diffuse_albedo, {0.25f, 0.2f, 0.15f});
   for (auto& o : GetParam().overrides) ASSERT_EQ(applyOverride(o, look), "") << o;
   Renderer r(shaders());

@@ -1,0 +1,334 @@
+// eyetooth turntable: a frame sequence of the look turning, headless. The work is done by
+// TurntableExporter (app/export/); this file is options, progress, signals and ffmpeg.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "app/export/turntable_exporter.h"
+#include "app/look_args.h"
+#include "render/atomic_file.h"
+#include "render/gl_context.h"
+#include "render/shader_program.h"
+
+namespace fs = std::filesystem;
+
+namespace eyetooth {
+
+namespace {
+
+std::atomic<bool> g_cancel{false};
+volatile sig_atomic_t g_signal = 0;
+
+void onSignal(int sig) {
+  g_signal = sig;
+  g_cancel = true;  // lock-free atomic: safe in a handler
+}
+
+std::string findOnPath(const std::string& exe) {
+  const char* path = std::getenv("PATH");
+  std::string p = path ? path : "";
+  size_t start = 0;
+  while (start <= p.size()) {
+    const size_t end = p.find(':', start);
+    const std::string dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string cand = (dir.empty() ? std::string(".") : dir) + "/" + exe;
+    if (access(cand.c_str(), X_OK) == 0) return cand;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return "";
+}
+
+// Runs argv without a shell; returns the exit status (or 128 + signal).
+int runProcess(const std::vector<std::string>& argv) {
+  std::vector<char*> a;
+  for (auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+  a.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    execv(a[0], a.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The pattern as ffmpeg's image2 demuxer reads it: printf %0Nd, literal % doubled.
+std::string ffmpegPattern(const FramePattern& p) {
+  auto esc = [](const std::string& s) {
+    std::string o;
+    for (char c : s) o += c == '%' ? std::string("%%") : std::string(1, c);
+    return o;
+  };
+  return esc(p.prefix()) + (p.padding() > 0 ? "%0" + std::to_string(p.padding()) + "d" : std::string("%d")) +
+         esc(p.suffix());
+}
+
+std::string formatDuration(double s) {
+  if (s < 0 || !std::isfinite(s)) return "--:--";
+  const long t = long(s + 0.5);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+void printProgress(const ExportProgress& p, bool tty) {
+  if (tty) {
+    const int width = 28;
+    const int fill = p.total > 0 ? int(double(width) * p.done / p.total) : 0;
+    std::string bar(size_t(fill), '#');
+    bar.resize(size_t(width), '-');
+    std::fprintf(stderr, "\r[%s] %d/%d  %.2f fps  ETA %s  %s\033[K", bar.c_str(), p.done, p.total, p.fps,
+                 formatDuration(p.etaS).c_str(), fs::path(p.lastFile).filename().c_str());
+    if (p.done == p.total) std::fprintf(stderr, "\n");
+  } else if (p.written > 0) {
+    std::fprintf(stderr, "eyetooth: turntable: frame %d done (%d/%d, %.2f fps, ETA %s) %s\n", p.lastFrame, p.done,
+                 p.total, p.fps, formatDuration(p.etaS).c_str(), p.lastFile.c_str());
+  }
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int cmdTurntable(const std::vector<std::string>& argv) {
+  std::vector<cli::OptionSpec> specs = {
+      {"out", "PATTERN", "Frame files, e.g. out/frame_####.exr or out/f_%04d.png; .exr: beauty + AOV layers, "
+                         ".png/.jpg: tone-mapped 8-bit (give several --out for several formats)", true},
+      {"frames", "N", "Frames in the turn: frame f shows angle*(f-1)/N (default 120, or LAST of --range)"},
+      {"range", "FIRST-LAST", "Frames to render, 1-based inclusive (default 1-N); LAST may exceed N"},
+      {"turn", "WHAT", "What turns: model (default), environment, light (light0), camera (orbit)"},
+      {"angle", "DEG", "Total turn over N frames in degrees (default 360)"},
+      {"axis", "AXIS", "x, y (default) or z; model and environment turn about y only"},
+      {"direction", "DIR", "ccw (default) or cw, seen looking down the axis from its + end"},
+      {"camera-position", "X,Y,Z", "Camera position (overrides the preset's camera.position)"},
+      {"camera-target", "X,Y,Z", "Point the camera looks at (overrides camera.target)"},
+      {"fov", "DEG", "Vertical field of view (overrides camera.fov)"},
+      {"size", "WxH", "Output size in pixels (default 1280x720)"},
+      {"supersample", "S", "1 (default), 2, 3 or 4: render S*S samples a pixel and filter down"},
+      {"transparent", "", "Background black with alpha 0 (alpha = coverage)"},
+      {"compression", "NAME", "EXR compression: zip (default), piz, dwaa, dwab, zips, rle, pxr24, b44, b44a, none"},
+      {"pupil", "MODE", "settle (default: each frame's pupil settled) or animate (adapts over 1/fps per frame)"},
+      {"fps", "FPS", "Frame rate of --pupil animate and --mp4 (default 24)"},
+      {"mp4", "FILE", "Also encode the .png/.jpg frames to an H.264 MP4 with ffmpeg"},
+      {"manifest", "FILE", "Manifest JSON (default: beside the frames, e.g. out/frame.manifest.json)"},
+      {"resume", "", "Keep frames that are already complete and valid, render the rest"},
+      {"overwrite", "", "Replace existing frames"},
+      {"no-async", "", "Read back and write each frame before rendering the next (for comparison)"},
+      {"writers", "N", "Writer threads (default 2)"},
+      {"quiet", "", "No progress output"},
+      {"help", "", "Show this help"},
+  };
+  for (auto& s : lookOptionSpecs()) specs.push_back(s);
+  cli::ParsedArgs args;
+  auto usage = [](const std::string& e) {
+    printError("turntable: " + e);
+    return kExitUsage;
+  };
+  if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) return usage(e);
+  if (args.has("help")) {
+    std::printf("usage: eyetooth turntable --out PATTERN [--frames N | --range A-B] [--turn WHAT] [options]\n\n"
+                "Renders the look turning into a frame sequence (EXR layers and/or PNG/JPEG), atomically,\n"
+                "with a manifest beside the frames. Ctrl+C stops after the frames in flight (exit 130);\n"
+                "--resume finishes the set. docs/TURNTABLE.md.\n\noptions:\n%s",
+                cli::formatOptions(specs).c_str());
+    return kExitOk;
+  }
+
+  TurntableSettings s;
+  s.outputs = args.all("out");
+  if (s.outputs.empty()) return usage("no output given: --out PATTERN, e.g. --out out/frame_####.exr");
+  bool haveFrames = args.has("frames");
+  if (haveFrames)
+    if (auto e = parseFrameCount(args.get("frames"), s.frames); !e.empty()) return usage(e);
+  if (args.has("range")) {
+    if (auto e = parseFrameRange(args.get("range"), s.range); !e.empty()) return usage(e);
+    if (!haveFrames) s.frames = s.range.last;
+  } else {
+    s.range = {1, s.frames};
+  }
+  if (args.has("turn") && !parseTurnTarget(args.get("turn"), s.turn))
+    return usage("--turn '" + args.get("turn") + "' is not one of model, environment, light, camera");
+  auto parseNumber = [&](const std::string& name, double& out) -> std::string {
+    const std::string v = args.get(name);
+    char* end = nullptr;
+    out = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !std::isfinite(out)) return "--" + name + " '" + v + "': expected a number";
+    return "";
+  };
+  if (args.has("angle"))
+    if (auto e = parseNumber("angle", s.angleDeg); !e.empty()) return usage(e);
+  if (args.has("axis")) {
+    const std::string a = args.get("axis");
+    if (a != "x" && a != "y" && a != "z") return usage("--axis '" + a + "' is not one of x, y, z");
+    s.axis = a[0];
+  }
+  if (args.has("direction")) {
+    const std::string d = args.get("direction");
+    if (d != "cw" && d != "ccw") return usage("--direction '" + d + "' is not one of cw, ccw");
+    s.clockwise = d == "cw";
+  }
+  if (auto e = cli::parseSize(args.get("size", "1280x720"), kMaxImageDim, s.width, s.height); !e.empty())
+    return usage(e);
+  if (args.has("supersample")) {
+    const std::string v = args.get("supersample");
+    if (v.size() != 1 || v[0] < '1' || v[0] > '4') return usage("--supersample '" + v + "' is not one of 1, 2, 3, 4");
+    s.supersample = v[0] - '0';
+  }
+  s.transparent = args.has("transparent");
+  s.compression = args.get("compression", "zip");
+  if (args.has("pupil")) {
+    const std::string m = args.get("pupil");
+    if (m != "settle" && m != "animate") return usage("--pupil '" + m + "' is not one of settle, animate");
+    s.pupil = m == "settle" ? PupilMode::Settle : PupilMode::Animate;
+  }
+  if (args.has("fps"))
+    if (auto e = parseNumber("fps", s.fps); !e.empty()) return usage(e);
+  if (args.has("writers")) {
+    double n = 0;
+    if (auto e = parseNumber("writers", n); !e.empty() || n != std::floor(n)) return usage("--writers: expected 1..16");
+    s.writerThreads = int(n);
+  }
+  s.manifestPath = args.get("manifest");
+  s.resume = args.has("resume");
+  s.overwrite = args.has("overwrite");
+  s.async = !args.has("no-async");
+  const bool quiet = args.has("quiet"), verbose = args.has("verbose");
+
+  Look look;
+  if (auto e = lookFromArgs(args, look); !e.empty()) return usage(e);
+  const std::pair<const char*, P> cameraFlags[] = {
+      {"camera-position", P::camera_position}, {"camera-target", P::camera_target}, {"fov", P::camera_fov}};
+  for (auto& [flag, id] : cameraFlags) {
+    if (!args.has(flag)) continue;
+    ParamValue v = look[id];
+    if (auto e = parseParamValue(id, args.get(flag), v); !e.empty())
+      return usage(std::string("--") + flag + ": " + e);
+    look[id] = v;
+  }
+  HeadlessOptions gl;
+  if (args.has("gl") && !parseHeadlessPlatform(args.get("gl"), gl.platform))
+    return usage("--gl '" + args.get("gl") + "' is not one of auto, device, surfaceless");
+
+  // Everything that can be refused is refused before a GL context exists.
+  const std::string mp4 = args.get("mp4");
+  std::string ffmpeg;
+  const FramePattern* mp4Source = nullptr;
+  std::vector<FramePattern> patterns(s.outputs.size());
+  for (size_t i = 0; i < s.outputs.size(); ++i)
+    if (patterns[i].parse(s.outputs[i]).empty() && isDisplayKind(imageFileKindFor(patterns[i].expand(1))) && !mp4Source)
+      mp4Source = &patterns[i];
+  if (!mp4.empty()) {
+    if (fs::path(mp4).extension() != ".mp4") return usage("--mp4 '" + mp4 + "': the file name must end in .mp4");
+    if (!mp4Source) return usage("--mp4 needs a .png or .jpg --out pattern: ffmpeg encodes the tone-mapped frames");
+    ffmpeg = findOnPath("ffmpeg");
+    if (ffmpeg.empty())
+      return usage("--mp4: ffmpeg was not found on PATH; install it (e.g. apt install ffmpeg) or leave out --mp4");
+    if (fs::exists(mp4) && !s.overwrite && !s.resume)
+      return usage("'" + mp4 + "' already exists: use --resume or --overwrite to encode it again");
+    fs::path d = fs::path(mp4).parent_path();
+    if (!fs::is_directory(d.empty() ? "." : d)) return usage("--mp4 '" + mp4 + "': directory does not exist");
+  }
+
+  if (auto e = checkTurntableOutputs(s); !e.empty()) return usage(e);
+
+  TurntableExporter::ManifestInfo info;
+  info.commandLine = argv;
+  info.commandLine.insert(info.commandLine.begin(), {"eyetooth", "turntable"});
+  if (args.has("preset")) {
+    info.presetPath = args.get("preset");
+    try {
+      info.presetHash = fnv1a64Hex(readFile(info.presetPath));
+    } catch (const std::exception&) {
+    }
+  }
+
+  struct sigaction sa = {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  int rc = kExitOk;
+  try {
+    auto context = createHeadlessContext(gl);
+    const GlInfo gi = queryGlInfo();
+    info.glVendor = gi.vendor;
+    info.glRenderer = gi.renderer;
+    info.glVersion = gi.version;
+    info.glPlatform = context->platform();
+    if (verbose)
+      std::fprintf(stderr, "eyetooth: GL %s | %s | %s (%s)\n", gi.vendor.c_str(), gi.renderer.c_str(),
+                   gi.version.c_str(), info.glPlatform.c_str());
+    ShaderLibrary shaders(ShaderSources::fromEnvironment());
+    Renderer renderer(shaders);
+    TurntableExporter ex(renderer, look, s);
+    if (auto e = ex.checkOutputs(); !e.empty()) return usage(e);
+    if (auto e = ex.prepare(); !e.empty()) return usage(e);
+    const bool tty = isatty(2) != 0;
+    if (!quiet && ex.progress().skipped > 0)
+      std::fprintf(stderr, "eyetooth: turntable: resuming: %d of %d frames already complete\n", ex.progress().skipped,
+                   ex.progress().total);
+    const std::string err = ex.run(&g_cancel, [&](const ExportProgress& p) {
+      if (!quiet) printProgress(p, tty);
+    });
+    if (tty && !quiet && ex.progress().done < ex.progress().total) std::fprintf(stderr, "\n");
+    const EnvironmentGpu& env = renderer.environment();
+    if (err.empty() && !env.error().empty()) throw std::runtime_error(env.error());
+    info.status = !err.empty() ? "failed" : ex.cancelled() ? "interrupted" : "complete";
+    info.error = err;
+    ex.writeManifest(info);
+    if (!err.empty()) throw std::runtime_error(err);
+    if (ex.cancelled()) {
+      const int sig = g_signal ? int(g_signal) : SIGINT;
+      printError("turntable: interrupted (" + std::string(sig == SIGTERM ? "SIGTERM" : "SIGINT") + ") after " +
+                 std::to_string(ex.progress().done) + " of " + std::to_string(ex.progress().total) +
+                 " frames; no partial frame was kept; run again with --resume to finish");
+      return 128 + sig;
+    }
+    if (verbose && env.valid())
+      std::fprintf(stderr, "eyetooth: environment %s: prefilter %.1f ms\n", env.sourceName().c_str(),
+                   env.timing().totalMs());
+    if (!mp4.empty()) {
+      const fs::path final(mp4);
+      const fs::path tmp = final.parent_path() / ("." + final.filename().string() + ".tmp" + std::to_string(getpid()));
+      char fps[32];
+      std::snprintf(fps, sizeof fps, "%.6g", s.fps);
+      const int code = runProcess({ffmpeg, "-hide_banner", "-loglevel", "error", "-nostdin", "-y", "-framerate", fps,
+                                   "-start_number", std::to_string(s.range.first), "-i", ffmpegPattern(*mp4Source),
+                                   "-frames:v", std::to_string(s.range.count()), "-vf",
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf",
+                                   "18", "-f", "mp4", tmp.string()});
+      std::error_code ec;
+      if (code != 0) {
+        fs::remove(tmp, ec);
+        throw std::runtime_error("ffmpeg failed (exit " + std::to_string(code) + ") encoding '" + mp4 + "'");
+      }
+      fs::rename(tmp, final, ec);
+      if (ec) throw std::runtime_error("'" + mp4 + "': cannot rename temporary file: " + ec.message());
+    }
+    if (!quiet) {
+      std::printf("wrote %d frames (%d kept) of %s (%dx%d), manifest %s\n", ex.progress().written,
+                  ex.progress().skipped, s.outputs[0].c_str(), s.width, s.height, ex.manifestPath().c_str());
+      if (!mp4.empty()) std::printf("wrote %s\n", mp4.c_str());
+    }
+  } catch (const std::exception& e) {
+    printError(std::string("turntable: ") + e.what());
+    rc = kExitFailure;
+  }
+  return rc;
+}
+
+}  // namespace eyetooth

@@ -1,0 +1,97 @@
+// A rendered frame on its way to files: conversion of the raw readback, supersample
+// filtering and encoding (EXR layers, PNG/JPEG). Runs on writer threads: no GL here.
+//
+// EXR layout (docs/TURNTABLE.md):
+//   R G B A          beauty, half, linear × 2^post.exposure, premultiplied (alpha = coverage)
+//   diffuse.R/G/B    half        specular.R/G/B  half
+//   ao.Y             half (occlusion factor 0..1, 1 = open)
+//   normal.X/Y/Z     float, world space, -1..1
+//   depth.Z          float, camera-space distance along the view axis, scene units (0: background)
+//   material.R       float, ET_MATERIAL_* id (0: background)
+//   any other AOV    aovName(a).R/G/B, half
+#pragma once
+#include <chrono>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/export/frame_pattern.h"
+#include "render/image.h"
+#include "render/async_readback.h"
+#include "render/params.h"
+#include "render/renderer.h"
+
+namespace eyetooth {
+
+struct AovLayout {
+  std::vector<std::string> channels;  // file channel names within the layer
+  std::vector<int> source;            // Image channel of each
+  bool isFloat = false;               // float (data) or half (colour)
+  bool isData = false;                // point-sampled, never filtered (ids, depth, normals)
+};
+AovLayout aovLayout(Aov a);
+// Every channel name an EXR frame holds for these AOVs ("R", "G", "B", "A", "depth.Z", ...).
+std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs);
+
+struct EncodeSettings {
+  int width = 0, height = 0;  // output size; the job holds supersample × this
+  int supersample = 1;
+  bool transparent = false;
+  std::string compression = "zip";
+  std::vector<FramePattern> outputs;
+  std::string software;  // EXR "Software" attribute
+};
+
+// What the asynchronous path copies for a frame: the textures behind readLinear(),
+// readDisplay() and readAov(), and how each output is made from them. The arithmetic
+// mirrors those Renderer calls; tests/cli/test_turntable.sh checks that the asynchronous
+// and the synchronous (--no-async) paths write byte-identical files.
+enum class RawKind { Linear, Display, Aov };
+struct RawItem {
+  RawKind kind = RawKind::Linear;
+  Aov aov = Aov::Depth;  // for RawKind::Aov
+  int buffer = 0;        // index into ReadbackPlan::sources (a texture is copied once)
+};
+struct ReadbackPlan {
+  std::vector<ReadbackSource> sources;
+  std::vector<RawItem> items;
+  std::vector<Aov> syncAovs;  // AOVs this table does not know: read with Renderer::readAov
+};
+ReadbackPlan planReadback(const FrameTargets& targets, bool linear, bool display, const std::vector<Aov>& aovs);
+
+struct FrameJob {
+  int frame = 0;
+  Look look;                    // the frame's look: exposure, camera planes for depth
+  int renderWidth = 0, renderHeight = 0;
+  // Asynchronous path: the plan and its raw GL bytes (rows bottom-up), one per source.
+  ReadbackPlan plan;
+  std::vector<std::vector<unsigned char>> raw;
+  // Synchronous path, and AOVs the plan reads synchronously: converted images.
+  Image linear, display;
+  std::vector<std::pair<Aov, Image>> aovs;  // every AOV in `aovOrder` once converted
+  std::vector<Aov> aovOrder;                // layers to write, in availableAovs() order
+  bool needLinear = false, needDisplay = false;
+  double pupilMm = 0.0, renderMs = 0.0, readMs = 0.0;
+  std::chrono::steady_clock::time_point started;
+};
+
+struct EncodedFrame {
+  int frame = 0;
+  std::vector<std::string> files;
+  double encodeMs = 0.0;  // conversion + filtering + encoding + writing, on the writer thread
+};
+
+// Converts raw buffers (the same arithmetic as Renderer::readLinear/readDisplay/readAov,
+// so both paths write identical files), filters, writes every output atomically.
+// Throws std::runtime_error naming the file.
+EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& settings);
+
+// Supersample filtering, exposed for tests. Colour: OIIO resize with a Blackman-Harris
+// filter (positive everywhere: no ringing or negative lobes around bright highlights, which
+// a Lanczos would add); data: the sample nearest the output pixel centre.
+Image downsampleColour(const Image& src, int w, int h);
+Image downsampleData(const Image& src, int s);
+// Display (sRGB-encoded) images are filtered in linear light, then re-encoded.
+Image downsampleDisplay(const Image& src, int w, int h);
+
+}  // namespace eyetooth

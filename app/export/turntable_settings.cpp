@@ -1,0 +1,131 @@
+#include "app/export/turntable_settings.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/exr_writer.h"
+#include "render/preset.h"
+#include "render/renderer.h"
+
+namespace fs = std::filesystem;
+
+namespace eyetooth {
+
+const char* turnTargetName(TurnTarget t) {
+  switch (t) {
+    case TurnTarget::Model: return "model";
+    case TurnTarget::Environment: return "environment";
+    case TurnTarget::Light: return "light";
+    case TurnTarget::Camera: return "camera";
+  }
+  return "?";
+}
+
+bool parseTurnTarget(const std::string& s, TurnTarget& out) {
+  for (TurnTarget t : {TurnTarget::Model, TurnTarget::Environment, TurnTarget::Light, TurnTarget::Camera})
+    if (s == turnTargetName(t)) {
+      out = t;
+      return true;
+    }
+  return false;
+}
+
+const char* pupilModeName(PupilMode m) { return m == PupilMode::Settle ? "settle" : "animate"; }
+
+std::string validateSettings(const TurntableSettings& s) {
+  if (!std::isfinite(s.angleDeg) || std::abs(s.angleDeg) > 36000.0)
+    return "angle must be a finite number of degrees within ±36000";
+  if (s.axis != 'x' && s.axis != 'y' && s.axis != 'z') return "axis must be x, y or z";
+  if ((s.turn == TurnTarget::Model || s.turn == TurnTarget::Environment) && s.axis != 'y')
+    return std::string("--turn ") + turnTargetName(s.turn) + " turns about y only (scene.rotation_y, env.rotation); "
+           "use --turn camera or light for another axis";
+  if (s.frames < 1 || s.frames > kMaxFrameNumber) return "frame count must be 1.." + std::to_string(kMaxFrameNumber);
+  if (s.range.first < 1 || s.range.last < s.range.first || s.range.last > kMaxFrameNumber)
+    return "frame range must satisfy 1 <= FIRST <= LAST <= " + std::to_string(kMaxFrameNumber);
+  if (s.supersample < 1 || s.supersample > 4) return "supersample must be 1, 2, 3 or 4";
+  if (s.width < 1 || s.height < 1 || s.width * s.supersample > kMaxImageDim || s.height * s.supersample > kMaxImageDim)
+    return "size × supersample must stay within 1.." + std::to_string(kMaxImageDim) + " pixels a side";
+  if (s.outputs.empty()) return "no output given (--out PATTERN)";
+  if (!isExrCompression(s.compression))
+    return "compression '" + s.compression + "' is not one of none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab";
+  if (!(s.fps > 0.0 && s.fps <= 1000.0)) return "fps must be in (0, 1000]";
+  if (s.resume && s.overwrite) return "--resume and --overwrite exclude each other";
+  if (s.writerThreads < 1 || s.writerThreads > 16) return "writer threads must be 1..16";
+  return "";
+}
+
+double frameAngleDeg(const TurntableSettings& s, int frame) {
+  // (angle · (f-1)) / N: exact 360 at f = N+1 for any N, so the wrap below gives exactly 0.
+  const double raw = (s.angleDeg * double(frame - 1)) / double(s.frames);
+  const double wrapped = std::fmod(raw, 360.0);
+  return s.clockwise ? -wrapped : wrapped;
+}
+
+namespace {
+
+// Keeps angles in the table's -360..360 range without changing what they mean.
+float wrapDeg(double a) { return float(std::fmod(a, 360.0)); }
+
+glm::dvec3 axisVector(char axis) {
+  return axis == 'x' ? glm::dvec3(1, 0, 0) : axis == 'z' ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+}
+
+glm::vec3 rotateAbout(glm::vec3 p, glm::vec3 centre, double deg, char axis) {
+  const glm::dmat4 r = glm::rotate(glm::dmat4(1.0), glm::radians(deg), axisVector(axis));
+  const glm::dvec3 d = glm::dvec3(p) - glm::dvec3(centre);
+  return glm::vec3(glm::dvec3(centre) + glm::dvec3(r * glm::dvec4(d, 0.0)));
+}
+
+}  // namespace
+
+Look frameLook(const Look& base, const TurntableSettings& s, int frame) {
+  Look l = base;
+  const double a = frameAngleDeg(s, frame);
+  if (a == 0.0) return l;  // bit-identical to the base: frame N+1 of a 360° turn equals frame 1
+  switch (s.turn) {
+    case TurnTarget::Model: l.setF(P::scene_rotation_y, wrapDeg(base.f(P::scene_rotation_y) + a)); break;
+    case TurnTarget::Environment: l.setF(P::env_rotation, wrapDeg(base.f(P::env_rotation) + a)); break;
+    case TurnTarget::Light:
+      l.setV3(P::light0_position, rotateAbout(base.v3(P::light0_position), glm::vec3(0.0f), a, s.axis));
+      break;
+    case TurnTarget::Camera:
+      l.setV3(P::camera_position,
+              rotateAbout(base.v3(P::camera_position), base.v3(P::camera_target), a, s.axis));
+      break;
+  }
+  return l;
+}
+
+std::string manifestPathFor(const FramePattern& first) {
+  const fs::path whole(first.prefix());  // without a token: the whole file name
+  const fs::path dir = whole.parent_path();
+  std::string stem = first.hasToken() ? whole.filename().string() : whole.stem().string();
+  while (!stem.empty() && (stem.back() == '.' || stem.back() == '_' || stem.back() == '-')) stem.pop_back();
+  if (stem.empty()) stem = "turntable";
+  return (dir / (stem + ".manifest.json")).string();
+}
+
+std::string fnv1a64Hex(const std::string& bytes) {
+  uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
+  return buf;
+}
+
+std::string pixelSettingsHash(const Look& base, const TurntableSettings& s) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "turn=%s angle=%.17g axis=%c cw=%d frames=%d size=%dx%d ss=%d transparent=%d "
+                "compression=%s pupil=%s fps=%.17g",
+                turnTargetName(s.turn), s.angleDeg, s.axis, int(s.clockwise), s.frames, s.width, s.height,
+                s.supersample, int(s.transparent), s.compression.c_str(), pupilModeName(s.pupil), s.fps);
+  return fnv1a64Hex(serializePreset(base) + buf);
+}
+
+}  // namespace eyetooth

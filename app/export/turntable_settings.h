@@ -1,0 +1,67 @@
+// What a turntable export does, independent of GL: what turns and how far, which
+// frames, the image size and the outputs. frameLook() is the whole animation: frame f
+// of N shows the base look turned by angle·(f-1)/N, so at 360° frame N+1 equals frame 1.
+// docs/TURNTABLE.md.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "app/export/frame_pattern.h"
+#include "render/params.h"
+
+namespace eyetooth {
+
+enum class TurnTarget {
+  Model,        // scene.rotation_y (about +y only)
+  Environment,  // env.rotation (about +y only)
+  Light,        // light0.position rotated about the axis through the origin
+  Camera,       // camera.position orbits camera.target about the axis through the target
+};
+const char* turnTargetName(TurnTarget t);
+bool parseTurnTarget(const std::string& s, TurnTarget& out);
+
+// How the pupil behaves over the frames. Both are deterministic and independent of
+// which frames a run renders (--range, --resume): Animate replays the pupil from frame 1.
+enum class PupilMode {
+  Settle,   // every frame shows the pupil settled for its own light (default)
+  Animate,  // settled at frame 1, then adapts by dt = 1/fps per frame
+};
+const char* pupilModeName(PupilMode m);
+
+struct TurntableSettings {
+  TurnTarget turn = TurnTarget::Model;
+  double angleDeg = 360.0;  // total turn over `frames` frames; any finite value
+  char axis = 'y';          // 'x' | 'y' | 'z'
+  bool clockwise = false;   // seen looking down the axis from its + end (ccw = right-hand rule)
+  int frames = 120;         // N: the turn is divided into N steps
+  FrameRange range{1, 120};  // frames rendered, 1-based inclusive; last may exceed N
+  int width = 1280, height = 720;  // output pixels
+  int supersample = 1;              // 1..4: render at s·w × s·h and filter down
+  bool transparent = false;         // background black with alpha 0 (alpha = coverage)
+  std::vector<std::string> outputs;  // frame patterns; extension picks EXR / PNG / JPEG
+  std::string compression = "zip";   // EXR compression
+  PupilMode pupil = PupilMode::Settle;
+  double fps = 24.0;                 // pupil dt in Animate mode, MP4 frame rate
+  std::string manifestPath;          // "" = derived from the first output (manifestPathFor)
+  bool resume = false, overwrite = false;
+  bool async = true;        // PBO readback + writer threads; false: read and write inline
+  int writerThreads = 2;    // 1..16
+};
+
+// Checks ranges and combinations; "" or a one-line error.
+std::string validateSettings(const TurntableSettings& s);
+
+// Turn of frame f (1-based), degrees in [0, 360) after wrapping, signed by direction.
+double frameAngleDeg(const TurntableSettings& s, int frame);
+// The base look turned for frame f. Pure: same input, bit-identical look.
+Look frameLook(const Look& base, const TurntableSettings& s, int frame);
+
+// "out/frame_####.exr" -> "out/frame.manifest.json" (token and trailing "._-" dropped).
+std::string manifestPathFor(const FramePattern& firstOutput);
+
+// FNV-1a 64-bit of bytes, as 16 hex digits (content hashes in the manifest).
+std::string fnv1a64Hex(const std::string& bytes);
+// Hash of everything that decides the pixels: the look and the turn, size, filter, pupil.
+std::string pixelSettingsHash(const Look& base, const TurntableSettings& s);
+
+}  // namespace eyetooth

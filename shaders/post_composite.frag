@@ -1,0 +1,34 @@
+// Composite (spec 1.2.3): the shaded colour times the AO term, except on skin and
+// the background, whose pixels pass through unchanged. Debug views ao / mask.
+#include "common_materials.glsl"
+in vec2 vUv;
+layout(binding = ET_TEX_SOURCE) uniform sampler2D u_source;
+layout(binding = ET_TEX_AO) uniform sampler2D u_ao;
+layout(binding = ET_TEX_NORMAL_MATERIAL) uniform sampler2D u_normalMaterial;
+layout(location = 0) out vec4 outLinear;
+
+vec3 materialColour(int m) {
+  if (m == ET_MATERIAL_EYE) return vec3(0.2, 0.5, 1.0);
+  if (m == ET_MATERIAL_TEETH) return vec3(1.0, 1.0, 0.6);
+  if (m == ET_MATERIAL_GUMS) return vec3(1.0, 0.3, 0.3);
+  if (m == ET_MATERIAL_SKIN) return vec3(0.6, 0.4, 0.3);
+  if (m == ET_MATERIAL_SURFACE) return vec3(0.6);
+  return vec3(0.0);
+}
+
+void main() {
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  vec4 src = texelFetch(u_source, px, 0);
+  int material = int(texelFetch(u_normalMaterial, px, 0).w + 0.5);
+  float a = texelFetch(u_ao, px, 0).r;
+  // Data views (normals, iris hit points) are not shading: AO does not touch them.
+  bool dataView = shading.debug_view == SHADING_DEBUG_VIEW_NORMALS || shading.debug_view == SHADING_DEBUG_VIEW_IRIS_HIT;
+  bool apply = receivesAo(material) && !dataView;
+  if (shading.debug_view == SHADING_DEBUG_VIEW_AO) { outLinear = vec4(vec3(apply ? a : 1.0), src.a); return; }
+  if (shading.debug_view == SHADING_DEBUG_VIEW_MASK) {
+    outLinear = vec4(apply ? materialColour(material) : 0.25 * materialColour(material), src.a);
+    return;
+  }
+  // Passing src through untouched (not × 1.0) keeps skin and background bit-identical.
+  outLinear = apply ? vec4(src.rgb * a, src.a) : src;
+}

@@ -1,0 +1,88 @@
+// Teeth and gums (spec 1.2.4, 1.6): diffuse normals from the fitted cylinder
+// blended with the geometry normal, specular from the dental geometry normals,
+// under point lights and the environment.
+#include "common_lights.glsl"
+#include "common_env.glsl"
+
+in vec3 vWorldPos;
+in vec3 vNormal;
+in vec2 vUv;  // x < 0.5: upper arch; teeth: x = tooth index / 28, y = height along the crown (0 gum line, 1 edge)
+in vec4 vTangent;
+
+uniform vec3 u_cameraPos;
+uniform int u_material;
+uniform mat4 u_model;
+uniform mat4 u_modelInverse;
+uniform vec3 u_cylinderPoint[2];  // object space; [0] upper arch, [1] lower
+uniform vec3 u_cylinderAxis[2];
+
+#include "common_surface_out.glsl"
+
+float diffuseTerm(float nDotL) {
+  return shading.diffuse_model == SHADING_DIFFUSE_MODEL_LAMBERT ? lambert(nDotL) : softTerminator(nDotL);
+}
+
+float hash12(vec2 p) {
+  vec3 p3 = fract(vec3(p.xyx) * 0.1031);
+  p3 += dot(p3, p3.yzx + 33.33);
+  return fract((p3.x + p3.y) * p3.z);
+}
+
+float valueNoise(vec3 p) {
+  vec3 i = floor(p), f = fract(p);
+  f = f * f * (3.0 - 2.0 * f);
+  float n000 = hash12(i.xy + i.z * 17.0), n100 = hash12(i.xy + vec2(1, 0) + i.z * 17.0);
+  float n010 = hash12(i.xy + vec2(0, 1) + i.z * 17.0), n110 = hash12(i.xy + vec2(1, 1) + i.z * 17.0);
+  float n001 = hash12(i.xy + (i.z + 1.0) * 17.0), n101 = hash12(i.xy + vec2(1, 0) + (i.z + 1.0) * 17.0);
+  float n011 = hash12(i.xy + vec2(0, 1) + (i.z + 1.0) * 17.0), n111 = hash12(i.xy + vec2(1, 1) + (i.z + 1.0) * 17.0);
+  return mix(mix(mix(n000, n100, f.x), mix(n010, n110, f.x), f.y), mix(mix(n001, n101, f.x), mix(n011, n111, f.x), f.y), f.z);
+}
+
+// The teeth's procedural colour: dentin showing near the gum line, enamel above,
+// translucent bluish-grey incisal edges, per-tooth shade, fine perikymata, optional stain.
+vec3 toothAlbedo(vec3 pObj) {
+  float h = vUv.y;
+  float toothShade = 0.94 + 0.12 * hash12(vec2(vUv.x * 97.0, 3.1));
+  vec3 c = mix(teeth.dentin_color, teeth.enamel_color, smoothstep(0.1, 0.55, h)) * toothShade;
+  float edge = smoothstep(0.82, 0.98, h) * teeth.edge_translucency;
+  c = mix(c, vec3(0.34, 0.37, 0.42) * dot(c, vec3(0.33)) * 2.2, edge * 0.7);
+  float perikymata = 0.5 + 0.5 * sin(pObj.y * 9.0 + valueNoise(pObj * 2.0) * 3.0);
+  c *= 0.985 + 0.015 * perikymata;
+  c *= 0.92 + 0.08 * valueNoise(pObj * 1.5);
+  c = mix(c, vec3(0.45, 0.32, 0.15), teeth.stain * (1.0 - smoothstep(0.0, 0.35, h)) * 0.8);
+  return c;
+}
+
+void main() {
+  vec3 v = normalize(u_cameraPos - vWorldPos);
+  vec3 ng = normalize(vNormal);
+  vec3 pObj = (u_modelInverse * vec4(vWorldPos, 1.0)).xyz;
+  int arch = vUv.x < 0.5 ? 0 : 1;
+  vec3 d = pObj - u_cylinderPoint[arch];
+  vec3 radial = d - dot(d, u_cylinderAxis[arch]) * u_cylinderAxis[arch];
+  vec3 nc = normalize(mat3(u_model) * (length(radial) > 1e-6 ? radial : vec3(0, 0, 1)));
+
+  bool isTooth = u_material == ET_MATERIAL_TEETH;
+  float w = isTooth ? teeth.scatter_blend : gums.scatter_blend;
+  vec3 nd = normalize(w * nc + (1.0 - w) * ng);  // spec 1.2.4: 90% by the cylinder's normals
+  vec3 ns = ng;
+  vec3 albedo = isTooth ? toothAlbedo(pObj) : gums.color * (0.9 + 0.2 * valueNoise(pObj * 0.8));
+  float k = isTooth ? teeth.specular_exponent : gums.specular_exponent;
+  float ior = isTooth ? teeth.ior : gums.ior;
+  float specAlbedo = isTooth ? teeth.specular_albedo : gums.specular_albedo;
+
+  vec3 diffuse = albedo * envDiffuse(nd);
+  vec3 specular = specAlbedo * envSpecular(reflect(-v, ns), k) * fresnelSpec(ior, dot(ns, v));
+  LightSample ls[ET_MAX_LIGHTS];
+  bool on[ET_MAX_LIGHTS];
+  ls[0] = sampleLight(ET_LIGHT_ARGS(light0), vWorldPos); on[0] = light0.enabled;
+  ls[1] = sampleLight(ET_LIGHT_ARGS(light1), vWorldPos); on[1] = light1.enabled;
+  ls[2] = sampleLight(ET_LIGHT_ARGS(light2), vWorldPos); on[2] = light2.enabled;
+  ls[3] = sampleLight(ET_LIGHT_ARGS(light3), vWorldPos); on[3] = light3.enabled;
+  for (int i = 0; i < ET_MAX_LIGHTS; ++i) {
+    if (!on[i]) continue;
+    diffuse += ls[i].irradiance * albedo * diffuseTerm(dot(nd, ls[i].l));
+    specular += ls[i].irradiance * specAlbedo * specularLobe(ns, ng, ls[i].l, v, k, ior);
+  }
+  writeSurface(diffuse, specular, nd, u_material);
+}
