@@ -28,7 +28,14 @@ namespace {
 std::atomic<bool> g_cancel{false};
 volatile sig_atomic_t g_signal = 0;
 
+// First signal: stop after the frames in flight. A second one: the default action at once
+// (temporary files a killed writer leaves are removed by the next run).
 void onSignal(int sig) {
+  if (g_cancel.load()) {
+    signal(sig, SIG_DFL);
+    raise(sig);
+    return;
+  }
   g_signal = sig;
   g_cancel = true;  // lock-free atomic: safe in a handler
 }
