@@ -90,12 +90,12 @@ double boxMask(const SoftBox& b, const glm::dvec3& d) {
 
 EnvironmentMap makeStudioEnvironment(int width) {
   const int w = std::max(8, width), h = std::max(4, width / 2);
-  // Radiances in the scene's linear units: the key gives an irradiance of about 3 at
-  // normal incidence (E_d ~ 1), similar in scale to the default directional light.
+  // Radiances in the scene's linear units: the key alone gives E_d of about 0.2 facing it,
+  // so the studio and the default directional light (E = 1) are of similar weight.
   const SoftBox boxes[] = {
-      {{1.0, 0.9, 1.1}, 0.45, 0.35, 0.12, {7.0, 6.6, 6.0}},    // key: above right, in front
-      {{-1.2, 0.15, 0.9}, 0.5, 0.6, 0.3, {1.2, 1.25, 1.4}},    // fill: left, cooler, very soft
-      {{-0.6, 0.5, -1.0}, 0.12, 0.7, 0.06, {5.0, 5.0, 5.0}},   // rim: a tall strip behind left
+      {{1.0, 0.9, 1.1}, 0.45, 0.35, 0.12, {3.5, 3.3, 3.0}},    // key: above right, in front
+      {{-1.2, 0.15, 0.9}, 0.5, 0.6, 0.3, {0.6, 0.63, 0.7}},    // fill: left, cooler, very soft
+      {{-0.6, 0.5, -1.0}, 0.12, 0.7, 0.06, {4.0, 4.0, 4.0}},   // rim: a tall strip behind left
   };
   EnvironmentMap env;
   env.source = "<studio>";

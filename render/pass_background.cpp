@@ -16,14 +16,13 @@ void runBackgroundPass(ShaderLibrary& shaders, const Camera& camera, const Look&
   t.backgroundFbo.bind(t.width, t.height);  // linear only: the AOV targets keep their cleared background
   ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "env_background.frag", {}});
   glUseProgram(prog.id());
-  prog.uploadLook(look);
-  Look colourOnly;
-  if (!env || !env->valid()) {  // no environment textures: the shader must not sample them
-    colourOnly = look;
+  if (env && env->valid()) {
+    prog.uploadLook(look);
+    env->bind(prog);
+  } else {  // no environment textures: the shader must not sample them
+    Look colourOnly = look;
     colourOnly.setI(P::env_enabled, 0);
     prog.uploadLook(colourOnly);
-  } else {
-    env->bind(prog);
   }
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   const glm::mat4 inv = glm::inverse(viewProj);

@@ -55,5 +55,12 @@ err=$("$ET" preset validate "$T/bad.json" 2>&1); rc=$?
 "$ET" preset validate "$SRC"/presets/*.json >/dev/null && ok || bad "shipped presets validate"
 "$ET" preset show "$SRC/presets/reference-sphere.json" | grep -q '"fov": 30.0' && ok || bad "preset show"
 
+# environment maps: a bad file is one line naming it, exit 1, no output; --verbose times the prefilter
+echo "not an image" > "$T/bad_env.exr"
+expect_fail 1 "bad_env.exr" -- render --out "$T/env.png" --size 32x32 --set env.path="$T/bad_env.exr"
+[[ -e "$T/env.png" ]] && bad "output written despite a bad environment" || ok
+err=$("$ET" render --out "$T/env.exr" --size 32x32 --verbose --set env.path= 2>&1 >/dev/null)
+grep -q "environment <studio>: .* prefilter [0-9.]* ms" <<<"$err" && ok || bad "--verbose prints the prefilter time: $err"
+
 echo "cli: $passes passed, $fails failed"
 [[ $fails -eq 0 ]]

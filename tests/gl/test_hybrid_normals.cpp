@@ -37,7 +37,7 @@ class HybridNormals : public test::GlTest {
 protected:
   void SetUp() override {
     test::GlTest::SetUp();
-    if (!sphere_) sphere_ = std::make_unique<GpuMesh>(makeUvSphere(1.0f, 128, 64));
+    sphere_ = std::make_unique<GpuMesh>(makeUvSphere(1.0f, 128, 64));
     look_.setI(P::post_tonemap, 0);
     look_.setI(P::env_enabled, 0);
     look_.setV3(P::surface_diffuse_albedo, glm::vec3(1.0f));
@@ -60,9 +60,8 @@ protected:
 
   Look look_;
   FrameTargets targets_;
-  static std::unique_ptr<GpuMesh> sphere_;
+  std::unique_ptr<GpuMesh> sphere_;  // per test: GL objects must die before the context
 };
-std::unique_ptr<GpuMesh> HybridNormals::sphere_;
 
 }  // namespace
 
