@@ -135,6 +135,7 @@ void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
 
   try {
     glUseProgram(toCube.id());
+    glUniform1i(toCube.uniform("u_samples"), img.width > 4 * S ? 4 : 2);
     glBindTextureUnit(ET_TEX_SOURCE, equirect.id());
     renderFaces(toCube, t->source.id, 0, 0, S);
     glGenerateTextureMipmap(t->source.id);
@@ -181,6 +182,10 @@ void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
   }
   glDeleteFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::vector<float> diffuseTexels(size_t(6) * ET_ENV_DIFFUSE_SIZE * ET_ENV_DIFFUSE_SIZE * 4);
+  glGetTextureImage(t->diffuse.id, 0, GL_RGBA, GL_FLOAT, GLsizei(diffuseTexels.size() * sizeof(float)),
+                    diffuseTexels.data());
+  diffuseTexels_ = std::move(diffuseTexels);
   tex_ = std::move(t);
   sourceName_ = map.source;
   timing_ = timing;
@@ -203,6 +208,23 @@ void EnvironmentGpu::update(ShaderLibrary& shaders, const Look& look) {
     error_ = e.what();
     if (!valid()) upload(shaders, makeStudioEnvironment());
   }
+}
+
+glm::vec3 EnvironmentGpu::diffuseAt(const glm::vec3& dirIn, const Look& look) const {
+  if (!tex_ || !look.b(P::env_enabled) || diffuseTexels_.empty()) return glm::vec3(0.0f);
+  const glm::dvec3 d = worldToEnvironment(glm::normalize(glm::dvec3(dirIn)), look.f(P::env_rotation));
+  // Face and face coordinates of d: OpenGL 4.5 spec, table 8.19.
+  const glm::dvec3 a = glm::abs(d);
+  int face;
+  double sc, tc, ma;
+  if (a.x >= a.y && a.x >= a.z) { face = d.x > 0 ? 0 : 1; ma = a.x; sc = d.x > 0 ? -d.z : d.z; tc = -d.y; }
+  else if (a.y >= a.z) { face = d.y > 0 ? 2 : 3; ma = a.y; sc = d.x; tc = d.y > 0 ? d.z : -d.z; }
+  else { face = d.z > 0 ? 4 : 5; ma = a.z; sc = d.z > 0 ? d.x : -d.x; tc = -d.y; }
+  const int n = ET_ENV_DIFFUSE_SIZE;
+  const int x = std::clamp(int((sc / ma + 1.0) * 0.5 * n), 0, n - 1);
+  const int y = std::clamp(int((tc / ma + 1.0) * 0.5 * n), 0, n - 1);
+  const float* px = &diffuseTexels_[((size_t(face) * n + y) * n + x) * 4];
+  return glm::vec3(px[0], px[1], px[2]) * std::exp2(look.f(P::env_intensity));
 }
 
 void EnvironmentGpu::bind(ShaderProgram&) const {

@@ -3,8 +3,10 @@
 // once per map by fragment shaders (shaders/env_*.frag). Any material program reads them
 // through shaders/common_env.glsl after bind(). Lobes, sizes, limits: docs/ENVIRONMENT.md.
 #pragma once
+#include <glm/vec3.hpp>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/gl.h"
 
@@ -49,6 +51,11 @@ public:
   // layout bindings, so this works for any program that includes it).
   void bind(ShaderProgram& program) const;
 
+  // E_d in world direction `dir` for `look` (env.rotation, 2^env.intensity; 0 when
+  // env.enabled is off), from a CPU copy of the prefiltered E_d cube (nearest texel): for
+  // CPU-side consumers such as the pupil's adapting light.
+  glm::vec3 diffuseAt(const glm::vec3& dir, const Look& look) const;
+
   const std::string& sourceName() const { return sourceName_; }
   int sourceFaceSize() const;
   // Time of the last upload(), measured with glFinish() around each step.
@@ -59,6 +66,7 @@ private:
   std::unique_ptr<Textures> tex_;
   std::string sourceName_;
   EnvironmentTiming timing_;
+  std::vector<float> diffuseTexels_;  // RGBA, 6 faces of ET_ENV_DIFFUSE_SIZE^2
   std::string requested_, error_, warning_;
   bool hasRequest_ = false;
 };

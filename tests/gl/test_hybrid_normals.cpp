@@ -108,6 +108,11 @@ TEST_F(HybridNormals, ChannelsShadeIndependentlyUnderTheEnvironment) {
   EXPECT_NEAR(c.r, 1.0, 0.02);
   EXPECT_NEAR(c.g, 0.0, 0.02);
   EXPECT_NEAR(c.b, 0.5, 0.02);
+  // The CPU copy of E_d (EnvironmentGpu::diffuseAt) agrees, on every face; 0.03: nearest
+  // texel (2.8 deg) of a function with slope 1/2 per radian.
+  for (glm::vec3 n : {glm::vec3(0, 1, 0), glm::vec3(0, -1, 0), glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0),
+                      glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), glm::vec3(0.6f, 0.8f, 0), glm::vec3(0, -0.6f, 0.8f)})
+    EXPECT_NEAR(env.diffuseAt(n, look_).g, 0.5 * (1.0 + n.y), 0.03) << n.x << "," << n.y << "," << n.z;
 }
 
 TEST_F(HybridNormals, FlatTangentSpaceMapsEqualTheGeometryNormal) {
