@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <Imath/half.h>
 
 #include <cmath>
 #include <cstring>
@@ -49,11 +50,29 @@ const std::vector<unsigned char>& checked(const std::vector<unsigned char>& raw,
   return raw;
 }
 
-// readTexture(tex, GL_FLOAT) of Renderer: RGBA float, rows flipped.
-Image floatRgbaFromRaw(const std::vector<unsigned char>& raw, int w, int h, const char* what) {
+// Renderer's readTexture(tex, GL_FLOAT): RGBA float, rows flipped. The copy may have been
+// taken as half floats (RGBA16F, R16F targets: half the bytes, and a plain copy in the
+// driver); half -> float is exact, so the result is the same as a GL_FLOAT read. A red-only
+// source reads as (r, 0, 0, 1), as GL defines for RGBA reads of a RED texture.
+Image floatRgbaFromRaw(const std::vector<unsigned char>& raw, const ReadbackSource& src, const char* what) {
+  const int w = src.width, h = src.height;
   Image img(w, h, 4);
-  checked(raw, img.pixels.size() * sizeof(float), what);
-  std::memcpy(img.pixels.data(), raw.data(), raw.size());
+  checked(raw, src.bytes(), what);
+  const size_t n = size_t(w) * h;
+  if (src.type == GL_FLOAT && src.format == GL_RGBA) {
+    std::memcpy(img.pixels.data(), raw.data(), raw.size());
+  } else if (src.type == GL_HALF_FLOAT && (src.format == GL_RGBA || src.format == GL_RED)) {
+    const int c = src.format == GL_RGBA ? 4 : 1;
+    const auto* bits = reinterpret_cast<const uint16_t*>(raw.data());
+    for (size_t p = 0; p < n; ++p)
+      for (int k = 0; k < 4; ++k) {
+        Imath::half v;
+        if (k < c) v.setBits(bits[p * c + k]);
+        img.pixels[p * 4 + k] = k < c ? float(v) : (k == 3 ? 1.0f : 0.0f);
+      }
+  } else {
+    throw std::logic_error(std::string(what) + ": unsupported readback format");
+  }
   flipRows(img);
   return img;
 }
@@ -78,8 +97,8 @@ Image displayFromRaw(const std::vector<unsigned char>& raw, int w, int h) {
 }
 
 // Renderer::readAov(Normal / MaterialId) from the normalMaterial target.
-Image normalMaterialFromRaw(const std::vector<unsigned char>& raw, int w, int h, bool material) {
-  Image img = floatRgbaFromRaw(raw, w, h, "normal/material");
+Image normalMaterialFromRaw(const std::vector<unsigned char>& raw, const ReadbackSource& src, bool material) {
+  Image img = floatRgbaFromRaw(raw, src, "normal/material");
   for (size_t p = 0; p < img.pixels.size(); p += 4) {
     const bool covered = img.pixels[p + 3] > 0.5f;
     if (material) {
@@ -115,8 +134,9 @@ void convertRaw(FrameJob& job) {
   const int w = job.renderWidth, h = job.renderHeight;
   for (const RawItem& it : job.plan.items) {
     const std::vector<unsigned char>& raw = job.raw.at(size_t(it.buffer));
+    const ReadbackSource& src = job.plan.sources.at(size_t(it.buffer));
     if (it.kind == RawKind::Linear) {
-      job.linear = floatRgbaFromRaw(raw, w, h, "linear");
+      job.linear = floatRgbaFromRaw(raw, src, "linear");
       sanitizeAndExpose(job.linear, job.look);
     } else if (it.kind == RawKind::Display) {
       job.display = displayFromRaw(raw, w, h);
@@ -125,12 +145,12 @@ void convertRaw(FrameJob& job) {
       switch (it.aov) {
         case Aov::Diffuse:
         case Aov::Specular:
-          img = floatRgbaFromRaw(raw, w, h, aovName(it.aov));
+          img = floatRgbaFromRaw(raw, src, aovName(it.aov));
           sanitizeAndExpose(img, job.look);
           break;
         case Aov::Normal:
-        case Aov::MaterialId: img = normalMaterialFromRaw(raw, w, h, it.aov == Aov::MaterialId); break;
-        case Aov::Ao: img = floatRgbaFromRaw(raw, w, h, "ao"); break;  // R16F reads as (ao, 0, 0, 1)
+        case Aov::MaterialId: img = normalMaterialFromRaw(raw, src, it.aov == Aov::MaterialId); break;
+        case Aov::Ao: img = floatRgbaFromRaw(raw, src, "ao"); break;  // R16F: (ao, 0, 0, 1)
         case Aov::Depth: img = depthFromRaw(raw, w, h, job.look); break;
         default: throw std::logic_error("convertRaw: AOV without a readback plan");
       }
@@ -158,16 +178,22 @@ ReadbackPlan planReadback(const FrameTargets& t, bool linear, bool display, cons
     plan.sources.push_back({tex.id(), format, type, t.width, t.height, bpp});
     return int(plan.sources.size() - 1);
   };
-  if (linear) plan.items.push_back({RawKind::Linear, Aov::Depth, add(t.composited, GL_RGBA, GL_FLOAT, 16)});
+  // Float targets: copy half-float storage as it is (see floatRgbaFromRaw).
+  auto addFloat = [&](const Texture2D& tex) {
+    if (tex.format() == GL_RGBA16F) return add(tex, GL_RGBA, GL_HALF_FLOAT, 8);
+    if (tex.format() == GL_R16F) return add(tex, GL_RED, GL_HALF_FLOAT, 2);
+    return add(tex, GL_RGBA, GL_FLOAT, 16);
+  };
+  if (linear) plan.items.push_back({RawKind::Linear, Aov::Depth, addFloat(t.composited)});
   if (display) plan.items.push_back({RawKind::Display, Aov::Depth, add(t.display, GL_RGBA, GL_UNSIGNED_BYTE, 4)});
   for (Aov a : aovs) {
     int b = -1;
     switch (a) {
-      case Aov::Diffuse: b = add(t.diffuse, GL_RGBA, GL_FLOAT, 16); break;
-      case Aov::Specular: b = add(t.specular, GL_RGBA, GL_FLOAT, 16); break;
+      case Aov::Diffuse: b = addFloat(t.diffuse); break;
+      case Aov::Specular: b = addFloat(t.specular); break;
       case Aov::Normal:
-      case Aov::MaterialId: b = add(t.normalMaterial, GL_RGBA, GL_FLOAT, 16); break;
-      case Aov::Ao: b = add(t.ao, GL_RGBA, GL_FLOAT, 16); break;
+      case Aov::MaterialId: b = addFloat(t.normalMaterial); break;
+      case Aov::Ao: b = addFloat(t.ao); break;
       case Aov::Depth: b = add(t.depth, GL_DEPTH_COMPONENT, GL_FLOAT, 4); break;
       default: break;
     }

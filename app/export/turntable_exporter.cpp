@@ -260,7 +260,10 @@ void TurntableExporter::pollFinished() {
     std::lock_guard<std::mutex> lock(mu_);
     done.swap(finished_);
   }
-  for (FrameRecord& r : done) finishRecord({r.frame, r.files, r.encodeMs}), records_.push_back(std::move(r));
+  for (FrameRecord& r : done) {
+    finishRecord({r.frame, r.files, r.encodeMs});
+    records_.push_back(std::move(r));
+  }
 }
 
 void TurntableExporter::finishRecord(const EncodedFrame& e) {

@@ -21,8 +21,10 @@ expect_fail() {  # expect_fail CODE PATTERN -- args...
 
 # The eye model (textures at their smallest) at 64x48: every frame is different, and cheap.
 # env.enabled=false: the environment prefilter costs 2-3 s per process on llvmpipe and
-# nothing here depends on it.
-LOOK=(--size 64x48 --set scene.model=eyes --set eye.texture_size=256 --set env.enabled=false --frames 4)
+# nothing here depends on it. The camera is explicit (mm: the pair of eyes fills the frame)
+# so the test does not follow the table's defaults.
+LOOK=(--size 64x48 --set scene.model=eyes --set eye.texture_size=256 --set env.enabled=false --frames 4
+      --camera-position 0,0,120 --camera-target 0,0,0)
 
 # Reads what the test needs from EXR and PNG headers without extra tools.
 cat > "$T/info.py" <<'PY'
@@ -120,11 +122,16 @@ else
   bad "interrupted run exited $rc, expected 130 ($(cat "$T/c.err"))"
 fi
 no_temps "$T/c"
+kept=$(( $(ls "$T/c" | grep -c 'exr$') - 1 ))  # 1..3 frames were written; frame 1 is cut below
 head -c 400 "$T/a/f_0001.exr" > "$T/c/f_0001.exr"  # a truncated frame must be rendered again
 expect_fail 2 "already exists.*--resume" -- turntable "${LOOK[@]}" --out "$T/c/f_####.exr" --out "$T/c/f_####.png"
 out=$("$ET" turntable "${LOOK[@]}" --resume --out "$T/c/f_####.exr" --out "$T/c/f_####.png" 2>&1 >/dev/null) \
   && ok || bad "resume: $out"
-grep -q 'resuming: [12] of 4' <<<"$out" && ok || bad "resume kept the valid frames only: $out"
+if [[ $kept -gt 0 ]]; then
+  grep -q "resuming: $kept of 4" <<<"$out" && ok || bad "resume kept the $kept valid frames only: $out"
+else
+  grep -q 'resuming' <<<"$out" && bad "nothing valid to keep, yet: $out" || ok
+fi
 for f in 1 2 3 4; do
   for x in exr png; do cmp -s "$T/a/f_000$f.$x" "$T/c/f_000$f.$x" && ok || bad "resumed frame $f .$x differs"; done
 done
@@ -135,7 +142,8 @@ expect_fail 2 "other settings" -- turntable "${LOOK[@]}" --resume --set post.exp
 # 4. Supersampled, transparent, MP4 (when ffmpeg is installed).
 mkdir -p "$T/m"
 if command -v ffmpeg >/dev/null; then MP4=(--mp4 "$T/m/t.mp4"); else MP4=(); fi
-"$ET" turntable --size 64x48 --frames 2 --supersample 2 --transparent --quiet --turn camera --set env.enabled=false \
+"$ET" turntable --size 64x48 --frames 2 --supersample 2 --transparent --quiet --turn camera \
+  --set scene.model=sphere --camera-position 0,0,4 --camera-target 0,0,0 --set env.enabled=false \
   --out "$T/m/f_%02d.png" --out "$T/m/f_%02d.exr" "${MP4[@]}" >/dev/null && ok || bad "turntable m"
 PY3 png 64 48 6 "$T/m/f_01.png" "$T/m/f_02.png" && ok || bad "transparent png is RGBA 64x48"
 if [[ ${#MP4[@]} -gt 0 ]]; then

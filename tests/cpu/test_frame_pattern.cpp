@@ -111,8 +111,11 @@ TEST(Turntable, FrameAnglesCloseTheCircle) {
 }
 
 TEST(Turntable, FrameLookTurnsOneThing) {
-  Look base;
+  Look base;  // explicit camera and light: independent of the table's defaults
   base.setF(P::scene_rotation_y, 30.0f);
+  base.setV3(P::camera_position, glm::vec3(0, 0, 4));
+  base.setV3(P::camera_target, glm::vec3(0));
+  base.setV3(P::light0_position, glm::vec3(1, 2, 3));
   TurntableSettings s = settings(TurnTarget::Model, 4);
   EXPECT_EQ(frameLook(base, s, 1), base);
   EXPECT_EQ(frameLook(base, s, 5), base);  // bit-identical: the 360° frame equals frame 1
@@ -125,7 +128,7 @@ TEST(Turntable, FrameLookTurnsOneThing) {
   s.turn = TurnTarget::Environment;
   EXPECT_FLOAT_EQ(frameLook(base, s, 3).f(P::env_rotation), 180.0f);
 
-  s.turn = TurnTarget::Camera;  // default camera at (0,0,4) looking at the origin
+  s.turn = TurnTarget::Camera;  // camera at (0,0,4) looking at the origin
   const glm::vec3 c = frameLook(base, s, 2).v3(P::camera_position);  // +90° about +y: +z -> +x
   EXPECT_NEAR(c.x, 4.0f, 1e-5f);
   EXPECT_NEAR(c.z, 0.0f, 1e-5f);
