@@ -29,10 +29,14 @@ CurveWidgetResult curveWidget(const char* id, Curve& curve, CurveWidgetState& st
   const bool active = ImGui::IsItemActive();
   trackItem(r);
 
-  auto toScreen = [&](glm::vec2 q) { return ImVec2(p0.x + q.x * size.x, p1.y - q.y * size.y); };
-  auto toCurve = [&](ImVec2 s) { return glm::vec2((s.x - p0.x) / size.x, (p1.y - s.y) / size.y); };
+  // [0,1]^2 maps to the canvas inset by a point's radius, so end points are whole.
+  const float pad = kPointRadius + 2.0f;
+  const ImVec2 q0(p0.x + pad, p0.y + pad), q1(p1.x - pad, p1.y - pad);
+  const glm::vec2 span(std::max(q1.x - q0.x, 1.0f), std::max(q1.y - q0.y, 1.0f));
+  auto toScreen = [&](glm::vec2 q) { return ImVec2(q0.x + q.x * span.x, q1.y - q.y * span.y); };
+  auto toCurve = [&](ImVec2 s) { return glm::vec2((s.x - q0.x) / span.x, (q1.y - s.y) / span.y); };
   const glm::vec2 mouse = toCurve(ImGui::GetIO().MousePos);
-  const int hit = hovered || active ? curveHit(curve, mouse, glm::vec2(size.x, size.y), kHitRadius) : -1;
+  const int hit = hovered || active ? curveHit(curve, mouse, span, kHitRadius) : -1;
 
   if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && hit < 0) {
     const int i = curveInsert(curve, mouse);
@@ -67,10 +71,11 @@ CurveWidgetResult curveWidget(const char* id, Curve& curve, CurveWidgetState& st
 
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p0, p1, IM_COL32(24, 25, 28, 255), 3.0f);
-  for (int k = 1; k < 4; ++k) {
+  for (int k = 0; k <= 4; ++k) {
     const float t = k / 4.0f;
-    dl->AddLine(ImVec2(p0.x + t * size.x, p0.y), ImVec2(p0.x + t * size.x, p1.y), IM_COL32(255, 255, 255, 22));
-    dl->AddLine(ImVec2(p0.x, p0.y + t * size.y), ImVec2(p1.x, p0.y + t * size.y), IM_COL32(255, 255, 255, 22));
+    const ImU32 col = IM_COL32(255, 255, 255, k == 0 || k == 4 ? 45 : 22);
+    dl->AddLine(toScreen({t, 0.0f}), toScreen({t, 1.0f}), col);
+    dl->AddLine(toScreen({0.0f, t}), toScreen({1.0f, t}), col);
   }
   dl->AddRect(p0, p1, IM_COL32(255, 255, 255, 60), 3.0f);
   ImVec2 pts[kPlotSamples];

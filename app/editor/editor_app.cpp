@@ -193,6 +193,7 @@ int runEditor(const EditorOptions& opt) {
         if (std::chrono::duration<double>(Clock::now() - lastReload).count() >= kReloadInterval) {
           lastReload = Clock::now();
           if (shaders.reloadChanged()) renderers.invalidate();
+          s.shaderError = shaders.lastError();
         }
 
         ImGui_ImplOpenGL3_NewFrame();
@@ -202,7 +203,7 @@ int runEditor(const EditorOptions& opt) {
 
         if (waitFrames > 0) {
           --waitFrames;
-        } else if (scriptPos < opt.script.size() && !s.input.busy()) {
+        } else if (scriptPos < opt.script.size() && !s.input.busy() && ImGui::GetTime() >= s.scriptResumeTime) {
           const ScriptAction& a = opt.script[scriptPos++];
           std::string err;
           switch (runScriptAction(s, a, waitFrames, err)) {

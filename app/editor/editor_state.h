@@ -54,7 +54,9 @@ struct EditorState {
   glm::vec4 viewportRect{0.0f};
   int revealParam = -1;
   std::string paramFilter;               // the panel's filter box
-  double wheelGestureEnd = 0.0;          // ImGui time until which wheel zooming is one gesture                  // scroll the panel to this parameter (int(P)) once
+  double wheelGestureEnd = 0.0;
+  double scriptResumeTime = 0.0;         // ImGui time before which the script waits (`sleep`)
+  std::string shaderError;               // ShaderLibrary::lastError() as of this frame          // ImGui time until which wheel zooming is one gesture                  // scroll the panel to this parameter (int(P)) once
   InputInjector input;
   bool showCurveSandbox = false;
   Curve sandboxCurve{{0.0f, 0.0f}, {0.4f, 0.7f}, {1.0f, 1.0f}};

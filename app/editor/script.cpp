@@ -1,5 +1,7 @@
 #include "app/editor/script.h"
 
+#include <imgui.h>
+
 #include <map>
 #include <sstream>
 
@@ -25,6 +27,7 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"expect-undo", {1, 1}}, {"new", {0, 0}},        {"quit", {0, 0}},
       {"window-screenshot", {1, -1}}, {"expect-error", {1, -1}}, {"expect-not", {2, -1}},
       {"close", {0, 0}},       {"answer", {1, 1}},     {"expect-prompt", {1, 1}}, {"filter", {0, -1}},
+      {"sleep", {1, 1}},       {"expect-shader-error", {1, -1}},
       {"drag", {3, 3}},        {"click", {1, 1}},      {"key", {1, 1}},
   };
   return v;
@@ -206,6 +209,13 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
       return fail(std::string("expected ") + (a.args[0] == "yes" ? "an" : "no") + " unsaved-changes prompt");
   } else if (v == "filter") {
     s.paramFilter = a.rest;
+  } else if (v == "sleep") {
+    float secs;
+    if (!toFloat(a.args[0], secs) || secs < 0) return fail("sleep: expected seconds");
+    s.scriptResumeTime = ImGui::GetTime() + secs;  // frames go on (hot reload, rendering)
+  } else if (v == "expect-shader-error") {
+    if (s.shaderError.find(a.rest) == std::string::npos)
+      return fail("expected a shader error containing '" + a.rest + "', have '" + s.shaderError + "'");
   } else if (v == "expect-error") {
     if (s.errorText.find(a.rest) == std::string::npos)
       return fail("expected an error containing '" + a.rest + "', have '" + s.errorText + "'");

@@ -135,8 +135,11 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
-  const int w = std::clamp(int(avail.x * scale.x), 1, kMaxImageDim);
-  const int h = std::clamp(int(avail.y * scale.y), 1, kMaxImageDim);
+  // While a drag edits the look, half resolution keeps software GL interactive;
+  // at rest (and for screenshots) the viewport has its full pixel size.
+  const float res = s.doc.inGesture() && s.screenshotPath.empty() ? 0.5f : 1.0f;
+  const int w = std::clamp(int(avail.x * scale.x * res), 1, kMaxImageDim);
+  const int h = std::clamp(int(avail.y * scale.y * res), 1, kMaxImageDim);
   const ImVec2 size(std::max(avail.x, 1.0f), std::max(avail.y, 1.0f));
   r.width = w;
   r.height = h;

@@ -18,6 +18,18 @@ edit() { timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$ET" edit --size 12
 stat_of() { oiiotool --stats "$1" | sed -n "s/^ *Stats $2: //p" | awk '{print $1, $2, $3}'; }
 png_size() { python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); assert d[:8]==b'\x89PNG\r\n\x1a\n'; print('%dx%d' % struct.unpack('>II', d[16:24]))" "$1"; }
 
+# The starting look: the shipped default with post.exposure pinned to 0, so
+# the test does not depend on what presets/default.json says.
+START="$T/start.json"
+"$ET" preset show "$SRC/presets/default.json" > "$T/default_resolved.json"
+python3 - "$T/default_resolved.json" "$START" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d.setdefault("post", {})["exposure"] = 0.0
+json.dump(d, open(sys.argv[2], "w"), indent=2)
+PY
+CAMPOS=$(python3 -c "import json,sys; print(','.join(repr(float(x)) for x in json.load(open(sys.argv[1]))['camera']['position']))" "$START")
+
 # ---- 1. edit, undo/redo, save, screenshots ---------------------------------------------
 cat > "$T/session.txt" <<SCRIPT
 wait 2
@@ -40,7 +52,7 @@ quit
 SCRIPT
 printf '{"camera": {"fov": "wide"}, "post": {"exposur": 1}}' > "$T/bad.json"
 sed -i "s|^open-bad-placeholder\$|drop $T/bad.json\nexpect-error camera.fov: expected a number\nexpect post.exposure 1.5\nexpect-dirty no|" "$T/session.txt"
-out=$(edit "$SRC/presets/default.json" --no-config --script "$T/session.txt" 2>&1); rc=$?
+out=$(edit "$START" --no-config --script "$T/session.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "session exited $rc: $out"
 grep -q "bad.json: post.exposur: unknown key" <<<"$out" && ok || bad "every preset problem is reported: $out"
 
@@ -65,6 +77,29 @@ idiff -fail 0.004 -failpercent 0.1 "$T/bright.png" "$T/cli.png" >/dev/null && ok
 ls -A "$T/work" | grep -q . && bad "files written to the working directory: $(ls -A "$T/work")" || ok
 [[ -z "$(ls -A "$T/config")" ]] && ok || bad "--no-config wrote $(ls -R "$T/config")"
 
+# ---- 1b. unsaved changes are never lost without asking ----------------------------------
+cat > "$T/prompt.txt" <<SCRIPT
+set post.exposure 1
+drop $SRC/presets/reference-sphere.json
+expect-prompt yes
+answer cancel
+expect-prompt no
+expect post.exposure 1
+drop $SRC/presets/reference-sphere.json
+answer discard
+expect-dirty no
+expect post.exposure 0
+set post.exposure 2
+close
+expect-prompt yes
+answer cancel
+save $T/prompt.json
+close
+SCRIPT
+out=$(edit "$START" --no-config --script "$T/prompt.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "prompt session exited $rc: $out"
+"$ET" preset show "$T/prompt.json" 2>/dev/null | grep -q '"exposure": 2.0' && ok || bad "saved before closing"
+
 # ---- 2. A/B comparison and camera controls ---------------------------------------------
 cat > "$T/ab.txt" <<SCRIPT
 snapshot-b
@@ -81,7 +116,7 @@ screenshot $T/split.png
 expect-undo 4
 quit
 SCRIPT
-out=$(edit "$SRC/presets/default.json" --no-config --script "$T/ab.txt" 2>&1); rc=$?
+out=$(edit "$START" --no-config --script "$T/ab.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "A/B session exited $rc: $out"
 read -r m _ _ <<<"$(stat_of "$T/diff_same.png" Max)"
 [[ "$m" == "0" ]] && ok || bad "difference of identical looks is black (max $m)"
@@ -102,13 +137,32 @@ key ctrl+y
 expect-undo 1
 drag viewport 80 -20
 expect-undo 2
-expect-not camera.position 0,0,4
+expect-not camera.position $CAMPOS
 key ctrl+z
-expect camera.position 0,0,4
+expect camera.position $CAMPOS
 quit
 SCRIPT
-out=$(edit "$SRC/presets/default.json" --no-config --script "$T/input.txt" 2>&1); rc=$?
+out=$(edit "$START" --no-config --script "$T/input.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "input session exited $rc: $out"
+
+# ---- 3b. shader hot reload: a broken edit is reported, the last good program keeps rendering --
+cp -r "$SRC/shaders" "$T/shaders"
+cat > "$T/reload.txt" <<SCRIPT
+screenshot $T/reload_before.png
+sleep 8
+expect-shader-error post_tonemap.frag:
+set post.exposure 1
+screenshot $T/reload_after.png
+quit
+SCRIPT
+EYETOOTH_SHADER_DIR="$T/shaders" edit --no-config --script "$T/reload.txt" > "$T/reload.log" 2>&1 &
+pid=$!
+for _ in $(seq 120); do [[ -s "$T/reload_before.png" ]] && break; sleep 0.5; done
+printf 'this is not glsl\n' >> "$T/shaders/post_tonemap.frag"
+wait $pid; rc=$?
+[[ $rc -eq 0 ]] && ok || bad "hot reload session exited $rc: $(cat "$T/reload.log")"
+read -r m _ _ <<<"$(stat_of "$T/reload_after.png" StdDev 2>/dev/null)"
+awk -v r="${m:-0}" 'BEGIN { exit !(r > 5) }' && ok || bad "the last good program renders after a failed reload"
 
 # ---- 4. settings persist under XDG_CONFIG_HOME, never in the working directory --------
 printf 'quit\n' > "$T/quit.txt"

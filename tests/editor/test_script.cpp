@@ -13,6 +13,15 @@ using namespace eyetooth;
 using namespace eyetooth::editor;
 
 namespace {
+// The camera these tests start from, independent of the table's defaults.
+Look cameraLook() {
+  Look l;
+  l.setV3(P::camera_position, glm::vec3(0, 0, 4));
+  l.setV3(P::camera_target, glm::vec3(0));
+  l.setF(P::camera_fov, 30.0f);
+  return l;
+}
+
 std::string runAll(EditorState& s, const std::string& text) {
   std::vector<ScriptAction> actions;
   if (auto e = parseScript(text, "t.txt", actions); !e.empty()) return e;
@@ -73,7 +82,7 @@ TEST(Script, CompareActions) {
 }
 
 TEST(CameraControls, OrbitKeepsTheDistanceToTheTargetAndTheUpVector) {
-  Look l;
+  Look l = cameraLook();
   const float d0 = glm::length(l.v3(P::camera_position) - l.v3(P::camera_target));
   orbitCamera(l, 360.0f, 0.0f);  // 90 degrees of yaw at 0.25 deg/pixel
   const glm::vec3 p = l.v3(P::camera_position);
@@ -86,21 +95,21 @@ TEST(CameraControls, OrbitKeepsTheDistanceToTheTargetAndTheUpVector) {
 }
 
 TEST(CameraControls, PanMovesPositionAndTargetTogether) {
-  Look l;
+  Look l = cameraLook();
   const glm::vec3 off = l.v3(P::camera_position) - l.v3(P::camera_target);
   panCamera(l, 100.0f, 0.0f, 720.0f);
   EXPECT_NEAR(glm::length(l.v3(P::camera_position) - l.v3(P::camera_target) - off), 0.0f, 1e-5f);
   // Dragging right moves the camera left (-x) so the scene follows the cursor.
   EXPECT_LT(l.v3(P::camera_target).x, 0.0f);
   // 720 pixels = the full view height at the target's distance.
-  Look m;
+  Look m = cameraLook();
   panCamera(m, 0.0f, 720.0f, 720.0f);
   const float h = 2.0f * glm::length(off) * std::tan(glm::radians(m.f(P::camera_fov)) * 0.5f);
   EXPECT_NEAR(m.v3(P::camera_target).y, h, 1e-3f);
 }
 
 TEST(CameraControls, ZoomScalesTheDistanceAndNeverReachesTheTarget) {
-  Look l;
+  Look l = cameraLook();
   zoomCamera(l, 1.0f);
   EXPECT_NEAR(glm::length(l.v3(P::camera_position)), 4.0f * 0.9f, 1e-5f);
   zoomCamera(l, 10000.0f);
