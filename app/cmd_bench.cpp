@@ -32,8 +32,8 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 int cmdBench(const std::vector<std::string>& argv) {
   std::vector<cli::OptionSpec> specs = {
-      {"size", "WxH", "Frame size (default 640x360)"},
-      {"frames", "N", "Frames per measurement (default 8; three measurements run)"},
+      {"size", "WxH", "Frame size (default 480x270)"},
+      {"frames", "N", "Frames per measurement (default 6; three measurements run)"},
       {"supersample", "S", "Supersampling 1..4 (default 1)"},
       {"keep", "DIR", "Write the benchmark's frames into DIR (an existing folder) and keep them"},
       {"help", "", "Show this help"},
@@ -54,9 +54,9 @@ int cmdBench(const std::vector<std::string>& argv) {
     return kExitOk;
   }
   TurntableSettings s;
-  if (auto e = cli::parseSize(args.get("size", "640x360"), kMaxImageDim, s.width, s.height); !e.empty())
+  if (auto e = cli::parseSize(args.get("size", "480x270"), kMaxImageDim, s.width, s.height); !e.empty())
     return usage(e);
-  s.frames = 8;
+  s.frames = 6;
   if (args.has("frames"))
     if (auto e = parseFrameCount(args.get("frames"), s.frames); !e.empty()) return usage(e);
   if (s.frames > 10000) return usage("--frames: at most 10000 for a benchmark");

@@ -68,7 +68,7 @@ struct EnvironmentGpu::Textures {
   int sourceSize = 0;
   GlTexture source{GL_TEXTURE_CUBE_MAP};        // RGBA32F, full mip chain
   GlTexture diffuse{GL_TEXTURE_CUBE_MAP};       // RGBA32F, ET_ENV_DIFFUSE_SIZE
-  GlTexture specular{GL_TEXTURE_CUBE_MAP_ARRAY};// RGBA32F, ET_ENV_SPEC_LAYERS layers x mips
+  GlTexture specular{GL_TEXTURE_CUBE_MAP_ARRAY};// RGBA32F, ET_ENV_SPEC_LAYERS x ET_ENV_SPEC_MIPS
 };
 
 EnvironmentGpu::EnvironmentGpu() = default;
@@ -112,7 +112,8 @@ void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
   glTextureParameteri(t->diffuse.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   // The chain's mip 0 needs no more texels than the source has (maps up to 256 wide: 64^2).
   const int specSize = std::min(ET_ENV_SPEC_SIZE, S);
-  const int specMips = (ET_ENV_SPEC_LEVELS + ET_ENV_SPEC_LAYERS - 1) / ET_ENV_SPEC_LAYERS;
+  static_assert(ET_ENV_SPEC_LAYERS == ET_ENV_SPEC_LEVELS - ET_ENV_SPEC_LEVELS_PER_MIP * (ET_ENV_SPEC_MIPS - 1));
+  const int specMips = ET_ENV_SPEC_MIPS;
   glTextureStorage3D(t->specular.id, specMips, GL_RGBA32F, specSize, specSize, 6 * ET_ENV_SPEC_LAYERS);
   glTextureParameteri(t->specular.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glTextureParameteri(t->specular.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -161,7 +162,8 @@ void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
     timing.diffuseMs = clock.lapMs();
 
     for (int j = 0; j < ET_ENV_SPEC_LEVELS; ++j) {
-      const int mip = j / ET_ENV_SPEC_LAYERS, layer = j % ET_ENV_SPEC_LAYERS, size = std::max(1, specSize >> mip);
+      const int mip = std::min(j / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1);
+      const int layer = j - ET_ENV_SPEC_LEVELS_PER_MIP * mip, size = std::max(1, specSize >> mip);
       const float exponent = float(ET_ENV_K_MAX / std::exp2(0.5 * j) / 4.0);
       const LevelPlan plan = planFor(j);
       if (plan.bruteForce) {

@@ -15,12 +15,12 @@
 // Scene units: millimetres for the face assets; the reference sphere is unit-less.
 
 // ---- scene -------------------------------------------------------------------------
-ET_ENUM (scene, model, 0, "sphere|eyes|teeth|eyes_teeth", "What is rendered: the reference sphere, a pair of eyes, the dentition, or both as in a face (millimetres)")
+ET_ENUM (scene, model, 3, "sphere|eyes|teeth|eyes_teeth", "What is rendered: the reference sphere, a pair of eyes, the dentition, or both as in a face (millimetres)")
 ET_FLOAT(scene, rotation_y, 0.0, -360.0, 360.0, "deg", "Model rotation about the vertical axis (turntables turn this)")
 
 // ---- camera ------------------------------------------------------------------------
-ET_VEC3 (camera, position, 0.0, 0.0, 4.0, -10000.0, 10000.0, "scene units", "Camera position")
-ET_VEC3 (camera, target, 0.0, 0.0, 0.0, -10000.0, 10000.0, "scene units", "Point the camera looks at (up is +y)")
+ET_VEC3 (camera, position, 0.0, -26.0, 240.0, -10000.0, 10000.0, "scene units", "Camera position (mm for the face assets; the default frames eyes and teeth)")
+ET_VEC3 (camera, target, 0.0, -28.0, 0.0, -10000.0, 10000.0, "scene units", "Point the camera looks at (up is +y)")
 ET_FLOAT(camera, fov, 30.0, 1.0, 120.0, "deg", "Vertical field of view (focal length = 12 mm / tan(fov/2) on a 24 mm-high sensor)")
 
 // ---- surface: the generic material of the reference sphere ----------------------------

@@ -28,7 +28,7 @@
 
 // Environment lighting (render/environment_gpu.cpp, shaders/common_env.glsl, docs/ENVIRONMENT.md).
 #define ET_TEX_ENV_DIFFUSE 8      // samplerCube: E_d, irradiance / pi
-#define ET_TEX_ENV_SPECULAR 9     // samplerCubeArray: E_k levels (layer = level % 4, mip = level / 4)
+#define ET_TEX_ENV_SPECULAR 9     // samplerCubeArray: the E_k levels (see ET_ENV_SPEC_LEVELS)
 #define ET_TEX_ENV_SOURCE 10      // samplerCube: the unfiltered environment (background, prefilter input)
 // Hybrid normal maps (spec 1.2.2): per-channel diffuse normals and the specular normal.
 #define ET_TEX_NORMAL_DIFFUSE_R 12
@@ -39,11 +39,15 @@
 #define ET_NORMAL_SPACE_TANGENT 0
 #define ET_NORMAL_SPACE_OBJECT 1
 // Specular prefilter chain: level j holds the Blinn-Phong exponent k_j = ET_ENV_K_MAX / 2^(j/2),
-// j = 0 .. ET_ENV_SPEC_LEVELS-1 (k from 2048 down to 1, a factor sqrt(2) apart), stored at
-// layer j % ET_ENV_SPEC_LAYERS, mip j / ET_ENV_SPEC_LAYERS of one cube-map array.
+// j = 0 .. ET_ENV_SPEC_LEVELS-1 (k from 2048 down to 1, a factor sqrt(2) apart), stored in one
+// cube-map array at mip m = min(j / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1), layer
+// j - ET_ENV_SPEC_LEVELS_PER_MIP * m: each mip covers a factor 4 in k (2 in lobe width), and the
+// last mip (1/16 of mip 0's face) also holds the widest levels, so none is stored below 8^2.
 #define ET_ENV_K_MAX 2048.0
 #define ET_ENV_SPEC_LEVELS 23
-#define ET_ENV_SPEC_LAYERS 4
+#define ET_ENV_SPEC_LEVELS_PER_MIP 4
+#define ET_ENV_SPEC_MIPS 5
+#define ET_ENV_SPEC_LAYERS 7      // ET_ENV_SPEC_LEVELS - ET_ENV_SPEC_LEVELS_PER_MIP * (ET_ENV_SPEC_MIPS - 1)
 #define ET_ENV_SPEC_SIZE 128      // face size of mip 0 of the specular chain
 #define ET_ENV_DIFFUSE_SIZE 32    // face size of E_d (2.8 deg texels)
 #define ET_ENV_SOURCE_MAX_SIZE 512 // face size of the unfiltered cube: map width / 4 as a power of 2, 64..this

@@ -26,7 +26,8 @@ vec3 envDiffuse(vec3 n) {
 
 // Prefilter level j (0 = sharpest, k_j = ET_ENV_K_MAX / 2^(j/2)) in direction d (env frame).
 vec3 envSpecularLevel(vec3 d, int j) {
-  return textureLod(u_envSpecular, vec4(d, float(j % ET_ENV_SPEC_LAYERS)), float(j / ET_ENV_SPEC_LAYERS)).rgb;
+  int m = min(j / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1);
+  return textureLod(u_envSpecular, vec4(d, float(j - ET_ENV_SPEC_LEVELS_PER_MIP * m)), float(m)).rgb;
 }
 
 // E_k(r) (spec 1.3.1) for Blinn-Phong exponent k in [1, ET_ENV_K_MAX]: the environment

@@ -6,7 +6,7 @@ set(TEST_DEFS
   EYETOOTH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   EYETOOTH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
-add_library(eyetooth_testlib STATIC image_compare.cpp golden.cpp)
+add_library(eyetooth_testlib STATIC image_compare.cpp golden.cpp test_looks.cpp)
 target_include_directories(eyetooth_testlib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eyetooth_testlib PUBLIC ${TEST_DEFS})
 target_link_libraries(eyetooth_testlib PUBLIC eyetooth_render eyetooth_cli GTest::gtest)

@@ -219,7 +219,7 @@ void TurntableExporter::startWriters() {
           }
           --busy_;
         }
-        cvDone_.notify_all();
+        cvSpace_.notify_all();  // a renderer waiting for room must also see an error
       }
     });
 }

@@ -126,7 +126,7 @@ private:
   // Writers: a bounded queue (back-pressure on the renderer), results back under the lock.
   std::vector<std::thread> writers_;
   std::mutex mu_;
-  std::condition_variable cvWork_, cvSpace_, cvDone_;
+  std::condition_variable cvWork_, cvSpace_;  // work for writers; room in the queue (or an error)
   std::deque<std::unique_ptr<FrameJob>> queue_;
   size_t queueCapacity_ = 2;
   int busy_ = 0;

@@ -166,12 +166,18 @@ awk -v r="${m:-0}" 'BEGIN { exit !(r > 5) }' && ok || bad "the last good program
 
 # ---- 4. settings persist under XDG_CONFIG_HOME, never in the working directory --------
 printf 'quit\n' > "$T/quit.txt"
-edit --script "$T/quit.txt" >/dev/null 2>&1 && ok || bad "plain session"
-[[ -f "$T/config/eyetooth/editor.ini" ]] && grep -q '^\[Eyetooth\]\[State\]' "$T/config/eyetooth/editor.ini" && ok \
-  || bad "editor.ini in \$XDG_CONFIG_HOME/eyetooth"
+timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$ET" edit --size 1000x700 --script "$T/quit.txt" >/dev/null 2>&1 \
+  && ok || bad "plain session"
+ini="$T/config/eyetooth/editor.ini"
+[[ -f "$ini" ]] && grep -q '^\[Eyetooth\]\[State\]' "$ini" && grep -q '^WindowSize=1000,700$' "$ini" && ok \
+  || bad "window size saved in \$XDG_CONFIG_HOME/eyetooth/editor.ini: $(cat "$ini" 2>&1)"
+sed -i 's/^PanelWidth=.*/PanelWidth=500/' "$ini"  # a wider panel: the next run must keep it (and the window size)
+timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$ET" edit --script "$T/quit.txt" >/dev/null 2>&1 && ok || bad "second session"
+grep -q '^WindowSize=1000,700$' "$ini" && grep -q '^PanelWidth=500$' "$ini" && ok || bad "settings survive a run: $(cat "$ini")"
 ls -A "$T/work" | grep -q . && bad "files written to the working directory: $(ls -A "$T/work")" || ok
 
 # ---- 5. bad scripts and arguments ------------------------------------------------------
+"$ET" edit --help | grep -q -- '--script' && ok || bad "edit --help"
 printf 'set post.exposure 1\nfrobnicate\n' > "$T/badscript.txt"
 err=$("$ET" edit --script "$T/badscript.txt" 2>&1); rc=$?
 [[ $rc -eq 2 && "$err" == *"badscript.txt:2: unknown action 'frobnicate'"* ]] && ok || bad "bad script: $rc $err"

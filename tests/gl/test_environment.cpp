@@ -18,6 +18,7 @@
 #include "render/preset.h"
 #include "render/shading.h"
 #include "tests/gl_test.h"
+#include "tests/test_looks.h"
 #include "tests/image_compare.h"
 
 using namespace eyetooth;
@@ -48,7 +49,7 @@ std::vector<unsigned char> interiorMask(const Look& look, int w, int h) {
 
 // The look of these tests: the unit sphere under the environment only, linear output.
 Look envLook(const std::string& path) {
-  Look look;
+  Look look = test::sphereLook();
   look.setI(P::post_tonemap, 0);
   look.setI(P::light0_enabled, 0);
   look[P::env_path].path = path;
@@ -125,12 +126,15 @@ TEST_P(EnvironmentMaps, DiffuseAndSpecularMatchCpuReference) {
     // near the sun's terminator pixels reach 5-20%. 5% per pixel, at most 2% of pixels over.
     // specular - grid quadrature (k >= 64) or brute force (k < 64) per level, the blend of
     // the two levels around k (a mixture of two lobes, variance-matched), and bilinear
-    // lookups with ~3.6 texels per lobe sigma. Mean error 0.3-2.6%, worst on studio.exr's
+    // lookups with ~3.6 texels per lobe sigma. Mean error 0.3-2.0%, worst on studio.exr's
     // sharp-edged softboxes and at the reflections of suns. 10% per pixel, at most 6% over.
     opt.failThreshold = o.diffuse ? 0.05f : 0.10f;
     opt.maxFailFraction = o.diffuse ? 0.02f : 0.06f;
     auto res = compareImages(gpu, cpu, opt, std::string("env_") + GetParam() + "_" + v.name, &mask);
     EXPECT_TRUE(res.pass) << v.name << ": " << res.summary();
+    // The mean catches systematic errors (a wrong k -> lobe mapping, a rotated map) that the
+    // per-pixel thresholds would let through: measured at most 0.5% (diffuse), 2% (specular).
+    EXPECT_LT(res.meanError, o.diffuse ? 0.01 : 0.03) << v.name;
     std::printf("%s %s: %s\n", GetParam(), v.name, res.summary().c_str());
     EXPECT_TRUE(allFinite(gpu));
   }
@@ -225,7 +229,7 @@ TEST_F(EnvironmentGl, BackgroundModes) {
 }
 
 TEST_F(EnvironmentGl, StudioIsTheDefaultAndPrefilterIsTimed) {
-  Look look;
+  Look look = test::sphereLook();
   look.setI(P::post_tonemap, 0);
   Renderer r(shaders());
   r.render(look, kSize, kSize);

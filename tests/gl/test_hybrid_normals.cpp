@@ -17,6 +17,7 @@
 #include "render/shading.h"
 #include "shaders/common_constants.h"
 #include "tests/gl_test.h"
+#include "tests/test_looks.h"
 
 using namespace eyetooth;
 
@@ -58,7 +59,7 @@ protected:
     return {c[0], c[1], c[2]};
   }
 
-  Look look_;
+  Look look_ = test::sphereLook();
   FrameTargets targets_;
   std::unique_ptr<GpuMesh> sphere_;  // per test: GL objects must die before the context
 };

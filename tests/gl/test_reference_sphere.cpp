@@ -8,6 +8,7 @@
 #include "render/preset.h"
 #include "render/shading.h"
 #include "tests/gl_test.h"
+#include "tests/test_looks.h"
 #include "tests/image_compare.h"
 
 using namespace eyetooth;
@@ -47,7 +48,7 @@ void PrintTo(const SphereCase& c, std::ostream* os) { *os << c.name; }
 class ReferenceSphere : public test::GlTest, public ::testing::WithParamInterface<SphereCase> {};
 
 TEST_P(ReferenceSphere, MatchesCpuReference) {
-  Look look;
+  Look look = test::sphereLook();
   look.setI(P::post_tonemap, 0);
   look.setI(P::env_enabled, 0);  // point lights only; environment light: test_environment.cpp
   look.setV3(P::surface_diffuse_albedo, {0.25f, 0.2f, 0.15f});
@@ -88,7 +89,7 @@ using RendererGl = test::GlTest;
 
 TEST_F(RendererGl, ReferenceSceneIsExactlyDPlusS) {
   // The documented reference scene (docs/REFERENCE_SCENE.md): pixel = D + S.
-  Look look;
+  Look look = test::sphereLook();
   ASSERT_NO_THROW(loadPresetFile(EYETOOTH_SOURCE_DIR "/presets/reference-sphere.json", look));
   Renderer r(shaders());
   r.render(look, 64, 64);
@@ -101,13 +102,13 @@ TEST_F(RendererGl, ReferenceSceneIsExactlyDPlusS) {
 
 TEST_F(RendererGl, RejectsImpossibleSizes) {
   Renderer r(shaders());
-  Look look;
+  Look look = test::sphereLook();
   EXPECT_THROW(r.render(look, 0, 10), std::runtime_error);
   EXPECT_THROW(r.render(look, 10, kMaxImageDim + 1), std::runtime_error);
 }
 
 TEST_F(RendererGl, DisplayIsToneMappedSrgb) {
-  Look look;
+  Look look = test::sphereLook();
   look.setI(P::post_tonemap, 0);
   Renderer r(shaders());
   r.render(look, 32, 32);

@@ -8,6 +8,7 @@
 
 #include "render/params.h"
 #include "tests/gl_test.h"
+#include "tests/test_looks.h"
 
 using namespace eyetooth;
 namespace fs = std::filesystem;
@@ -17,7 +18,7 @@ using ShadersGl = test::GlTest;
 TEST_F(ShadersGl, EmbeddedShadersBuildTheSameFrame) {
   ShaderLibrary embedded(ShaderSources(""));
   Renderer a(shaders()), b(embedded);
-  Look look;
+  Look look = test::sphereLook();
   a.render(look, 48, 32);
   const Image ia = a.readDisplay();
   b.render(look, 48, 32);
@@ -31,7 +32,7 @@ TEST_F(ShadersGl, HotReloadKeepsLastGoodProgramAndReportsFileAndLine) {
   fs::copy(EYETOOTH_SOURCE_DIR "/shaders", dir, fs::copy_options::recursive);
   ShaderLibrary lib{ShaderSources(dir.string())};
   Renderer r(lib);
-  Look look;
+  Look look = test::sphereLook();
   r.render(look, 32, 32);
   const Image good = r.readDisplay();
 
