@@ -59,7 +59,11 @@ double Renderer::adaptingRadiance(const Look& look) {
       sum += e * std::max(0.0f, glm::dot(glm::normalize(l), scene.faceFront));
     }
   }
-  return sum / double(scene.pupilProbes.size()) / 3.14159265358979323846;
+  sum /= double(scene.pupilProbes.size()) * 3.14159265358979323846;
+  // The environment: E_d is irradiance / π already, i.e. the radiance of an equivalent uniform field.
+  env_.update(shaders_, look);  // loads/prefilters once; cheap when nothing changed
+  const glm::vec3 ed = env_.diffuseAt(scene.faceFront, look);
+  return sum + 0.2126 * ed.r + 0.7152 * ed.g + 0.0722 * ed.b;
 }
 
 void Renderer::updatePupil(const Look& look, double dt) {

@@ -43,8 +43,9 @@ public:
   // seconds (editor: the frame time); dt < 0 settles it at once (CLI, turntables).
   void updatePupil(const Look& look, double dt);
   double pupilDiameterMm() const { return pupil_.diameter(); }
-  // Radiance (scene units) adapting the pupil: illuminance at the corneal
-  // apices from the look's lights, over π (a uniform field of luminance L gives E = πL).
+  // Radiance (scene units, Rec.709 luminance) adapting the pupil: illuminance at the
+  // corneal apices from the look's lights over π (a uniform field of luminance L gives
+  // E = πL), plus the environment's E_d towards the face front.
   double adaptingRadiance(const Look& look);
 
   // Linear radiance × 2^post.exposure, RGBA (alpha: coverage), NaN/Inf-free.

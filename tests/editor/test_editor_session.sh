@@ -100,6 +100,15 @@ out=$(edit "$START" --no-config --script "$T/prompt.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "prompt session exited $rc: $out"
 "$ET" preset show "$T/prompt.json" 2>/dev/null | grep -q '"exposure": 2.0' && ok || bad "saved before closing"
 
+# ---- 1c. an image dropped on the window sets the environment map, if the table has one ---
+if "$ET" preset params 2>/dev/null | grep -q '^env\.path\b'; then
+  printf 'drop %s\nexpect env.path %s\nexpect-undo 1\nundo\nquit\n' "$T/base.png" "$T/base.png" > "$T/drop.txt"
+else
+  printf 'drop %s\nexpect-undo 0\nquit\n' "$T/base.png" > "$T/drop.txt"
+fi
+out=$(edit "$START" --no-config --script "$T/drop.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "image drop session exited $rc: $out"
+
 # ---- 2. A/B comparison and camera controls ---------------------------------------------
 cat > "$T/ab.txt" <<SCRIPT
 snapshot-b

@@ -100,6 +100,21 @@ TEST_F(EyeGl, GoldenUnderPointLight) {
   EXPECT_TRUE(res.pass) << res.summary();
 }
 
+TEST_F(EyeGl, GoldenUnderTheStudioEnvironment) {
+  Look look;
+  ASSERT_NO_THROW(loadPresetFile(EYETOOTH_SOURCE_DIR "/tests/golden/eye-environment.json", look));
+  Renderer r(shaders());
+  r.updatePupil(look, -1);
+  r.render(look, 128, 96);
+  test::CompareOptions o;
+  // As under the point light, plus the GPU prefilter of the procedural studio, whose
+  // sums round differently across CPUs: 6/255 on at most 0.5% of pixels.
+  o.failThreshold = 6.0f / 255.0f;
+  o.maxFailFraction = 0.005f;
+  auto res = test::compareToGolden(r.readDisplay(), "eye-environment", o);
+  EXPECT_TRUE(res.pass) << res.summary();
+}
+
 TEST_F(EyeGl, PupilFollowsTheLight) {
   Look look = eyeLook();
   Renderer r(shaders());
