@@ -171,6 +171,13 @@ if [[ $(id -u) -ne 0 ]]; then
   chmod 555 "$T/e"
   expect_fail 2 "not writable" -- turntable "${LOOK[@]}" --out "$T/e/f_####.exr"
   chmod 755 "$T/e"
+elif command -v setpriv >/dev/null && setpriv --reuid=65534 --regid=65534 --clear-groups "$ET" --version >/dev/null 2>&1
+then  # root writes anywhere: check as nobody instead (when nobody can run the build)
+  U=$(mktemp -d); chmod 555 "$U"
+  err=$(setpriv --reuid=65534 --regid=65534 --clear-groups "$ET" turntable "${LOOK[@]}" --out "$U/f_####.exr" 2>&1 >/dev/null)
+  rc=$?
+  [[ $rc -eq 2 && "$err" == *"is not writable"* && -z $(ls -A "$U") ]] && ok || bad "unwritable folder (as nobody): $rc $err"
+  rmdir "$U"
 fi
 [[ -z $(ls -A "$T/e") ]] && ok || bad "bad input left files: $(ls -A "$T/e")"
 
