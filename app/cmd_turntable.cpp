@@ -281,6 +281,12 @@ int cmdTurntable(const std::vector<std::string>& argv) {
                    gi.version.c_str(), info.glPlatform.c_str());
     ShaderLibrary shaders(ShaderSources::fromEnvironment());
     Renderer renderer(shaders);
+    // Load the environment now: a bad env.path must stop the run before the first frame,
+    // not after a sequence rendered with the fallback studio.
+    renderer.environment().update(shaders, look);
+    if (!renderer.environment().error().empty()) throw std::runtime_error(renderer.environment().error());
+    if (!renderer.environment().warning().empty())
+      std::fprintf(stderr, "eyetooth: warning: %s\n", renderer.environment().warning().c_str());
     TurntableExporter ex(renderer, look, s);
     if (auto e = ex.checkOutputs(); !e.empty()) return usage(e);
     if (auto e = ex.prepare(); !e.empty()) return usage(e);
@@ -293,7 +299,6 @@ int cmdTurntable(const std::vector<std::string>& argv) {
     });
     if (tty && !quiet && ex.progress().done < ex.progress().total) std::fprintf(stderr, "\n");
     const EnvironmentGpu& env = renderer.environment();
-    if (err.empty() && !env.error().empty()) throw std::runtime_error(env.error());
     info.status = !err.empty() ? "failed" : ex.cancelled() ? "interrupted" : "complete";
     info.error = err;
     ex.writeManifest(info);
