@@ -12,13 +12,6 @@ namespace eyetooth {
 
 namespace {
 
-struct LightDesc { P enabled, type, color, intensity, position; };
-const LightDesc kLights[] = {
-    {P::light0_enabled, P::light0_type, P::light0_color, P::light0_intensity, P::light0_position},
-    {P::light1_enabled, P::light1_type, P::light1_color, P::light1_intensity, P::light1_position},
-    {P::light2_enabled, P::light2_type, P::light2_color, P::light2_intensity, P::light2_position},
-    {P::light3_enabled, P::light3_type, P::light3_color, P::light3_intensity, P::light3_position},
-};
 
 }  // namespace
 
@@ -108,7 +101,7 @@ glm::dvec3 shadeReferencePoint(const Look& look, const glm::dvec3& p, const glm:
   const double ior = look.f(P::surface_ior);
   const bool lambertModel = look.i(P::shading_diffuse_model) == 1;
   glm::dvec3 c(0.0);
-  for (const LightDesc& L : kLights) {
+  for (const LightParams& L : kLightParams) {
     if (!look.b(L.enabled)) continue;
     const glm::dvec3 pos(look.v3(L.position));
     glm::dvec3 l, e = glm::dvec3(look.v3(L.color)) * double(look.f(L.intensity));

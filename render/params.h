@@ -74,6 +74,12 @@ std::string suggestName(std::string_view name, const std::vector<std::string>& c
 // Groups in table order.
 std::vector<std::string> paramGroups();
 
+// The parameters of light i (light0..light3), for code that loops over the lights.
+struct LightParams {
+  P enabled, type, color, intensity, position;
+};
+extern const LightParams kLightParams[4];
+
 class Look {
 public:
   Look();  // every parameter at its default

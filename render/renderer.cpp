@@ -38,20 +38,15 @@ void Renderer::render(const Look& look, int width, int height) {
 double Renderer::adaptingRadiance(const Look& look) {
   const Scene scene = assets_.build(look);
   if (scene.pupilProbes.empty()) return 0.0;
-  static const P lights[4][5] = {
-      {P::light0_enabled, P::light0_type, P::light0_color, P::light0_intensity, P::light0_position},
-      {P::light1_enabled, P::light1_type, P::light1_color, P::light1_intensity, P::light1_position},
-      {P::light2_enabled, P::light2_type, P::light2_color, P::light2_intensity, P::light2_position},
-      {P::light3_enabled, P::light3_type, P::light3_color, P::light3_intensity, P::light3_position}};
   double sum = 0.0;
   for (const glm::vec3& probe : scene.pupilProbes) {
-    for (auto& L : lights) {
-      if (!look.b(L[0])) continue;
-      const glm::vec3 rgb = look.v3(L[2]) * look.f(L[3]);
+    for (const LightParams& L : kLightParams) {
+      if (!look.b(L.enabled)) continue;
+      const glm::vec3 rgb = look.v3(L.color) * look.f(L.intensity);
       const double luminance = 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b;  // Rec.709 Y
-      glm::vec3 l = look.v3(L[4]);
+      glm::vec3 l = look.v3(L.position);
       double e = luminance;
-      if (look.i(L[1]) == 1) {
+      if (look.i(L.type) == 1) {
         const glm::vec3 d = l - probe;
         e /= std::max(double(glm::dot(d, d)), 1e-12);
         l = d;

@@ -3,6 +3,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "render/preset.h"
+#include "render/renderer.h"
+
 namespace eyetooth::test {
 
 CompareResult compareToGolden(const Image& display, const std::string& name, const CompareOptions& options) {
@@ -21,6 +24,16 @@ CompareResult compareToGolden(const Image& display, const std::string& name, con
     return r;
   }
   return compareImages(display, readImage(path), options, "golden_" + name);
+}
+
+CompareResult renderAndCompareGolden(ShaderLibrary& shaders, const std::string& name, int w, int h,
+                                     CompareOptions options) {
+  Look look;
+  loadPresetFile(std::string(EYETOOTH_SOURCE_DIR) + "/tests/golden/" + name + ".json", look);
+  Renderer r(shaders);
+  r.updatePupil(look, -1);
+  r.render(look, w, h);
+  return compareToGolden(r.readDisplay(), name, options);
 }
 
 }  // namespace eyetooth::test

@@ -1,5 +1,7 @@
 // Looks the tests start from.
 #pragma once
+#include <vector>
+
 #include "render/params.h"
 
 namespace eyetooth::test {
@@ -7,5 +9,9 @@ namespace eyetooth::test {
 // The defaults with the reference sphere in view (scene.model = sphere, camera at
 // (0, 0, 4) looking at the origin, 30° FOV): the setting of the sphere tests.
 Look sphereLook();
+
+// Pixels whose view ray meets the unit sphere with n·v > 0.25: away from the
+// silhouette, where the tessellated mesh and the analytic sphere disagree about coverage.
+std::vector<unsigned char> sphereInteriorMask(const Look& look, int w, int h);
 
 }  // namespace eyetooth::test

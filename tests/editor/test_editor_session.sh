@@ -4,7 +4,17 @@
 # takes screenshots; the files are then checked with the CLI and oiiotool.
 set -u
 ET=$(realpath "$1"); SRC=$(realpath "$2")
-if ! command -v xvfb-run >/dev/null; then echo "xvfb-run not installed: skipping"; exit 77; fi
+# One X server for the whole test: the script re-runs itself under xvfb-run. The inner run
+# writes its result to a file because xvfb-run's own clean-up can fail (exit 5) after it.
+if [[ -z "${EYETOOTH_XVFB_RESULT:-}" ]]; then
+  if ! command -v xvfb-run >/dev/null; then echo "xvfb-run not installed: skipping"; exit 77; fi
+  result=$(mktemp)
+  EYETOOTH_XVFB_RESULT="$result" xvfb-run -a -s "-screen 0 1280x800x24" bash "$0" "$@"
+  rc=$?
+  code=$(cat "$result" 2>/dev/null); rm -f "$result"
+  exit "${code:-$rc}"
+fi
+finish() { echo "editor: $passes passed, $fails failed"; [[ $fails -eq 0 ]]; echo $? > "$EYETOOTH_XVFB_RESULT"; }
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 mkdir -p "$T/work" "$T/config"
 cd "$T/work"
@@ -14,7 +24,7 @@ ok()  { passes=$((passes+1)); }
 bad() { echo "FAIL: $*"; fails=$((fails+1)); }
 
 # The window is 1280x800 on a 1280x800 screen: the viewport's size follows from the layout.
-edit() { timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$ET" edit --size 1280x800 "$@"; }
+edit() { timeout 180 "$ET" edit --size 1280x800 "$@"; }
 stat_of() { oiiotool --stats "$1" | sed -n "s/^ *Stats $2: //p" | awk '{print $1, $2, $3}'; }
 png_size() { python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); assert d[:8]==b'\x89PNG\r\n\x1a\n'; print('%dx%d' % struct.unpack('>II', d[16:24]))" "$1"; }
 
@@ -175,13 +185,12 @@ awk -v r="${m:-0}" 'BEGIN { exit !(r > 5) }' && ok || bad "the last good program
 
 # ---- 4. settings persist under XDG_CONFIG_HOME, never in the working directory --------
 printf 'quit\n' > "$T/quit.txt"
-timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$ET" edit --size 1000x700 --script "$T/quit.txt" >/dev/null 2>&1 \
-  && ok || bad "plain session"
+timeout 180 "$ET" edit --size 1000x700 --script "$T/quit.txt" >/dev/null 2>&1 && ok || bad "plain session"
 ini="$T/config/eyetooth/editor.ini"
 [[ -f "$ini" ]] && grep -q '^\[Eyetooth\]\[State\]' "$ini" && grep -q '^WindowSize=1000,700$' "$ini" && ok \
   || bad "window size saved in \$XDG_CONFIG_HOME/eyetooth/editor.ini: $(cat "$ini" 2>&1)"
 sed -i 's/^PanelWidth=.*/PanelWidth=500/' "$ini"  # a wider panel: the next run must keep it (and the window size)
-timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$ET" edit --script "$T/quit.txt" >/dev/null 2>&1 && ok || bad "second session"
+timeout 180 "$ET" edit --script "$T/quit.txt" >/dev/null 2>&1 && ok || bad "second session"
 grep -q '^WindowSize=1000,700$' "$ini" && grep -q '^PanelWidth=500$' "$ini" && ok || bad "settings survive a run: $(cat "$ini")"
 ls -A "$T/work" | grep -q . && bad "files written to the working directory: $(ls -A "$T/work")" || ok
 
@@ -196,5 +205,4 @@ err=$(edit --no-config --script "$T/badparam.txt" 2>&1); rc=$?
 err=$("$ET" edit "$T/bad.json" 2>&1); rc=$?
 [[ $rc -eq 2 && "$err" == *"camera.fov"* ]] && ok || bad "bad preset on the command line: $rc $err"
 
-echo "editor: $passes passed, $fails failed"
-[[ $fails -eq 0 ]]
+finish

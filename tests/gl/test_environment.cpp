@@ -30,22 +30,6 @@ namespace {
 
 constexpr int kSize = 64;
 
-// Pixels whose view ray meets the sphere with n.v > 0.25: away from the silhouette, where
-// the tessellated mesh and the analytic sphere disagree about coverage.
-std::vector<unsigned char> interiorMask(const Look& look, int w, int h) {
-  const Camera cam = Camera::fromLook(look);
-  std::vector<unsigned char> m(size_t(w) * h, 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      glm::dvec3 o, d;
-      cam.primaryRay(x + 0.5, y + 0.5, w, h, o, d);
-      const double b = glm::dot(o, d), c = glm::dot(o, o) - 1.0, disc = b * b - c;
-      if (disc < 0) continue;
-      const glm::dvec3 n = glm::normalize(o + (-b - std::sqrt(disc)) * d);
-      m[size_t(y) * w + x] = glm::dot(n, -d) > 0.25;
-    }
-  return m;
-}
 
 // The look of these tests: the unit sphere under the environment only, linear output.
 Look envLook(const std::string& path) {
@@ -108,7 +92,7 @@ TEST_P(EnvironmentMaps, DiffuseAndSpecularMatchCpuReference) {
     o.specular = !o.diffuse;
     o.environment = &ref;
     const Image cpu = renderReferenceSphere(look, kSize, kSize, o);
-    const auto mask = interiorMask(look, kSize, kSize);
+    const auto mask = test::sphereInteriorMask(look, kSize, kSize);
     CompareOptions opt;
     opt.relative = true;
     // Errors are relative to the pixel's value, or to 10% of the image's mean over the
@@ -161,11 +145,12 @@ TEST_F(EnvironmentGl, WhiteFurnaceDiffuseIsOne) {
   r.render(look, kSize, kSize);
   ASSERT_EQ(r.environment().error(), "");
   const Image gpu = r.readLinear(look);
-  const auto mask = interiorMask(look, kSize, kSize);
+  const auto mask = test::sphereInteriorMask(look, kSize, kSize);
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x)
-      if (mask[size_t(y) * kSize + x])
+      if (mask[size_t(y) * kSize + x]) {
         for (int c = 0; c < 3; ++c) ASSERT_NEAR(gpu.at(x, y)[c], 1.0, 0.01) << x << "," << y;
+      }
   const Image cpu = renderReferenceSphere(look, kSize, kSize);
   EXPECT_NEAR(cpu.at(kSize / 2, kSize / 2)[0], 1.0, 1e-6);
 }
@@ -181,7 +166,7 @@ TEST_F(EnvironmentGl, WhiteFurnaceSpecularIsFresnelAtEveryLevel) {
     r.render(look, kSize, kSize);
     const Image gpu = r.readLinear(look);
     const Image cpu = renderReferenceSphere(look, kSize, kSize, {false, true, nullptr});
-    const auto mask = interiorMask(look, kSize, kSize);
+    const auto mask = test::sphereInteriorMask(look, kSize, kSize);
     CompareOptions opt;
     opt.relative = true;
     opt.failThreshold = 0.01f;  // 1%: RGBA32F tables, RGBA16F target (2^-11)

@@ -85,33 +85,13 @@ INSTANTIATE_TEST_SUITE_P(ViewDirections, RefractionGl,
 using EyeGl = test::GlTest;
 
 TEST_F(EyeGl, GoldenUnderPointLight) {
-  Look look;
-  ASSERT_NO_THROW(loadPresetFile(EYETOOTH_SOURCE_DIR "/tests/golden/eye-point-light.json", look));
-  Renderer r(shaders());
-  r.updatePupil(look, -1);
-  r.render(look, 128, 96);
-  test::CompareOptions o;
-  // llvmpipe differs by a few 8-bit levels across CPUs (PITFALLS.md); texture
-  // filtering of the vessels and the sharp cornea highlight move most: 6/255 per
-  // channel on at most 0.5% of pixels.
-  o.failThreshold = 6.0f / 255.0f;
-  o.maxFailFraction = 0.005f;
-  auto res = test::compareToGolden(r.readDisplay(), "eye-point-light", o);
+  auto res = test::renderAndCompareGolden(shaders(), "eye-point-light", 128, 96);
   EXPECT_TRUE(res.pass) << res.summary();
 }
 
+// Also covers the GPU prefilter of the procedural studio, whose sums round differently across CPUs.
 TEST_F(EyeGl, GoldenUnderTheStudioEnvironment) {
-  Look look;
-  ASSERT_NO_THROW(loadPresetFile(EYETOOTH_SOURCE_DIR "/tests/golden/eye-environment.json", look));
-  Renderer r(shaders());
-  r.updatePupil(look, -1);
-  r.render(look, 128, 96);
-  test::CompareOptions o;
-  // As under the point light, plus the GPU prefilter of the procedural studio, whose
-  // sums round differently across CPUs: 6/255 on at most 0.5% of pixels.
-  o.failThreshold = 6.0f / 255.0f;
-  o.maxFailFraction = 0.005f;
-  auto res = test::compareToGolden(r.readDisplay(), "eye-environment", o);
+  auto res = test::renderAndCompareGolden(shaders(), "eye-environment", 128, 96);
   EXPECT_TRUE(res.pass) << res.summary();
 }
 

@@ -19,22 +19,6 @@ namespace {
 
 constexpr int kSize = 96;
 
-// Pixels whose view ray meets the sphere with n·v > 0.25: away from the
-// silhouette, where the tessellated mesh and the analytic sphere disagree about coverage.
-std::vector<unsigned char> interiorMask(const Look& look, int w, int h) {
-  const Camera cam = Camera::fromLook(look);
-  std::vector<unsigned char> m(size_t(w) * h, 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      glm::dvec3 o, d;
-      cam.primaryRay(x + 0.5, y + 0.5, w, h, o, d);
-      const double b = glm::dot(o, d), c = glm::dot(o, o) - 1.0, disc = b * b - c;
-      if (disc < 0) continue;
-      const glm::dvec3 n = glm::normalize(o + (-b - std::sqrt(disc)) * d);
-      m[size_t(y) * w + x] = glm::dot(n, -d) > 0.25;
-    }
-  return m;
-}
 
 }  // namespace
 
@@ -57,7 +41,7 @@ TEST_P(ReferenceSphere, MatchesCpuReference) {
   r.render(look, kSize, kSize);
   const Image gpu = r.readLinear(look);
   const Image cpu = renderReferenceSphere(look, kSize, kSize);
-  const auto mask = interiorMask(look, kSize, kSize);
+  const auto mask = test::sphereInteriorMask(look, kSize, kSize);
   CompareOptions opt;
   // Relative 3% with a floor of 0.01: the GPU shades a 256x128 tessellation with
   // interpolated normals into an RGBA16F target (2^-11 relative precision) in

@@ -11,16 +11,7 @@ using namespace eyetooth;
 using TeethGl = test::GlTest;
 
 TEST_F(TeethGl, GoldenUnderPointLight) {
-  Look look;
-  ASSERT_NO_THROW(loadPresetFile(EYETOOTH_SOURCE_DIR "/tests/golden/teeth-point-light.json", look));
-  Renderer r(shaders());
-  r.render(look, 128, 96);
-  test::CompareOptions o;
-  // llvmpipe differs by a few 8-bit levels across CPUs (PITFALLS.md); the k = 800
-  // highlights and the AO noise pattern move most: 6/255 on at most 0.5% of pixels.
-  o.failThreshold = 6.0f / 255.0f;
-  o.maxFailFraction = 0.005f;
-  auto res = test::compareToGolden(r.readDisplay(), "teeth-point-light", o);
+  auto res = test::renderAndCompareGolden(shaders(), "teeth-point-light", 128, 96);
   EXPECT_TRUE(res.pass) << res.summary();
 }
 
@@ -42,7 +33,7 @@ TEST_F(TeethGl, AovsAreConsistentWithTheBeauty) {
         ASSERT_NEAR(beauty.at(x, y)[c], d.at(x, y)[c] + s.at(x, y)[c], 2e-3f * (1 + beauty.at(x, y)[c]));
       teeth += id == 3;
       gums += id == 4;
-      if (id != 0) EXPECT_GT(z.at(x, y)[0], 50.0f);  // the camera is ~90 mm away
+      EXPECT_GT(z.at(x, y)[0], 50.0f);  // covered pixels only (background skipped above); the camera is ~90 mm away
     }
   EXPECT_GT(teeth, 200);
   EXPECT_GT(gums, 200);
