@@ -62,6 +62,7 @@ bool expand(const std::string& name, const std::string& text, const ReadFn& read
   std::istringstream in(text);
   std::string line;
   int lineNo = 0;
+  bool resume = false;
   while (std::getline(in, line)) {
     ++lineNo;
     std::smatch m;
@@ -76,9 +77,14 @@ bool expand(const std::string& name, const std::string& text, const ReadFn& read
         }
         if (!expand(inc, *body, read, depth + 1, seen, out)) return false;
       }
-      out.text += "#line " + std::to_string(lineNo + 1) + " " + std::to_string(fileId) + "\n";
+      // The include line itself emits no line: restore this file's numbering before its
+      // next line (not at the end of the text, or errors found at the end of the unit
+      // would be reported here).
+      resume = true;
       continue;
     }
+    if (resume) out.text += "#line " + std::to_string(lineNo) + " " + std::to_string(fileId) + "\n";
+    resume = false;
     out.text += line + "\n";
   }
   return true;

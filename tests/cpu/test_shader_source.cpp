@@ -21,8 +21,9 @@ TEST(ShaderSource, ResolvesIncludesOnceWithLineDirectives) {
   EXPECT_EQ(r.files, (std::vector<std::string>{"main.frag", "a.glsl", "b.glsl"}));
   // a.glsl only once
   EXPECT_EQ(r.text.find("float a()"), r.text.rfind("float a()"));
-  EXPECT_NE(r.text.find("#line 2 0\n"), std::string::npos);
-  EXPECT_NE(r.text.find("#line 3 0\n"), std::string::npos);
+  // main.frag's own line 3 is announced once, after both includes; nothing follows it
+  EXPECT_NE(r.text.find("#line 3 0\nvoid main() {}\n"), std::string::npos) << r.text;
+  EXPECT_EQ(r.text.find("#line 2 0\n"), std::string::npos) << r.text;
 }
 
 TEST(ShaderSource, MissingIncludeNamesFileAndLine) {

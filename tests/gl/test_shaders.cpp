@@ -40,7 +40,7 @@ TEST_F(ShadersGl, HotReloadKeepsLastGoodProgramAndReportsFileAndLine) {
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   {
     std::ofstream f(dir / "post_tonemap.frag", std::ios::app);
-    f << "this is not glsl;\n";
+    f << "float brokenByTest() { return undeclared_name; }\n";  // a semantic error at the very end
   }
   fs::last_write_time(dir / "post_tonemap.frag", fs::file_time_type::clock::now() + std::chrono::seconds(1));
   EXPECT_FALSE(lib.reloadChanged());
