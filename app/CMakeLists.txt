@@ -21,6 +21,7 @@ if(EYETOOTH_BUILD_EDITOR)
     editor/curve_widget.cpp
     editor/document.cpp
     editor/editor_actions.cpp
+    editor/export_dialog.cpp
     editor/editor_app.cpp
     editor/editor_settings.cpp
     editor/editor_ui.cpp
@@ -34,7 +35,7 @@ if(EYETOOTH_BUILD_EDITOR)
   target_include_directories(eyetooth_editor PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
   # GLFW_INCLUDE_NONE: GL comes from libepoxy (render/gl.h), never GL/gl.h.
   target_compile_definitions(eyetooth_editor PRIVATE EYETOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)
-  target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli)
+  target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli eyetooth_export)
 endif()
 
 set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp)

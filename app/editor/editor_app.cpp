@@ -1,5 +1,7 @@
 #include "app/editor/editor_app.h"
 
+#include "app/editor/export_dialog.h"
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -209,6 +211,7 @@ int runEditor(const EditorOptions& opt) {
           switch (runScriptAction(s, a, waitFrames, err)) {
             case ScriptStep::Next: break;
             case ScriptStep::Quit: s.quit = true; break;
+            case ScriptStep::Again: --scriptPos; break;
             case ScriptStep::Failed:
               std::fprintf(stderr, "eyetooth: edit: %s:%d: %s: %s\n", opt.scriptName.c_str(), a.line,
                            a.verb.c_str(), err.c_str());
@@ -218,6 +221,7 @@ int runEditor(const EditorOptions& opt) {
           }
         }
         handleShortcuts(s);
+        updateExport(s, shaders);
         drawEditorUi(s, renderers, info);
         // A gesture whose widget vanished (collapsed, popup closed) ends here.
         if (s.doc.inGesture() && !ImGui::IsAnyItemActive() && ImGui::GetTime() > s.wheelGestureEnd)
@@ -244,6 +248,7 @@ int runEditor(const EditorOptions& opt) {
       s.settings.window = ctx.geometry();
       if (io.IniFilename) ImGui::SaveIniSettingsToDisk(io.IniFilename);
     }
+    shutdownExport();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
   } catch (const std::exception& e) {

@@ -32,9 +32,28 @@ struct PendingAction {
   std::string path;          // Open
 };
 
+// The turntable export dialog: settings, a start/cancel request, and the progress
+// mirrored from the exporter each frame (app/editor/export_dialog.h).
+struct ExportJob {
+  bool dialogOpen = false;
+  std::string pattern = "out/turntable_####.png";
+  int frames = 24, width = 640, height = 360;
+  int turn = 0;                 // TurnTarget: model, environment, light, camera
+  float angleDeg = 360.0f;
+  int supersample = 1;
+  bool overwrite = true;
+  bool start = false, cancel = false;  // requests
+  bool running = false;
+  int done = 0, total = 0;
+  double fps = 0.0, etaS = -1.0;
+  std::string status;
+  bool statusIsError = false;
+};
+
 struct EditorState {
   Document doc;
   CompareState compare;
+  ExportJob exportJob;
   EditorSettings settings;
   FileBrowser browser;
   PendingAction pending;

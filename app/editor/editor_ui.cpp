@@ -1,5 +1,7 @@
 #include "app/editor/editor_ui.h"
 
+#include "app/editor/export_dialog.h"
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -53,6 +55,8 @@ void menuBar(EditorState& s) {
       openFileBrowser(s.browser, BrowseFor::ScreenshotAs, "Save Screenshot", ".", {".png", ".jpg"}, "screenshot.png",
                       true);
     }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export Turntable...")) s.exportJob.dialogOpen = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
     ImGui::EndMenu();
@@ -145,9 +149,13 @@ void statusBar(EditorState& s, ViewportRenderers& r, const FrameInfo& info, ImVe
   } else {
     ImGui::TextUnformatted(s.message.c_str());
   }
-  char right[256];
-  std::snprintf(right, sizeof right, "%dx%d   render %.1f ms   frame %.1f ms   %s", r.width, r.height, r.renderMs,
-                info.frameMs, info.glRenderer.c_str());
+  char pupil[48] = "";
+  const int model = s.doc.look().i(P::scene_model);
+  if (model == 1 || model == 3)  // eyes in view: the adapting pupil's diameter
+    std::snprintf(pupil, sizeof pupil, "pupil %.2f mm   ", r.a.pupilDiameterMm());
+  char right[320];
+  std::snprintf(right, sizeof right, "%s%dx%d   render %.1f ms   frame %.1f ms   %s", pupil, r.width, r.height,
+                r.renderMs, info.frameMs, info.glRenderer.c_str());
   const float w = ImGui::CalcTextSize(right).x;
   ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20.0f, size.x - w - 10.0f));
   ImGui::TextDisabled("%s", right);
@@ -319,6 +327,7 @@ void drawEditorUi(EditorState& s, ViewportRenderers& r, const FrameInfo& info) {
   ImGui::End();
 
   statusBar(s, r, info, ImVec2(0, io.DisplaySize.y - statusH), ImVec2(io.DisplaySize.x, statusH));
+  drawExportDialog(s);
   curveSandbox(s);
   modals(s);
 }

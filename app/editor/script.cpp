@@ -28,6 +28,7 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"window-screenshot", {1, -1}}, {"expect-error", {1, -1}}, {"expect-not", {2, -1}},
       {"close", {0, 0}},       {"answer", {1, 1}},     {"expect-prompt", {1, 1}}, {"filter", {0, -1}},
       {"sleep", {1, 1}},       {"expect-shader-error", {1, -1}},
+      {"export", {3, 3}},      {"wait-export", {0, 0}},
       {"drag", {3, 3}},        {"click", {1, 1}},      {"key", {1, 1}},
   };
   return v;
@@ -222,6 +223,21 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     s.errorText.clear();  // dismisses the error dialog
   } else if (v == "new") {
     s.doc.reset();
+  } else if (v == "export") {  // export PATTERN FRAMES WxH: the dialog's Start with these settings
+    ExportJob& j = s.exportJob;
+    float frames;
+    const auto x = a.args[2].find('x');
+    if (!toFloat(a.args[1], frames) || frames < 1 || x == std::string::npos)
+      return fail("export: expected PATTERN FRAMES WIDTHxHEIGHT");
+    j.pattern = a.args[0];
+    j.frames = int(frames);
+    j.width = std::atoi(a.args[2].substr(0, x).c_str());
+    j.height = std::atoi(a.args[2].substr(x + 1).c_str());
+    j.dialogOpen = true;
+    j.start = true;
+  } else if (v == "wait-export") {
+    if (s.exportJob.start || s.exportJob.running) return ScriptStep::Again;
+    if (s.exportJob.statusIsError) return fail(s.exportJob.status);
   } else if (v == "quit") {
     return ScriptStep::Quit;
   }

@@ -20,7 +20,7 @@ struct ScriptAction {
 // first bad line (unknown action, wrong number of arguments).
 std::string parseScript(const std::string& text, const std::string& file, std::vector<ScriptAction>& out);
 
-enum class ScriptStep { Next, Quit, Failed };
+enum class ScriptStep { Next, Quit, Failed, Again };  // Again: run the same action next frame
 
 // Runs one action. `waitFrames` is set by `wait N`; `error` on Failed.
 ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrames, std::string& error);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 
@@ -98,7 +99,18 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   bool rendered = false;
-  if (!r.validA || r.aw != w || r.ah != h || r.lastA != s.doc.look()) {
+  // While a turntable export runs it owns the GL time (one frame per UI frame): the
+  // viewport keeps showing its last image.
+  if (s.exportJob.running && r.validA) return comparing(s) ? r.compare.output() : r.a.displayTexture();
+  // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
+  // frame (the first frame settles it) and re-render while it still moves.
+  const double now = std::chrono::duration<double>(t0.time_since_epoch()).count();
+  const double dt = r.lastPupilUpdate < 0.0 ? -1.0 : std::min(now - r.lastPupilUpdate, 0.25);
+  r.lastPupilUpdate = now;
+  const double pupilBefore = r.a.pupilDiameterMm();
+  r.a.updatePupil(s.doc.look(), dt);
+  const bool pupilMoving = std::abs(r.a.pupilDiameterMm() - pupilBefore) > 1e-3;
+  if (!r.validA || r.aw != w || r.ah != h || r.lastA != s.doc.look() || pupilMoving) {
     r.validA = false;
     r.a.render(s.doc.look(), w, h);
     r.lastA = s.doc.look();
@@ -115,6 +127,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   }
   if (!r.validB || r.bw != w || r.bh != h || r.lastB != s.compare.b) {
     r.validB = false;
+    r.b.updatePupil(s.compare.b, -1.0);
     r.b.render(s.compare.b, w, h);
     r.lastB = s.compare.b;
     r.bw = w;

@@ -194,6 +194,19 @@ timeout 180 "$ET" edit --script "$T/quit.txt" >/dev/null 2>&1 && ok || bad "seco
 grep -q '^WindowSize=1000,700$' "$ini" && grep -q '^PanelWidth=500$' "$ini" && ok || bad "settings survive a run: $(cat "$ini")"
 ls -A "$T/work" | grep -q . && bad "files written to the working directory: $(ls -A "$T/work")" || ok
 
+# ---- 4b. the export dialog: the turntable exporter stepped by the editor ------------------
+cat > "$T/export.txt" <<SCRIPT
+export $T/tt_%04d.png 3 64x48
+wait-export
+quit
+SCRIPT
+out=$(edit "$START" --no-config --script "$T/export.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "export session exited $rc: $out"
+n=$(ls "$T"/tt_*.png 2>/dev/null | wc -l)
+[[ $n -eq 3 ]] && ok || bad "export dialog wrote $n frames, expected 3"
+ls "$T"/tt*.manifest.json >/dev/null 2>&1 && grep -q '"complete"' "$T"/tt*.manifest.json && ok || bad "export manifest"
+ls -a "$T" | grep -q '\.tmp' && bad "export left temporary files" || ok
+
 # ---- 5. bad scripts and arguments ------------------------------------------------------
 "$ET" edit --help | grep -q -- '--script' && ok || bad "edit --help"
 printf 'set post.exposure 1\nfrobnicate\n' > "$T/badscript.txt"
