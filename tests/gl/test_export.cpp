@@ -8,6 +8,7 @@
 #include "app/export/turntable_exporter.h"
 #include "render/async_readback.h"
 #include "render/atomic_file.h"
+#include "render/preset.h"
 #include "tests/gl_test.h"
 
 namespace fs = std::filesystem;
@@ -136,6 +137,29 @@ TEST_F(ExportGl, StepAndCancelForTheEditor) {
   EXPECT_TRUE(fs::exists(dir.path / "c.manifest.json"));
   for (auto& e : fs::directory_iterator(dir.path))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// The editor renders its viewport with one Renderer while the export dialog steps another in
+// the same context: an export frame in between must not change the viewport's next frame.
+TEST_F(ExportGl, AnExportDoesNotDisturbAnotherRenderer) {
+  TempDir dir;
+  Look look;
+  ASSERT_EQ(applyOverride("scene.model=eyes", look), "");
+  ASSERT_EQ(applyOverride("eye.texture_size=256", look), "");
+  Renderer viewport(shaders());
+  viewport.updatePupil(look, -1);
+  viewport.render(look, 80, 60);
+  const Image before = viewport.readDisplay();
+  Renderer exportRenderer(shaders());
+  TurntableExporter ex(exportRenderer, look, smallTurn(dir.path, "v", true));
+  ASSERT_EQ(ex.checkOutputs(), "");
+  ASSERT_EQ(ex.prepare(), "");
+  ASSERT_TRUE(ex.step());
+  viewport.render(look, 80, 60);
+  EXPECT_EQ(viewport.readDisplay().pixels, before.pixels);
+  ex.cancel();
+  while (ex.step()) {
+  }
 }
 
 }  // namespace
