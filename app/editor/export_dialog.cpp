@@ -112,6 +112,9 @@ void drawExportDialog(EditorState& s) {
   ExportJob& j = s.exportJob;
   if (!j.dialogOpen) return;
   ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_FirstUseEver);
+  // Bottom-centre of the window: over the viewport's lower part, not over the subject's eyes.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.35f, display.y * 0.62f), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.0f));
   if (!ImGui::Begin("Export Turntable", &j.dialogOpen, ImGuiWindowFlags_NoCollapse)) {
     ImGui::End();
     return;

@@ -4,18 +4,7 @@
 set -u
 ET="$1"; SRC="$2"
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-fails=0; passes=0
-ok()   { passes=$((passes+1)); }
-bad()  { echo "FAIL: $*"; fails=$((fails+1)); }
-
-expect_fail() {  # expect_fail CODE PATTERN -- args...
-  local code="$1" pat="$2"; shift 3
-  local err; err=$("$ET" "$@" 2>&1 >/dev/null); local rc=$?
-  if [[ $rc -ne $code ]]; then bad "'$*' exited $rc, expected $code ($err)"; return; fi
-  if [[ $(printf '%s\n' "$err" | wc -l) -ne 1 ]]; then bad "'$*' printed more than one line: $err"; return; fi
-  if ! grep -q -- "$pat" <<<"$err"; then bad "'$*' said '$err', expected /$pat/"; return; fi
-  ok
-}
+source "$(dirname "$0")/lib.sh"
 
 "$ET" --version | grep -q '^eyetooth [0-9]' && ok || bad "--version"
 "$ET" --help | grep -q 'render' && ok || bad "--help lists commands"

@@ -6,18 +6,7 @@
 set -u
 ET="$1"; SRC="$2"
 T=$(mktemp -d); trap 'chmod -R u+w "$T"; rm -rf "$T"' EXIT
-fails=0; passes=0
-ok()   { passes=$((passes+1)); }
-bad()  { echo "FAIL: $*"; fails=$((fails+1)); }
-
-expect_fail() {  # expect_fail CODE PATTERN -- args...
-  local code="$1" pat="$2"; shift 3
-  local err; err=$("$ET" "$@" 2>&1 >/dev/null); local rc=$?
-  if [[ $rc -ne $code ]]; then bad "'$*' exited $rc, expected $code ($err)"; return; fi
-  if [[ $(printf '%s\n' "$err" | wc -l) -ne 1 ]]; then bad "'$*' printed more than one line: $err"; return; fi
-  if ! grep -q -- "$pat" <<<"$err"; then bad "'$*' said '$err', expected /$pat/"; return; fi
-  ok
-}
+source "$(dirname "$0")/lib.sh"
 
 # The eye model (textures at their smallest) at 64x48: every frame is different, and cheap.
 # env.enabled=false: the environment prefilter costs 2-3 s per process on llvmpipe and
