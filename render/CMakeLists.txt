@@ -19,6 +19,7 @@ add_library(eyetooth_render STATIC
   preset.cpp
   atomic_file.cpp
   pass_ao.cpp
+  readback_convert.cpp
   pass_background.cpp
   pass_composite.cpp
   pass_surface.cpp

@@ -1,14 +1,14 @@
 #include "app/export/frame_encoder.h"
 
+#include "render/readback_convert.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <Imath/half.h>
 
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
-#include "render/camera.h"
 #include "render/exr_writer.h"
 #include "render/shading.h"
 
@@ -37,124 +37,17 @@ std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs) {
 
 namespace {
 
-// GL rows start at the bottom; Image rows start at the top.
-void flipRows(Image& img) {
-  const size_t row = size_t(img.width) * img.channels;
-  for (int y = 0; y < img.height / 2; ++y)
-    std::swap_ranges(img.pixels.begin() + y * row, img.pixels.begin() + (y + 1) * row,
-                     img.pixels.begin() + (img.height - 1 - y) * row);
-}
-
-const std::vector<unsigned char>& checked(const std::vector<unsigned char>& raw, size_t bytes, const char* what) {
-  if (raw.size() != bytes) throw std::runtime_error(std::string(what) + " readback has the wrong size");
-  return raw;
-}
-
-// Renderer's readTexture(tex, GL_FLOAT): RGBA float, rows flipped. The copy may have been
-// taken as half floats (RGBA16F, R16F targets: half the bytes, and a plain copy in the
-// driver); half -> float is exact, so the result is the same as a GL_FLOAT read. A red-only
-// source reads as (r, 0, 0, 1), as GL defines for RGBA reads of a RED texture.
-Image floatRgbaFromRaw(const std::vector<unsigned char>& raw, const ReadbackSource& src, const char* what) {
-  const int w = src.width, h = src.height;
-  Image img(w, h, 4);
-  checked(raw, src.bytes(), what);
-  const size_t n = size_t(w) * h;
-  if (src.type == GL_FLOAT && src.format == GL_RGBA) {
-    std::memcpy(img.pixels.data(), raw.data(), raw.size());
-  } else if (src.type == GL_HALF_FLOAT && (src.format == GL_RGBA || src.format == GL_RED)) {
-    const int c = src.format == GL_RGBA ? 4 : 1;
-    const auto* bits = reinterpret_cast<const uint16_t*>(raw.data());
-    for (size_t p = 0; p < n; ++p)
-      for (int k = 0; k < 4; ++k) {
-        Imath::half v;
-        if (k < c) v.setBits(bits[p * c + k]);
-        img.pixels[p * 4 + k] = k < c ? float(v) : (k == 3 ? 1.0f : 0.0f);
-      }
-  } else {
-    throw std::logic_error(std::string(what) + ": unsupported readback format");
-  }
-  flipRows(img);
-  return img;
-}
-
-// Renderer::readLinear, readAov(Diffuse/Specular): NaN/Inf -> 0, RGB × 2^exposure.
-void sanitizeAndExpose(Image& img, const Look& look) {
-  const float scale = std::exp2(look.f(P::post_exposure));
-  for (size_t i = 0; i < img.pixels.size(); ++i) {
-    float& x = img.pixels[i];
-    if (!std::isfinite(x)) x = 0.0f;
-    if (i % 4 != 3) x *= scale;
-  }
-}
-
-// Renderer::readDisplay: RGBA8 / 255, rows flipped.
-Image displayFromRaw(const std::vector<unsigned char>& raw, int w, int h) {
-  Image img(w, h, 4);
-  checked(raw, img.pixels.size(), "display");
-  for (size_t i = 0; i < raw.size(); ++i) img.pixels[i] = raw[i] / 255.0f;
-  flipRows(img);
-  return img;
-}
-
-// Renderer::readAov(Normal / MaterialId) from the normalMaterial target.
-Image normalMaterialFromRaw(const std::vector<unsigned char>& raw, const ReadbackSource& src, bool material) {
-  Image img = floatRgbaFromRaw(raw, src, "normal/material");
-  for (size_t p = 0; p < img.pixels.size(); p += 4) {
-    const bool covered = img.pixels[p + 3] > 0.5f;
-    if (material) {
-      img.pixels[p] = img.pixels[p + 3];
-      img.pixels[p + 1] = img.pixels[p + 2] = 0.0f;
-    }
-    img.pixels[p + 3] = covered ? 1.0f : 0.0f;
-  }
-  return img;
-}
-
-// Renderer::readAov(Depth): window depth -> eye-space distance, background 0 with alpha 0.
-Image depthFromRaw(const std::vector<unsigned char>& raw, int w, int h, const Look& look) {
-  std::vector<float> z(size_t(w) * h);
-  checked(raw, z.size() * sizeof(float), "depth");
-  std::memcpy(z.data(), raw.data(), raw.size());
-  Image img(w, h, 4);
-  const Camera cam = Camera::fromLook(look);
-  const double n = cam.nearPlane, f = cam.farPlane;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const float d = z[size_t(h - 1 - y) * w + x];
-      float* px = img.at(x, y);
-      if (d >= 1.0f) continue;
-      const double ndc = 2.0 * d - 1.0;
-      px[0] = float(2.0 * n * f / (f + n - ndc * (f - n)));
-      px[3] = 1.0f;
-    }
-  return img;
-}
-
 void convertRaw(FrameJob& job) {
   const int w = job.renderWidth, h = job.renderHeight;
   for (const RawItem& it : job.plan.items) {
     const std::vector<unsigned char>& raw = job.raw.at(size_t(it.buffer));
     const ReadbackSource& src = job.plan.sources.at(size_t(it.buffer));
     if (it.kind == RawKind::Linear) {
-      job.linear = floatRgbaFromRaw(raw, src, "linear");
-      sanitizeAndExpose(job.linear, job.look);
+      job.linear = linearFromRaw(raw, src, job.look);
     } else if (it.kind == RawKind::Display) {
       job.display = displayFromRaw(raw, w, h);
     } else {
-      Image img;
-      switch (it.aov) {
-        case Aov::Diffuse:
-        case Aov::Specular:
-          img = floatRgbaFromRaw(raw, src, aovName(it.aov));
-          sanitizeAndExpose(img, job.look);
-          break;
-        case Aov::Normal:
-        case Aov::MaterialId: img = normalMaterialFromRaw(raw, src, it.aov == Aov::MaterialId); break;
-        case Aov::Ao: img = floatRgbaFromRaw(raw, src, "ao"); break;  // R16F: (ao, 0, 0, 1)
-        case Aov::Depth: img = depthFromRaw(raw, w, h, job.look); break;
-        default: throw std::logic_error("convertRaw: AOV without a readback plan");
-      }
-      job.aovs.emplace_back(it.aov, std::move(img));
+      job.aovs.emplace_back(it.aov, aovFromRaw(it.aov, raw, src, job.look));
     }
   }
   job.raw.clear();
@@ -172,30 +65,22 @@ double srgbDecode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.
 
 ReadbackPlan planReadback(const FrameTargets& t, bool linear, bool display, const std::vector<Aov>& aovs) {
   ReadbackPlan plan;
-  auto add = [&](const Texture2D& tex, GLenum format, GLenum type, int bpp) {
+  // The same sources as Renderer's synchronous reads (render/readback_convert.h); one
+  // buffer per texture and format, shared by the AOVs that read it (normal + material).
+  auto add = [&](const ReadbackSource& src) {
     for (size_t i = 0; i < plan.sources.size(); ++i)
-      if (plan.sources[i].texture == tex.id() && plan.sources[i].format == format) return int(i);
-    plan.sources.push_back({tex.id(), format, type, t.width, t.height, bpp});
+      if (plan.sources[i].texture == src.texture && plan.sources[i].format == src.format) return int(i);
+    plan.sources.push_back(src);
     return int(plan.sources.size() - 1);
   };
-  // Float targets: copy half-float storage as it is (see floatRgbaFromRaw).
-  auto addFloat = [&](const Texture2D& tex) {
-    if (tex.format() == GL_RGBA16F) return add(tex, GL_RGBA, GL_HALF_FLOAT, 8);
-    if (tex.format() == GL_R16F) return add(tex, GL_RED, GL_HALF_FLOAT, 2);
-    return add(tex, GL_RGBA, GL_FLOAT, 16);
-  };
-  if (linear) plan.items.push_back({RawKind::Linear, Aov::Depth, addFloat(t.composited)});
-  if (display) plan.items.push_back({RawKind::Display, Aov::Depth, add(t.display, GL_RGBA, GL_UNSIGNED_BYTE, 4)});
+  if (linear) plan.items.push_back({RawKind::Linear, Aov::Depth, add(floatReadbackSource(t.composited))});
+  if (display) plan.items.push_back({RawKind::Display, Aov::Depth, add(displayReadbackSource(t))});
   for (Aov a : aovs) {
     int b = -1;
-    switch (a) {
-      case Aov::Diffuse: b = addFloat(t.diffuse); break;
-      case Aov::Specular: b = addFloat(t.specular); break;
-      case Aov::Normal:
-      case Aov::MaterialId: b = addFloat(t.normalMaterial); break;
-      case Aov::Ao: b = addFloat(t.ao); break;
-      case Aov::Depth: b = add(t.depth, GL_DEPTH_COMPONENT, GL_FLOAT, 4); break;
-      default: break;
+    try {
+      b = add(aovReadbackSource(a, t));
+    } catch (const std::logic_error&) {
+      b = -1;
     }
     if (b < 0) plan.syncAovs.push_back(a);
     else plan.items.push_back({RawKind::Aov, a, b});
