@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every build, run and test dependency of eyetooth from Debian 12 packages.
 # Idempotent: packages already present are skipped, and apt is not touched when
-# nothing is missing. Usage: scripts/install-deps.sh [--with-optional]
+# nothing is missing. Usage: scripts/install-deps.sh
 set -euo pipefail
 
 required=(
@@ -17,13 +17,12 @@ required=(
   libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri  # EGL/GL + Mesa llvmpipe
   libepoxy-dev          # GL function loading for EGL and GLX contexts
   xvfb xauth            # editor tests run a real GLFW window under Xvfb
+  ffmpeg                # MP4 turntables (eyetooth turntable --mp4) and their test
 )
-optional=(
-  ffmpeg                # MP4 turntables
-)
+optional=()
 
 want=("${required[@]}")
-if [[ "${1:-}" == "--with-optional" ]]; then want+=("${optional[@]}"); fi
+if [[ "${1:-}" == "--with-optional" ]]; then want+=("${optional[@]+"${optional[@]}"}"); fi
 
 missing=()
 for p in "${want[@]}"; do
