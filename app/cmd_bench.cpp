@@ -13,6 +13,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/export/turntable_exporter.h"
+#include "app/timing.h"
 #include "app/look_args.h"
 #include "render/atomic_file.h"
 #include "render/gl_context.h"
@@ -25,8 +26,7 @@ namespace eyetooth {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
 
 }  // namespace
 

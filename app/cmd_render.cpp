@@ -6,6 +6,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/look_args.h"
+#include "app/timing.h"
 #include "render/gl_context.h"
 #include "render/gl_debug.h"
 #include "render/image.h"
@@ -54,7 +55,7 @@ int cmdRender(const std::vector<std::string>& argv) {
   }
   const bool verbose = args.has("verbose");
   try {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = SteadyClock::now();
     auto context = createHeadlessContext(gl);
 #ifndef NDEBUG
     enableGlDebug();
@@ -80,7 +81,7 @@ int cmdRender(const std::vector<std::string>& argv) {
     const ImageFileKind kind = imageFileKindFor(out);
     const Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
     writeImage(out, img);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = msSince(t0);
     std::printf("wrote %s (%dx%d)\n", out.c_str(), w, h);
     if (verbose && look.i(P::scene_model) == 1)
       std::fprintf(stderr, "eyetooth: pupil %.2f mm\n", renderer.pupilDiameterMm());

@@ -309,12 +309,11 @@ std::string formatParamValue(P id, const ParamValue& v) {
   return "";
 }
 
-float evalCurve(const Curve& c, float x) {
-  if (c.empty()) return 0.0f;
-  if (c.size() == 1 || x <= c.front().x) return c.front().y;
-  if (x >= c.back().x) return c.back().y;
+namespace {
+
+// Fritsch-Carlson monotone cubic Hermite tangents of a curve with >= 2 points.
+std::vector<float> monotoneTangents(const Curve& c) {
   const size_t n = c.size();
-  // Fritsch-Carlson monotone cubic Hermite tangents.
   std::vector<float> delta(n - 1), m(n);
   for (size_t k = 0; k + 1 < n; ++k) delta[k] = (c[k + 1].y - c[k].y) / (c[k + 1].x - c[k].x);
   m[0] = delta[0];
@@ -331,12 +330,36 @@ float evalCurve(const Curve& c, float x) {
       m[k + 1] = t * b * delta[k];
     }
   }
+  return m;
+}
+
+float evalWithTangents(const Curve& c, const std::vector<float>& m, float x) {
+  if (x <= c.front().x) return c.front().y;
+  if (x >= c.back().x) return c.back().y;
+  const size_t n = c.size();
   size_t k = 0;
   while (k + 2 < n && x > c[k + 1].x) ++k;
   const float h = c[k + 1].x - c[k].x, t = (x - c[k].x) / h;
   const float t2 = t * t, t3 = t2 * t;
   return (2 * t3 - 3 * t2 + 1) * c[k].y + (t3 - 2 * t2 + t) * h * m[k] + (-2 * t3 + 3 * t2) * c[k + 1].y +
          (t3 - t2) * h * m[k + 1];
+}
+
+}  // namespace
+
+float evalCurve(const Curve& c, float x) {
+  if (c.empty()) return 0.0f;
+  if (c.size() == 1) return c.front().y;
+  return evalWithTangents(c, monotoneTangents(c), x);
+}
+
+void sampleCurve(const Curve& c, int count, float* out) {
+  if (c.size() < 2) {
+    for (int i = 0; i < count; ++i) out[i] = c.empty() ? 0.0f : c.front().y;
+    return;
+  }
+  const std::vector<float> m = monotoneTangents(c);  // once for all samples
+  for (int i = 0; i < count; ++i) out[i] = evalWithTangents(c, m, count > 1 ? float(i) / float(count - 1) : 0.0f);
 }
 
 std::string lookGlslDeclarations() {

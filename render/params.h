@@ -119,6 +119,8 @@ std::string validateParamValue(P id, const ParamValue& value);
 // Evaluates a curve at x in [0,1]: monotone cubic (Fritsch-Carlson) through the
 // control points, clamped to the end values outside them.
 float evalCurve(const Curve& c, float x);
+// evalCurve at x = i/(count-1), i = 0..count-1, computing the tangents once.
+void sampleCurve(const Curve& c, int count, float* out);
 
 // GLSL declarations of the look uniforms: one struct per group and one
 // uniform of it named after the group, plus #defines for enum options

@@ -44,7 +44,7 @@ void ShaderProgram::uploadLook(const Look& look) {
       case ParamType::Vec3: glProgramUniform3f(id_, loc, v.v.x, v.v.y, v.v.z); break;
       case ParamType::Curve: {
         float samples[ET_CURVE_SAMPLES];
-        for (int k = 0; k < ET_CURVE_SAMPLES; ++k) samples[k] = evalCurve(v.curve, float(k) / (ET_CURVE_SAMPLES - 1));
+        sampleCurve(v.curve, ET_CURVE_SAMPLES, samples);
         glProgramUniform1fv(id_, loc, ET_CURVE_SAMPLES, samples);
         break;
       }

@@ -43,6 +43,16 @@ inline double specular(const glm::dvec3& ns, const glm::dvec3& ng, const glm::dv
          fresnel(ior, glm::dot(ns, v));
 }
 
+// Subsurface-scattering diffuse normals (spec 1.2.4); GLSL: shaders/eye.frag, teeth.frag.
+// Sclera: normalize(w·n_f + (1 − w)·n_g), w = 0.1, n_f the face front.
+inline glm::dvec3 scleraDiffuseNormal(const glm::dvec3& nf, const glm::dvec3& ng, double w) {
+  return glm::normalize(w * nf + (1.0 - w) * ng);
+}
+// Teeth: normalize(w·n_c + (1 − w)·n_g), w = 0.9, n_c the fitted cylinder's outward normal.
+inline glm::dvec3 teethDiffuseNormal(const glm::dvec3& nc, const glm::dvec3& ng, double w) {
+  return glm::normalize(w * nc + (1.0 - w) * ng);
+}
+
 // ACES filmic curve fit (Narkowicz 2015, "ACES Filmic Tone Mapping Curve").
 inline double filmic(double x) {
   x = std::max(0.0, x);

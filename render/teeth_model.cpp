@@ -27,12 +27,6 @@ glm::dvec3 Cylinder::normalAt(const glm::dvec3& p) const {
   return l > 1e-12 ? radial / l : glm::dvec3(0, 0, 1);
 }
 
-glm::dvec3 teethDiffuseNormal(const glm::dvec3& nc, const glm::dvec3& ng, double w) {
-  return glm::normalize(w * nc + (1.0 - w) * ng);
-}
-glm::dvec3 scleraDiffuseNormal(const glm::dvec3& nf, const glm::dvec3& ng, double w) {
-  return glm::normalize(w * nf + (1.0 - w) * ng);
-}
 
 namespace {
 

@@ -53,9 +53,4 @@ Dentition makeDentition(const DentitionParams& p);
 // then geometrically. Needs ≥ 6 points not on a line.
 Cylinder fitCylinder(const std::vector<glm::dvec3>& points, const glm::dvec3& axisGuess);
 
-// Teeth diffuse normal (spec 1.2.4): normalize(w·n_c + (1 − w)·n_g), w = 0.9.
-glm::dvec3 teethDiffuseNormal(const glm::dvec3& nc, const glm::dvec3& ng, double w);
-// Sclera diffuse normal (spec 1.2.4): normalize(w·n_f + (1 − w)·n_g), w = 0.1.
-glm::dvec3 scleraDiffuseNormal(const glm::dvec3& nf, const glm::dvec3& ng, double w);
-
 }  // namespace eyetooth

@@ -21,14 +21,13 @@ void main() {
   vec4 src = texelFetch(u_source, px, 0);
   int material = int(texelFetch(u_normalMaterial, px, 0).w + 0.5);
   float a = texelFetch(u_ao, px, 0).r;
-  // Data views (normals, iris hit points) are not shading: AO does not touch them.
-  bool dataView = shading.debug_view == SHADING_DEBUG_VIEW_NORMALS || shading.debug_view == SHADING_DEBUG_VIEW_IRIS_HIT;
-  bool apply = receivesAo(material) && !dataView;
-  if (shading.debug_view == SHADING_DEBUG_VIEW_AO) { outLinear = vec4(vec3(apply ? a : 1.0), src.a); return; }
+  bool receives = receivesAo(material);
+  if (shading.debug_view == SHADING_DEBUG_VIEW_AO) { outLinear = vec4(vec3(receives ? a : 1.0), src.a); return; }
   if (shading.debug_view == SHADING_DEBUG_VIEW_MASK) {
-    outLinear = vec4(apply ? materialColour(material) : 0.25 * materialColour(material), src.a);
+    outLinear = vec4(receives ? materialColour(material) : 0.25 * materialColour(material), src.a);
     return;
   }
-  // Passing src through untouched (not × 1.0) keeps skin and background bit-identical.
-  outLinear = apply ? vec4(src.rgb * a, src.a) : src;
+  // Passing src through untouched (not × 1.0) keeps skin and background bit-identical;
+  // data views (normals, hit points) are never darkened.
+  outLinear = receives && !debugViewIsData() ? vec4(src.rgb * a, src.a) : src;
 }

@@ -1,5 +1,7 @@
 // Exposure (stops), tone map (post.tonemap) and sRGB encoding for 8-bit output.
-// CPU twin: shading::filmic, shading::srgbEncode in render/shading.h.
+// CPU twin: shading::filmic, shading::srgbEncode in render/shading.h. Data debug views
+// (normals, AO, mask, hit points) are shown as they are: only sRGB-encoded.
+#include "common_materials.glsl"
 in vec2 vUv;
 uniform sampler2D u_source;
 layout(location = 0) out vec4 outDisplay;
@@ -17,9 +19,9 @@ vec3 srgbEncode(vec3 x) {
 
 void main() {
   vec4 src = texelFetch(u_source, ivec2(gl_FragCoord.xy), 0);
-  vec3 c = src.rgb * exp2(post.exposure);
+  vec3 c = debugViewIsData() ? src.rgb : src.rgb * exp2(post.exposure);
   // Never let a NaN or Inf reach a file: they would poison filters and compositing downstream.
   if (any(isnan(c)) || any(isinf(c))) c = vec3(0.0);
-  if (post.tonemap == POST_TONEMAP_FILMIC) c = filmic(c);
+  if (post.tonemap == POST_TONEMAP_FILMIC && !debugViewIsData()) c = filmic(c);
   outDisplay = vec4(srgbEncode(c), 1.0);
 }

@@ -79,10 +79,10 @@ CurveWidgetResult curveWidget(const char* id, Curve& curve, CurveWidgetState& st
   }
   dl->AddRect(p0, p1, IM_COL32(255, 255, 255, 60), 3.0f);
   ImVec2 pts[kPlotSamples];
-  for (int k = 0; k < kPlotSamples; ++k) {
-    const float x = k / float(kPlotSamples - 1);
-    pts[k] = toScreen(glm::vec2(x, std::clamp(evalCurve(curve, x), 0.0f, 1.0f)));
-  }
+  float ys[kPlotSamples];
+  sampleCurve(curve, kPlotSamples, ys);
+  for (int k = 0; k < kPlotSamples; ++k)
+    pts[k] = toScreen(glm::vec2(k / float(kPlotSamples - 1), std::clamp(ys[k], 0.0f, 1.0f)));
   dl->PushClipRect(p0, p1, true);
   dl->AddPolyline(pts, kPlotSamples, IM_COL32(230, 180, 90, 255), 0, 2.0f);
   for (int i = 0; i < int(curve.size()); ++i) {

@@ -1,4 +1,5 @@
 #include "app/export/turntable_exporter.h"
+#include "app/timing.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -22,8 +23,7 @@ namespace eyetooth {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
 
 // Frames held in the pipeline stay under this many bytes (readback slots + queue + writers).
 constexpr size_t kPipelineBudgetBytes = size_t(4) << 30;

@@ -86,6 +86,13 @@ TEST(Params, MonotoneCurveInterpolates) {
   }
 }
 
+TEST(Params, SampledCurveEqualsPointEvaluation) {
+  const Curve c = paramDesc(P::iris_darkening).def.curve;
+  float s[17];
+  sampleCurve(c, 17, s);
+  for (int i = 0; i < 17; ++i) EXPECT_FLOAT_EQ(s[i], evalCurve(c, i / 16.0f)) << i;
+}
+
 TEST(Params, GlslDeclarationsCoverEveryUniformParameter) {
   const std::string glsl = lookGlslDeclarations();
   for (const auto& d : paramTable()) {

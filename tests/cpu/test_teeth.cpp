@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "render/noise.h"
+#include "render/shading.h"
 #include "render/teeth_model.h"
 
 using namespace eyetooth;
@@ -34,12 +35,12 @@ TEST(Cylinder, OutwardNormal) {
 TEST(DiffuseNormals, MatchHandComputedBlends) {
   // teeth (spec 1.2.4): n_d = normalize(0.9 n_c + 0.1 n_g); n_c = (0,0,1), n_g = (1,0,0)
   // -> (0.1, 0, 0.9) / sqrt(0.82) = (0.110432, 0, 0.993884)
-  const glm::dvec3 t = teethDiffuseNormal({0, 0, 1}, {1, 0, 0}, 0.9);
+  const glm::dvec3 t = shading::teethDiffuseNormal({0, 0, 1}, {1, 0, 0}, 0.9);
   EXPECT_NEAR(t.x, 0.110432, 1e-6);
   EXPECT_NEAR(t.y, 0.0, 1e-12);
   EXPECT_NEAR(t.z, 0.993884, 1e-6);
   // sclera: n_d = normalize(0.1 n_f + 0.9 n_g); n_f = (0,0,1), n_g = (0,1,0) -> (0, 0.993884, 0.110432)
-  const glm::dvec3 s = scleraDiffuseNormal({0, 0, 1}, {0, 1, 0}, 0.1);
+  const glm::dvec3 s = shading::scleraDiffuseNormal({0, 0, 1}, {0, 1, 0}, 0.1);
   EXPECT_NEAR(s.y, 0.993884, 1e-6);
   EXPECT_NEAR(s.z, 0.110432, 1e-6);
 }
