@@ -33,7 +33,7 @@ if(EYETOOTH_BUILD_EDITOR)
     editor/script.cpp
     editor/viewport.cpp)
   target_include_directories(eyetooth_editor PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
-  # GLFW_INCLUDE_NONE: GL comes from libepoxy (render/gl.h), never GL/gl.h.
+  # GLFW_INCLUDE_NONE: GL comes from libepoxy (render/gl/gl.h), never GL/gl.h.
   target_compile_definitions(eyetooth_editor PRIVATE EYETOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)
   target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli eyetooth_export)
 endif()

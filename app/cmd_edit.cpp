@@ -6,7 +6,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/editor/editor_app.h"
-#include "render/renderer.h"
+#include "render/gl/renderer.h"
 
 namespace eyetooth {
 

@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
-#include "render/preset.h"
+#include "render/core/preset.h"
 
 namespace eyetooth {
 

@@ -7,11 +7,11 @@
 #include "app/commands.h"
 #include "app/look_args.h"
 #include "app/timing.h"
-#include "render/gl_context.h"
-#include "render/gl_debug.h"
-#include "render/image.h"
-#include "render/renderer.h"
-#include "render/shader_program.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/gl_debug.h"
+#include "render/core/image.h"
+#include "render/gl/renderer.h"
+#include "render/gl/shader_program.h"
 
 namespace eyetooth {
 

@@ -15,9 +15,9 @@
 #include "app/commands.h"
 #include "app/export/turntable_exporter.h"
 #include "app/look_args.h"
-#include "render/atomic_file.h"
-#include "render/gl_context.h"
-#include "render/shader_program.h"
+#include "render/core/atomic_file.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/shader_program.h"
 
 namespace fs = std::filesystem;
 

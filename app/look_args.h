@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "app/cli_args.h"
-#include "render/params.h"
+#include "render/core/params.h"
 
 namespace eyetooth {
 

@@ -1,6 +1,6 @@
 # Embeds every file under shaders/ into a generated C++ source so installed
 # binaries need no shader directory. In a source tree the files on disk win
-# (hot reload); see render/shader_source.cpp.
+# (hot reload); see render/gl/shader_source.cpp.
 function(eyetooth_embed_shaders out_var)
   file(GLOB_RECURSE shader_files CONFIGURE_DEPENDS
        "${PROJECT_SOURCE_DIR}/shaders/*.glsl"

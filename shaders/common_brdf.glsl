@@ -1,4 +1,4 @@
-// The spec's shading formulas (Chiang & Fyffe 2010). CPU twin: render/shading.h.
+// The spec's shading formulas (Chiang & Fyffe 2010). CPU twin: render/core/shading.h.
 
 // Soft shadow terminator (spec 1.2.1): exp(-θ²/2 - θ⁶/10), θ = acos(n·l) ∈ [0, π].
 float softTerminator(float nDotL) {

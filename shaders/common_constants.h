@@ -26,7 +26,7 @@
 #define ET_TEX_NORMAL_MATERIAL 2
 #define ET_TEX_AO 3
 
-// Environment lighting (render/environment_gpu.cpp, shaders/common_env.glsl, docs/ENVIRONMENT.md).
+// Environment lighting (render/gl/environment_gpu.cpp, shaders/common_env.glsl, docs/ENVIRONMENT.md).
 #define ET_TEX_ENV_DIFFUSE 8      // samplerCube: E_d, irradiance / pi
 #define ET_TEX_ENV_SPECULAR 9     // samplerCubeArray: the E_k levels (see ET_ENV_SPEC_LEVELS)
 #define ET_TEX_ENV_SOURCE 10      // samplerCube: the unfiltered environment (background, prefilter input)

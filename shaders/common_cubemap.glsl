@@ -1,5 +1,5 @@
 // Cube-map and equirect directions. CPU twin of the equirect convention:
-// render/environment.cpp (equirectDirection / equirectUv).
+// render/core/environment.cpp (equirectDirection / equirectUv).
 
 // Unit-face point (not normalised) of cube face `face` (GL order +X,-X,+Y,-Y,+Z,-Z) at
 // face coordinates st in [0,1]^2 (s along the texture's x, t along its rows), following

@@ -1,5 +1,5 @@
 // Environment lighting lookups for material shaders (spec 1.1, 1.2.1, 1.3.1).
-// Textures are bound by EnvironmentGpu::bind() (render/environment_gpu.h) to the
+// Textures are bound by EnvironmentGpu::bind() (render/gl/environment_gpu.h) to the
 // ET_TEX_ENV_* units; directions are world space, env.rotation and env.intensity
 // (2^stops) are applied here, and both return 0 when env.enabled is off.
 // Lobes and the k -> level mapping: docs/ENVIRONMENT.md.

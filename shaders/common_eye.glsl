@@ -1,5 +1,5 @@
 // The eye's corneal ray trace in the eye-local frame (mm; origin at the
-// eyeball centre, +z out of the front). GLSL twin of render/eye_model.cpp:
+// eyeball centre, +z out of the front). GLSL twin of render/core/eye_model.cpp:
 // the GL test RefractionGl.* checks it against the CPU trace.
 // u_eyeGeometry = (apex z, limbus z, iris plane z, cap height), computed on the CPU.
 

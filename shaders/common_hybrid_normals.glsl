@@ -1,6 +1,6 @@
 // Hybrid normal maps (spec 1.2.2; Ma et al. 2007): three diffuse normal maps, one per
 // colour channel, and a specular normal map. Units ET_TEX_NORMAL_*; u_normalMapMask has
-// bit i set when map i (diffuse R, G, B, specular) is bound (render/pass_surface.cpp sets it
+// bit i set when map i (diffuse R, G, B, specular) is bound (render/gl/pass_surface.cpp sets it
 // from SceneObject::textures). Texels encode n = 2c - 1 (8-bit maps; float maps the same).
 // Tangent space: (tangent, bitangent = cross(n_g, t) * w, n_g); object space: the model's
 // normal matrix. Missing maps: the geometry normal.

@@ -1,4 +1,4 @@
-// Background pass (render/pass_background.cpp): what is seen behind the scene, written
+// Background pass (render/gl/pass_background.cpp): what is seen behind the scene, written
 // where the depth buffer is still 1. background.mode: the environment, the blurred
 // environment (E_k at ET_BACKGROUND_BLUR_K), or background.color; background.color also
 // when env.enabled is off. Alpha 0 marks background pixels.

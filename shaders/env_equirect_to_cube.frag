@@ -1,4 +1,4 @@
-// Equirect -> one face of the unfiltered environment cube (render/environment_gpu.cpp).
+// Equirect -> one face of the unfiltered environment cube (render/gl/environment_gpu.cpp).
 // u_samples^2 bilinear samples per cube texel (2 when a cube texel is about one map pixel at
 // the equator, 4 for wider maps): the map is minified where a cube texel covers several map
 // pixels (near the poles, and for maps wider than 4 x the face size).

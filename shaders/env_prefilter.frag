@@ -1,4 +1,4 @@
-// One face of one environment prefilter level (render/environment_gpu.cpp): the source
+// One face of one environment prefilter level (render/gl/environment_gpu.cpp): the source
 // cube convolved with the normalised lobe ((n+1)/2pi) max(0, r.w)^n around the texel's
 // direction r. n = 1 is the cosine kernel of E_d (irradiance / pi, spec 1.2.1); n = k/4
 // the specular level of Blinn-Phong exponent k (spec 1.3.1; docs/ENVIRONMENT.md).

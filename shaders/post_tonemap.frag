@@ -1,5 +1,5 @@
 // Exposure (stops), tone map (post.tonemap) and sRGB encoding for 8-bit output.
-// CPU twin: shading::filmic, shading::srgbEncode in render/shading.h. Data debug views
+// CPU twin: shading::filmic, shading::srgbEncode in render/core/shading.h. Data debug views
 // (normals, AO, mask, hit points) are shown as they are: only sRGB-encoded.
 #include "common_materials.glsl"
 in vec2 vUv;

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "render/gl_context.h"
+#include "render/gl/gl_context.h"
 #include "tests/gl_test.h"
 
 namespace eyetooth::test {

@@ -6,9 +6,9 @@
 
 #include <memory>
 
-#include "render/gl_debug.h"
-#include "render/renderer.h"
-#include "render/shader_program.h"
+#include "render/gl/gl_debug.h"
+#include "render/gl/renderer.h"
+#include "render/gl/shader_program.h"
 
 namespace eyetooth::test {
 

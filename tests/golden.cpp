@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "render/preset.h"
-#include "render/renderer.h"
+#include "render/core/preset.h"
+#include "render/gl/renderer.h"
 
 namespace eyetooth::test {
 

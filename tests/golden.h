@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "render/image.h"
+#include "render/core/image.h"
 #include "tests/image_compare.h"
 
 namespace eyetooth {

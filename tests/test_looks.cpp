@@ -1,6 +1,6 @@
 #include "tests/test_looks.h"
 
-#include "render/camera.h"
+#include "render/core/camera.h"
 
 namespace eyetooth::test {
 

@@ -2,7 +2,7 @@
 #pragma once
 #include <vector>
 
-#include "render/params.h"
+#include "render/core/params.h"
 
 namespace eyetooth::test {
 

@@ -1,7 +1,7 @@
 // Viewport navigation as functions of the look's camera.position/target
-// (up is +y, as in render/camera.cpp). Pixel deltas are screen pixels, y down.
+// (up is +y, as in render/core/camera.cpp). Pixel deltas are screen pixels, y down.
 #pragma once
-#include "render/params.h"
+#include "render/core/params.h"
 
 namespace eyetooth::editor {
 

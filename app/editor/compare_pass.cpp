@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "render/shader_program.h"
+#include "render/gl/shader_program.h"
 #include "shaders/common_constants.h"
 
 namespace eyetooth::editor {

@@ -1,8 +1,8 @@
 // The viewport's A/B pass: two display textures of the same size -> one
 // (split at a divider, or an amplified difference). shaders/post_compare.frag.
 #pragma once
-#include "render/gl_objects.h"
-#include "render/image.h"
+#include "render/gl/gl_objects.h"
+#include "render/core/image.h"
 
 namespace eyetooth {
 class ShaderLibrary;

@@ -2,7 +2,7 @@
 // test covers it. Invariants after every call: x strictly increasing (at least
 // kCurveMinGap apart), every point in [0,1]^2, kCurveMinPoints..kCurveMaxPoints.
 #pragma once
-#include "render/params.h"
+#include "render/core/params.h"
 
 namespace eyetooth::editor {
 

@@ -1,10 +1,10 @@
 // A reusable ImGui curve editor for Curve parameters: double-click adds a
 // point, drag moves it, right-click or Delete removes it, and the selected
-// point can be typed in. Draws evalCurve() (monotone cubic, render/params.h).
+// point can be typed in. Draws evalCurve() (monotone cubic, render/core/params.h).
 #pragma once
 #include <imgui.h>
 
-#include "render/params.h"
+#include "render/core/params.h"
 
 namespace eyetooth::editor {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "render/preset.h"
+#include "render/core/preset.h"
 
 namespace eyetooth::editor {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/editor/look_history.h"
-#include "render/params.h"
+#include "render/core/params.h"
 
 namespace eyetooth::editor {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "render/preset.h"
+#include "render/core/preset.h"
 
 namespace fs = std::filesystem;
 

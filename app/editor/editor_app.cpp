@@ -16,10 +16,10 @@
 #include "app/editor/editor_ui.h"
 #include "app/editor/glfw_context.h"
 #include "app/editor/viewport.h"
-#include "render/gl.h"
-#include "render/image.h"
-#include "render/preset.h"
-#include "render/shader_program.h"
+#include "render/gl/gl.h"
+#include "render/core/image.h"
+#include "render/core/preset.h"
+#include "render/gl/shader_program.h"
 
 namespace fs = std::filesystem;
 

@@ -10,7 +10,7 @@
 
 #include "app/editor/editor_actions.h"
 #include "app/editor/param_panel.h"
-#include "render/shader_program.h"
+#include "render/gl/shader_program.h"
 
 namespace fs = std::filesystem;
 

@@ -7,8 +7,8 @@
 
 #include "app/editor/editor_state.h"
 #include "app/export/turntable_exporter.h"
-#include "render/gl_context.h"
-#include "render/renderer.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/renderer.h"
 
 namespace eyetooth::editor {
 

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "render/params.h"
+#include "render/core/params.h"
 
 namespace eyetooth::editor {
 

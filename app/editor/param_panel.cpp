@@ -10,7 +10,7 @@
 
 #include "app/editor/curve_edit.h"
 #include "app/editor/editor_actions.h"
-#include "render/camera.h"
+#include "render/core/camera.h"
 
 namespace eyetooth::editor {
 

@@ -7,7 +7,7 @@
 
 #include "app/editor/camera_controls.h"
 #include "app/editor/editor_actions.h"
-#include "render/camera.h"
+#include "render/core/camera.h"
 
 namespace eyetooth::editor {
 

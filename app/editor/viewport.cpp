@@ -10,8 +10,8 @@
 
 #include "app/editor/camera_controls.h"
 #include "app/editor/editor_actions.h"
-#include "render/image.h"
-#include "render/shader_program.h"
+#include "render/core/image.h"
+#include "render/gl/shader_program.h"
 
 namespace eyetooth::editor {
 

@@ -6,7 +6,7 @@
 
 #include "app/editor/compare_pass.h"
 #include "app/editor/editor_state.h"
-#include "render/renderer.h"
+#include "render/gl/renderer.h"
 
 namespace eyetooth::editor {
 

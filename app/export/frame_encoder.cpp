@@ -1,6 +1,6 @@
 #include "app/export/frame_encoder.h"
 
-#include "render/readback_convert.h"
+#include "render/gl/readback_convert.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -9,8 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "render/exr_writer.h"
-#include "render/shading.h"
+#include "render/core/exr_writer.h"
+#include "render/core/shading.h"
 
 OIIO_NAMESPACE_USING
 
@@ -65,7 +65,7 @@ double srgbDecode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.
 
 ReadbackPlan planReadback(const FrameTargets& t, bool linear, bool display, const std::vector<Aov>& aovs) {
   ReadbackPlan plan;
-  // The same sources as Renderer's synchronous reads (render/readback_convert.h); one
+  // The same sources as Renderer's synchronous reads (render/gl/readback_convert.h); one
   // buffer per texture and format, shared by the AOVs that read it (normal + material).
   auto add = [&](const ReadbackSource& src) {
     for (size_t i = 0; i < plan.sources.size(); ++i)

@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "app/export/frame_pattern.h"
-#include "render/image.h"
-#include "render/async_readback.h"
-#include "render/params.h"
-#include "render/renderer.h"
+#include "render/core/image.h"
+#include "render/gl/async_readback.h"
+#include "render/core/params.h"
+#include "render/gl/renderer.h"
 
 namespace eyetooth {
 

@@ -8,9 +8,9 @@
 #include <set>
 #include <stdexcept>
 
-#include "render/atomic_file.h"
-#include "render/exr_writer.h"
-#include "render/preset.h"
+#include "render/core/atomic_file.h"
+#include "render/core/exr_writer.h"
+#include "render/core/preset.h"
 
 #ifndef EYETOOTH_VERSION
 #define EYETOOTH_VERSION "0.0.0"

@@ -25,7 +25,7 @@
 
 #include "app/export/frame_encoder.h"
 #include "app/export/turntable_settings.h"
-#include "render/async_readback.h"
+#include "render/gl/async_readback.h"
 
 namespace eyetooth {
 

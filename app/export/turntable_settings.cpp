@@ -6,9 +6,9 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/exr_writer.h"
-#include "render/preset.h"
-#include "render/renderer.h"
+#include "render/core/exr_writer.h"
+#include "render/core/preset.h"
+#include "render/gl/renderer.h"
 
 namespace fs = std::filesystem;
 

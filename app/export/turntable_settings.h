@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/export/frame_pattern.h"
-#include "render/params.h"
+#include "render/core/params.h"
 
 namespace eyetooth {
 

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "render/eye_model.h"
-#include "render/eye_textures.h"
-#include "render/params.h"
-#include "render/pupil.h"
+#include "render/core/eye_model.h"
+#include "render/core/eye_textures.h"
+#include "render/core/params.h"
+#include "render/core/pupil.h"
 
 using namespace eyetooth;
 

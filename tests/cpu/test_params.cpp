@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "render/params.h"
+#include "render/core/params.h"
 
 using namespace eyetooth;
 

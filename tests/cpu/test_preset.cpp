@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/atomic_file.h"
-#include "render/preset.h"
+#include "render/core/atomic_file.h"
+#include "render/core/preset.h"
 
 using namespace eyetooth;
 namespace fs = std::filesystem;

@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "render/shader_source.h"
+#include "render/gl/shader_source.h"
 
 using namespace eyetooth;
 

@@ -1,7 +1,7 @@
 // The spec's formulas against hand-computed values (Chiang & Fyffe 2010, 1.2.1 and 1.3.1).
 #include <gtest/gtest.h>
 
-#include "render/shading.h"
+#include "render/core/shading.h"
 
 using namespace eyetooth::shading;
 

@@ -1,9 +1,9 @@
 // The dentition: cylinder fit, the spec's diffuse-normal blends, generated geometry.
 #include <gtest/gtest.h>
 
-#include "render/noise.h"
-#include "render/shading.h"
-#include "render/teeth_model.h"
+#include "render/core/noise.h"
+#include "render/core/shading.h"
+#include "render/core/teeth_model.h"
 
 using namespace eyetooth;
 

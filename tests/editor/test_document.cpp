@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "app/editor/document.h"
-#include "render/preset.h"
+#include "render/core/preset.h"
 
 using namespace eyetooth;
 using namespace eyetooth::editor;

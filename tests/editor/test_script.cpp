@@ -7,7 +7,7 @@
 #include "app/editor/camera_controls.h"
 #include "app/editor/editor_state.h"
 #include "app/editor/script.h"
-#include "render/camera.h"
+#include "render/core/camera.h"
 
 using namespace eyetooth;
 using namespace eyetooth::editor;

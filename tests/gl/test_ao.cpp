@@ -5,10 +5,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/frame_targets.h"
-#include "render/params.h"
-#include "render/pass_ao.h"
-#include "render/pass_composite.h"
+#include "render/gl/frame_targets.h"
+#include "render/core/params.h"
+#include "render/gl/pass_ao.h"
+#include "render/gl/pass_composite.h"
 #include "shaders/common_constants.h"
 #include "tests/gl_test.h"
 

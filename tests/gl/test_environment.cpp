@@ -1,6 +1,6 @@
 // Environment lighting (spec 1.1, 1.2.1, 1.3.1): the GPU's prefiltered cube maps against
 // the CPU reference, which integrates the original equirect maps numerically in double
-// precision (render/cpu_reference.h); white furnace; bad environment files; background.
+// precision (render/core/cpu_reference.h); white furnace; bad environment files; background.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,12 +11,12 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "render/camera.h"
-#include "render/cpu_reference.h"
-#include "render/environment.h"
-#include "render/params.h"
-#include "render/preset.h"
-#include "render/shading.h"
+#include "render/core/camera.h"
+#include "render/core/cpu_reference.h"
+#include "render/core/environment.h"
+#include "render/core/params.h"
+#include "render/core/preset.h"
+#include "render/core/shading.h"
 #include "tests/gl_test.h"
 #include "tests/test_looks.h"
 #include "tests/image_compare.h"

@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "app/export/turntable_exporter.h"
-#include "render/async_readback.h"
-#include "render/atomic_file.h"
-#include "render/preset.h"
+#include "render/gl/async_readback.h"
+#include "render/core/atomic_file.h"
+#include "render/core/preset.h"
 #include "tests/gl_test.h"
 
 namespace fs = std::filesystem;

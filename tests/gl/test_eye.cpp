@@ -1,10 +1,10 @@
 // The eye on the GPU: corneal refraction against the CPU ray trace, and golden images.
 #include <gtest/gtest.h>
 
-#include "render/camera.h"
-#include "render/eye_model.h"
-#include "render/params.h"
-#include "render/preset.h"
+#include "render/core/camera.h"
+#include "render/core/eye_model.h"
+#include "render/core/params.h"
+#include "render/core/preset.h"
 #include "tests/gl_test.h"
 #include "tests/golden.h"
 

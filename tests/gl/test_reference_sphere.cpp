@@ -1,12 +1,12 @@
-// GPU renderer against the CPU reference (render/cpu_reference.h) on the
+// GPU renderer against the CPU reference (render/core/cpu_reference.h) on the
 // reference sphere: point and directional lights, both diffuse models, several k and i.
 #include <gtest/gtest.h>
 
-#include "render/camera.h"
-#include "render/cpu_reference.h"
-#include "render/params.h"
-#include "render/preset.h"
-#include "render/shading.h"
+#include "render/core/camera.h"
+#include "render/core/cpu_reference.h"
+#include "render/core/params.h"
+#include "render/core/preset.h"
+#include "render/core/shading.h"
 #include "tests/gl_test.h"
 #include "tests/test_looks.h"
 #include "tests/image_compare.h"

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <thread>
 
-#include "render/params.h"
+#include "render/core/params.h"
 #include "tests/gl_test.h"
 #include "tests/test_looks.h"
 

@@ -1,8 +1,8 @@
 // The teeth on the GPU: a small golden image under a point light.
 #include <gtest/gtest.h>
 
-#include "render/params.h"
-#include "render/preset.h"
+#include "render/core/params.h"
+#include "render/core/preset.h"
 #include "tests/gl_test.h"
 #include "tests/golden.h"
 

@@ -1,0 +1,118 @@
+#include "render/core/environment.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "render/core/shading.h"
+
+namespace fs = std::filesystem;
+
+namespace eyetooth {
+
+using shading::kPi;
+
+glm::dvec3 equirectDirection(double u, double v) {
+  const double phi = (u - 0.5) * 2.0 * kPi, theta = v * kPi;
+  return {std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi)};
+}
+
+glm::dvec2 equirectUv(const glm::dvec3& d) {
+  const glm::dvec3 n = glm::normalize(d);
+  return {0.5 + std::atan2(n.x, -n.z) / (2.0 * kPi), std::acos(glm::clamp(n.y, -1.0, 1.0)) / kPi};
+}
+
+glm::dvec3 worldToEnvironment(const glm::dvec3& d, double rotationDeg) {
+  const double a = -rotationDeg * kPi / 180.0, c = std::cos(a), s = std::sin(a);
+  return {c * d.x + s * d.z, d.y, -s * d.x + c * d.z};
+}
+
+EnvironmentMap loadEnvironmentMap(const std::string& path) {
+  const ImageFileKind kind = imageFileKindFor(path);
+  if (kind != ImageFileKind::Exr && kind != ImageFileKind::Hdr)
+    throw std::runtime_error("'" + path + "': environment maps must be .exr or .hdr");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw std::runtime_error("'" + path + "': is a directory, not an environment map");
+  // Only the two HDR formats reach OIIO's readers (PITFALLS.md: untrusted input), and the
+  // size is checked from the header before any pixel is read.
+  {
+    auto in = OIIO::ImageInput::open(path);
+    if (in) {
+      const std::string fmt = in->format_name();
+      if (fmt != "openexr" && fmt != "hdr")
+        throw std::runtime_error("'" + path + "': is a '" + fmt + "' file, not an OpenEXR or Radiance HDR image");
+    }
+  }
+  EnvironmentMap env;
+  env.source = path;
+  env.equirect = readImage(path, kMaxEnvWidth, kMaxEnvHeight);
+  for (float& x : env.equirect.pixels) {
+    if (!std::isfinite(x)) {
+      ++env.nonFiniteTexels;
+      x = 0.0f;
+    } else if (x < 0.0f) {
+      ++env.negativeValues;
+      x = 0.0f;
+    }
+  }
+  for (size_t p = 0; p < env.equirect.pixels.size(); p += 4) env.equirect.pixels[p + 3] = 1.0f;
+  return env;
+}
+
+namespace {
+
+struct SoftBox {
+  glm::dvec3 axis;     // towards the light's centre
+  double halfW, halfH; // half extents in tangent units (tan of the half angle)
+  double soft;         // edge width, tangent units
+  glm::dvec3 radiance;
+};
+
+double boxMask(const SoftBox& b, const glm::dvec3& d) {
+  const glm::dvec3 a = glm::normalize(b.axis);
+  const double c = glm::dot(d, a);
+  if (c <= 0.0) return 0.0;
+  const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), a));
+  const glm::dvec3 up = glm::cross(a, right);
+  const double x = glm::dot(d, right) / c, y = glm::dot(d, up) / c;
+  // rounded rectangle distance (negative inside), smooth edge of width `soft`
+  const double r = 0.5 * std::min(b.halfW, b.halfH);
+  const double qx = std::abs(x) - b.halfW + r, qy = std::abs(y) - b.halfH + r;
+  const double dist = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0) - r;
+  const double t = glm::clamp(0.5 - dist / b.soft, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+}  // namespace
+
+EnvironmentMap makeStudioEnvironment(int width) {
+  const int w = std::max(8, width), h = std::max(4, width / 2);
+  // Radiances in the scene's linear units: the key alone gives E_d of about 0.2 facing it,
+  // so the studio and the default directional light (E = 1) are of similar weight.
+  const SoftBox boxes[] = {
+      {{1.0, 0.9, 1.1}, 0.45, 0.35, 0.12, {3.5, 3.3, 3.0}},    // key: above right, in front
+      {{-1.2, 0.15, 0.9}, 0.5, 0.6, 0.3, {0.6, 0.63, 0.7}},    // fill: left, cooler, very soft
+      {{-0.6, 0.5, -1.0}, 0.12, 0.7, 0.06, {4.0, 4.0, 4.0}},   // rim: a tall strip behind left
+  };
+  EnvironmentMap env;
+  env.source = "<studio>";
+  env.equirect = Image(w, h, 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const glm::dvec3 d = equirectDirection((x + 0.5) / w, (y + 0.5) / h);
+      // dark gradient: ceiling 0.05, horizon 0.03, floor 0.01
+      const double t = 0.5 + 0.5 * d.y;
+      glm::dvec3 c = glm::mix(glm::dvec3(0.010, 0.010, 0.011), glm::dvec3(0.030, 0.030, 0.033),
+                              glm::smoothstep(0.35, 0.5, t)) +
+                     glm::dvec3(0.02, 0.02, 0.022) * glm::smoothstep(0.5, 1.0, t);
+      for (const SoftBox& b : boxes) c += b.radiance * boxMask(b, d);
+      float* px = env.equirect.at(x, y);
+      px[0] = float(c.r); px[1] = float(c.g); px[2] = float(c.b); px[3] = 1.0f;
+    }
+  return env;
+}
+
+}  // namespace eyetooth

@@ -1,0 +1,56 @@
+// Multi-layer OpenEXR files (OpenEXR naming: channel C of layer L is "L.C"; the
+// beauty layer's channels are plain R, G, B, A) and validation of finished frames.
+// Writes are atomic like writeImage(): a temporary file in the same directory,
+// renamed over the final name only when complete.
+#pragma once
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/core/image.h"
+
+namespace eyetooth {
+
+// Channels taken from one Image into the file.
+struct ExrLayer {
+  std::string name;                   // "" for the beauty layer (plain R, G, B, A)
+  const Image* image = nullptr;       // same size for every layer of a file
+  std::vector<std::string> channels;  // e.g. {"R","G","B"} or {"Z"}; written as name + "." + channel
+  std::vector<int> source;            // the Image channel each file channel comes from
+  bool isFloat = false;               // 32-bit float (data) instead of half (colour)
+};
+
+struct ExrWriteOptions {
+  std::string compression = "zip";  // none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab ("dwaa:45")
+  // Extra string attributes for the header (e.g. "eyetooth:frame" -> "12"). No DateTime is
+  // written unless given here: identical frames stay byte-identical.
+  std::vector<std::pair<std::string, std::string>> attributes;
+};
+
+// The compression names OpenEXR accepts (without a ":level" suffix).
+bool isExrCompression(const std::string& name);
+
+// Writes all layers into one scanline EXR, atomically. Non-finite values are written as 0;
+// half channels are clamped to ±65504. Throws std::runtime_error naming the file.
+void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers, const ExrWriteOptions& options = {});
+
+// The file's channel names, as stored (OpenEXR sorts them), plus width and height.
+struct ImageFileInfo {
+  int width = 0, height = 0;
+  std::vector<std::string> channels;
+};
+
+// "" when `path` is a complete image of exactly w×h holding every channel in
+// `channels` (checked by name; extra channels are allowed), else why not. Catches a
+// truncated file, not just a broken header: EXR by decoding its first and last scanline
+// (blocks are written in increasing y), other formats by decoding every pixel.
+std::string validateImageFile(const std::string& path, int w, int h, const std::vector<std::string>& channels,
+                              ImageFileInfo* info = nullptr);
+
+// Removes stale temporary files in `dir` that writeImage/writeExrLayers left for one of
+// `finalNames` (".<name>.tmp<pid>") when their process died; a live process's are kept.
+// Returns how many were removed. One directory scan, whatever the number of names.
+int removeStaleTemporaries(const std::string& dir, const std::set<std::string>& finalNames);
+
+}  // namespace eyetooth

@@ -1,0 +1,42 @@
+// Presets: a look as JSON. Format (docs/PRESETS.md):
+//   { "format": "eyetooth-preset", "version": 1,
+//     "<group>": { "<field>": value, ... }, ... }
+// Absent keys take their defaults ({} is all defaults). Floats: numbers;
+// int: integers; bool: true/false; enum: option name; colour/vec3: [x, y, z];
+// curve: [[x, y], ...]; path: string.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "render/core/params.h"
+
+namespace eyetooth {
+
+constexpr const char* kPresetFormat = "eyetooth-preset";
+constexpr int kPresetVersion = 1;
+
+struct PresetProblem {
+  std::string path;     // JSON path, e.g. "camera.fov" or "<root>"
+  std::string message;  // why
+  std::string str(const std::string& file) const;  // "file: path: message"
+};
+
+// Parses `text` onto a copy of the defaults. On success (no problems) `out`
+// is replaced; on any problem `out` is left untouched and every problem is
+// returned.
+std::vector<PresetProblem> parsePreset(const std::string& text, Look& out);
+
+// Serializes every parameter, in table order, 2-space indented with a
+// trailing newline. parsePreset(serializePreset(l)) == l, and the text is
+// byte-identical on a second round trip.
+std::string serializePreset(const Look& look);
+
+// File helpers. loadPresetFile throws std::runtime_error with one line per
+// problem ("file: path: message"), leaving `out` untouched.
+void loadPresetFile(const std::string& path, Look& out);
+void savePresetFile(const std::string& path, const Look& look);  // atomic
+
+// Applies "group.field=value" overrides (CLI --set); returns error or "".
+std::string applyOverride(const std::string& assignment, Look& look);
+
+}  // namespace eyetooth

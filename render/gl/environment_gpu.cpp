@@ -1,0 +1,240 @@
+#include "render/gl/environment_gpu.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "render/core/environment.h"
+#include "render/gl/gl_objects.h"
+#include "render/core/params.h"
+#include "render/gl/shader_program.h"
+#include "shaders/common_constants.h"
+
+namespace eyetooth {
+
+namespace {
+
+struct GlTexture {
+  GLuint id = 0;
+  GlTexture() = default;
+  explicit GlTexture(GLenum target) { glCreateTextures(target, 1, &id); }
+  ~GlTexture() { if (id) glDeleteTextures(1, &id); }
+  GlTexture(GlTexture&& o) noexcept : id(o.id) { o.id = 0; }
+  GlTexture& operator=(GlTexture&& o) noexcept { std::swap(id, o.id); return *this; }
+};
+
+int mipCount(int size) {
+  int n = 1;
+  while (size > 1) { size /= 2; ++n; }
+  return n;
+}
+
+// Face size of the unfiltered cube: about one texel per map pixel at the equator
+// (width / 4), a power of two in 64..ET_ENV_SOURCE_MAX_SIZE.
+int sourceSizeFor(int mapWidth) {
+  int s = 64;
+  while (s < mapWidth / 4 && s < ET_ENV_SOURCE_MAX_SIZE) s *= 2;
+  return s;
+}
+
+// How each specular level j (k_j = ET_ENV_K_MAX / 2^(j/2), lobe exponent n = k_j / 4) is made.
+// k >= 64 (j <= 10): a grid quadrature around r from the source mips (~110 trilinear reads per
+// texel, see env_prefilter.frag). Wider lobes (sigma ~ 1/sqrt(n) rad >= 17 deg): brute force
+// over 32^2 source faces (2.8 deg texels: a sun moves by at most 1.4 deg).
+struct LevelPlan { bool bruteForce; int sourceFace; };
+LevelPlan planFor(int j) {
+  if (j <= 10) return {false, 0};
+  return {true, 32};
+}
+
+class Stopwatch {
+public:
+  Stopwatch() { glFinish(); t_ = std::chrono::steady_clock::now(); }
+  double lapMs() {
+    glFinish();
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - t_).count();
+    t_ = now;
+    return ms;
+  }
+private:
+  std::chrono::steady_clock::time_point t_;
+};
+
+}  // namespace
+
+struct EnvironmentGpu::Textures {
+  int sourceSize = 0;
+  GlTexture source{GL_TEXTURE_CUBE_MAP};        // RGBA32F, full mip chain
+  GlTexture diffuse{GL_TEXTURE_CUBE_MAP};       // RGBA32F, ET_ENV_DIFFUSE_SIZE
+  GlTexture specular{GL_TEXTURE_CUBE_MAP_ARRAY};// RGBA32F, ET_ENV_SPEC_LAYERS x ET_ENV_SPEC_MIPS
+};
+
+EnvironmentGpu::EnvironmentGpu() = default;
+EnvironmentGpu::~EnvironmentGpu() = default;
+
+bool EnvironmentGpu::valid() const { return tex_ != nullptr; }
+int EnvironmentGpu::sourceFaceSize() const { return tex_ ? tex_->sourceSize : 0; }
+
+void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
+  const Image& img = map.equirect;
+  if (img.width < 1 || img.height < 1 || img.channels != 4)
+    throw std::runtime_error("'" + map.source + "': environment image is empty");
+  // Build every program first: a shader error leaves the current environment untouched.
+  ShaderProgram& toCube = shaders.get({"post_fullscreen.vert", "env_equirect_to_cube.frag", {}});
+  ShaderProgram& brute = shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {"ET_PREFILTER_BRUTE_FORCE"}});
+  ShaderProgram& grid = shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {}});
+
+  EnvironmentTiming timing;
+  Stopwatch clock;
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+
+  // Rows go up in the order of the image (row 0 = +y at t = 0): common_cubemap.glsl's
+  // equirectUv reads t = v directly. Float32: suns in real maps exceed half's 65504.
+  Texture2D equirect(GL_RGBA32F, img.width, img.height);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage2D(equirect.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, img.pixels.data());
+  glTextureParameteri(equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+  timing.uploadMs = clock.lapMs();
+
+  auto t = std::make_unique<Textures>();
+  t->sourceSize = sourceSizeFor(img.width);
+  const int S = t->sourceSize;
+  glTextureStorage2D(t->source.id, mipCount(S), GL_RGBA32F, S, S);
+  glTextureParameteri(t->source.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTextureParameteri(t->source.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureStorage2D(t->diffuse.id, 1, GL_RGBA32F, ET_ENV_DIFFUSE_SIZE, ET_ENV_DIFFUSE_SIZE);
+  glTextureParameteri(t->diffuse.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t->diffuse.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  // The chain's mip 0 needs no more texels than the source has (maps up to 256 wide: 64^2).
+  const int specSize = std::min(ET_ENV_SPEC_SIZE, S);
+  static_assert(ET_ENV_SPEC_LAYERS == ET_ENV_SPEC_LEVELS - ET_ENV_SPEC_LEVELS_PER_MIP * (ET_ENV_SPEC_MIPS - 1));
+  const int specMips = ET_ENV_SPEC_MIPS;
+  glTextureStorage3D(t->specular.id, specMips, GL_RGBA32F, specSize, specSize, 6 * ET_ENV_SPEC_LAYERS);
+  glTextureParameteri(t->specular.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+  glTextureParameteri(t->specular.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t->specular.id, GL_TEXTURE_MAX_LEVEL, specMips - 1);
+
+  GLuint fbo = 0;
+  glCreateFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  auto renderFaces = [&](ShaderProgram& prog, GLuint tex, int level, int layerBase, int size) {
+    glUniform1f(prog.uniform("u_size"), float(size));
+    glViewport(0, 0, size, size);
+    for (int face = 0; face < 6; ++face) {
+      glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, tex, level, layerBase + face);
+      if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("environment prefilter: incomplete framebuffer");
+      glUniform1i(prog.uniform("u_face"), face);
+      drawFullscreenTriangle();
+    }
+  };
+
+  try {
+    glUseProgram(toCube.id());
+    glUniform1i(toCube.uniform("u_samples"), img.width > 4 * S ? 4 : 2);
+    glBindTextureUnit(ET_TEX_SOURCE, equirect.id());
+    renderFaces(toCube, t->source.id, 0, 0, S);
+    glGenerateTextureMipmap(t->source.id);
+    timing.cubeMs = clock.lapMs();
+
+    // Brute force reads exact texels of one mip: texelFetch from the cube's faces as a 2D array.
+    GLuint faces = 0;
+    glGenTextures(1, &faces);
+    glTextureView(faces, GL_TEXTURE_2D_ARRAY, t->source.id, GL_RGBA32F, 0, GLuint(mipCount(S)), 0, 6);
+    glBindTextureUnit(ET_TEX_SOURCE, faces);
+    glBindTextureUnit(ET_TEX_ENV_SOURCE, t->source.id);
+    auto bruteForce = [&](GLuint tex, int level, int layerBase, int size, float exponent, int sourceFace) {
+      glUseProgram(brute.id());
+      glUniform1f(brute.uniform("u_exponent"), exponent);
+      glUniform1f(brute.uniform("u_sourceSize"), float(sourceFace));
+      glUniform1f(brute.uniform("u_sourceLod"), std::log2(float(S) / float(sourceFace)));
+      renderFaces(brute, tex, level, layerBase, size);
+    };
+
+    // E_d: the cosine lobe (n = 1, normalised to 1/pi), from 32^2 source faces (2.8 deg
+    // texels: a sun moves by at most 1.4 deg, which matters only near its terminator).
+    bruteForce(t->diffuse.id, 0, 0, ET_ENV_DIFFUSE_SIZE, 1.0f, std::min(32, S));
+    timing.diffuseMs = clock.lapMs();
+
+    for (int j = 0; j < ET_ENV_SPEC_LEVELS; ++j) {
+      const int mip = std::min(j / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1);
+      const int layer = j - ET_ENV_SPEC_LEVELS_PER_MIP * mip, size = std::max(1, specSize >> mip);
+      const float exponent = float(ET_ENV_K_MAX / std::exp2(0.5 * j) / 4.0);
+      const LevelPlan plan = planFor(j);
+      if (plan.bruteForce) {
+        bruteForce(t->specular.id, mip, 6 * layer, size, exponent, std::min(plan.sourceFace, S));
+      } else {
+        glUseProgram(grid.id());
+        glUniform1f(grid.uniform("u_exponent"), exponent);
+        glUniform1f(grid.uniform("u_sourceSize"), float(S));
+        renderFaces(grid, t->specular.id, mip, 6 * layer, size);
+      }
+    }
+    glDeleteTextures(1, &faces);
+    timing.specularMs = clock.lapMs();
+  } catch (...) {
+    glDeleteFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    throw;
+  }
+  glDeleteFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::vector<float> diffuseTexels(size_t(6) * ET_ENV_DIFFUSE_SIZE * ET_ENV_DIFFUSE_SIZE * 4);
+  glGetTextureImage(t->diffuse.id, 0, GL_RGBA, GL_FLOAT, GLsizei(diffuseTexels.size() * sizeof(float)),
+                    diffuseTexels.data());
+  diffuseTexels_ = std::move(diffuseTexels);
+  tex_ = std::move(t);
+  sourceName_ = map.source;
+  timing_ = timing;
+}
+
+void EnvironmentGpu::update(ShaderLibrary& shaders, const Look& look) {
+  if (!look.b(P::env_enabled)) return;
+  const std::string& path = look.path(P::env_path);
+  if (valid() && hasRequest_ && path == requested_) return;
+  requested_ = path;
+  hasRequest_ = true;
+  error_.clear();
+  warning_.clear();
+  try {
+    const EnvironmentMap map = path.empty() ? makeStudioEnvironment() : loadEnvironmentMap(path);
+    if (map.nonFiniteTexels)
+      warning_ = "'" + path + "': " + std::to_string(map.nonFiniteTexels) + " NaN/Inf values replaced by 0";
+    upload(shaders, map);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    if (!valid()) upload(shaders, makeStudioEnvironment());
+  }
+}
+
+glm::vec3 EnvironmentGpu::diffuseAt(const glm::vec3& dirIn, const Look& look) const {
+  if (!tex_ || !look.b(P::env_enabled) || diffuseTexels_.empty()) return glm::vec3(0.0f);
+  const glm::dvec3 d = worldToEnvironment(glm::normalize(glm::dvec3(dirIn)), look.f(P::env_rotation));
+  // Face and face coordinates of d: OpenGL 4.5 spec, table 8.19.
+  const glm::dvec3 a = glm::abs(d);
+  int face;
+  double sc, tc, ma;
+  if (a.x >= a.y && a.x >= a.z) { face = d.x > 0 ? 0 : 1; ma = a.x; sc = d.x > 0 ? -d.z : d.z; tc = -d.y; }
+  else if (a.y >= a.z) { face = d.y > 0 ? 2 : 3; ma = a.y; sc = d.x; tc = d.y > 0 ? d.z : -d.z; }
+  else { face = d.z > 0 ? 4 : 5; ma = a.z; sc = d.z > 0 ? d.x : -d.x; tc = -d.y; }
+  const int n = ET_ENV_DIFFUSE_SIZE;
+  const int x = std::clamp(int((sc / ma + 1.0) * 0.5 * n), 0, n - 1);
+  const int y = std::clamp(int((tc / ma + 1.0) * 0.5 * n), 0, n - 1);
+  const float* px = &diffuseTexels_[((size_t(face) * n + y) * n + x) * 4];
+  return glm::vec3(px[0], px[1], px[2]) * std::exp2(look.f(P::env_intensity));
+}
+
+void EnvironmentGpu::bind(ShaderProgram&) const {
+  if (!tex_) return;
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+  glBindTextureUnit(ET_TEX_ENV_DIFFUSE, tex_->diffuse.id);
+  glBindTextureUnit(ET_TEX_ENV_SPECULAR, tex_->specular.id);
+  glBindTextureUnit(ET_TEX_ENV_SOURCE, tex_->source.id);
+}
+
+}  // namespace eyetooth

@@ -1,0 +1,74 @@
+// The environment on the GPU: the unfiltered cube converted from the equirect map, the
+// diffuse convolution E_d and the chain of specular convolutions E_k, all prefiltered
+// once per map by fragment shaders (shaders/env_*.frag). Any material program reads them
+// through shaders/common_env.glsl after bind(). Lobes, sizes, limits: docs/ENVIRONMENT.md.
+#pragma once
+#include <glm/vec3.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/gl/gl.h"
+
+namespace eyetooth {
+
+struct EnvironmentMap;
+class Look;
+class ShaderLibrary;
+class ShaderProgram;
+
+struct EnvironmentTiming {
+  double uploadMs = 0;    // equirect texture upload
+  double cubeMs = 0;      // equirect -> cube, mips
+  double diffuseMs = 0;   // E_d
+  double specularMs = 0;  // the E_k chain
+  double totalMs() const { return uploadMs + cubeMs + diffuseMs + specularMs; }
+};
+
+class EnvironmentGpu {
+public:
+  // Follows the look: when env.enabled is on and env.path differs from the last request,
+  // loads it ("" = the built-in studio) and prefilters it. A failed load sets error() and
+  // keeps the previous environment in use (the studio when there was none); the same path
+  // is not retried until it changes or requestReload() is called.
+  void update(ShaderLibrary& shaders, const Look& look);
+  void requestReload() { requested_.clear(); hasRequest_ = false; }
+  // The last load's failure (one line naming the file), or "".
+  const std::string& error() const { return error_; }
+  // The last load's warning (NaN/Inf texels replaced), or "".
+  const std::string& warning() const { return warning_; }
+
+  EnvironmentGpu();
+  ~EnvironmentGpu();
+  EnvironmentGpu(const EnvironmentGpu&) = delete;
+  EnvironmentGpu& operator=(const EnvironmentGpu&) = delete;
+
+  // Converts and prefilters `map`. The previous textures are replaced only when every
+  // step succeeded (a shader error throws std::runtime_error and keeps them).
+  void upload(ShaderLibrary& shaders, const EnvironmentMap& map);
+  bool valid() const;
+  // Binds the textures to the ET_TEX_ENV_* units (the samplers in common_env.glsl have
+  // layout bindings, so this works for any program that includes it).
+  void bind(ShaderProgram& program) const;
+
+  // E_d in world direction `dir` for `look` (env.rotation, 2^env.intensity; 0 when
+  // env.enabled is off), from a CPU copy of the prefiltered E_d cube (nearest texel): for
+  // CPU-side consumers such as the pupil's adapting light.
+  glm::vec3 diffuseAt(const glm::vec3& dir, const Look& look) const;
+
+  const std::string& sourceName() const { return sourceName_; }
+  int sourceFaceSize() const;
+  // Time of the last upload(), measured with glFinish() around each step.
+  const EnvironmentTiming& timing() const { return timing_; }
+
+private:
+  struct Textures;
+  std::unique_ptr<Textures> tex_;
+  std::string sourceName_;
+  EnvironmentTiming timing_;
+  std::vector<float> diffuseTexels_;  // RGBA, 6 faces of ET_ENV_DIFFUSE_SIZE^2
+  std::string requested_, error_, warning_;
+  bool hasRequest_ = false;
+};
+
+}  // namespace eyetooth

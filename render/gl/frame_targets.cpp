@@ -1,0 +1,31 @@
+#include "render/gl/frame_targets.h"
+
+namespace eyetooth {
+
+void FrameTargets::ensure(int w, int h) {
+  if (w == width && h == height) return;
+  width = w;
+  height = h;
+  linear = Texture2D(GL_RGBA16F, w, h);
+  diffuse = Texture2D(GL_RGBA16F, w, h);
+  specular = Texture2D(GL_RGBA16F, w, h);
+  normalMaterial = Texture2D(GL_RGBA16F, w, h);
+  depth = Texture2D(GL_DEPTH_COMPONENT32F, w, h);
+  aoRaw = Texture2D(GL_R16F, w, h);
+  ao = Texture2D(GL_R16F, w, h);
+  composited = Texture2D(GL_RGBA16F, w, h);
+  display = Texture2D(GL_RGBA8, w, h);
+  for (const Texture2D* t : {&normalMaterial, &aoRaw, &ao}) {
+    // exact texel fetches: no filtering across material edges
+    glTextureParameteri(t->id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(t->id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  surfaceFbo.attach({&linear, &diffuse, &specular, &normalMaterial}, &depth);
+  backgroundFbo.attach({&linear}, &depth);
+  aoRawFbo.attach({&aoRaw}, nullptr);
+  aoFbo.attach({&ao}, nullptr);
+  compositeFbo.attach({&composited}, nullptr);
+  displayFbo.attach({&display}, nullptr);
+}
+
+}  // namespace eyetooth

@@ -1,0 +1,63 @@
+#include "render/gl/mesh.h"
+
+#include <cmath>
+
+#include "shaders/common_constants.h"
+
+namespace eyetooth {
+
+GpuMesh::GpuMesh(const MeshData& data) {
+  const size_t n = data.positions.size();
+  std::vector<float> interleaved;
+  interleaved.reserve(n * 12);
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec3 p = data.positions[i];
+    const glm::vec3 nn = i < data.normals.size() ? data.normals[i] : glm::vec3(0, 0, 1);
+    const glm::vec2 uv = i < data.uvs.size() ? data.uvs[i] : glm::vec2(0);
+    const glm::vec4 t = i < data.tangents.size() ? data.tangents[i] : glm::vec4(1, 0, 0, 1);
+    interleaved.insert(interleaved.end(), {p.x, p.y, p.z, nn.x, nn.y, nn.z, uv.x, uv.y, t.x, t.y, t.z, t.w});
+  }
+  glCreateVertexArrays(1, &vao_);
+  glCreateBuffers(1, &vbo_);
+  glCreateBuffers(1, &ibo_);
+  glNamedBufferStorage(vbo_, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), 0);
+  glNamedBufferStorage(ibo_, GLsizeiptr(data.indices.size() * sizeof(uint32_t)), data.indices.data(), 0);
+  glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, 12 * sizeof(float));
+  glVertexArrayElementBuffer(vao_, ibo_);
+  const struct { GLuint loc; GLint size; GLuint offset; } attrs[] = {
+      {ET_ATTR_POSITION, 3, 0}, {ET_ATTR_NORMAL, 3, 3}, {ET_ATTR_UV, 2, 6}, {ET_ATTR_TANGENT, 4, 8}};
+  for (auto& a : attrs) {
+    glEnableVertexArrayAttrib(vao_, a.loc);
+    glVertexArrayAttribFormat(vao_, a.loc, a.size, GL_FLOAT, GL_FALSE, a.offset * sizeof(float));
+    glVertexArrayAttribBinding(vao_, a.loc, 0);
+  }
+  indexCount_ = GLsizei(data.indices.size());
+}
+
+GpuMesh::~GpuMesh() { release(); }
+
+GpuMesh::GpuMesh(GpuMesh&& o) noexcept { *this = std::move(o); }
+
+GpuMesh& GpuMesh::operator=(GpuMesh&& o) noexcept {
+  if (this != &o) {
+    release();
+    vao_ = o.vao_; vbo_ = o.vbo_; ibo_ = o.ibo_; indexCount_ = o.indexCount_;
+    o.vao_ = o.vbo_ = o.ibo_ = 0;
+    o.indexCount_ = 0;
+  }
+  return *this;
+}
+
+void GpuMesh::release() {
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  if (ibo_) glDeleteBuffers(1, &ibo_);
+  vao_ = vbo_ = ibo_ = 0;
+}
+
+void GpuMesh::draw() const {
+  glBindVertexArray(vao_);
+  glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace eyetooth

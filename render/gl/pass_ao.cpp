@@ -1,0 +1,45 @@
+#include "render/gl/pass_ao.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/gl/frame_targets.h"
+#include "render/core/params.h"
+#include "render/gl/shader_program.h"
+#include "shaders/common_constants.h"
+
+namespace eyetooth {
+
+void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projection, const glm::mat4& view,
+               FrameTargets& t) {
+  if (!look.b(P::ao_enabled)) {
+    const float one[4] = {1, 1, 1, 1};
+    glClearNamedFramebufferfv(t.aoFbo.id(), GL_COLOR, 0, one);
+    return;
+  }
+  const glm::mat4 invProj = glm::inverse(projection);
+  {
+    t.aoRawFbo.bind(t.width, t.height);
+    ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "post_ao.frag", {}});
+    glUseProgram(prog.id());
+    prog.uploadLook(look);
+    glUniformMatrix4fv(prog.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
+    glUniformMatrix4fv(prog.uniform("u_invProjection"), 1, GL_FALSE, glm::value_ptr(invProj));
+    glUniformMatrix4fv(prog.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
+    glBindTextureUnit(ET_TEX_DEPTH, t.depth.id());
+    glBindTextureUnit(ET_TEX_NORMAL_MATERIAL, t.normalMaterial.id());
+    drawFullscreenTriangle();
+  }
+  {
+    t.aoFbo.bind(t.width, t.height);
+    ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "post_ao_blur.frag", {}});
+    glUseProgram(prog.id());
+    prog.uploadLook(look);
+    glUniformMatrix4fv(prog.uniform("u_invProjection"), 1, GL_FALSE, glm::value_ptr(invProj));
+    glBindTextureUnit(ET_TEX_SOURCE, t.aoRaw.id());
+    glBindTextureUnit(ET_TEX_DEPTH, t.depth.id());
+    glBindTextureUnit(ET_TEX_NORMAL_MATERIAL, t.normalMaterial.id());
+    drawFullscreenTriangle();
+  }
+}
+
+}  // namespace eyetooth

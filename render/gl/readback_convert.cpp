@@ -1,0 +1,173 @@
+#include "render/gl/readback_convert.h"
+
+#include <Imath/half.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "render/core/camera.h"
+#include "render/gl/frame_targets.h"
+#include "render/core/params.h"
+
+namespace eyetooth {
+
+namespace {
+
+// GL rows start at the bottom; Image rows start at the top.
+void flipRows(Image& img) {
+  const size_t row = size_t(img.width) * img.channels;
+  for (int y = 0; y < img.height / 2; ++y)
+    std::swap_ranges(img.pixels.begin() + y * row, img.pixels.begin() + (y + 1) * row,
+                     img.pixels.begin() + (img.height - 1 - y) * row);
+}
+
+const std::vector<unsigned char>& checked(const std::vector<unsigned char>& raw, size_t bytes, const char* what) {
+  if (raw.size() != bytes) throw std::runtime_error(std::string(what) + " readback has the wrong size");
+  return raw;
+}
+
+// Renderer's readTexture(tex, GL_FLOAT): RGBA float, rows flipped. The copy may have been
+// taken as half floats (RGBA16F, R16F targets: half the bytes, and a plain copy in the
+// driver); half -> float is exact, so the result is the same as a GL_FLOAT read. A red-only
+// source reads as (r, 0, 0, 1), as GL defines for RGBA reads of a RED texture.
+Image floatRgbaFromRaw(const std::vector<unsigned char>& raw, const ReadbackSource& src, const char* what) {
+  const int w = src.width, h = src.height;
+  Image img(w, h, 4);
+  checked(raw, src.bytes(), what);
+  const size_t n = size_t(w) * h;
+  if (src.type == GL_FLOAT && src.format == GL_RGBA) {
+    std::memcpy(img.pixels.data(), raw.data(), raw.size());
+  } else if (src.type == GL_HALF_FLOAT && (src.format == GL_RGBA || src.format == GL_RED)) {
+    const int c = src.format == GL_RGBA ? 4 : 1;
+    const auto* bits = reinterpret_cast<const uint16_t*>(raw.data());
+    for (size_t p = 0; p < n; ++p)
+      for (int k = 0; k < 4; ++k) {
+        Imath::half v;
+        if (k < c) v.setBits(bits[p * c + k]);
+        img.pixels[p * 4 + k] = k < c ? float(v) : (k == 3 ? 1.0f : 0.0f);
+      }
+  } else {
+    throw std::logic_error(std::string(what) + ": unsupported readback format");
+  }
+  flipRows(img);
+  return img;
+}
+
+// Renderer::readLinear, readAov(Diffuse/Specular): NaN/Inf -> 0, RGB × 2^exposure.
+void sanitizeAndExpose(Image& img, const Look& look) {
+  const float scale = std::exp2(look.f(P::post_exposure));
+  for (size_t i = 0; i < img.pixels.size(); ++i) {
+    float& x = img.pixels[i];
+    if (!std::isfinite(x)) x = 0.0f;
+    if (i % 4 != 3) x *= scale;
+  }
+}
+
+// Renderer::readDisplay: RGBA8 / 255, rows flipped.
+Image displayFromRawImpl(const std::vector<unsigned char>& raw, int w, int h) {
+  Image img(w, h, 4);
+  checked(raw, img.pixels.size(), "display");
+  for (size_t i = 0; i < raw.size(); ++i) img.pixels[i] = raw[i] / 255.0f;
+  flipRows(img);
+  return img;
+}
+
+// Renderer::readAov(Normal / MaterialId) from the normalMaterial target.
+Image normalMaterialFromRaw(const std::vector<unsigned char>& raw, const ReadbackSource& src, bool material) {
+  Image img = floatRgbaFromRaw(raw, src, "normal/material");
+  for (size_t p = 0; p < img.pixels.size(); p += 4) {
+    const bool covered = img.pixels[p + 3] > 0.5f;
+    if (material) {
+      img.pixels[p] = img.pixels[p + 3];
+      img.pixels[p + 1] = img.pixels[p + 2] = 0.0f;
+    }
+    img.pixels[p + 3] = covered ? 1.0f : 0.0f;
+  }
+  return img;
+}
+
+// Renderer::readAov(Depth): window depth -> eye-space distance, background 0 with alpha 0.
+Image depthFromRaw(const std::vector<unsigned char>& raw, int w, int h, const Look& look) {
+  std::vector<float> z(size_t(w) * h);
+  checked(raw, z.size() * sizeof(float), "depth");
+  std::memcpy(z.data(), raw.data(), raw.size());
+  Image img(w, h, 4);
+  const Camera cam = Camera::fromLook(look);
+  const double n = cam.nearPlane, f = cam.farPlane;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float d = z[size_t(h - 1 - y) * w + x];
+      float* px = img.at(x, y);
+      if (d >= 1.0f) continue;
+      const double ndc = 2.0 * d - 1.0;
+      px[0] = float(2.0 * n * f / (f + n - ndc * (f - n)));
+      px[3] = 1.0f;
+    }
+  return img;
+}
+
+
+}  // namespace
+
+ReadbackSource floatReadbackSource(const Texture2D& tex) {
+  ReadbackSource s;
+  s.texture = tex.id();
+  s.width = tex.width();
+  s.height = tex.height();
+  if (tex.format() == GL_RGBA16F) { s.format = GL_RGBA; s.type = GL_HALF_FLOAT; s.bytesPerPixel = 8; }
+  else if (tex.format() == GL_R16F) { s.format = GL_RED; s.type = GL_HALF_FLOAT; s.bytesPerPixel = 2; }
+  else { s.format = GL_RGBA; s.type = GL_FLOAT; s.bytesPerPixel = 16; }
+  return s;
+}
+
+ReadbackSource displayReadbackSource(const FrameTargets& t) {
+  return {t.display.id(), GL_RGBA, GL_UNSIGNED_BYTE, t.width, t.height, 4};
+}
+
+ReadbackSource aovReadbackSource(Aov aov, const FrameTargets& t) {
+  switch (aov) {
+    case Aov::Diffuse: return floatReadbackSource(t.diffuse);
+    case Aov::Specular: return floatReadbackSource(t.specular);
+    case Aov::Normal:
+    case Aov::MaterialId: return floatReadbackSource(t.normalMaterial);
+    case Aov::Ao: return floatReadbackSource(t.ao);
+    case Aov::Depth: return {t.depth.id(), GL_DEPTH_COMPONENT, GL_FLOAT, t.width, t.height, 4};
+  }
+  throw std::logic_error("aovReadbackSource: unknown AOV");
+}
+
+std::vector<unsigned char> readTextureBytes(const ReadbackSource& src) {
+  std::vector<unsigned char> raw(src.bytes());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTextureImage(src.texture, 0, src.format, src.type, GLsizei(raw.size()), raw.data());
+  return raw;
+}
+
+Image linearFromRaw(const std::vector<unsigned char>& raw, const ReadbackSource& src, const Look& look) {
+  Image img = floatRgbaFromRaw(raw, src, "linear");
+  sanitizeAndExpose(img, look);
+  return img;
+}
+
+Image displayFromRaw(const std::vector<unsigned char>& raw, int w, int h) { return displayFromRawImpl(raw, w, h); }
+
+Image aovFromRaw(Aov aov, const std::vector<unsigned char>& raw, const ReadbackSource& src, const Look& look) {
+  switch (aov) {
+    case Aov::Diffuse:
+    case Aov::Specular: {
+      Image img = floatRgbaFromRaw(raw, src, aovName(aov));
+      sanitizeAndExpose(img, look);
+      return img;
+    }
+    case Aov::Normal:
+    case Aov::MaterialId: return normalMaterialFromRaw(raw, src, aov == Aov::MaterialId);
+    case Aov::Ao: return floatRgbaFromRaw(raw, src, "ao");  // R16F: (ao, 0, 0, 1)
+    case Aov::Depth: return depthFromRaw(raw, src.width, src.height, look);
+  }
+  throw std::logic_error("aovFromRaw: unknown AOV");
+}
+
+}  // namespace eyetooth

@@ -1,0 +1,102 @@
+#include "render/gl/renderer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "render/core/camera.h"
+#include "render/core/params.h"
+#include "render/gl/pass_background.h"
+#include "render/gl/pass_ao.h"
+#include "render/gl/pass_composite.h"
+#include "render/gl/pass_surface.h"
+#include "render/gl/pass_tonemap.h"
+#include "render/gl/readback_convert.h"
+#include "render/gl/shader_program.h"
+
+namespace eyetooth {
+
+Renderer::Renderer(ShaderLibrary& shaders) : shaders_(shaders) {}
+Renderer::~Renderer() = default;
+
+void Renderer::render(const Look& look, int width, int height) {
+  if (width < 1 || height < 1 || width > kMaxImageDim || height > kMaxImageDim)
+    throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is outside 1.." + std::to_string(kMaxImageDim));
+  targets_.ensure(width, height);
+  const Camera camera = Camera::fromLook(look);
+  Scene scene = assets_.build(look);
+  scene.pupilDiameterMm = float(pupil_.diameter());
+  env_.update(shaders_, look);
+  scene.environment = &env_;
+  runSurfacePass(shaders_, scene, camera, look, targets_);
+  runBackgroundPass(shaders_, camera, look, &env_, targets_);
+  runAoPass(shaders_, look, camera.projection(float(width) / float(height)), camera.view(), targets_);
+  runCompositePass(shaders_, look, targets_);
+  runTonemapPass(shaders_, look, targets_);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+double Renderer::adaptingRadiance(const Look& look) {
+  const Scene scene = assets_.build(look);
+  if (scene.pupilProbes.empty()) return 0.0;
+  double sum = 0.0;
+  for (const glm::vec3& probe : scene.pupilProbes) {
+    for (const LightParams& L : kLightParams) {
+      if (!look.b(L.enabled)) continue;
+      const glm::vec3 rgb = look.v3(L.color) * look.f(L.intensity);
+      const double luminance = 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b;  // Rec.709 Y
+      glm::vec3 l = look.v3(L.position);
+      double e = luminance;
+      if (look.i(L.type) == 1) {
+        const glm::vec3 d = l - probe;
+        e /= std::max(double(glm::dot(d, d)), 1e-12);
+        l = d;
+      }
+      sum += e * std::max(0.0f, glm::dot(glm::normalize(l), scene.faceFront));
+    }
+  }
+  sum /= double(scene.pupilProbes.size()) * 3.14159265358979323846;
+  // The environment: E_d is irradiance / π already, i.e. the radiance of an equivalent uniform field.
+  env_.update(shaders_, look);  // loads/prefilters once; cheap when nothing changed
+  const glm::vec3 ed = env_.diffuseAt(scene.faceFront, look);
+  return sum + 0.2126 * ed.r + 0.7152 * ed.g + 0.0722 * ed.b;
+}
+
+void Renderer::updatePupil(const Look& look, double dt) {
+  const double target = pupilTargetMm(look, adaptingRadiance(look));
+  if (dt < 0.0 || look.i(P::pupil_mode) == 1) pupil_.settle(target);
+  else pupil_.advance(target, dt, look.f(P::pupil_constriction_time), look.f(P::pupil_dilation_time));
+}
+
+Image Renderer::readLinear(const Look& look) const {
+  const ReadbackSource src = floatReadbackSource(targets_.composited);
+  return linearFromRaw(readTextureBytes(src), src, look);
+}
+
+const char* aovName(Aov a) {
+  switch (a) {
+    case Aov::Diffuse: return "diffuse";
+    case Aov::Specular: return "specular";
+    case Aov::Ao: return "ao";
+    case Aov::Normal: return "normal";
+    case Aov::Depth: return "depth";
+    case Aov::MaterialId: return "material";
+  }
+  return "?";
+}
+
+std::vector<Aov> Renderer::availableAovs() const {
+  return {Aov::Diffuse, Aov::Specular, Aov::Ao, Aov::Normal, Aov::Depth, Aov::MaterialId};
+}
+
+Image Renderer::readAov(Aov aov, const Look& look) const {
+  const ReadbackSource src = aovReadbackSource(aov, targets_);
+  return aovFromRaw(aov, readTextureBytes(src), src, look);
+}
+
+Image Renderer::readDisplay() const {
+  const ReadbackSource src = displayReadbackSource(targets_);
+  return displayFromRaw(readTextureBytes(src), src.width, src.height);
+}
+
+}  // namespace eyetooth

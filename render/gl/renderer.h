@@ -1,0 +1,74 @@
+// The frame: scene -> surface pass -> tone-map pass, into the renderer's own
+// framebuffers. The same code runs in the editor, the CLI and the tests; it
+// needs a current GL 4.5 context and never knows whether it is headless.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/gl/environment_gpu.h"
+#include "render/gl/frame_targets.h"
+#include "render/core/pupil.h"
+#include "render/core/image.h"
+#include "render/gl/scene.h"
+
+namespace eyetooth {
+
+class Look;
+class ShaderLibrary;
+
+// Largest accepted output width or height, in pixels.
+constexpr int kMaxImageDim = 16384;
+
+// Arbitrary output variables a frame can provide besides the beauty image.
+enum class Aov {
+  Diffuse,     // RGB: D terms (all lights + environment), linear × exposure
+  Specular,    // RGB: S terms
+  Ao,          // R: ambient occlusion factor in [0,1] (1 = unoccluded)
+  Normal,      // RGB: world-space shading normal in [-1,1]
+  Depth,       // R: distance from the camera plane, scene units (background: +inf -> 0 with alpha 0)
+  MaterialId,  // R: ET_MATERIAL_* as a float
+};
+const char* aovName(Aov a);  // EXR layer name: "diffuse", "specular", "ao", "normal", "depth", "material"
+
+class Renderer {
+public:
+  explicit Renderer(ShaderLibrary& shaders);
+  ~Renderer();
+
+  // Renders one frame of `look` at w×h (1..kMaxImageDim) with the current pupil state.
+  void render(const Look& look, int width, int height);
+
+  // Moves the pupil towards the diameter the look's light calls for over dt
+  // seconds (editor: the frame time); dt < 0 settles it at once (CLI, turntables).
+  void updatePupil(const Look& look, double dt);
+  double pupilDiameterMm() const { return pupil_.diameter(); }
+  // Radiance (scene units, Rec.709 luminance) adapting the pupil: illuminance at the
+  // corneal apices from the look's lights over π (a uniform field of luminance L gives
+  // E = πL), plus the environment's E_d towards the face front.
+  double adaptingRadiance(const Look& look);
+
+  // Linear radiance × 2^post.exposure, RGBA (alpha: coverage), NaN/Inf-free.
+  Image readLinear(const Look& look) const;
+  // Tone-mapped, sRGB-encoded values in [0,1], RGBA.
+  Image readDisplay() const;
+  // The AOVs the current frame provides, and one of them as a 4-channel image
+  // (unused channels 0, alpha = coverage). Throws for an AOV not available.
+  std::vector<Aov> availableAovs() const;
+  Image readAov(Aov aov, const Look& look) const;
+  // The display texture of the last frame (the editor's viewport shows it).
+  const Texture2D& displayTexture() const { return targets_.display; }
+  const FrameTargets& targets() const { return targets_; }
+  // The environment light (status: error(), warning(), timing()); reloaded when env.path changes.
+  EnvironmentGpu& environment() { return env_; }
+  const EnvironmentGpu& environment() const { return env_; }
+
+private:
+  ShaderLibrary& shaders_;
+  SceneAssets assets_;
+  FrameTargets targets_;
+  EnvironmentGpu env_;
+  PupilState pupil_;
+};
+
+}  // namespace eyetooth

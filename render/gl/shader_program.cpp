@@ -1,0 +1,174 @@
+#include "render/gl/shader_program.h"
+
+#include <stdexcept>
+
+#include "render/core/params.h"
+#include "shaders/common_constants.h"
+
+namespace eyetooth {
+
+std::string ProgramDesc::key() const {
+  std::string k = vert + "|" + frag;
+  for (auto& d : defines) k += "|" + d;
+  return k;
+}
+
+GLint ShaderProgram::uniform(const char* name) {
+  auto it = uniforms_.find(name);
+  if (it != uniforms_.end()) return it->second;
+  GLint loc = glGetUniformLocation(id_, name);
+  uniforms_.emplace(name, loc);
+  return loc;
+}
+
+void ShaderProgram::uploadLook(const Look& look) {
+  const auto& table = paramTable();
+  if (lookLocations_.empty()) {
+    lookLocations_.resize(table.size(), -1);
+    for (size_t i = 0; i < table.size(); ++i) {
+      std::string name = table[i].name;
+      if (table[i].type == ParamType::Curve) name += "[0]";
+      if (table[i].type != ParamType::Path) lookLocations_[i] = glGetUniformLocation(id_, name.c_str());
+    }
+  }
+  for (size_t i = 0; i < table.size(); ++i) {
+    const GLint loc = lookLocations_[i];
+    if (loc < 0) continue;
+    const ParamValue& v = look[P(i)];
+    switch (table[i].type) {
+      case ParamType::Float: glProgramUniform1f(id_, loc, v.v.x); break;
+      case ParamType::Int:
+      case ParamType::Bool:
+      case ParamType::Enum: glProgramUniform1i(id_, loc, v.i); break;
+      case ParamType::Color:
+      case ParamType::Vec3: glProgramUniform3f(id_, loc, v.v.x, v.v.y, v.v.z); break;
+      case ParamType::Curve: {
+        float samples[ET_CURVE_SAMPLES];
+        sampleCurve(v.curve, ET_CURVE_SAMPLES, samples);
+        glProgramUniform1fv(id_, loc, ET_CURVE_SAMPLES, samples);
+        break;
+      }
+      case ParamType::Path: break;
+    }
+  }
+}
+
+ShaderLibrary::ShaderLibrary(ShaderSources sources) : sources_(std::move(sources)) {}
+
+ShaderLibrary::~ShaderLibrary() {
+  for (auto& [k, p] : programs_)
+    if (p.second->id_) glDeleteProgram(p.second->id_);
+}
+
+namespace {
+
+GLuint compileStage(GLenum stage, const ResolvedSource& src, std::string& error) {
+  GLuint s = glCreateShader(stage);
+  const char* text = src.text.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
+    std::string log(size_t(std::max(len, 1)), '\0');
+    glGetShaderInfoLog(s, len, nullptr, log.data());
+    error = mapCompilerLog(log.c_str(), src.files);
+    glDeleteShader(s);
+    return 0;
+  }
+  return s;
+}
+
+}  // namespace
+
+bool ShaderLibrary::build(const ProgramDesc& desc, ShaderProgram& out, std::string& error) {
+  std::string prelude = "#version 450 core\n";
+  for (auto& d : desc.defines) prelude += "#define " + d + "\n";
+  prelude += "#include \"common_constants.h\"\n" + lookGlslDeclarations();
+
+  std::vector<std::string> files;
+  auto read = [&](const std::string& f) {
+    auto s = sources_.read(f);
+    if (s) files.push_back(f);
+    return s;
+  };
+  GLuint stages[2] = {0, 0};
+  const std::string names[2] = {desc.vert, desc.frag};
+  const GLenum kinds[2] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
+  for (int k = 0; k < 2; ++k) {
+    ResolvedSource src = resolveIncludes("<prelude>", prelude + "#include \"" + names[k] + "\"\n", read);
+    if (!src.error.empty()) { error = src.error; break; }
+    stages[k] = compileStage(kinds[k], src, error);
+    if (!stages[k]) break;
+  }
+  if (!stages[0] || !stages[1]) {
+    for (GLuint s : stages) if (s) glDeleteShader(s);
+    return false;
+  }
+  GLuint prog = glCreateProgram();
+  glAttachShader(prog, stages[0]);
+  glAttachShader(prog, stages[1]);
+  glLinkProgram(prog);
+  glDeleteShader(stages[0]);
+  glDeleteShader(stages[1]);
+  GLint ok = 0;
+  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
+    std::string log(size_t(std::max(len, 1)), '\0');
+    glGetProgramInfoLog(prog, len, nullptr, log.data());
+    error = desc.vert + " + " + desc.frag + ": link failed: " + log.c_str();
+    glDeleteProgram(prog);
+    return false;
+  }
+  if (out.id_) glDeleteProgram(out.id_);
+  out.id_ = prog;
+  out.uniforms_.clear();
+  out.lookLocations_.clear();
+  out.files_ = files;
+  out.stamps_.clear();
+  for (auto& f : files) out.stamps_.push_back(sources_.stamp(f));
+  return true;
+}
+
+ShaderProgram& ShaderLibrary::get(const ProgramDesc& desc) {
+  const std::string key = desc.key();
+  auto it = programs_.find(key);
+  if (it != programs_.end()) return *it->second.second;
+  auto prog = std::make_unique<ShaderProgram>();
+  std::string error;
+  if (!build(desc, *prog, error)) {
+    lastError_ = error;
+    throw std::runtime_error("shader build failed: " + error);
+  }
+  auto& slot = programs_[key];
+  slot.first = desc;
+  slot.second = std::move(prog);
+  return *slot.second;
+}
+
+bool ShaderLibrary::reloadChanged() {
+  bool rebuilt = false;
+  for (auto& [key, entry] : programs_) {
+    ShaderProgram& p = *entry.second;
+    bool changed = false;
+    for (size_t i = 0; i < p.files_.size(); ++i)
+      if (sources_.stamp(p.files_[i]) != p.stamps_[i]) changed = true;
+    if (!changed) continue;
+    std::string error;
+    if (build(entry.first, p, error)) {
+      rebuilt = true;
+      lastError_.clear();
+    } else {
+      lastError_ = error;
+      // keep the old program, but remember the new stamps so we do not retry every frame
+      for (size_t i = 0; i < p.files_.size(); ++i) p.stamps_[i] = sources_.stamp(p.files_[i]);
+    }
+  }
+  return rebuilt;
+}
+
+}  // namespace eyetooth

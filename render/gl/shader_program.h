@@ -1,0 +1,65 @@
+// Compiled GLSL programs, built from ShaderSources with the shared prelude
+// (#version, variant #defines, common_constants.h, the look uniforms), with hot
+// reload: a program whose files changed is rebuilt, and if the rebuild fails the
+// last good program keeps rendering while the error is reported.
+#pragma once
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "render/gl/gl.h"
+#include "render/gl/shader_source.h"
+
+namespace eyetooth {
+
+class Look;
+
+struct ProgramDesc {
+  std::string vert, frag;              // file names under shaders/
+  std::vector<std::string> defines;    // "NAME" or "NAME VALUE"
+  std::string key() const;
+};
+
+class ShaderProgram {
+public:
+  GLuint id() const { return id_; }
+  GLint uniform(const char* name);     // cached glGetUniformLocation
+  // Uploads every look parameter this program uses.
+  void uploadLook(const Look& look);
+
+private:
+  friend class ShaderLibrary;
+  GLuint id_ = 0;
+  std::unordered_map<std::string, GLint> uniforms_;
+  std::vector<GLint> lookLocations_;    // per parameter, -1 when unused
+  std::vector<std::string> files_;      // every file the program was built from
+  std::vector<int64_t> stamps_;
+};
+
+class ShaderLibrary {
+public:
+  explicit ShaderLibrary(ShaderSources sources);
+  ~ShaderLibrary();
+  ShaderLibrary(const ShaderLibrary&) = delete;
+  ShaderLibrary& operator=(const ShaderLibrary&) = delete;
+
+  // Builds on first use. Throws std::runtime_error (file:line messages) when
+  // the program has never compiled successfully.
+  ShaderProgram& get(const ProgramDesc& desc);
+
+  // Rebuilds programs whose files changed. Returns true when anything was
+  // rebuilt successfully. Errors go to lastError().
+  bool reloadChanged();
+  // "" when the last build or reload succeeded.
+  const std::string& lastError() const { return lastError_; }
+  const ShaderSources& sources() const { return sources_; }
+
+private:
+  bool build(const ProgramDesc& desc, ShaderProgram& out, std::string& error);
+  ShaderSources sources_;
+  std::unordered_map<std::string, std::pair<ProgramDesc, std::unique_ptr<ShaderProgram>>> programs_;
+  std::string lastError_;
+};
+
+}  // namespace eyetooth
