@@ -21,6 +21,7 @@ int cmdPreset(const std::vector<std::string>& args);
 int cmdEdit(const std::vector<std::string>& args);
 int cmdTurntable(const std::vector<std::string>& args);  // app/cmd_turntable.cpp
 int cmdBench(const std::vector<std::string>& args);      // app/cmd_bench.cpp
+int cmdMesh(const std::vector<std::string>& args);       // app/cmd_mesh.cpp
 
 // Prints "eyetooth: <msg>" to stderr.
 void printError(const std::string& msg);

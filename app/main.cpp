@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"preset", "Validate or show preset files", cmdPreset},
     {"turntable", "Render a turntable frame sequence (EXR layers, PNG, MP4)", cmdTurntable},
     {"bench", "Measure render-only versus export time per frame (JSON)", cmdBench},
+    {"mesh", "Convert mesh files to glb, or show their parts, units and blendshapes", cmdMesh},
 };
 
 void printUsage(FILE* f) {
