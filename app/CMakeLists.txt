@@ -30,6 +30,8 @@ if(EYETOOTH_BUILD_EDITOR)
     editor/input_injection.cpp
     editor/look_history.cpp
     editor/param_panel.cpp
+    editor/parts_panel.cpp
+    editor/scene_actions.cpp
     editor/script.cpp
     editor/viewport.cpp)
   target_include_directories(eyetooth_editor PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)

@@ -25,8 +25,10 @@ int cmdEdit(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args.has("help")) {
-    std::printf("usage: eyetooth edit [preset.json] [--script FILE] [--size WxH] [--set NAME=VALUE]...\n\n"
-                "Opens the look-development editor (needs a display; see docs/EDITOR.md).\n\noptions:\n%s",
+    std::printf("usage: eyetooth edit [preset.json | mesh.obj|.gltf|.glb] [--script FILE] [--size WxH] "
+                "[--set NAME=VALUE]...\n\n"
+                "Opens the look-development editor (needs a display; see docs/EDITOR.md). A mesh opens\n"
+                "into the default look (scene.mesh), framed on the face.\n\noptions:\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
   }

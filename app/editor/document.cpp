@@ -22,6 +22,18 @@ void Document::applyLook(const Look& look) {
   commit();
 }
 
+void Document::amend(const Look& look, bool staysClean) {
+  const bool clean = !dirty();
+  look_ = committed_ = look;
+  if (clean && staysClean) saved_ = look;
+}
+
+void Document::revertFailedEdit(const Look& fixed) {
+  inGesture_ = false;
+  look_ = committed_ = fixed;
+  if (const Look* before = history_.lastStep(); before && *before == fixed) history_.dropLastStep();
+}
+
 void Document::resetParam(P id) {
   look_.reset(id);
   commit();

@@ -21,6 +21,13 @@ public:
   void applyEdit(P id, const ParamValue& value);
   // Replaces the whole look (camera controls, group reset, drops) as one edit.
   void applyLook(const Look& look);
+  // Changes the look as part of the last undo step (the camera framing a mesh just
+  // opened): no new step. `staysClean`: a document without unsaved changes keeps none.
+  void amend(const Look& look, bool staysClean = false);
+  // Takes back an edit whose scene could not be built: the look becomes `fixed` (the
+  // failing edit with the scene parameters it changed restored). When that is the look
+  // before the edit, the edit's undo step is dropped, as if it had never been made.
+  void revertFailedEdit(const Look& fixed);
   void resetParam(P id);
   void resetGroup(const std::string& group);
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/editor/scene_actions.h"
 #include "render/core/preset.h"
 
 namespace fs = std::filesystem;
@@ -14,6 +15,7 @@ namespace eyetooth::editor {
 
 namespace {
 const std::vector<std::string> kPresetExts = {".json"};
+const std::vector<std::string> kOpenExts = {".json", ".obj", ".gltf", ".glb"};
 const std::vector<std::string> kImageExts = {".exr", ".hdr", ".png", ".jpg", ".jpeg"};
 
 std::string startDir(const EditorState& s) {
@@ -62,12 +64,18 @@ void showError(EditorState& s, const std::string& title, const std::string& text
 }
 
 bool openPreset(EditorState& s, const std::string& path) {
+  Document before = s.doc;
   try {
     s.doc.open(path);
   } catch (const std::exception& e) {
     showError(s, "Cannot open preset", e.what());
     return false;
   }
+  // If its scene cannot be built, the viewport puts this document back (sceneFailed).
+  s.scene.fallback = std::move(before);
+  s.scene.opening = path;
+  s.scene.selected.clear();
+  s.scene.isolated.clear();
   s.settings.lastDir = fs::path(path).parent_path().string();
   showMessage(s, "opened " + path);
   return true;
@@ -110,7 +118,12 @@ void saveAs(EditorState& s) {
 }
 
 void browseOpen(EditorState& s) {
-  openFileBrowser(s.browser, BrowseFor::OpenPreset, "Open Preset", startDir(s), kPresetExts);
+  openFileBrowser(s.browser, BrowseFor::OpenPreset, "Open Preset or Mesh", startDir(s), kOpenExts);
+}
+
+void openFile(EditorState& s, const std::string& path) {
+  if (isMeshFile(path)) openMesh(s, path);
+  else requestOpen(s, path);
 }
 
 void requestScreenshot(EditorState& s, const std::string& path) {
@@ -162,6 +175,15 @@ void dropFiles(EditorState& s, const std::vector<std::string>& paths) {
       requestOpen(s, p);
       return;  // one look at a time
     }
+    if (isMeshFile(p)) {
+      openMesh(s, p);
+      return;
+    }
+    if (hasExtension(p, kImageExts) && !s.hoveredSlot.empty()) {
+      setPartTexture(s, s.hoveredSlotPart, s.hoveredSlot, p);
+      showMessage(s, "parts." + s.hoveredSlotPart + ".textures." + s.hoveredSlot + " = " + p);
+      continue;
+    }
     if (hasExtension(p, kImageExts)) {
       const int target = s.hoveredPathParam >= 0 ? s.hoveredPathParam : findEnvPathParam();
       if (target < 0) {
@@ -175,7 +197,8 @@ void dropFiles(EditorState& s, const std::vector<std::string>& paths) {
       showMessage(s, paramTable()[target].name + " = " + p);
       continue;
     }
-    showMessage(s, "dropped " + p + ": not a preset (.json) or an image (.exr .hdr .png .jpg)", true);
+    showMessage(s, "dropped " + p + ": not a preset (.json), a mesh (.obj .gltf .glb) or an image (.exr .hdr .png .jpg)",
+                true);
   }
 }
 

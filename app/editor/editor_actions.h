@@ -9,7 +9,8 @@
 
 namespace eyetooth::editor {
 
-// Opens a preset now; on error shows every problem and leaves the look as it was.
+// Opens a preset now; on error shows every problem and leaves the look as it was (also
+// when its mesh cannot be loaded: the viewport restores the previous document then).
 bool openPreset(EditorState& s, const std::string& path);
 // Asks about unsaved changes first, then opens / starts a new look / quits.
 void requestOpen(EditorState& s, const std::string& path);
@@ -25,8 +26,11 @@ void cancelPending(EditorState& s);
 // Saves (path "" = the current file; untitled opens Save As). False on error.
 bool savePreset(EditorState& s, const std::string& path = "");
 void saveAs(EditorState& s);
-// Browse for a preset to open (checks unsaved changes when one is picked).
+// Browse for a preset or a mesh to open (checks unsaved changes when a preset is picked).
 void browseOpen(EditorState& s);
+// File > Open's choice: a mesh opens into the current look (app/editor/scene_actions.h),
+// a preset after the unsaved-changes prompt.
+void openFile(EditorState& s, const std::string& path);
 
 // Screenshot of the viewport (what it shows, A/B included) as PNG; "" picks
 // eyetooth-<name>-<time>.png in the working directory.
@@ -35,8 +39,9 @@ void requestScreenshot(EditorState& s, const std::string& path = "");
 void snapshotB(EditorState& s);
 bool loadB(EditorState& s, const std::string& path);
 
-// Dropped files: a .json opens (with the prompt), an image sets the Path
-// parameter under the mouse, else the first Path parameter named "*env*".
+// Dropped files: a .json opens (with the prompt), a mesh opens into the look, an image
+// sets the texture slot or Path parameter under the mouse, else the first Path
+// parameter named "*env*".
 void dropFiles(EditorState& s, const std::vector<std::string>& paths);
 
 // The first Path parameter whose name contains "env", or -1.

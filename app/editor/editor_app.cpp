@@ -15,6 +15,7 @@
 #include "app/editor/editor_settings.h"
 #include "app/editor/editor_ui.h"
 #include "app/editor/glfw_context.h"
+#include "app/editor/scene_actions.h"
 #include "app/editor/viewport.h"
 #include "render/gl/gl.h"
 #include "render/core/image.h"
@@ -110,7 +111,9 @@ int runEditor(const EditorOptions& opt) {
   EditorState s;
   s.noConfig = opt.noConfig;
   s.sourceDir = sourceTree();
-  if (!opt.presetPath.empty()) {
+  if (!opt.presetPath.empty() && isMeshFile(opt.presetPath)) {
+    startWithMesh(s, opt.presetPath);  // a mesh that cannot be loaded leaves the defaults, with its error shown
+  } else if (!opt.presetPath.empty()) {
     try {
       s.doc.open(opt.presetPath);
     } catch (const std::exception& e) {
@@ -166,6 +169,7 @@ int runEditor(const EditorOptions& opt) {
       info.glRenderer = queryGlInfo().renderer;
       if (opt.verbose) std::fprintf(stderr, "eyetooth: edit: GL %s\n", info.glRenderer.c_str());
       s.message = "ready: " + (s.doc.path().empty() ? std::string("default look") : s.doc.path());
+      if (!s.scene.opening.empty()) s.message = "opening " + s.scene.opening;
 
       size_t scriptPos = 0;
       int waitFrames = 0;

@@ -2,8 +2,11 @@
 // functions of this state (no class owns the UI); GL resources live in
 // ViewportRenderers (viewport.h).
 #pragma once
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,7 @@
 #include "app/editor/editor_settings.h"
 #include "app/editor/file_browser.h"
 #include "app/editor/input_injection.h"
+#include "render/core/scene_parts.h"
 
 namespace eyetooth::editor {
 
@@ -50,9 +54,39 @@ struct ExportJob {
   bool statusIsError = false;
 };
 
+// The scene of the current look as the viewport's renderer last built it, and what the
+// Parts and Blendshapes panels keep between frames (app/editor/scene_actions.h).
+struct SceneState {
+  bool built = false;          // `parts` holds a successful build
+  SceneParts parts;            // a copy of the last successful build
+  Look builtFrom;              // the look it was built from: the last good scene
+  Look checked;                // the look last given to the builder (good or not)
+  bool checkedAny = false;
+  std::vector<std::string> warnings;           // the scene's and its textures' warnings
+  std::vector<glm::vec3> boundsMin, boundsMax; // per part, world (the selection outline)
+  std::map<std::string, ShadingModel> mapped;  // a part's model without the preset's override
+  std::string selected;        // part name, "" none
+  bool revealSelected = false; // the Parts panel shows the selected row once
+  std::string isolated;        // the part the Parts panel isolated, "" none
+  std::map<std::string, int> isolateRestore;   // each part's visible override before isolating
+  bool frameOnLoad = false;    // frame the face after the next successful build (a mesh opened)
+  bool frameKeepsClean = false;  // ... without making the document dirty (`eyetooth edit F.obj`)
+  bool frameAmends = false;    // ... as part of the open's undo step (false: the open changed nothing)
+  std::string opening;         // the mesh or preset being opened, for messages
+  std::optional<Document> fallback;  // restored when the next build fails (a preset opened)
+  std::string error;           // the last build failure, one line ("" after a good build)
+  bool pickMode = false;       // a plain click in the viewport selects the part under it
+  float aspect = 1.0f;         // the viewport's width / height (views)
+  glm::vec2 lastPick{-1.0f};   // where the last pick was (pixels): clicking there again cycles
+  bool pressPicks = false;     // the viewport press in progress selects if it ends without a drag
+  bool pressMoved = false;     // ... it has become a drag (orbit)
+  std::string blendshapeFilter;  // the Blendshapes panel's filter box
+};
+
 struct EditorState {
   Document doc;
   CompareState compare;
+  SceneState scene;
   ExportJob exportJob;
   EditorSettings settings;
   FileBrowser browser;
@@ -68,14 +102,15 @@ struct EditorState {
   std::string sourceDir;                // the source tree (for presets/), may be ""
   std::map<int, CurveWidgetState> curves;  // per Curve parameter
   int hoveredPathParam = -1;            // a Path widget under the mouse (drop target)
+  std::string hoveredSlotPart, hoveredSlot;  // a part's texture slot under the mouse (drop target)
   // Where widgets were drawn last frame (x0, y0, x1, y1 in pixels), for injected input.
   std::map<int, glm::vec4> widgetRects;  // by int(P)
   glm::vec4 viewportRect{0.0f};
-  int revealParam = -1;
+  int revealParam = -1;                  // scroll the panel to this parameter (int(P)) once
   std::string paramFilter;               // the panel's filter box
-  double wheelGestureEnd = 0.0;
+  double wheelGestureEnd = 0.0;          // ImGui time until which wheel zooming is one gesture
   double scriptResumeTime = 0.0;         // ImGui time before which the script waits (`sleep`)
-  std::string shaderError;               // ShaderLibrary::lastError() as of this frame          // ImGui time until which wheel zooming is one gesture                  // scroll the panel to this parameter (int(P)) once
+  std::string shaderError;               // ShaderLibrary::lastError() as of this frame
   InputInjector input;
   bool showCurveSandbox = false;
   Curve sandboxCurve{{0.0f, 0.0f}, {0.4f, 0.7f}, {1.0f, 1.0f}};

@@ -10,6 +10,9 @@
 
 #include "app/editor/editor_actions.h"
 #include "app/editor/param_panel.h"
+#include "app/editor/parts_panel.h"
+#include "app/editor/scene_actions.h"
+#include "render/core/framing.h"
 #include "render/gl/shader_program.h"
 
 namespace fs = std::filesystem;
@@ -80,11 +83,20 @@ void menuBar(EditorState& s) {
     if (ImGui::MenuItem("Load B from preset..."))
       openFileBrowser(s.browser, BrowseFor::LoadB, "Load B from preset",
                       s.sourceDir.empty() ? "." : s.sourceDir + "/presets", {".json"});
+    ImGui::Separator();
+    if (ImGui::BeginMenu("Camera", s.scene.built)) {
+      for (const std::string& v : viewNames())
+        if (ImGui::MenuItem(viewLabel(v))) frameView(s, v);
+      ImGui::EndMenu();
+    }
+    ImGui::MenuItem("Pick parts by clicking", nullptr, &s.scene.pickMode);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
     ImGui::TextDisabled("Viewport: drag orbit, Shift/middle-drag pan, wheel or right-drag zoom");
-    ImGui::TextDisabled("Drop a .json preset to open it, an image to set the environment map");
+    ImGui::TextDisabled("Alt+click (or a click in pick mode) selects the part under the cursor; again: the one behind");
+    ImGui::TextDisabled("Drop a .json preset to open it, a mesh (.obj .gltf .glb) to load it, an image to set the "
+                        "environment map or the texture slot under the mouse");
     ImGui::Separator();
     ImGui::MenuItem("Curve editor sandbox", nullptr, &s.showCurveSandbox);
     ImGui::EndMenu();
@@ -132,6 +144,15 @@ void historyTab(EditorState& s) {
   for (int i = 0; i < kParamCount; ++i)
     if (!doc.look().isDefault(P(i)))
       ImGui::BulletText("%s = %s", paramTable()[i].name.c_str(), formatParamValue(P(i), doc.look()[P(i)]).c_str());
+  for (const auto& [name, w] : doc.look().blendshapes)
+    if (Look().blendshapes.count(name) == 0 || Look().blendshapes.at(name) != w)
+      ImGui::BulletText("blendshapes.%s = %g", name.c_str(), w);
+  for (const auto& [name, o] : doc.look().parts) {
+    if (!o.model.empty()) ImGui::BulletText("parts.%s.model = %s", name.c_str(), o.model.c_str());
+    if (o.visible >= 0) ImGui::BulletText("parts.%s.visible = %s", name.c_str(), o.visible ? "true" : "false");
+    for (const auto& [slot, file] : o.textures)
+      ImGui::BulletText("parts.%s.textures.%s = %s", name.c_str(), slot.c_str(), file.c_str());
+  }
 }
 
 void statusBar(EditorState& s, ViewportRenderers& r, const FrameInfo& info, ImVec2 pos, ImVec2 size) {
@@ -150,8 +171,7 @@ void statusBar(EditorState& s, ViewportRenderers& r, const FrameInfo& info, ImVe
     ImGui::TextUnformatted(s.message.c_str());
   }
   char pupil[48] = "";
-  const int model = s.doc.look().i(P::scene_model);
-  if (model == 1 || model == 3)  // eyes in view: the adapting pupil's diameter
+  if (r.a.sceneHasEyes())  // eyes in view: the adapting pupil's diameter
     std::snprintf(pupil, sizeof pupil, "pupil %.2f mm   ", r.a.pupilDiameterMm());
   char right[320];
   std::snprintf(right, sizeof right, "%s%dx%d   render %.1f ms   frame %.1f ms   %s", pupil, r.width, r.height,
@@ -169,7 +189,8 @@ void handleBrowserResult(EditorState& s) {
   if (!drawFileBrowser(s.browser, picked)) return;
   s.settings.lastDir = fs::path(picked).parent_path().string();
   switch (s.browser.purpose) {
-    case BrowseFor::OpenPreset: requestOpen(s, picked); break;
+    case BrowseFor::OpenPreset: openFile(s, picked); break;
+    case BrowseFor::PartTexture: setPartTexture(s, s.browser.part, s.browser.slot, picked); break;
     case BrowseFor::SavePresetAs: savePreset(s, picked); break;
     case BrowseFor::LoadB: loadB(s, picked); break;
     case BrowseFor::ScreenshotAs: requestScreenshot(s, picked); break;
@@ -312,6 +333,11 @@ void drawEditorUi(EditorState& s, ViewportRenderers& r, const FrameInfo& info) {
   if (ImGui::BeginTabBar("panel-tabs")) {
     if (ImGui::BeginTabItem("Look")) {
       drawParamPanel(s);
+      ImGui::EndTabItem();
+    }
+    const ImGuiTabItemFlags sceneFlags = s.scene.revealSelected ? ImGuiTabItemFlags_SetSelected : 0;
+    if (ImGui::BeginTabItem("Scene", nullptr, sceneFlags)) {
+      drawScenePanel(s);
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Presets")) {

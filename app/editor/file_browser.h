@@ -20,7 +20,7 @@ std::vector<DirEntry> listDirectory(const std::string& dir, const std::vector<st
 // True when `path` ends with one of `exts` (case-insensitive).
 bool hasExtension(const std::string& path, const std::vector<std::string>& exts);
 
-enum class BrowseFor { OpenPreset, SavePresetAs, LoadB, ParamPath, ScreenshotAs };
+enum class BrowseFor { OpenPreset, SavePresetAs, LoadB, ParamPath, ScreenshotAs, PartTexture };
 
 struct FileBrowser {
   bool requestOpen = false;  // set by openFileBrowser; the modal opens next frame
@@ -30,6 +30,7 @@ struct FileBrowser {
   std::vector<DirEntry> entries;
   bool saving = false;   // a name may be typed that does not exist yet
   int param = -1;        // ParamPath: the parameter (int(P)) being browsed for
+  std::string part, slot;  // PartTexture: the part and texture slot being browsed for
   int selected = -1;
 };
 

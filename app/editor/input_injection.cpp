@@ -53,13 +53,15 @@ void InputInjector::apply(const EditorState& s) {
   if (lastX >= 0.0f) io.MousePos = ImVec2(lastX, lastY);
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = f.mouse[b];
   // Keys: the backend only writes io.KeysDown from callbacks, so what is set here holds until changed.
-  for (int k : {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_LEFT_SHIFT}) io.KeysDown[k] = false;
+  for (int k : {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_LEFT_SHIFT, GLFW_KEY_LEFT_ALT}) io.KeysDown[k] = false;
   for (int k = GLFW_KEY_0; k <= GLFW_KEY_F25; ++k) io.KeysDown[k] = false;
   if (f.key >= 0) io.KeysDown[f.key] = true;
   io.KeysDown[GLFW_KEY_LEFT_CONTROL] = f.ctrl;
   io.KeysDown[GLFW_KEY_LEFT_SHIFT] = f.shift;
+  io.KeysDown[GLFW_KEY_LEFT_ALT] = f.alt;
   io.KeyCtrl = f.ctrl;
   io.KeyShift = f.shift;
+  io.KeyAlt = f.alt;
 }
 
 void queueDrag(InputInjector& in, int target, float dx, float dy) {
@@ -81,9 +83,10 @@ void queueDrag(InputInjector& in, int target, float dx, float dy) {
   in.frames.push_back(release);
 }
 
-void queueClick(InputInjector& in, int target) {
+void queueClick(InputInjector& in, int target, bool alt) {
   InputFrame hover;
   hover.target = target;
+  hover.alt = alt;
   in.frames.push_back(hover);
   InputFrame press = hover;
   press.mouse[0] = true;
@@ -99,6 +102,7 @@ std::string queueKey(InputInjector& in, const std::string& combo) {
     for (auto& c : p) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (p == "ctrl") f.ctrl = true;
     else if (p == "shift") f.shift = true;
+    else if (p == "alt") f.alt = true;
     else if ((f.key = keyCode(p)) < 0) return "unknown key '" + p + "'";
   }
   if (f.key < 0) return "no key in '" + combo + "'";

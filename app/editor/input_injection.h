@@ -17,7 +17,7 @@ struct InputFrame {
   float dx = 0, dy = 0;      // pixels from the target's centre
   bool mouse[3] = {false, false, false};  // left, right, middle held
   int key = -1;              // GLFW key code held this frame, -1: none
-  bool ctrl = false, shift = false;
+  bool ctrl = false, shift = false, alt = false;
 };
 
 struct InputInjector {
@@ -31,8 +31,8 @@ struct InputInjector {
 // Queues a left-button drag of `dx, dy` pixels starting at the target's
 // centre (a parameter's widget or the viewport), over several frames.
 void queueDrag(InputInjector& in, int target, float dx, float dy);
-// Queues a click (press and release) at the target's centre.
-void queueClick(InputInjector& in, int target);
+// Queues a click (press and release) at the target's centre, Alt held when `alt`.
+void queueClick(InputInjector& in, int target, bool alt = false);
 // Queues a key press such as "ctrl+z", "ctrl+shift+z", "f12"; returns an
 // error for an unknown key name.
 std::string queueKey(InputInjector& in, const std::string& combo);

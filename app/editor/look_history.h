@@ -19,6 +19,12 @@ public:
   bool undo(Look& current);
   bool redo(Look& current);
   bool canUndo() const { return !undo_.empty(); }
+  // The look the next undo returns to (null when none), and dropping it: an edit
+  // that is taken back as if it never happened (a mesh that failed to load).
+  const Look* lastStep() const { return undo_.empty() ? nullptr : &undo_.back(); }
+  void dropLastStep() {
+    if (!undo_.empty()) undo_.pop_back();
+  }
   bool canRedo() const { return !redo_.empty(); }
   size_t undoSteps() const { return undo_.size(); }
   size_t redoSteps() const { return redo_.size(); }

@@ -10,6 +10,7 @@
 
 #include "app/editor/curve_edit.h"
 #include "app/editor/editor_actions.h"
+#include "app/editor/scene_actions.h"
 #include "render/core/camera.h"
 
 namespace eyetooth::editor {
@@ -142,8 +143,8 @@ void paramWidget(EditorState& s, P id) {
       if (ImGui::IsItemHovered()) s.hoveredPathParam = int(id);
       ImGui::SameLine(0, 4);
       if (ImGui::Button("...")) {
-        openFileBrowser(s.browser, BrowseFor::ParamPath, "Choose " + d.name, s.settings.lastDir, kImageExts,
-                        v.path);
+        openFileBrowser(s.browser, BrowseFor::ParamPath, "Choose " + d.name, s.settings.lastDir,
+                        id == P::scene_mesh ? meshExtensions() : kImageExts, v.path);
         s.browser.param = int(id);
       }
       if (ImGui::IsItemHovered()) s.hoveredPathParam = int(id);

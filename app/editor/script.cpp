@@ -7,7 +7,9 @@
 
 #include "app/editor/camera_controls.h"
 #include "app/editor/editor_actions.h"
+#include "app/editor/scene_actions.h"
 #include "render/core/camera.h"
+#include "render/core/preset.h"
 
 namespace eyetooth::editor {
 
@@ -29,7 +31,11 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"close", {0, 0}},       {"answer", {1, 1}},     {"expect-prompt", {1, 1}}, {"filter", {0, -1}},
       {"sleep", {1, 1}},       {"expect-shader-error", {1, -1}},
       {"export", {3, 3}},      {"wait-export", {0, 0}},
-      {"drag", {3, 3}},        {"click", {1, 1}},      {"key", {1, 1}},
+      {"drag", {3, 3}},        {"click", {1, 2}},      {"key", {1, 1}},
+      {"part-model", {2, 2}},  {"part-visible", {2, 2}}, {"isolate", {1, 1}},  {"part-texture", {2, -1}},
+      {"select", {1, 1}},      {"expect-selected", {1, 1}}, {"pick-mode", {1, 1}},
+      {"blendshape", {2, 2}},  {"reset-blendshapes", {0, 0}}, {"blendshape-filter", {0, -1}}, {"frame", {1, 1}},
+      {"expect-part", {2, 3}}, {"expect-message", {1, -1}}, {"expect-scene", {1, -1}},
   };
   return v;
 }
@@ -60,6 +66,24 @@ bool paramAndValue(const ScriptAction& a, P& id, std::string& value, std::string
   }
   id = *p;
   value = trim(a.rest.substr(a.args[0].size()));
+  return true;
+}
+
+// The part named `name` in the scene the viewport last built, or an error.
+bool scenePart(const EditorState& s, const std::string& name, const ScenePart*& out, std::string& error) {
+  if (!s.scene.built) {
+    error = "no scene has been built yet";
+    return false;
+  }
+  const int k = findPart(s.scene, name);
+  if (k < 0) {
+    std::vector<std::string> names;
+    for (const auto& p : s.scene.parts.parts) names.push_back(p.name);
+    const std::string hint = suggestName(name, names);
+    error = "the scene has no part '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)");
+    return false;
+  }
+  out = &s.scene.parts.parts[size_t(k)];
   return true;
 }
 
@@ -96,7 +120,11 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     error = e;
     return ScriptStep::Failed;
   };
-  if (v == "set" || v == "expect" || v == "expect-not") {
+  if (v == "set" && (a.args[0].rfind("blendshapes.", 0) == 0 || a.args[0].rfind("parts.", 0) == 0)) {
+    Look l = s.doc.look();  // the preset's "blendshapes" / "parts", as --set takes them
+    if (auto e = applyOverride(a.args[0] + "=" + trim(a.rest.substr(a.args[0].size())), l); !e.empty()) return fail(e);
+    s.doc.applyLook(l);
+  } else if (v == "set" || v == "expect" || v == "expect-not") {
     P id;
     std::string text;
     if (!paramAndValue(a, id, text, error)) return ScriptStep::Failed;
@@ -122,7 +150,8 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
   } else if (v == "redo") {
     if (!s.doc.redo()) return fail("nothing to redo");
   } else if (v == "open") {
-    if (!openPreset(s, a.rest)) return fail("cannot open " + a.rest + ": " + s.errorText);
+    if (isMeshFile(a.rest)) openMesh(s, a.rest);  // loaded before the next action; a failure shows in the status line
+    else if (!openPreset(s, a.rest)) return fail("cannot open " + a.rest + ": " + s.errorText);
   } else if (v == "save") {
     if (a.rest.empty() && s.doc.path().empty()) return fail("save: the look has no file name yet");
     if (!savePreset(s, a.rest)) return fail(s.errorText);
@@ -191,9 +220,10 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     float dx = 0, dy = 0;
     if (v == "drag" && (!toFloat(a.args[1], dx) || !toFloat(a.args[2], dy)))
       return fail("drag: expected TARGET DX DY (pixels)");
+    if (v == "click" && a.args.size() == 2 && a.args[1] != "alt") return fail("click: expected TARGET [alt]");
     waitFrames = 2;  // let the panel scroll the widget into view before the mouse goes there
     if (v == "drag") queueDrag(s.input, target, dx, dy);
-    else queueClick(s.input, target);
+    else queueClick(s.input, target, a.args.size() == 2);
   } else if (v == "key") {
     if (auto e = queueKey(s.input, a.args[0]); !e.empty()) return fail(e);
   } else if (v == "close") {
@@ -238,6 +268,64 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
   } else if (v == "wait-export") {
     if (s.exportJob.start || s.exportJob.running) return ScriptStep::Again;
     if (s.exportJob.statusIsError) return fail(s.exportJob.status);
+  } else if (v == "part-model" || v == "part-visible" || v == "isolate" || v == "part-texture" || v == "select") {
+    // The Parts panel's edits, through the functions its widgets call.
+    const ScenePart* p = nullptr;
+    if (!scenePart(s, a.args[0], p, error)) return ScriptStep::Failed;
+    if (v == "part-model") {
+      const auto m = findShadingModel(a.args[1]);
+      if (!m) {
+        const std::string hint = suggestName(a.args[1], shadingModelNames());
+        return fail("unknown shading model '" + a.args[1] + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      }
+      setPartModel(s, p->name, *m);
+    } else if (v == "part-visible") {
+      if (a.args[1] != "yes" && a.args[1] != "no") return fail("part-visible: expected PART yes|no");
+      setPartVisible(s, p->name, a.args[1] == "yes");
+    } else if (v == "isolate") {
+      toggleIsolate(s, p->name);
+    } else if (v == "part-texture") {  // part-texture PART SLOT [PATH]: no PATH removes the override
+      if (!findTextureSlot(p->model, a.args[1]))
+        return fail("the " + std::string(shadingModelInfo(p->model).name) + " model has no texture slot '" + a.args[1] + "'");
+      const std::string after = trim(a.rest.substr(a.args[0].size()));
+      setPartTexture(s, p->name, a.args[1], trim(after.substr(a.args[1].size())));
+    } else {
+      selectPart(s, p->name);
+    }
+  } else if (v == "expect-selected") {
+    const std::string want = a.args[0] == "none" ? "" : a.args[0];
+    if (s.scene.selected != want)
+      return fail("expected " + (want.empty() ? std::string("no part") : want) + " selected, have '" + s.scene.selected + "'");
+  } else if (v == "pick-mode") {
+    if (a.args[0] != "on" && a.args[0] != "off") return fail("pick-mode: expected on or off");
+    s.scene.pickMode = a.args[0] == "on";
+  } else if (v == "blendshape") {
+    float w;
+    if (!toFloat(a.args[1], w) || w < kMinBlendshapeWeight || w > kMaxBlendshapeWeight)
+      return fail("blendshape: expected NAME WEIGHT with the weight in [-1, 2]");
+    Look l = s.doc.look();
+    setBlendshapeWeight(l, a.args[0], w);
+    s.doc.applyLook(l);
+  } else if (v == "reset-blendshapes") {
+    resetBlendshapes(s);
+  } else if (v == "blendshape-filter") {
+    s.scene.blendshapeFilter = a.rest;
+  } else if (v == "frame") {
+    if (auto e = frameView(s, a.args[0]); !e.empty()) return fail(e);
+  } else if (v == "expect-part") {  // expect-part PART MODEL [visible|hidden]
+    const ScenePart* p = nullptr;
+    if (!scenePart(s, a.args[0], p, error)) return ScriptStep::Failed;
+    if (a.args[1] != shadingModelInfo(p->model).name)
+      return fail("expected part " + p->name + " to be " + a.args[1] + ", it is " + shadingModelInfo(p->model).name +
+                  " (" + p->modelSource + ")");
+    if (a.args.size() == 3 && (a.args[2] == "visible") != p->visible)
+      return fail("expected part " + p->name + " to be " + a.args[2]);
+  } else if (v == "expect-message") {
+    if (s.message.find(a.rest) == std::string::npos)
+      return fail("expected the status line to contain '" + a.rest + "', have '" + s.message + "'");
+  } else if (v == "expect-scene") {
+    if (!s.scene.built || s.scene.parts.source.find(a.rest) == std::string::npos)
+      return fail("expected the scene '" + a.rest + "', have '" + (s.scene.built ? s.scene.parts.source : "") + "'");
   } else if (v == "quit") {
     return ScriptStep::Quit;
   }

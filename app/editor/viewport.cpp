@@ -10,6 +10,10 @@
 
 #include "app/editor/camera_controls.h"
 #include "app/editor/editor_actions.h"
+#include "app/editor/parts_panel.h"
+#include "app/editor/scene_actions.h"
+#include "render/core/camera.h"
+#include "render/core/framing.h"
 #include "render/core/image.h"
 #include "render/gl/shader_program.h"
 
@@ -52,19 +56,79 @@ void toolbar(EditorState& s) {
   }
 }
 
-void navigate(EditorState& s, float viewportHeight) {
+// The camera views and picking: the scene's row of the toolbar.
+void sceneToolbar(EditorState& s) {
+  ImGui::BeginDisabled(!s.scene.built);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextDisabled("view");
+  for (const std::string& v : viewNames()) {
+    ImGui::SameLine();
+    if (ImGui::Button(viewLabel(v)))
+      if (auto e = frameView(s, v); !e.empty()) showMessage(s, e, true);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("frame the %s (camera.position and target)", viewLabel(v));
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("|");
+  ImGui::SameLine();
+  ImGui::Checkbox("pick", &s.scene.pickMode);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("a click selects the part under the cursor (Alt+click always does); "
+                      "clicking again selects the one behind it");
+  ImGui::EndDisabled();
+  if (!s.scene.selected.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("selected: %s", s.scene.selected.c_str());
+  }
+}
+
+// A click without a drag, in pick mode or with Alt: the part under the cursor.
+void pickAtCursor(EditorState& s, ImVec2 origin, ImVec2 size) {
+  const ImVec2 m = ImGui::GetIO().MouseClickedPos[ImGuiMouseButton_Left];
+  const double px = m.x - origin.x, py = m.y - origin.y;
+  if (px < 0 || py < 0 || px >= size.x || py >= size.y || !s.scene.built) return;
+  const Camera cam = Camera::fromLook(s.doc.look());
+  glm::dvec3 o, d;
+  cam.primaryRay(px, py, std::max(1, int(size.x)), std::max(1, int(size.y)), o, d);
+  pickPartAt(s, glm::vec3(o), glm::vec3(d), glm::vec2(float(px), float(py)));
+}
+
+void navigate(EditorState& s, ImVec2 origin, ImVec2 size) {
   const ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsItemActivated()) s.doc.beginGesture();
+  SceneState& sc = s.scene;
+  if (ImGui::IsItemActivated()) {
+    s.doc.beginGesture();
+    sc.pressPicks = io.MouseClicked[ImGuiMouseButton_Left] && (sc.pickMode || io.KeyAlt) && !io.KeyShift && !io.KeyCtrl;
+    sc.pressMoved = false;
+  }
   if (ImGui::IsItemActive() && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
-    Look l = s.doc.look();
     const bool pan = io.MouseDown[ImGuiMouseButton_Middle] || (io.MouseDown[ImGuiMouseButton_Left] && io.KeyShift);
     const bool zoom = io.MouseDown[ImGuiMouseButton_Right] || (io.MouseDown[ImGuiMouseButton_Left] && io.KeyCtrl);
-    if (pan) panCamera(l, io.MouseDelta.x, io.MouseDelta.y, viewportHeight);
-    else if (zoom) zoomCamera(l, -io.MouseDelta.y * 0.05f);
-    else if (io.MouseDown[ImGuiMouseButton_Left]) orbitCamera(l, io.MouseDelta.x, io.MouseDelta.y);
-    s.doc.applyLook(l);
+    ImVec2 delta = io.MouseDelta;
+    // A press that may be a pick orbits only once it has moved past the drag threshold
+    // (then by all of its movement), so a click does not nudge the camera.
+    if (sc.pressPicks && !sc.pressMoved && !pan && !zoom) {
+      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        sc.pressMoved = true;
+        delta = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left);
+      } else {
+        delta = ImVec2(0, 0);
+      }
+    }
+    if (delta.x != 0.0f || delta.y != 0.0f) {
+      Look l = s.doc.look();
+      if (pan) panCamera(l, delta.x, delta.y, size.y);
+      else if (zoom) zoomCamera(l, -delta.y * 0.05f);
+      else if (io.MouseDown[ImGuiMouseButton_Left]) orbitCamera(l, delta.x, delta.y);
+      s.doc.applyLook(l);
+    }
   }
-  if (ImGui::IsItemDeactivated()) s.doc.endGesture();
+  if (ImGui::IsItemHovered() && (sc.pickMode || io.KeyAlt) && !ImGui::IsItemActive())
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+  if (ImGui::IsItemDeactivated()) {
+    s.doc.endGesture();
+    if (sc.pressPicks && !sc.pressMoved) pickAtCursor(s, origin, size);
+    sc.pressPicks = false;
+  }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f && !ImGui::IsItemActive()) {
     // Notches in quick succession are one undo step.
     s.doc.beginGesture();
@@ -79,6 +143,29 @@ void overlayText(ImDrawList* dl, ImVec2 p, ImU32 col, const char* text) {
   const ImVec2 sz = ImGui::CalcTextSize(text);
   dl->AddRectFilled(ImVec2(p.x - 4, p.y - 2), ImVec2(p.x + sz.x + 4, p.y + sz.y + 2), IM_COL32(0, 0, 0, 150), 3.0f);
   dl->AddText(p, col, text);
+}
+
+// The selected part: its world bounds projected to a screen rectangle, and its name.
+void selectionOutline(const EditorState& s, ImDrawList* dl, ImVec2 origin, ImVec2 size) {
+  const SceneState& sc = s.scene;
+  const int k = findPart(sc, sc.selected);
+  if (k < 0 || size_t(k) >= sc.boundsMin.size() || !sc.parts.parts[size_t(k)].visible) return;
+  const Camera cam = Camera::fromLook(s.doc.look());
+  const glm::mat4 vp = cam.projection(size.x / std::max(size.y, 1.0f)) * cam.view();
+  const glm::vec3 lo = sc.boundsMin[size_t(k)], hi = sc.boundsMax[size_t(k)];
+  ImVec2 a(1e30f, 1e30f), b(-1e30f, -1e30f);
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec4 p = vp * glm::vec4(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z, 1.0f);
+    if (p.w <= 1e-6f) return;  // a corner behind the camera: no sensible rectangle
+    const float x = origin.x + (p.x / p.w * 0.5f + 0.5f) * size.x, y = origin.y + (0.5f - p.y / p.w * 0.5f) * size.y;
+    a = ImVec2(std::min(a.x, x), std::min(a.y, y));
+    b = ImVec2(std::max(b.x, x), std::max(b.y, y));
+  }
+  dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
+  dl->AddRect(a, b, IM_COL32(255, 190, 90, 200), 2.0f, 0, 1.5f);
+  overlayText(dl, ImVec2(std::max(a.x, origin.x + 6), std::max(a.y - ImGui::GetTextLineHeight() - 4, origin.y + 6)),
+              IM_COL32(255, 210, 140, 255), sc.selected.c_str());
+  dl->PopClipRect();
 }
 
 void writeScreenshot(EditorState& s, ViewportRenderers& r) {
@@ -143,8 +230,28 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   return r.compare.output();
 }
 
+void syncScene(EditorState& s, ViewportRenderers& r) {
+  SceneState& sc = s.scene;
+  // A failure takes the look back; the look it goes back to builds (the builder keeps its
+  // cache on failure), but never try more than a few times.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const Look& look = s.doc.look();
+    if (sc.checkedAny && sameSceneInputs(sc.checked, look) && !sc.fallback && !sc.frameOnLoad) return;
+    sc.checked = look;
+    sc.checkedAny = true;
+    try {
+      const SceneParts& parts = r.a.sceneParts(look);
+      sceneBuilt(s, parts, r.a.sceneWarnings());
+      return;
+    } catch (const std::exception& e) {
+      sceneFailed(s, e.what());
+    }
+  }
+}
+
 void drawViewport(EditorState& s, ViewportRenderers& r) {
   toolbar(s);
+  sceneToolbar(s);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
@@ -156,6 +263,9 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   const ImVec2 size(std::max(avail.x, 1.0f), std::max(avail.y, 1.0f));
   r.width = w;
   r.height = h;
+  s.scene.aspect = size.x / size.y;
+  // While a turntable export runs, the viewport renders nothing (renderViewport).
+  if (!s.exportJob.running) syncScene(s, r);
   ImDrawList* dl = ImGui::GetWindowDrawList();
 
   const Texture2D* tex = nullptr;
@@ -194,10 +304,11 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   ImGui::InvisibleButton("navigate", size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
-  navigate(s, size.y);
+  navigate(s, origin, size);
+  selectionOutline(s, dl, origin, size);
   s.viewportRect = glm::vec4(origin.x, origin.y, origin.x + size.x, origin.y + size.y);
 
-  const char* hint = "drag: orbit   shift/middle-drag: pan   wheel, right-drag: zoom";
+  const char* hint = "drag: orbit   shift/middle-drag: pan   wheel, right-drag: zoom   alt+click: select";
   const ImVec2 hs = ImGui::CalcTextSize(hint);
   dl->AddText(ImVec2(origin.x + size.x - hs.x - 10, origin.y + size.y - hs.y - 8), IM_COL32(255, 255, 255, 90), hint);
   float y = origin.y + size.y - ImGui::GetTextLineHeight() - 8.0f;

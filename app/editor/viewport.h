@@ -30,6 +30,10 @@ struct ViewportRenderers {
 // requested screenshot after rendering.
 void drawViewport(EditorState& s, ViewportRenderers& r);
 
+// Builds the scene of the look when it changed and reports it (scene_actions.h:
+// sceneBuilt, or sceneFailed, which takes the change back), before the viewport renders.
+void syncScene(EditorState& s, ViewportRenderers& r);
+
 // Renders A (and B when comparing) at w×h if anything changed; returns the
 // texture the viewport shows. Throws what Renderer::render throws.
 const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int h);

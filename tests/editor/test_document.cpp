@@ -143,3 +143,45 @@ TEST(Document, SaveWithoutAFileNameThrows) {
   Document d;
   EXPECT_THROW(d.save(), std::runtime_error);
 }
+
+TEST(Document, AmendChangesTheLastStepWithoutANewOne) {
+  Document doc;
+  doc.applyEdit(P::post_exposure, floatValue(1.0f));
+  Look l = doc.look();
+  l.setF(P::camera_fov, 40.0f);
+  doc.amend(l);
+  EXPECT_EQ(doc.history().undoSteps(), 1u);
+  ASSERT_TRUE(doc.undo());
+  EXPECT_EQ(doc.look(), Look());  // one undo takes back the edit and its amendment
+  Document clean;
+  clean.amend(l, true);
+  EXPECT_FALSE(clean.dirty());
+  clean.amend(Look(), false);
+  EXPECT_TRUE(clean.dirty());
+}
+
+TEST(Document, AFailedEditIsTakenBackWithoutAStep) {
+  Document doc;
+  doc.applyEdit(P::post_exposure, floatValue(1.0f));
+  const Look good = doc.look();
+  ParamValue mesh = doc.look()[P::scene_mesh];
+  mesh.path = "missing.obj";
+  doc.applyEdit(P::scene_mesh, mesh);
+  ASSERT_EQ(doc.history().undoSteps(), 2u);
+  doc.revertFailedEdit(good);
+  EXPECT_EQ(doc.look(), good);
+  EXPECT_EQ(doc.history().undoSteps(), 1u);
+  EXPECT_FALSE(doc.history().canRedo());
+  // An edit that changed more than the failing part keeps its step, with the rest of it.
+  Look both = doc.look();
+  both[P::scene_mesh] = mesh;
+  both.setF(P::camera_fov, 40.0f);
+  doc.applyLook(both);
+  Look fixed = both;
+  fixed[P::scene_mesh] = good[P::scene_mesh];
+  doc.revertFailedEdit(fixed);
+  EXPECT_EQ(doc.look(), fixed);
+  EXPECT_EQ(doc.history().undoSteps(), 2u);
+  ASSERT_TRUE(doc.undo());
+  EXPECT_EQ(doc.look(), good);
+}

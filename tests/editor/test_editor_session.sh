@@ -207,6 +207,78 @@ n=$(ls "$T"/tt_*.png 2>/dev/null | wc -l)
 ls "$T"/tt*.manifest.json >/dev/null 2>&1 && grep -q '"complete"' "$T"/tt*.manifest.json && ok || bad "export manifest"
 ls -a "$T" | grep -q '\.tmp' && bad "export left temporary files" || ok
 
+# ---- 4c. a mesh: its parts, a shading model reassigned, picking, a mesh that cannot load -------
+# A two-material OBJ (M_Face, M_Teeth; 24 units tall, so centimetres are guessed) the test writes.
+python3 - "$T/two.obj" <<'PY'
+import math, sys
+obj = sys.argv[1]; v = []; faces = {"M_Face": [], "M_Teeth": []}
+def grid(mat, n, fn):
+    base = len(v)
+    v.extend(fn(i / n, j / n) for j in range(n + 1) for i in range(n + 1))
+    for j in range(n):
+        for i in range(n):
+            a = base + j * (n + 1) + i + 1
+            faces[mat].append((a, a + 1, a + n + 2, a + n + 1))
+grid("M_Face", 8, lambda u, w: (20 * (u - .5), 24 * (w - .5), 6 * math.cos((u - .5) * 2.5)))
+grid("M_Teeth", 5, lambda u, w: (3 * math.sin((u - .5) * 2), -5 + 2 * (w - .5), 7.5 + 1.5 * math.cos((u - .5) * 2)))
+open(obj[:-4] + ".mtl", "w").write("newmtl M_Face\nKd 0.8 0.6 0.5\nnewmtl M_Teeth\nKd 0.9 0.9 0.85\n")
+with open(obj, "w") as o:
+    o.write("mtllib two.mtl\n" + "".join("v %g %g %g\n" % p for p in v))
+    for mat, fs in faces.items():
+        o.write("usemtl %s\n" % mat + "".join("f %d %d %d %d\n" % q for q in fs))
+PY
+printf 'not a mesh\nf 1 2 3\n' > "$T/broken.obj"
+cat > "$T/mesh.txt" <<SCRIPT
+wait 1  # the first frame builds the scene after this action
+expect-scene two.obj
+expect-dirty no
+expect-part M_Teeth teeth visible
+part-model M_Teeth skin
+expect-undo 1
+expect-part M_Teeth skin
+isolate M_Teeth
+expect-part M_Face skin hidden
+isolate M_Teeth
+expect-part M_Face skin visible
+expect-undo 3
+save $T/mesh.json
+# Picking: a plain click only with pick mode on (or Alt); a drag in pick mode still orbits.
+click viewport
+expect-selected none
+click viewport alt
+expect-selected M_Face
+select M_Teeth
+pick-mode on
+click viewport
+expect-selected M_Face
+drag viewport 80 -20
+expect-undo 4
+frame mouth
+expect-undo 5
+# A missing file and a file that is not a mesh: the error in the status line, the scene kept.
+open $T/missing.obj
+expect-message missing.obj
+expect-scene two.obj
+expect-undo 5
+drop $T/broken.obj
+expect-message broken.obj
+expect-scene two.obj
+expect-part M_Teeth skin
+expect-undo 5
+screenshot $T/mesh.png
+quit
+SCRIPT
+# A smaller window: llvmpipe renders the viewport once per edit, and nothing here needs its size.
+out=$(timeout 180 "$ET" edit "$T/two.obj" --size 800x500 --no-config --script "$T/mesh.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "mesh session exited $rc: $out"
+grep -q "opened $T/two.obj: 2 parts, 178 triangles" <<<"$out" && ok || bad "the opened mesh is reported: $out"
+"$ET" preset show "$T/mesh.json" 2>/dev/null | python3 -c "
+import json, sys; d = json.load(sys.stdin)
+assert d['parts'] == {'M_Teeth': {'model': 'skin'}}, d.get('parts')
+assert d['scene']['mesh'] == sys.argv[1], d['scene']" "$T/two.obj" && ok || bad "saved preset has the part's model and the mesh: $(cat "$T/mesh.json")"
+read -r m _ _ <<<"$(stat_of "$T/mesh.png" StdDev 2>/dev/null)"
+awk -v r="${m:-0}" 'BEGIN { exit !(r > 5) }' && ok || bad "the kept scene still renders after the failed loads"
+
 # ---- 5. bad scripts and arguments ------------------------------------------------------
 "$ET" edit --help | grep -q -- '--script' && ok || bad "edit --help"
 printf 'set post.exposure 1\nfrobnicate\n' > "$T/badscript.txt"
