@@ -2,7 +2,11 @@
 // (mesh_import_obj.cpp) and glTF (mesh_import_gltf.cpp) readers.
 #include "render/core/mesh_import.h"
 
+#include <fcntl.h>
 #include <lzma.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -10,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <utility>
 
 #include "render/core/mesh_import_internal.h"
 
@@ -70,36 +75,71 @@ bool endsWithNoCase(const std::string& s, const std::string& suffix) {
   return true;
 }
 
-std::string readMeshFile(const std::string& path, size_t maxBytes) {
+MeshBytes& MeshBytes::operator=(MeshBytes&& o) noexcept {
+  if (this != &o) {
+    if (map_) munmap(const_cast<char*>(map_), mapSize_);
+    owned_ = std::move(o.owned_);
+    map_ = std::exchange(o.map_, nullptr);
+    mapSize_ = std::exchange(o.mapSize_, 0);
+  }
+  return *this;
+}
+
+MeshBytes::~MeshBytes() {
+  if (map_) munmap(const_cast<char*>(map_), mapSize_);
+  map_ = nullptr;
+}
+
+MeshBytes MeshBytes::read(const std::string& path, size_t maxBytes) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) fail(path, "no such file");
   if (fs::is_directory(st)) fail(path, "is a directory, not a mesh file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot read: ") + std::strerror(errno));
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > maxBytes)
-    fail(path, "file is " + std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes));
-  std::string bytes;
-  if (!ec) {
-    bytes.resize(size_t(size));
-    in.read(bytes.data(), std::streamsize(size));
-    if (size_t(in.gcount()) != size_t(size)) fail(path, "read failed (file changed or unreadable)");
-  } else {
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-    if (bytes.size() > maxBytes) fail(path, "file is over the limit of " + std::to_string(maxBytes) + " bytes");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(path, std::string("cannot read: ") + std::strerror(errno));
+  struct stat sb {};
+  if (::fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+    ::close(fd);
+    fail(path, "is not a regular file");
   }
-  return bytes;
+  const size_t size = size_t(sb.st_size);
+  if (size > maxBytes) {
+    ::close(fd);
+    fail(path, "file is " + std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes));
+  }
+  MeshBytes b;
+  if (size > 0) {
+    void* m = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (m != MAP_FAILED) {
+      ::madvise(m, size, MADV_SEQUENTIAL);
+      b.map_ = static_cast<const char*>(m);
+      b.mapSize_ = size;
+    } else {  // e.g. a file system without mmap: read it
+      b.owned_.resize(size);
+      size_t done = 0;
+      while (done < size) {
+        const ssize_t n = ::read(fd, b.owned_.data() + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+          ::close(fd);
+          fail(path, "read failed");
+        }
+        done += size_t(n);
+      }
+    }
+  }
+  ::close(fd);
+  return b;
 }
 
-bool isXz(const std::string& b) {
+bool isXz(std::string_view b) {
   return b.size() >= 6 && std::memcmp(b.data(),
                                       "\xFD"
                                       "7zXZ\0",
                                       6) == 0;
 }
 
-std::string decompressXz(const std::string& path, const std::string& compressed, size_t maxBytes) {
+std::string decompressXz(const std::string& path, std::string_view compressed, size_t maxBytes) {
   lzma_stream strm = LZMA_STREAM_INIT;
   if (lzma_stream_decoder(&strm, uint64_t(256) << 20, LZMA_CONCATENATED) != LZMA_OK)
     fail(path, "cannot start the xz decoder");

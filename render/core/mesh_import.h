@@ -26,7 +26,7 @@ constexpr size_t kMaxMeshTriangles = 10'000'000;
 
 struct MeshImportOptions {
   MeshUnits units = MeshUnits::Auto;
-  int subdivisionLevels = 0;      // Catmull-Clark levels (OpenSubdiv), 0..3; quads and n-gons only
+  int subdivisionLevels = 0;      // Catmull-Clark levels (OpenSubdiv), 0..3; best on quads (triangles work)
   // OBJ only: a folder of OBJs with the base mesh's vertex count, one blendshape each
   // (name = file name without .obj / .obj.xz). "" = none.
   std::string blendshapeDir;

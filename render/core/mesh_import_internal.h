@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "render/core/mesh_import.h"
@@ -16,13 +17,33 @@ constexpr size_t kMaxMeshFileBytes = size_t(2) << 30;
 // "'path': what" — the one-line message form of every MeshImportError.
 [[noreturn]] void fail(const std::string& path, const std::string& what);
 
-// The whole file, or a MeshImportError naming it (missing, a directory, unreadable, too big).
-std::string readMeshFile(const std::string& path, size_t maxBytes = kMaxMeshFileBytes);
+// A mesh file's bytes: mapped read-only (no copy, no zero-fill: a quarter of a large OBJ's
+// load time), or owned (decompressed .xz). Move-only.
+class MeshBytes {
+ public:
+  MeshBytes() = default;
+  explicit MeshBytes(std::string owned) : owned_(std::move(owned)) {}
+  MeshBytes(MeshBytes&& o) noexcept { *this = std::move(o); }
+  MeshBytes& operator=(MeshBytes&& o) noexcept;
+  MeshBytes(const MeshBytes&) = delete;
+  MeshBytes& operator=(const MeshBytes&) = delete;
+  ~MeshBytes();
+  std::string_view view() const { return map_ ? std::string_view(map_, mapSize_) : std::string_view(owned_); }
+
+  // The whole file, or a MeshImportError naming it (missing, a directory, unreadable, too big).
+  static MeshBytes read(const std::string& path, size_t maxBytes = kMaxMeshFileBytes);
+
+ private:
+  std::string owned_;
+  const char* map_ = nullptr;
+  size_t mapSize_ = 0;
+};
+
 // True when `bytes` start with the xz magic.
-bool isXz(const std::string& bytes);
+bool isXz(std::string_view bytes);
 // Decompresses an .xz stream in memory; throws MeshImportError naming `path` on corrupt
 // data or when the result would exceed maxBytes.
-std::string decompressXz(const std::string& path, const std::string& compressed, size_t maxBytes = kMaxMeshFileBytes);
+std::string decompressXz(const std::string& path, std::string_view compressed, size_t maxBytes = kMaxMeshFileBytes);
 // Lower-case "file name ends with": ".obj", ".obj.xz", ".gltf", ".glb".
 bool endsWithNoCase(const std::string& s, const std::string& suffix);
 

@@ -18,9 +18,9 @@ namespace eyetooth::meshio {
 
 namespace {
 
-// Reads a std::string in place (tinyobj parses from an istream).
+// Reads bytes in place (tinyobj parses from an istream; nothing is ever written back).
 struct MemoryBuf : std::streambuf {
-  MemoryBuf(const std::string& s) {
+  explicit MemoryBuf(std::string_view s) {
     char* p = const_cast<char*>(s.data());
     setg(p, p, p + s.size());
   }
@@ -33,15 +33,16 @@ std::string firstLine(const std::string& s) {
 }
 
 // The OBJ text of a .obj or .obj.xz file (by content: xz data is decompressed).
-std::string readObjText(const std::string& path) {
-  std::string bytes = readMeshFile(path);
-  if (isXz(bytes)) {
-    bytes = decompressXz(path, bytes);
+MeshBytes readObjText(const std::string& path) {
+  MeshBytes bytes = MeshBytes::read(path);
+  if (isXz(bytes.view())) {
+    bytes = MeshBytes(decompressXz(path, bytes.view()));
   } else if (endsWithNoCase(path, ".xz")) {
     fail(path, "not valid xz data (no xz header)");
   }
-  const size_t probe = std::min<size_t>(bytes.size(), 4096);
-  if (std::memchr(bytes.data(), '\0', probe) != nullptr) fail(path, "not an OBJ file (binary data)");
+  const std::string_view t = bytes.view();
+  if (std::memchr(t.data(), '\0', std::min<size_t>(t.size(), 4096)) != nullptr)
+    fail(path, "not an OBJ file (binary data)");
   return bytes;
 }
 
@@ -52,7 +53,7 @@ struct ObjFile {
   std::string warnings;
 };
 
-ObjFile parseObj(const std::string& path, const std::string& text, bool withMaterials) {
+ObjFile parseObj(const std::string& path, std::string_view text, bool withMaterials) {
   ObjFile obj;
   MemoryBuf buf(text);
   std::istream in(&buf);
@@ -81,7 +82,7 @@ struct ObjScan {
   std::string nonFinite;  // e.g. "vertex 3" when a v/vn/vt line spells nan or inf (tinyobj reads 0)
 };
 
-ObjScan scanObj(const std::string& t) {
+ObjScan scanObj(std::string_view t) {
   ObjScan scan;
   std::string group;
   bool groupOpen = false, groupHasFaces = false;
@@ -117,7 +118,7 @@ ObjScan scanObj(const std::string& t) {
         size_t b = a + 2, e = end;
         while (b < e && (t[b] == ' ' || t[b] == '\t')) ++b;
         while (e > b && (t[e - 1] == '\r' || t[e - 1] == ' ' || t[e - 1] == '\t')) --e;
-        group = t.substr(b, e - b);
+        group = std::string(t.substr(b, e - b));
         groupOpen = true;
         groupHasFaces = false;
       }
@@ -162,10 +163,10 @@ Blendshapes loadBlendshapes(const std::string& basePath, const std::string& dir,
   const size_t nv = base.size() / 3;
   for (const fs::path& f : files) {
     const std::string p = f.string();
-    const std::string text = readObjText(p);
-    if (const ObjScan scan = scanObj(text); !scan.nonFinite.empty())
+    const MeshBytes text = readObjText(p);
+    if (const ObjScan scan = scanObj(text.view()); !scan.nonFinite.empty())
       fail(p, scan.nonFinite + " is not a finite number (NaN or inf)");
-    const ObjFile obj = parseObj(p, text, false);
+    const ObjFile obj = parseObj(p, text.view(), false);
     const size_t n = obj.attrib.vertices.size() / 3;
     if (n != nv)
       fail(p, "blendshape has " + std::to_string(n) + " vertices, but the base mesh '" + basePath + "' has " +
@@ -186,9 +187,13 @@ Blendshapes loadBlendshapes(const std::string& basePath, const std::string& dir,
 }  // namespace
 
 ImportedAsset importObj(const std::string& path, const MeshImportOptions& options) {
-  const std::string text = readObjText(path);
-  ObjFile obj = parseObj(path, text, true);
-  const ObjScan scan = scanObj(text);
+  ObjFile obj;
+  ObjScan scan;
+  {
+    const MeshBytes text = readObjText(path);
+    obj = parseObj(path, text.view(), true);
+    scan = scanObj(text.view());
+  }
   if (!scan.nonFinite.empty()) fail(path, scan.nonFinite + " is not a finite number (NaN or inf)");
   ImportedAsset asset;
   asset.path = path;
@@ -229,6 +234,12 @@ ImportedAsset importObj(const std::string& path, const MeshImportOptions& option
     im.baseColorTexture.path = resolveTexture(dir, m.diffuse_texname);
     im.normalTexture.path = resolveTexture(dir, m.normal_texname.empty() ? m.bump_texname : m.normal_texname);
     im.specularTexture.path = resolveTexture(dir, m.specular_texname);
+    for (const TextureRef* t : {&im.baseColorTexture, &im.normalTexture, &im.specularTexture}) {
+      std::error_code ec;
+      if (!t->path.empty() && !fs::is_regular_file(t->path, ec))
+        asset.warnings.push_back("'" + path + "': material '" + im.name + "': texture '" + t->path +
+                                 "' not found; using a checker");
+    }
     asset.materials.push_back(std::move(im));
   }
 

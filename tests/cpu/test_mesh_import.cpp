@@ -1,6 +1,9 @@
 // Mesh import (render/core/mesh_import.h): OBJ + MTL and glTF files the tests write
 // themselves, the shipped ICT head, the glb writer's round trip, and every bad input
 // (a MeshImportError naming the file, never a crash).
+// [SECTION] index: OBJ parts and welding · normals and tangents · units · OBJ blendshape
+// folders · subdivision · glTF · writeGlb round trip · the shipped head · warnings and
+// textures · bad input (corpus, directories, truncated and corrupted files).
 #include <gtest/gtest.h>
 #include <lzma.h>
 #include <unistd.h>
@@ -891,15 +894,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadMesh{"gltf_too_many_triangles", "many.gltf", [](const fs::path& d) { return quadGltfWith(d, [](json&) {}); },
                 "more than the limit of 1", 1}));
 
-TEST(BadMeshInputSpecial, ADirectoryOrAnUnreadableFileIsNamed) {
+TEST(BadMeshInputSpecial, ADirectoryIsNamed) {
   const fs::path d = testDir();
   fs::create_directories(d / "folder.obj");
-  std::string e = importError((d / "folder.obj").string());
-  EXPECT_NE(e.find("is a directory"), std::string::npos) << e;
+  const std::string e = importError((d / "folder.obj").string());
+  EXPECT_NE(e.find("'" + (d / "folder.obj").string() + "': is a directory"), std::string::npos) << e;
+}
+
+TEST(BadMeshInputSpecial, AnUnreadableFileIsNamed) {
+  const fs::path d = testDir();
   const std::string locked = write(d / "locked.obj", std::string(kTri) + "f 1 2 3\n");
   fs::permissions(locked, fs::perms::none);
   if (geteuid() == 0) GTEST_SKIP() << "root reads files without permission bits";
-  e = importError(locked);
+  const std::string e = importError(locked);
   EXPECT_NE(e.find("'" + locked + "': cannot read"), std::string::npos) << e;
 }
 
