@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "render/core/mesh_import.h"
+
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/export/turntable_exporter.h"
@@ -135,6 +137,30 @@ int cmdBench(const std::vector<std::string>& argv) {
     bool identical = files[0].size() == files[1].size();
     for (size_t i = 0; identical && i < files[0].size(); ++i) identical = readFile(files[0][i]) == readFile(files[1][i]);
 
+    // Heads (issue 10's targets: the ICT head with its blendshapes ready on the GPU < 0.5 s warm;
+    // a 1M-triangle OBJ < 3 s). Warm: the second of two loads, so the file is in the OS cache.
+    json mesh;
+    {
+      double headMs = 0;
+      for (int k = 0; k < 2; ++k) {
+        Renderer fresh(shaders);
+        t = Clock::now();
+        fresh.sceneParts(Look());  // import, blendshapes, eye fit, GPU upload
+        glFinish();
+        headMs = msSince(t);
+      }
+      mesh["ict_head_ready_on_gpu_ms"] = headMs;
+      const std::string obj = (fs::path(dir) / "bench_1m.obj").string();
+      writeBenchmarkObj(obj, 1000000);
+      t = Clock::now();
+      const ImportedAsset big = importMesh(obj);
+      mesh["obj_1m_triangles_import_ms"] = msSince(t);
+      size_t tris = 0;
+      for (const auto& p : big.parts) tris += p.mesh.indices.size() / 3;
+      mesh["obj_1m_triangles"] = tris;
+      fs::remove(obj);
+    }
+
     json j;
     j["gl"] = {{"vendor", gi.vendor}, {"renderer", gi.renderer}, {"version", gi.version},
                {"platform", context->platform()}};
@@ -152,6 +178,7 @@ int cmdBench(const std::vector<std::string>& argv) {
     j["render_only_ms_per_frame"] = renderMs;
     j["export"] = exports;
     j["sync_and_async_files_identical"] = identical;
+    j["mesh"] = mesh;
     j["total_s"] = msSince(tStart) / 1000.0;
     std::printf("%s\n", j.dump(2).c_str());
   } catch (const std::exception& e) {

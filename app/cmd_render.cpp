@@ -9,7 +9,9 @@
 #include "app/timing.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_debug.h"
+#include "render/core/framing.h"
 #include "render/core/image.h"
+#include "render/core/mesh_import.h"
 #include "render/gl/renderer.h"
 #include "render/gl/shader_program.h"
 
@@ -28,7 +30,7 @@ int cmdRender(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args.has("help")) {
-    std::printf("usage: eyetooth render [--out FILE] [--size WxH] [--preset FILE] [--set NAME=VALUE]...\n\n"
+    std::printf("usage: eyetooth render [--out FILE] [--size WxH] [--preset FILE] [--mesh FILE] [--view NAME] [--set NAME=VALUE]...\n\n"
                 "Renders one image of the look headless and writes it atomically.\n\noptions:\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
@@ -67,6 +69,14 @@ int cmdRender(const std::vector<std::string>& argv) {
     }
     ShaderLibrary shaders(ShaderSources::fromEnvironment());
     Renderer renderer(shaders);
+    const SceneParts& parts = renderer.sceneParts(look);
+    if (!parts.unitsNote.empty() && parts.unitsNote.find("guessed") != std::string::npos)
+      std::fprintf(stderr, "eyetooth: %s\n", parts.unitsNote.c_str());
+    if (const std::string view = viewFromArgs(args); !view.empty())
+      if (auto e = applyView(parts, view, float(w) / float(h), look); !e.empty()) {
+        printError("render: --view: " + e);
+        return kExitUsage;
+      }
     renderer.updatePupil(look, -1.0);  // a still image shows the settled pupil
     renderer.render(look, w, h);
     const EnvironmentGpu& env = renderer.environment();
@@ -80,12 +90,17 @@ int cmdRender(const std::vector<std::string>& argv) {
     }
     const ImageFileKind kind = imageFileKindFor(out);
     const Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
+    for (const std::string& warning : renderer.sceneWarnings())
+      std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());
     writeImage(out, img);
     const double ms = msSince(t0);
     std::printf("wrote %s (%dx%d)\n", out.c_str(), w, h);
-    if (verbose && look.i(P::scene_model) == 1)
+    if (verbose && !renderer.sceneParts(look).eyes.empty())
       std::fprintf(stderr, "eyetooth: pupil %.2f mm\n", renderer.pupilDiameterMm());
     if (verbose) std::fprintf(stderr, "eyetooth: total %.1f ms\n", ms);
+  } catch (const MeshImportError& e) {  // bad input: the mesh file
+    printError(std::string("render: ") + e.what());
+    return kExitUsage;
   } catch (const std::exception& e) {
     printError(std::string("render: ") + e.what());
     return kExitFailure;

@@ -15,6 +15,7 @@
 #include "app/commands.h"
 #include "app/export/turntable_exporter.h"
 #include "app/look_args.h"
+#include "render/core/framing.h"
 #include "render/core/atomic_file.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/shader_program.h"
@@ -116,6 +117,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
                          ".png/.jpg: tone-mapped 8-bit (give several --out for several formats)", true},
       {"frames", "N", "Frames in the turn: frame f shows angle*(f-1)/N (default 120, or LAST of --range)"},
       {"range", "FIRST-LAST", "Frames to render, 1-based inclusive (default 1-N); LAST may exceed N"},
+      {"blendshape", "NAME=FROM:TO", "Animate a blendshape's weight from frame 1 to frame N, e.g. mouthSmile_L=0:0.8", true},
       {"turn", "WHAT", "What turns: model (default), environment, light (light0), camera (orbit)"},
       {"angle", "DEG", "Total turn over N frames in degrees (default 360)"},
       {"axis", "AXIS", "x, y (default) or z; model and environment turn about y only"},
@@ -165,6 +167,11 @@ int cmdTurntable(const std::vector<std::string>& argv) {
     if (!haveFrames) s.frames = s.range.last;
   } else {
     s.range = {1, s.frames};
+  }
+  for (const std::string& b : args.all("blendshape")) {
+    BlendshapeRamp r;
+    if (auto e = parseBlendshapeRamp(b, r); !e.empty()) return usage(e);
+    s.blendshapes.push_back(r);
   }
   if (args.has("turn") && !parseTurnTarget(args.get("turn"), s.turn))
     return usage("--turn '" + args.get("turn") + "' is not one of model, environment, light, camera");
@@ -287,6 +294,12 @@ int cmdTurntable(const std::vector<std::string>& argv) {
     if (!renderer.environment().error().empty()) throw std::runtime_error(renderer.environment().error());
     if (!renderer.environment().warning().empty())
       std::fprintf(stderr, "eyetooth: warning: %s\n", renderer.environment().warning().c_str());
+    const SceneParts& parts = renderer.sceneParts(look);  // loads the head now: a bad mesh stops the run here
+    if (parts.unitsNote.find("guessed") != std::string::npos && !quiet)
+      std::fprintf(stderr, "eyetooth: %s\n", parts.unitsNote.c_str());
+    for (const std::string& w : parts.warnings) std::fprintf(stderr, "eyetooth: warning: %s\n", w.c_str());
+    if (const std::string view = viewFromArgs(args); !view.empty())
+      if (auto e = applyView(parts, view, float(s.width) / float(s.height), look); !e.empty()) return usage("--view: " + e);
     TurntableExporter ex(renderer, look, s);
     if (auto e = ex.checkOutputs(); !e.empty()) return usage(e);
     if (auto e = ex.prepare(); !e.empty()) return usage(e);

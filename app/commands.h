@@ -20,6 +20,7 @@ int cmdRender(const std::vector<std::string>& args);
 int cmdPreset(const std::vector<std::string>& args);
 int cmdEdit(const std::vector<std::string>& args);
 int cmdTurntable(const std::vector<std::string>& args);  // app/cmd_turntable.cpp
+int cmdScene(const std::vector<std::string>& args);      // app/cmd_scene.cpp
 int cmdBench(const std::vector<std::string>& args);      // app/cmd_bench.cpp
 int cmdMesh(const std::vector<std::string>& args);       // app/cmd_mesh.cpp
 

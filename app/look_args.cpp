@@ -1,5 +1,6 @@
 #include "app/look_args.h"
 
+#include <filesystem>
 #include <stdexcept>
 
 #include "render/core/preset.h"
@@ -9,7 +10,9 @@ namespace eyetooth {
 std::vector<cli::OptionSpec> lookOptionSpecs() {
   return {
       {"preset", "FILE", "Look preset (JSON); absent keys keep their defaults"},
-      {"set", "NAME=VALUE", "Override one look parameter, e.g. --set post.exposure=1", true},
+      {"mesh", "FILE", "Render this head (.obj, .gltf, .glb) instead of the preset's scene; framed on the face"},
+      {"view", "NAME", "Camera view from the scene's bounds: face, eyes, eye_right, eye_left, mouth, three_quarter, profile"},
+      {"set", "NAME=VALUE", "Override one look parameter, e.g. --set post.exposure=1 or --set blendshapes.jawOpen=0.3", true},
       {"gl", "PLATFORM", "Headless GL: auto (default), device (EGL GPU), surfaceless (Mesa); env EYETOOTH_GL"},
       {"verbose", "", "Print the GL renderer and timings"},
   };
@@ -23,9 +26,20 @@ std::string lookFromArgs(const cli::ParsedArgs& args, Look& look) {
       return e.what();
     }
   }
+  if (args.has("mesh")) {
+    const std::string mesh = args.get("mesh");
+    std::error_code ec;
+    const auto abs = std::filesystem::absolute(mesh, ec);
+    look[P::scene_mesh].path = ec ? mesh : abs.string();
+  }
   for (auto& s : args.all("set"))
     if (auto e = applyOverride(s, look); !e.empty()) return e;
   return "";
+}
+
+std::string viewFromArgs(const cli::ParsedArgs& args) {
+  if (args.has("view")) return args.get("view");
+  return args.has("mesh") ? "face" : "";
 }
 
 }  // namespace eyetooth

@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"edit", "Open the look-development editor", cmdEdit},
     {"preset", "Validate or show preset files", cmdPreset},
     {"turntable", "Render a turntable frame sequence (EXR layers, PNG, MP4)", cmdTurntable},
+    {"scene", "Describe a scene's parts, shading models, eyes and material ids", cmdScene},
     {"bench", "Measure render-only versus export time per frame (JSON)", cmdBench},
     {"mesh", "Convert mesh files to glb, or show their parts, units and blendshapes", cmdMesh},
 };

@@ -17,6 +17,10 @@ required=(
   libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri  # EGL/GL + Mesa llvmpipe
   libepoxy-dev          # GL function loading for EGL and GLX contexts
   xvfb xauth            # editor tests run a real GLFW window under Xvfb
+  libtinyobjloader-dev  # OBJ + MTL loading (render/core/mesh_import.cpp)
+  libtinygltf-dev       # glTF 2.0 .gltf/.glb loading and writing
+  libosd-dev            # OpenSubdiv: Catmull-Clark subdivision of quad meshes
+  liblzma-dev xz-utils  # .obj.xz blendshapes
   ffmpeg                # MP4 turntables (eyetooth turntable --mp4) and their test
 )
 optional=()

@@ -35,6 +35,9 @@
 #define ET_TEX_NORMAL_DIFFUSE_G 13
 #define ET_TEX_NORMAL_DIFFUSE_B 14
 #define ET_TEX_NORMAL_SPECULAR 15
+// Colour maps of loaded parts (texture slots "albedo" and "specular" of the shading models).
+#define ET_TEX_ALBEDO 16
+#define ET_TEX_SPECULAR_ALBEDO 17
 // Values of the per-material normal_space enums (surface.normal_space).
 #define ET_NORMAL_SPACE_TANGENT 0
 #define ET_NORMAL_SPACE_OBJECT 1
@@ -53,13 +56,23 @@
 #define ET_ENV_SOURCE_MAX_SIZE 512 // face size of the unfiltered cube: map width / 4 as a power of 2, 64..this
 #define ET_BACKGROUND_BLUR_K 64.0 // background.mode = blurred shows E_k at this k
 
-// Material ids written to the material-id target (for AO masks and AOVs).
-#define ET_MATERIAL_NONE 0
-#define ET_MATERIAL_SURFACE 1
-#define ET_MATERIAL_EYE 2
+// Material ids written to the material-id target (the AO mask and the `material` AOV):
+// one per shading model of the registry (render/core/shading_models.cpp), which names
+// them; ids are stable across versions because compositors key mattes on them.
+#define ET_MATERIAL_NONE 0           // background
+#define ET_MATERIAL_GENERIC 1
+#define ET_MATERIAL_SCLERA 2
 #define ET_MATERIAL_TEETH 3
 #define ET_MATERIAL_GUMS 4
 #define ET_MATERIAL_SKIN 5
+#define ET_MATERIAL_IRIS 6
+#define ET_MATERIAL_CORNEA 7
+#define ET_MATERIAL_TONGUE 8
+#define ET_MATERIAL_EYELASHES 9
+#define ET_MATERIAL_EYE_OCCLUSION 10
+#define ET_MATERIAL_TEAR_FILM 11
+#define ET_MATERIAL_HIDDEN 12        // never drawn
+#define ET_MATERIAL_COUNT 13
 
 // Tone map ids match the order of post.tonemap's options.
 #define ET_TONEMAP_NONE 0

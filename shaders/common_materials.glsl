@@ -1,9 +1,6 @@
-// Which materials receive screen-space AO in the composite (spec 1.2.3, 1.4):
-// the eyeballs, teeth and gums (the mouth region); never skin, the background or the
-// generic reference-sphere material, whose pixels must stay exactly D + S.
-bool receivesAo(int material) {
-  return material == ET_MATERIAL_EYE || material == ET_MATERIAL_TEETH || material == ET_MATERIAL_GUMS;
-}
+// Which materials receive screen-space AO (spec 1.2.3, 1.4): receivesAo(material) and
+// the mask view's maskColor(material) are generated from the shading-model registry
+// (render/core/shading_models.cpp) and prepended to every shader.
 
 // shading.debug_view values that show data (normals, hit points, the AO term, the mask),
 // not radiance: no AO is applied to them and no exposure or tone map either.

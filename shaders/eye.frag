@@ -12,8 +12,10 @@ in vec4 vTangent;
 
 uniform vec3 u_cameraPos;
 uniform vec3 u_faceFront;
-uniform mat4 u_model;
-uniform mat4 u_modelInverse;
+// The eye's frame (render/core/scene_parts.h SceneEye): eye-local mm <-> world. For the
+// generated eyeball it is the part's transform; a loaded eyeball's comes from its fitted sphere.
+uniform mat4 u_eyeToWorld;
+uniform mat4 u_worldToEye;
 uniform float u_pupilDiameter;  // mm
 layout(binding = ET_TEX_IRIS) uniform sampler2D u_iris;
 layout(binding = ET_TEX_SCLERA) uniform sampler2D u_sclera;
@@ -27,7 +29,7 @@ float diffuseTerm(float nDotL) {
   return shading.diffuse_model == SHADING_DIFFUSE_MODEL_LAMBERT ? lambert(nDotL) : softTerminator(nDotL);
 }
 
-vec3 toWorldDir(vec3 d) { return normalize(mat3(u_model) * d); }
+vec3 toWorldDir(vec3 d) { return normalize(mat3(u_eyeToWorld) * d); }
 
 // Sclera height (texture alpha) at eye-local direction dir.
 float scleraHeight(vec3 dir) { return texture(u_sclera, scleraUv(dir)).a; }
@@ -53,24 +55,26 @@ vec3 shadeLights(vec3 p, vec3 nd, vec3 ns, vec3 ng, vec3 v, vec3 albedo, float s
 
 void main() {
   vec3 v = normalize(u_cameraPos - vWorldPos);
-  vec3 camL = (u_modelInverse * vec4(u_cameraPos, 1.0)).xyz;
-  vec3 pL = (u_modelInverse * vec4(vWorldPos, 1.0)).xyz;
+  vec3 camL = (u_worldToEye * vec4(u_cameraPos, 1.0)).xyz;
+  vec3 pL = (u_worldToEye * vec4(vWorldPos, 1.0)).xyz;
   vec3 dL = normalize(pL - camL);
   float limbusZ = u_eyeGeometry.y;
 
   vec3 diffuse = vec3(0.0), specular = vec3(0.0), normalOut;
+  int material = ET_MATERIAL_SCLERA;  // the material AOV: sclera, or iris / cornea where the cornea shows them
   vec3 q, nC;
   bool onCornea = pL.z > limbusZ - 0.02 && length(pL.xy) < eye.limbus_radius + 0.02 && intersectCornea(camL, dL, q, nC);
   if (onCornea) {
     // Cornea: tear-film reflection on top of the refracted view of the iris.
     vec3 nCw = toWorldDir(nC);
-    vec3 pW = (u_model * vec4(q, 1.0)).xyz;
+    vec3 pW = (u_eyeToWorld * vec4(q, 1.0)).xyz;
     vec3 irisP;
     bool reaches = traceToIrisPlane(q, nC, dL, irisP);
     float rho = length(irisP.xy);
     float pupilR = 0.5 * u_pupilDiameter, irisR = eye.limbus_radius;
     vec3 albedo;
     vec3 ndL = vec3(0.0, 0.0, 1.0);
+    material = reaches && rho < irisR ? ET_MATERIAL_IRIS : ET_MATERIAL_CORNEA;
     if (!reaches || rho >= irisR) {
       albedo = texture(u_sclera, scleraUv(normalize(irisP))).rgb * sclera.tint * 0.35;  // limbus seen from inside
     } else if (rho < pupilR) {
@@ -83,7 +87,7 @@ void main() {
       ndL = normalize(mix(vec3(0.0, 0.0, 1.0), concaveIrisNormal(irisP.xy), iris.caustic_blend));
     }
     vec3 ndW = toWorldDir(ndL);
-    vec3 irisW = (u_model * vec4(irisP, 1.0)).xyz;
+    vec3 irisW = (u_eyeToWorld * vec4(irisP, 1.0)).xyz;
     vec3 unusedSpec;
     // Light reaches the iris through the cornea: transmission (1 - F) in and out.
     float tOut = 1.0 - fresnelSpec(cornea.specular_ior, dot(nCw, v));
@@ -116,7 +120,7 @@ void main() {
                 fresnelSpec(sclera.ior, dot(ns, v));
     normalOut = ns;
   }
-  writeSurface(diffuse, specular, normalOut, ET_MATERIAL_EYE);
+  writeSurface(diffuse, specular, normalOut, material);
   if (shading.debug_view == SHADING_DEBUG_VIEW_IRIS_HIT) {
     vec3 irisP = vec3(0.0);
     vec3 c = vec3(0.0);

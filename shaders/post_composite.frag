@@ -7,15 +7,6 @@ layout(binding = ET_TEX_AO) uniform sampler2D u_ao;
 layout(binding = ET_TEX_NORMAL_MATERIAL) uniform sampler2D u_normalMaterial;
 layout(location = 0) out vec4 outLinear;
 
-vec3 materialColour(int m) {
-  if (m == ET_MATERIAL_EYE) return vec3(0.2, 0.5, 1.0);
-  if (m == ET_MATERIAL_TEETH) return vec3(1.0, 1.0, 0.6);
-  if (m == ET_MATERIAL_GUMS) return vec3(1.0, 0.3, 0.3);
-  if (m == ET_MATERIAL_SKIN) return vec3(0.6, 0.4, 0.3);
-  if (m == ET_MATERIAL_SURFACE) return vec3(0.6);
-  return vec3(0.0);
-}
-
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
   vec4 src = texelFetch(u_source, px, 0);
@@ -24,7 +15,7 @@ void main() {
   bool receives = receivesAo(material);
   if (shading.debug_view == SHADING_DEBUG_VIEW_AO) { outLinear = vec4(vec3(receives ? a : 1.0), src.a); return; }
   if (shading.debug_view == SHADING_DEBUG_VIEW_MASK) {
-    outLinear = vec4(receives ? materialColour(material) : 0.25 * materialColour(material), src.a);
+    outLinear = vec4(receives ? maskColor(material) : 0.25 * maskColor(material), src.a);
     return;
   }
   // Passing src through untouched (not × 1.0) keeps skin and background bit-identical;

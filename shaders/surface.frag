@@ -11,6 +11,21 @@ in vec4 vTangent;
 
 uniform vec3 u_cameraPos;
 uniform int u_material;
+// The part's material constants, from its shading model's look group (render/gl/pass_surface.cpp):
+// group.diffuse_albedo, .specular_albedo, .specular_exponent, .ior, .normal_space.
+uniform vec3 u_albedo;
+uniform float u_specularAlbedo;
+uniform float u_specularExponent;
+uniform float u_ior;
+uniform int u_normalSpace;
+// Colour maps: bit 0 albedo (sRGB-encoded texels), bit 1 specular albedo (red channel).
+uniform int u_colorMapMask;
+layout(binding = ET_TEX_ALBEDO) uniform sampler2D u_albedoMap;
+layout(binding = ET_TEX_SPECULAR_ALBEDO) uniform sampler2D u_specularMap;
+
+vec3 srgbToLinear(vec3 c) {
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
 
 #include "common_surface_out.glsl"
 
@@ -39,11 +54,13 @@ void main() {
   vec3 v = normalize(u_cameraPos - vWorldPos);
   mat3 nd;
   vec3 ns;
-  hybridNormals(ng, vTangent, vUv, surface.normal_space, nd, ns);
-  vec3 albedo = surface.diffuse_albedo;
-  float specAlbedo = surface.specular_albedo;
-  float k = surface.specular_exponent;
-  float ior = surface.ior;
+  hybridNormals(ng, vTangent, vUv, u_normalSpace, nd, ns);
+  vec3 albedo = u_albedo;
+  float specAlbedo = u_specularAlbedo;
+  if ((u_colorMapMask & 1) != 0) albedo *= srgbToLinear(texture(u_albedoMap, vUv).rgb);
+  if ((u_colorMapMask & 2) != 0) specAlbedo *= texture(u_specularMap, vUv).r;
+  float k = u_specularExponent;
+  float ior = u_ior;
 
   vec3 d = vec3(0.0), s = vec3(0.0);
   if (light0.enabled) shadeLight(sampleLight(ET_LIGHT_ARGS(light0), vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);

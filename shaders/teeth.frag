@@ -15,6 +15,10 @@ uniform mat4 u_model;
 uniform mat4 u_modelInverse;
 uniform vec3 u_cylinderPoint[2];  // object space; [0] upper arch, [1] lower
 uniform vec3 u_cylinderAxis[2];
+// (lower gum line y, occlusal plane y, upper gum line y, procedural uv): w = 1 for the generated
+// dentition (uv.x < 0.5 upper arch, uv.y crown height); 0 for loaded teeth, whose arch and crown
+// height come from object-space y.
+uniform vec4 u_teethLayout;
 
 #include "common_surface_out.glsl"
 
@@ -40,9 +44,8 @@ float valueNoise(vec3 p) {
 
 // The teeth's procedural colour: dentin showing near the gum line, enamel above,
 // translucent bluish-grey incisal edges, per-tooth shade, fine perikymata, optional stain.
-vec3 toothAlbedo(vec3 pObj) {
-  float h = vUv.y;
-  float toothShade = 0.94 + 0.12 * hash12(vec2(vUv.x * 97.0, 3.1));
+vec3 toothAlbedo(vec3 pObj, float h, float toothId) {
+  float toothShade = 0.94 + 0.12 * hash12(vec2(toothId * 97.0, 3.1));
   vec3 c = mix(teeth.dentin_color, teeth.enamel_color, smoothstep(0.1, 0.55, h)) * toothShade;
   float edge = smoothstep(0.82, 0.98, h) * teeth.edge_translucency;
   c = mix(c, vec3(0.34, 0.37, 0.42) * dot(c, vec3(0.33)) * 2.2, edge * 0.7);
@@ -57,7 +60,14 @@ void main() {
   vec3 v = normalize(u_cameraPos - vWorldPos);
   vec3 ng = normalize(vNormal);
   vec3 pObj = (u_modelInverse * vec4(vWorldPos, 1.0)).xyz;
-  int arch = vUv.x < 0.5 ? 0 : 1;
+  bool procedural = u_teethLayout.w > 0.5;
+  int arch = procedural ? (vUv.x < 0.5 ? 0 : 1) : (pObj.y >= u_teethLayout.y ? 0 : 1);
+  // Crown height: 0 at the gum line, 1 at the incisal edge.
+  float h = procedural ? vUv.y
+                       : (arch == 0 ? (u_teethLayout.z - pObj.y) / max(u_teethLayout.z - u_teethLayout.y, 1e-3)
+                                    : (pObj.y - u_teethLayout.x) / max(u_teethLayout.y - u_teethLayout.x, 1e-3));
+  h = clamp(h, 0.0, 1.0);
+  float toothId = procedural ? vUv.x : floor(atan(pObj.x, pObj.z) * 4.5) / 28.0;
   vec3 d = pObj - u_cylinderPoint[arch];
   vec3 radial = d - dot(d, u_cylinderAxis[arch]) * u_cylinderAxis[arch];
   vec3 nc = normalize(mat3(u_model) * (length(radial) > 1e-6 ? radial : vec3(0, 0, 1)));
@@ -66,7 +76,7 @@ void main() {
   float w = isTooth ? teeth.scatter_blend : gums.scatter_blend;
   vec3 nd = normalize(w * nc + (1.0 - w) * ng);  // spec 1.2.4: 90% by the cylinder's normals
   vec3 ns = ng;
-  vec3 albedo = isTooth ? toothAlbedo(pObj) : gums.color * (0.9 + 0.2 * valueNoise(pObj * 0.8));
+  vec3 albedo = isTooth ? toothAlbedo(pObj, h, toothId) : gums.color * (0.9 + 0.2 * valueNoise(pObj * 0.8));
   float k = isTooth ? teeth.specular_exponent : gums.specular_exponent;
   float ior = isTooth ? teeth.ior : gums.ior;
   float specAlbedo = isTooth ? teeth.specular_albedo : gums.specular_albedo;

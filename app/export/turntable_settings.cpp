@@ -1,7 +1,9 @@
 #include "app/export/turntable_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -81,8 +83,35 @@ glm::vec3 rotateAbout(glm::vec3 p, glm::vec3 centre, double deg, char axis) {
 
 }  // namespace
 
+std::string parseBlendshapeRamp(const std::string& text, BlendshapeRamp& out) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return "--blendshape '" + text + "': expected NAME=FROM:TO or NAME=WEIGHT";
+  BlendshapeRamp r;
+  r.name = text.substr(0, eq);
+  const std::string v = text.substr(eq + 1);
+  const auto colon = v.find(':');
+  auto num = [](const std::string& t, float& x) {
+    char* end = nullptr;
+    const double d = std::strtod(t.c_str(), &end);
+    if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(d) || d < kMinBlendshapeWeight ||
+        d > kMaxBlendshapeWeight)
+      return false;
+    x = float(d);
+    return true;
+  };
+  const bool ok = colon == std::string::npos ? num(v, r.from) && num(v, r.to)
+                                             : num(v.substr(0, colon), r.from) && num(v.substr(colon + 1), r.to);
+  if (!ok) return "--blendshape '" + text + "': weights must be numbers in [-1, 2]";
+  out = r;
+  return "";
+}
+
 Look frameLook(const Look& base, const TurntableSettings& s, int frame) {
   Look l = base;
+  for (const BlendshapeRamp& r : s.blendshapes) {
+    const double t = s.frames > 1 ? double(frame - 1) / double(s.frames - 1) : 0.0;
+    l.blendshapes[r.name] = float(r.from + (r.to - r.from) * std::min(1.0, std::max(0.0, t)));
+  }
   const double a = frameAngleDeg(s, frame);
   if (a == 0.0) return l;  // bit-identical to the base: frame N+1 of a 360° turn equals frame 1
   switch (s.turn) {
@@ -125,7 +154,10 @@ std::string pixelSettingsHash(const Look& base, const TurntableSettings& s) {
                 "compression=%s pupil=%s fps=%.17g",
                 turnTargetName(s.turn), s.angleDeg, s.axis, int(s.clockwise), s.frames, s.width, s.height,
                 s.supersample, int(s.transparent), s.compression.c_str(), pupilModeName(s.pupil), s.fps);
-  return fnv1a64Hex(serializePreset(base) + buf);
+  std::string ramps;
+  for (const BlendshapeRamp& r : s.blendshapes)
+    ramps += " blendshape=" + r.name + ":" + std::to_string(r.from) + ":" + std::to_string(r.to);
+  return fnv1a64Hex(serializePreset(base) + buf + ramps);
 }
 
 }  // namespace eyetooth

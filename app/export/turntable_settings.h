@@ -28,6 +28,15 @@ enum class PupilMode {
 };
 const char* pupilModeName(PupilMode m);
 
+// A blendshape animated over the turntable: weight `from` at frame 1 to `to` at frame N
+// (e.g. a slow smile: mouthSmile_L=0:0.8), linear in the frame number.
+struct BlendshapeRamp {
+  std::string name;
+  float from = 0.0f, to = 1.0f;
+};
+// "NAME=FROM:TO" (or "NAME=W" for a constant); "" or a one-line error.
+std::string parseBlendshapeRamp(const std::string& text, BlendshapeRamp& out);
+
 struct TurntableSettings {
   TurnTarget turn = TurnTarget::Model;
   double angleDeg = 360.0;  // total turn over `frames` frames; any finite value
@@ -46,6 +55,7 @@ struct TurntableSettings {
   bool resume = false, overwrite = false;
   bool async = true;        // PBO readback + writer threads; false: read and write inline
   int writerThreads = 2;    // 1..16
+  std::vector<BlendshapeRamp> blendshapes;  // animated weights (--blendshape)
 };
 
 // Checks ranges and combinations; "" or a one-line error.

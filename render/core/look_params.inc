@@ -15,12 +15,16 @@
 // Scene units: millimetres for the face assets; the reference sphere is unit-less.
 
 // ---- scene -------------------------------------------------------------------------
-ET_ENUM (scene, model, 3, "sphere|eyes|teeth|eyes_teeth", "What is rendered: the reference sphere, a pair of eyes, the dentition, or both as in a face (millimetres)")
+ET_ENUM (scene, model, 4, "sphere|eyes|teeth|eyes_teeth|head", "What is rendered when scene.mesh is empty: the reference sphere, generated eyes, the generated dentition, both, or the ICT-FaceKit head shipped in assets/ (millimetres)")
+ET_PATH (scene, mesh, "", "A head to load instead of scene.model: .obj (+ .mtl), .gltf or .glb; relative paths are relative to the preset's folder (docs/HEADS.md)")
+ET_ENUM (scene, units, 0, "auto|mm|cm|m|in", "Length unit of scene.mesh: auto takes metres for glTF and guesses OBJ's from its size (printed); shading parameters stay in millimetres")
+ET_INT  (scene, subdivision, 0, 0, 3, "levels", "Catmull-Clark subdivision of scene.mesh's quads and n-gons (OpenSubdiv)")
+ET_PATH (scene, blendshape_dir, "", "OBJ only: a folder of same-topology OBJs, one blendshape each (weights in the preset's \"blendshapes\")")
 ET_FLOAT(scene, rotation_y, 0.0, -360.0, 360.0, "deg", "Model rotation about the vertical axis (turntables turn this)")
 
 // ---- camera ------------------------------------------------------------------------
-ET_VEC3 (camera, position, 0.0, -26.0, 240.0, -10000.0, 10000.0, "scene units", "Camera position (mm for the face assets; the default frames eyes and teeth)")
-ET_VEC3 (camera, target, 0.0, -28.0, 0.0, -10000.0, 10000.0, "scene units", "Point the camera looks at (up is +y)")
+ET_VEC3 (camera, position, 0.0, 5.5, 469.8, -10000.0, 10000.0, "scene units", "Camera position (mm for the face assets; the default frames the default head's face, --view face)")
+ET_VEC3 (camera, target, 0.0, 5.5, 95.3, -10000.0, 10000.0, "scene units", "Point the camera looks at (up is +y)")
 ET_FLOAT(camera, fov, 30.0, 1.0, 120.0, "deg", "Vertical field of view (focal length = 12 mm / tan(fov/2) on a 24 mm-high sensor)")
 
 // ---- surface: the generic material of the reference sphere ----------------------------
@@ -29,6 +33,32 @@ ET_FLOAT(surface, specular_albedo, 1.0, 0.0, 1.0, "", "Specular albedo alpha_s (
 ET_FLOAT(surface, specular_exponent, 50.0, 1.0, 2000.0, "", "Blinn-Phong exponent k (spec 1.3.1)")
 ET_FLOAT(surface, ior, 1.4, 1.0, 3.0, "", "Index of refraction i of the Schlick Fresnel term (spec 1.3.1)")
 ET_ENUM (surface, normal_space, 0, "tangent|object", "Space of the hybrid normal maps (spec 1.2.2) bound to this material; without maps all four normals are the geometry normal")
+
+// ---- skin (spec 1.4): loaded faces; the full skin model is docs/HEADS.md's next step ----------
+ET_COLOR(skin, diffuse_albedo, 0.55, 0.38, 0.30, "Diffuse albedo of skin without a map (a light skin tone; an albedo map multiplies it)")
+ET_FLOAT(skin, specular_albedo, 0.5, 0.0, 1.0, "", "Specular albedo of skin (a specular map multiplies it)")
+ET_FLOAT(skin, specular_exponent, 30.0, 1.0, 2000.0, "", "Blinn-Phong exponent of skin (spec 1.3.1)")
+ET_FLOAT(skin, ior, 1.38, 1.0, 2.0, "", "IOR of skin's Fresnel term (Weyrich et al. 2006: about 1.38)")
+ET_ENUM (skin, normal_space, 0, "tangent|object", "Space of skin's hybrid normal maps (spec 1.2.2)")
+
+// ---- tongue and eyelashes: loaded heads --------------------------------------------------
+ET_COLOR(tongue, diffuse_albedo, 0.45, 0.12, 0.13, "Albedo of the tongue")
+ET_FLOAT(tongue, specular_albedo, 0.6, 0.0, 1.0, "", "Specular albedo of the wet tongue")
+ET_FLOAT(tongue, specular_exponent, 60.0, 1.0, 2000.0, "", "Blinn-Phong exponent of the wet tongue")
+ET_FLOAT(tongue, ior, 1.4, 1.0, 2.0, "", "IOR of the tongue's Fresnel term")
+ET_ENUM (tongue, normal_space, 0, "tangent|object", "Space of the tongue's normal maps")
+ET_COLOR(eyelashes, diffuse_albedo, 0.02, 0.015, 0.012, "Albedo of the lashes (dark brown-black)")
+ET_FLOAT(eyelashes, specular_albedo, 0.3, 0.0, 1.0, "", "Specular albedo of the lashes")
+ET_FLOAT(eyelashes, specular_exponent, 40.0, 1.0, 2000.0, "", "Blinn-Phong exponent of the lashes")
+ET_FLOAT(eyelashes, ior, 1.55, 1.0, 2.0, "", "IOR of hair keratin (about 1.55)")
+ET_ENUM (eyelashes, normal_space, 0, "tangent|object", "Space of the lashes' normal maps")
+
+// ---- eye_occlusion and tear_film: the thin shells over a loaded eye --------------------------
+ET_FLOAT(eye_occlusion, strength, 0.45, 0.0, 1.0, "", "Darkening where the shell is thickest: radiance *= 1 - strength × mask")
+ET_FLOAT(eye_occlusion, softness, 0.6, 0.01, 1.0, "", "Width of the gradient from the shell's open centre to its edge (fraction of the shell's UV half-size)")
+ET_FLOAT(tear_film, specular_albedo, 1.0, 0.0, 1.0, "", "Specular albedo of the wet line along the lids (no diffuse)")
+ET_FLOAT(tear_film, specular_exponent, 600.0, 1.0, 4000.0, "", "Blinn-Phong exponent of the tear film")
+ET_FLOAT(tear_film, ior, 1.336, 1.0, 2.0, "", "IOR of tears (about water's)")
 
 // ---- eye: generic eye geometry (REFERENCES.md: Nishino & Nayar 2004; ANATOMY.md) ----------
 ET_FLOAT(eye, sclera_radius, 12.0, 10.0, 14.0, "mm", "Eyeball (sclera sphere) radius; adult axial length ≈ 24 mm")

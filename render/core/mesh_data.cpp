@@ -31,4 +31,28 @@ MeshData makeUvSphere(float radius, int segments, int rings) {
   return m;
 }
 
+void applyMorphs(const MeshData& mesh, const std::vector<float>& weights, std::vector<glm::vec3>& positions,
+                 std::vector<glm::vec3>& normals) {
+  positions = mesh.positions;
+  normals = mesh.normals;
+  normals.resize(positions.size(), glm::vec3(0, 0, 1));
+  bool moved = false;
+  for (const MorphTarget& m : mesh.morphs) {
+    const float w = m.target >= 0 && size_t(m.target) < weights.size() ? weights[size_t(m.target)] : 0.0f;
+    if (w == 0.0f) continue;
+    moved = true;
+    for (size_t k = 0; k < m.indices.size(); ++k) {
+      const uint32_t v = m.indices[k];
+      if (v >= positions.size()) continue;
+      positions[v] += w * m.deltaPositions[k];
+      if (k < m.deltaNormals.size()) normals[v] += w * m.deltaNormals[k];
+    }
+  }
+  if (!moved) return;
+  for (glm::vec3& n : normals) {
+    const float len = glm::length(n);
+    n = len > 1e-20f ? n / len : glm::vec3(0, 0, 1);
+  }
+}
+
 }  // namespace eyetooth

@@ -7,13 +7,28 @@
 
 namespace eyetooth {
 
+// A blendshape's effect on one mesh, sparse: only the vertices it moves.
+struct MorphTarget {
+  int target = 0;                        // index into the asset's blendshape names (ImportedAsset::morphNames)
+  std::vector<uint32_t> indices;         // vertices moved, ascending
+  std::vector<glm::vec3> deltaPositions; // per index, same units as positions
+  std::vector<glm::vec3> deltaNormals;   // per index (unnormalized difference), or empty
+};
+
 struct MeshData {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
   std::vector<glm::vec2> uvs;
   std::vector<glm::vec4> tangents;   // xyz tangent, w handedness
   std::vector<uint32_t> indices;     // triangles
+  std::vector<MorphTarget> morphs;   // blendshapes that move this mesh (none: empty)
 };
+
+// Positions and normals with blendshape weights applied: p = p0 + sum_i w_i dp_i,
+// n = normalize(n0 + sum_i w_i dn_i). `weights` is indexed by MorphTarget::target
+// (missing entries are 0). Writes into `out` (resized to the mesh's vertex count).
+void applyMorphs(const MeshData& mesh, const std::vector<float>& weights, std::vector<glm::vec3>& positions,
+                 std::vector<glm::vec3>& normals);
 
 // UV sphere centred at the origin: `segments` around y, `rings` from pole to pole.
 // u runs with longitude (0 at +z... increasing towards +x), v from the south pole (0) to the north (1).

@@ -177,7 +177,16 @@ std::vector<std::string> paramGroups() {
   return g;
 }
 
-Look::Look() {
+const std::map<std::string, float>& defaultBlendshapes() {
+  static const std::map<std::string, float> w = {
+      {"jawOpen", 0.12f},          {"mouthLowerDown_L", 0.45f}, {"mouthLowerDown_R", 0.45f},
+      {"mouthSmile_L", 0.7f},      {"mouthSmile_R", 0.7f},      {"mouthUpperUp_L", 0.5f},
+      {"mouthUpperUp_R", 0.5f},
+  };
+  return w;
+}
+
+Look::Look() : blendshapes(defaultBlendshapes()) {
   values_.reserve(paramTable().size());
   for (const auto& d : paramTable()) values_.push_back(d.def);
 }
@@ -188,6 +197,11 @@ void Look::resetGroup(const std::string& group) {
   const auto& t = paramTable();
   for (size_t i = 0; i < t.size(); ++i)
     if (t[i].group == group) values_[i] = t[i].def;
+}
+
+std::string resolveLookPath(const Look& look, const std::string& path) {
+  if (path.empty() || path[0] == '/' || look.baseDir.empty()) return path;
+  return look.baseDir + "/" + path;
 }
 
 bool Look::isDefault(P id) const { return values_[int(id)] == paramDesc(id).def; }

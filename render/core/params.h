@@ -3,6 +3,7 @@
 #pragma once
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -80,6 +81,26 @@ struct LightParams {
 };
 extern const LightParams kLightParams[4];
 
+// A preset's say about one part of a loaded scene ("parts": {"M_Face": {...}}): what the
+// fixed table cannot name because it depends on the mesh.
+struct PartOverride {
+  std::string model;                            // shading model name (registry); "" = as mapped
+  int visible = -1;                             // -1 unset, 0 hidden, 1 shown
+  std::map<std::string, std::string> textures;  // texture slot -> file (relative: to the preset's folder)
+  bool empty() const { return model.empty() && visible < 0 && textures.empty(); }
+  bool operator==(const PartOverride& o) const {
+    return model == o.model && visible == o.visible && textures == o.textures;
+  }
+  bool operator!=(const PartOverride& o) const { return !(*this == o); }
+};
+
+// Blendshape weights are in [kMinBlendshapeWeight, kMaxBlendshapeWeight] (0 = neutral, 1 = the full shape).
+constexpr float kMinBlendshapeWeight = -1.0f, kMaxBlendshapeWeight = 2.0f;
+
+// The default look's blendshape weights: the shipped ICT head's light smile with the teeth
+// showing (ICT-FaceKit names; meshes without these shapes ignore them silently).
+const std::map<std::string, float>& defaultBlendshapes();
+
 class Look {
 public:
   Look();  // every parameter at its default
@@ -101,12 +122,26 @@ public:
   void resetGroup(const std::string& group);
   bool isDefault(P id) const;
 
-  bool operator==(const Look& o) const { return values_ == o.values_; }
+  // Blendshape weights by name ("blendshapes" in presets, --set blendshapes.NAME=w).
+  std::map<std::string, float> blendshapes;
+  // Part overrides by part name ("parts" in presets, --set parts.NAME.model=skin).
+  std::map<std::string, PartOverride> parts;
+  // Folder that relative paths (scene.mesh, env.path, textures) resolve against: the
+  // preset's folder when loaded from a file, else "" (the working directory). Not saved,
+  // not compared: the same look loaded from two places is the same look.
+  std::string baseDir;
+
+  bool operator==(const Look& o) const {
+    return values_ == o.values_ && blendshapes == o.blendshapes && parts == o.parts;
+  }
   bool operator!=(const Look& o) const { return !(*this == o); }
 
 private:
   std::vector<ParamValue> values_;
 };
+
+// A path of the look resolved against look.baseDir ("" stays "").
+std::string resolveLookPath(const Look& look, const std::string& path);
 
 // Parses a textual value ("1.5", "true", "filmic", "1,0.5,0.2", "0 1; 1 0.5")
 // for `id`, range-checked; returns an error message (empty on success).

@@ -2,9 +2,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "render/core/atomic_file.h"
+#include "render/core/shading_models.h"
 
 namespace eyetooth {
 
@@ -129,6 +131,145 @@ json writeValue(P id, const ParamValue& v) {
   return nullptr;
 }
 
+
+bool parseFloatText(const std::string& text, float& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  const double d = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(d)) return false;
+  out = float(d);
+  return true;
+}
+
+// "blendshapes": {"name": weight, ...}
+void readBlendshapes(const json& j, Look& look, std::vector<PresetProblem>& problems) {
+  if (!j.is_object()) {
+    problems.push_back({"blendshapes", std::string("expected an object of name: weight, got ") + jsonTypeName(j)});
+    return;
+  }
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string path = "blendshapes." + it.key();
+    if (it.key().empty()) { problems.push_back({path, "empty blendshape name"}); continue; }
+    float w;
+    std::string err;
+    if (!readNumber(it.value(), w, err)) { problems.push_back({path, err}); continue; }
+    if (w < kMinBlendshapeWeight || w > kMaxBlendshapeWeight) {
+      problems.push_back({path, "weight " + std::to_string(w) + " is out of range [-1, 2]"});
+      continue;
+    }
+    look.blendshapes[it.key()] = w;
+  }
+}
+
+// Every texture slot name of any shading model.
+std::vector<std::string> allTextureSlots() {
+  std::vector<std::string> s;
+  for (const auto& m : shadingModels())
+    for (const auto& t : m.slots)
+      if (std::find(s.begin(), s.end(), t.name) == s.end()) s.push_back(t.name);
+  return s;
+}
+
+std::string checkModelName(const std::string& model) {
+  if (findShadingModel(model)) return "";
+  std::string msg = "unknown shading model '" + model + "'";
+  if (auto s = suggestName(model, shadingModelNames()); !s.empty()) msg += " (did you mean '" + s + "'?)";
+  return msg;
+}
+
+std::string checkSlotName(const std::string& slot) {
+  const auto slots = allTextureSlots();
+  if (std::find(slots.begin(), slots.end(), slot) != slots.end()) return "";
+  std::string msg = "unknown texture slot '" + slot + "'";
+  if (auto s = suggestName(slot, slots); !s.empty()) msg += " (did you mean '" + s + "'?)";
+  return msg;
+}
+
+// "parts": {"part name": {"model": "skin", "visible": true, "textures": {"albedo": "face.png"}}}
+void readParts(const json& j, Look& look, std::vector<PresetProblem>& problems) {
+  if (!j.is_object()) {
+    problems.push_back({"parts", std::string("expected an object of part name: settings, got ") + jsonTypeName(j)});
+    return;
+  }
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string base = "parts." + it.key();
+    if (it.key().empty()) { problems.push_back({base, "empty part name"}); continue; }
+    if (!it.value().is_object()) {
+      problems.push_back({base, std::string("expected an object, got ") + jsonTypeName(it.value())});
+      continue;
+    }
+    PartOverride o;
+    bool ok = true;
+    for (auto f = it.value().begin(); f != it.value().end(); ++f) {
+      const std::string path = base + "." + f.key();
+      if (f.key() == "model") {
+        if (!f.value().is_string()) { problems.push_back({path, "expected a string"}); ok = false; continue; }
+        o.model = f.value().get<std::string>();
+        if (auto e = checkModelName(o.model); !e.empty()) { problems.push_back({path, e}); ok = false; }
+      } else if (f.key() == "visible") {
+        if (!f.value().is_boolean()) { problems.push_back({path, "expected true or false"}); ok = false; continue; }
+        o.visible = f.value().get<bool>() ? 1 : 0;
+      } else if (f.key() == "textures") {
+        if (!f.value().is_object()) { problems.push_back({path, "expected an object of slot: file"}); ok = false; continue; }
+        for (auto t = f.value().begin(); t != f.value().end(); ++t) {
+          const std::string tp = path + "." + t.key();
+          if (auto e = checkSlotName(t.key()); !e.empty()) { problems.push_back({tp, e}); ok = false; continue; }
+          if (!t.value().is_string()) { problems.push_back({tp, "expected a file name"}); ok = false; continue; }
+          o.textures[t.key()] = t.value().get<std::string>();
+        }
+      } else {
+        std::string msg = "unknown key";
+        if (auto s = suggestName(f.key(), {"model", "visible", "textures"}); !s.empty())
+          msg += " (did you mean '" + s + "'?)";
+        problems.push_back({path, msg});
+        ok = false;
+      }
+    }
+    if (ok) look.parts[it.key()] = o;
+  }
+}
+
+// --set blendshapes.NAME=w | parts.NAME.model=m | parts.NAME.visible=b | parts.NAME.textures.SLOT=file
+std::string applyMeshOverride(const std::string& name, const std::string& value, Look& look) {
+  if (name.rfind("blendshapes.", 0) == 0) {
+    const std::string shape = name.substr(12);
+    if (shape.empty()) return "--set " + name + ": empty blendshape name";
+    float w;
+    if (!parseFloatText(value, w)) return "--set " + name + ": expected a number, got '" + value + "'";
+    if (w < kMinBlendshapeWeight || w > kMaxBlendshapeWeight) return "--set " + name + ": weight out of range [-1, 2]";
+    look.blendshapes[shape] = w;
+    return "";
+  }
+  const std::string rest = name.substr(6);  // after "parts."
+  PartOverride o;
+  std::string part;
+  if (const auto t = rest.rfind(".textures."); t != std::string::npos) {
+    part = rest.substr(0, t);
+    const std::string slot = rest.substr(t + 10);
+    if (auto e = checkSlotName(slot); !e.empty()) return "--set " + name + ": " + e;
+    o = look.parts[part];
+    o.textures[slot] = value;
+  } else {
+    const auto dot = rest.rfind('.');
+    if (dot == std::string::npos || dot == 0)
+      return "--set " + name + ": expected parts.NAME.model, parts.NAME.visible or parts.NAME.textures.SLOT";
+    part = rest.substr(0, dot);
+    const std::string field = rest.substr(dot + 1);
+    o = look.parts[part];
+    if (field == "model") {
+      if (auto e = checkModelName(value); !e.empty()) return "--set " + name + ": " + e;
+      o.model = value;
+    } else if (field == "visible") {
+      if (value != "true" && value != "false") return "--set " + name + ": expected true or false";
+      o.visible = value == "true";
+    } else {
+      return "--set " + name + ": unknown part setting '" + field + "' (model, visible, textures.SLOT)";
+    }
+  }
+  look.parts[part] = o;
+  return "";
+}
+
 }  // namespace
 
 std::vector<PresetProblem> parsePreset(const std::string& text, Look& out) {
@@ -159,11 +300,16 @@ std::vector<PresetProblem> parsePreset(const std::string& text, Look& out) {
   }
 
   Look look;
-  const auto groups = paramGroups();
+  look.baseDir = out.baseDir;
+  auto groups = paramGroups();
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string& g = it.key();
     if (g == "format" || g == "version") continue;
+    if (g == "blendshapes") { readBlendshapes(it.value(), look, problems); continue; }
+    if (g == "parts") { readParts(it.value(), look, problems); continue; }
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) {
+      groups.push_back("blendshapes");
+      groups.push_back("parts");
       std::string msg = "unknown key";
       if (auto s = suggestName(g, groups); !s.empty()) msg += " (did you mean '" + s + "'?)";
       problems.push_back({g, msg});
@@ -197,13 +343,40 @@ std::string serializePreset(const Look& look) {
   root["version"] = kPresetVersion;
   const auto& t = paramTable();
   for (size_t i = 0; i < t.size(); ++i) root[t[i].group][t[i].field] = writeValue(P(i), look[P(i)]);
+  // Per-mesh sections, only when used (a look without them round-trips to the same text as before).
+  if (!look.blendshapes.empty()) {
+    json& b = root["blendshapes"];
+    b = json::object();
+    for (const auto& [name, w] : look.blendshapes) b[name] = shortestDouble(w);
+  }
+  if (!look.parts.empty()) {
+    json& ps = root["parts"];
+    ps = json::object();
+    for (const auto& [name, o] : look.parts) {
+      json& j = ps[name];
+      j = json::object();
+      if (!o.model.empty()) j["model"] = o.model;
+      if (o.visible >= 0) j["visible"] = o.visible != 0;
+      if (!o.textures.empty()) {
+        j["textures"] = json::object();
+        for (const auto& [slot, file] : o.textures) j["textures"][slot] = file;
+      }
+    }
+  }
   return root.dump(2) + "\n";
 }
 
 void loadPresetFile(const std::string& path, Look& out) {
   const std::string text = readFile(path, kMaxPresetBytes);
-  auto problems = parsePreset(text, out);
-  if (problems.empty()) return;
+  Look parsed = out;
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+  parsed.baseDir = ec ? std::string() : abs.parent_path().string();
+  auto problems = parsePreset(text, parsed);
+  if (problems.empty()) {
+    out = parsed;
+    return;
+  }
   std::string msg;
   for (auto& p : problems) msg += (msg.empty() ? "" : "\n") + p.str(path);
   throw std::runtime_error(msg);
@@ -215,6 +388,8 @@ std::string applyOverride(const std::string& assignment, Look& look) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos) return "--set '" + assignment + "': expected name=value";
   const std::string name = assignment.substr(0, eq);
+  if (name.rfind("blendshapes.", 0) == 0 || name.rfind("parts.", 0) == 0)
+    return applyMeshOverride(name, assignment.substr(eq + 1), look);
   auto id = findParam(name);
   if (!id) {
     std::string msg = "--set: unknown parameter '" + name + "'";

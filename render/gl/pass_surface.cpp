@@ -1,6 +1,8 @@
 #include "render/gl/pass_surface.h"
 
 #include <glm/gtc/type_ptr.hpp>
+#include <map>
+#include <optional>
 
 #include "render/core/camera.h"
 #include "render/gl/environment_gpu.h"
@@ -11,6 +13,30 @@
 #include "shaders/common_constants.h"
 
 namespace eyetooth {
+
+namespace {
+
+// surface.frag's material constants from the look group of the part's shading model
+// (group.diffuse_albedo, .specular_albedo, .specular_exponent, .ior, .normal_space).
+void setMaterialConstants(ShaderProgram& prog, const Look& look, const std::string& group) {
+  if (group.empty()) return;
+  struct Ids { std::optional<P> albedo, specAlbedo, k, ior, space; };
+  static std::map<std::string, Ids> cache;
+  auto it = cache.find(group);
+  if (it == cache.end()) {
+    Ids ids{findParam(group + ".diffuse_albedo"), findParam(group + ".specular_albedo"),
+            findParam(group + ".specular_exponent"), findParam(group + ".ior"), findParam(group + ".normal_space")};
+    it = cache.emplace(group, ids).first;
+  }
+  const Ids& ids = it->second;
+  if (ids.albedo) glUniform3fv(prog.uniform("u_albedo"), 1, glm::value_ptr(look.v3(*ids.albedo)));
+  if (ids.specAlbedo) glUniform1f(prog.uniform("u_specularAlbedo"), look.f(*ids.specAlbedo));
+  if (ids.k) glUniform1f(prog.uniform("u_specularExponent"), look.f(*ids.k));
+  if (ids.ior) glUniform1f(prog.uniform("u_ior"), look.f(*ids.ior));
+  glUniform1i(prog.uniform("u_normalSpace"), ids.space ? look.i(*ids.space) : 0);
+}
+
+}  // namespace
 
 void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
                     FrameTargets& t) {
@@ -30,7 +56,25 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
 
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   ShaderProgram* current = nullptr;
+  bool overlays = false;
   for (const SceneObject& o : scene.objects) {
+    if (o.blend == BlendMode::None) continue;
+    if (o.blend != BlendMode::Opaque && !overlays) {
+      // Overlays (scene.build sorts them last): depth-tested, no depth writes, and only the
+      // radiance (and, for wet layers, the specular AOV) changes; normal and material stay.
+      overlays = true;
+      glDepthMask(GL_FALSE);
+      glEnable(GL_BLEND);
+      glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glColorMaski(3, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    }
+    if (overlays) {
+      const bool add = o.blend == BlendMode::Add;
+      glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+      glColorMaski(2, add, add, add, GL_FALSE);
+      if (add) glBlendFunc(GL_ONE, GL_ONE);
+      else glBlendFunc(GL_ZERO, GL_SRC_COLOR);  // dst * src
+    }
     ShaderProgram& prog = shaders.get({"surface.vert", o.fragmentShader, {}});
     if (&prog != current) {
       current = &prog;
@@ -39,10 +83,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       glUniformMatrix4fv(prog.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
       glUniform3fv(prog.uniform("u_cameraPos"), 1, glm::value_ptr(camera.position));
       glUniform3fv(prog.uniform("u_faceFront"), 1, glm::value_ptr(scene.faceFront));
-      glUniform4fv(prog.uniform("u_eyeGeometry"), 1, glm::value_ptr(scene.eyeGeometry));
       glUniform1f(prog.uniform("u_pupilDiameter"), scene.pupilDiameterMm);
-      glUniform3fv(prog.uniform("u_cylinderPoint"), 2, glm::value_ptr(scene.cylinderPoint[0]));
-      glUniform3fv(prog.uniform("u_cylinderAxis"), 2, glm::value_ptr(scene.cylinderAxis[0]));
       if (scene.environment) scene.environment->bind(prog);
     }
     // Mirrored transforms (the left eye) flip the winding.
@@ -54,14 +95,33 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     glUniformMatrix4fv(prog.uniform("u_modelInverse"), 1, GL_FALSE, glm::value_ptr(modelInverse));
     glUniformMatrix3fv(prog.uniform("u_normalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
     glUniform1i(prog.uniform("u_material"), o.material);
-    int normalMaps = 0;  // bit i: hybrid normal map ET_TEX_NORMAL_DIFFUSE_R + i bound (common_hybrid_normals.glsl)
+    glUniform4fv(prog.uniform("u_uvRect"), 1, glm::value_ptr(o.uvRect));
+    setMaterialConstants(prog, look, o.group);
+    if (o.eye) {
+      glUniformMatrix4fv(prog.uniform("u_eyeToWorld"), 1, GL_FALSE, glm::value_ptr(o.eye->eyeToWorld));
+      glUniformMatrix4fv(prog.uniform("u_worldToEye"), 1, GL_FALSE, glm::value_ptr(o.eye->worldToEye));
+      glUniform4fv(prog.uniform("u_eyeGeometry"), 1, glm::value_ptr(o.eye->geometry));
+    }
+    if (o.dentition) {
+      glUniform3fv(prog.uniform("u_cylinderPoint"), 2, glm::value_ptr(o.dentition->cylinderPoint[0]));
+      glUniform3fv(prog.uniform("u_cylinderAxis"), 2, glm::value_ptr(o.dentition->cylinderAxis[0]));
+      glUniform4f(prog.uniform("u_teethLayout"), o.dentition->archY.x, o.dentition->archY.y, o.dentition->archY.z,
+                  o.dentition->proceduralUv ? 1.0f : 0.0f);
+    }
+    int maps = 0;  // bit i: map ET_TEX_NORMAL_DIFFUSE_R + i bound (common_hybrid_normals.glsl; 4 albedo, 5 specular)
     for (const TextureBinding& b : o.textures) {
       glBindTextureUnit(GLuint(b.unit), b.texture);
-      if (b.unit >= ET_TEX_NORMAL_DIFFUSE_R && b.unit <= ET_TEX_NORMAL_SPECULAR)
-        normalMaps |= 1 << (b.unit - ET_TEX_NORMAL_DIFFUSE_R);
+      if (b.unit >= ET_TEX_NORMAL_DIFFUSE_R && b.unit <= ET_TEX_SPECULAR_ALBEDO)
+        maps |= 1 << (b.unit - ET_TEX_NORMAL_DIFFUSE_R);
     }
-    glUniform1i(prog.uniform("u_normalMapMask"), normalMaps);
+    glUniform1i(prog.uniform("u_normalMapMask"), maps & 15);
+    glUniform1i(prog.uniform("u_colorMapMask"), maps >> 4);
     o.mesh->draw();
+  }
+  if (overlays) {
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
   glFrontFace(GL_CCW);
   glDisable(GL_CULL_FACE);

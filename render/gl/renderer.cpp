@@ -36,6 +36,18 @@ void Renderer::render(const Look& look, int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+const SceneParts& Renderer::sceneParts(const Look& look) {
+  assets_.build(look);
+  return assets_.parts();
+}
+
+std::vector<std::string> Renderer::sceneWarnings() const {
+  if (!assets_.hasParts()) return {};
+  std::vector<std::string> w = assets_.parts().warnings;
+  for (const auto& t : assets_.textureWarnings()) w.push_back(t);
+  return w;
+}
+
 double Renderer::adaptingRadiance(const Look& look) {
   const Scene scene = assets_.build(look);
   if (scene.pupilProbes.empty()) return 0.0;

@@ -62,6 +62,13 @@ public:
   // The environment light (status: error(), warning(), timing()); reloaded when env.path changes.
   EnvironmentGpu& environment() { return env_; }
   const EnvironmentGpu& environment() const { return env_; }
+  // The parts of the last frame's scene (what `eyetooth scene show` and the editor list).
+  // Builds the scene for `look` first (throws like render() when its mesh cannot be loaded).
+  const SceneParts& sceneParts(const Look& look);
+  // Warnings of the last frame's scene: unknown blendshape and part names, missing textures.
+  std::vector<std::string> sceneWarnings() const;
+  // Whether the last frame's scene has eyes (the pupil adapts only then).
+  bool sceneHasEyes() const { return assets_.hasParts() && !assets_.parts().eyes.empty(); }
 
 private:
   ShaderLibrary& shaders_;

@@ -1,12 +1,14 @@
-// What is drawn this frame: meshes with transforms, material ids, shaders and
-// textures, built from the look (scene.model). Meshes and generated textures
-// are cached and rebuilt only when the parameters they depend on change.
+// What is drawn this frame: the parts of render/core/scene_parts.h as GPU meshes
+// with their shaders, textures, blend modes and per-part shading data. Meshes and
+// textures are uploaded once and kept while the parts keep their CPU data.
 #pragma once
 #include <glm/glm.hpp>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "render/core/scene_parts.h"
 #include "render/gl/gl_objects.h"
 #include "render/gl/mesh.h"
 
@@ -26,36 +28,51 @@ struct SceneObject {
   int material = 0;                           // ET_MATERIAL_*
   std::string fragmentShader = "surface.frag";
   std::vector<TextureBinding> textures;
+  std::string group = "surface";              // look group of surface.frag's constants (diffuse_albedo, ...)
+  BlendMode blend = BlendMode::Opaque;
+  const SceneEye* eye = nullptr;              // eye.frag: the eye's frame
+  const SceneDentition* dentition = nullptr;  // teeth.frag: the arch cylinders
+  glm::vec4 uvRect{0, 0, 1, 1};               // the part's UV bounds (min u, min v, max u, max v)
 };
 
 struct Scene {
   std::vector<SceneObject> objects;
   glm::vec3 faceFront{0, 0, 1};  // n_f of spec 1.2.4: the direction out of the front of the face (world)
-  glm::vec4 eyeGeometry{0.0f};   // eye-local mm: apex z, limbus z, iris plane z, cap height
   float pupilDiameterMm = 4.0f;  // set by the renderer from its pupil state
-  // The cylinders fitted to the upper [0] and lower [1] teeth (spec 1.2.4), in the teeth's object space.
-  glm::vec3 cylinderPoint[2] = {glm::vec3(0.0f), glm::vec3(0.0f)};
-  glm::vec3 cylinderAxis[2] = {glm::vec3(0, 1, 0), glm::vec3(0, 1, 0)};
-  // Eye-local points where the adapting light is measured (the corneal apices), world space.
+  // Where the adapting light is measured (the corneal apices), world space.
   std::vector<glm::vec3> pupilProbes;
   // The environment light, bound for every material program by the surface pass (null: none).
   const EnvironmentGpu* environment = nullptr;
+  const SceneParts* parts = nullptr;  // the CPU description the objects came from
 };
 
 class SceneAssets {
 public:
   SceneAssets();
   ~SceneAssets();
+  // Throws (MeshImportError, std::runtime_error) when the look's mesh cannot be loaded;
+  // the previous scene's data stays valid then.
   Scene build(const Look& look);
+  const SceneParts& parts() const { return *parts_; }  // after a successful build()
+  bool hasParts() const { return parts_ != nullptr; }
+  // Warnings of loading textures (missing files: a checker was used), one line each.
+  const std::vector<std::string>& textureWarnings() const { return textureWarnings_; }
 
 private:
-  struct EyeAssets;
-  struct TeethAssets;
-  void addEyes(const Look& look, const glm::mat4& head, Scene& scene);
-  void addTeeth(const Look& look, const glm::mat4& head, Scene& scene);
-  std::unique_ptr<GpuMesh> sphere_;
-  std::unique_ptr<EyeAssets> eye_;
-  std::unique_ptr<TeethAssets> teeth_;
+  struct GpuPart {
+    std::shared_ptr<const MeshData> cpu;  // keeps the key alive
+    GpuMesh gpu;
+    glm::vec4 uvRect;
+    bool used = false;
+  };
+  SceneBuilder builder_;
+  const SceneParts* parts_ = nullptr;
+  std::map<const MeshData*, GpuPart> meshes_;
+  struct GpuTexture { Texture2D tex; std::string warning; };
+  std::map<std::string, GpuTexture> textures_;  // by file path or embedded image address
+  std::vector<std::string> textureWarnings_;
+  std::string irisKey_, scleraKey_;
+  Texture2D iris_, sclera_;
 };
 
 }  // namespace eyetooth

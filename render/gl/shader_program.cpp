@@ -1,5 +1,7 @@
 #include "render/gl/shader_program.h"
 
+#include "render/core/shading_models.h"
+
 #include <stdexcept>
 
 #include "render/core/params.h"
@@ -86,7 +88,7 @@ GLuint compileStage(GLenum stage, const ResolvedSource& src, std::string& error)
 bool ShaderLibrary::build(const ProgramDesc& desc, ShaderProgram& out, std::string& error) {
   std::string prelude = "#version 450 core\n";
   for (auto& d : desc.defines) prelude += "#define " + d + "\n";
-  prelude += "#include \"common_constants.h\"\n" + lookGlslDeclarations();
+  prelude += "#include \"common_constants.h\"\n" + lookGlslDeclarations() + shadingModelGlslDeclarations();
 
   std::vector<std::string> files;
   auto read = [&](const std::string& f) {

@@ -32,6 +32,27 @@ expect_fail 2 "did you mean 'post.exposure'" -- render --out "$T/x.png" --set po
 expect_fail 2 "no such file\|cannot open" -- render --out "$T/x.png" --preset "$T/none.json"
 expect_fail 2 "unknown command" -- frobnicate
 expect_fail 2 "not one of auto" -- render --out "$T/x.png" --gl bogus
+# Heads: the default scene is the ICT head; scene show describes parts; bad meshes are refused.
+"$ET" scene show | grep -q 'M_Face .* skin .*ICT-FaceKit' && ok || bad "scene show: M_Face is skin by its ICT name"
+"$ET" scene show --json | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+models = {p["name"]: p["model"] for p in d["parts"]}
+assert models["M_Teeth"] == "teeth" and models["M_ScleraLeft"] == "sclera", models
+assert d["material_ids"]["5"] == "skin" and d["material_ids"]["3"] == "teeth", d["material_ids"]
+assert len(d["eyes"]) == 2 and len(d["blendshapes"]) == 17
+' && ok || bad "scene show --json: parts, material ids, eyes, blendshapes"
+printf 'newmtl Std_Skin_Head\nKd 0.6 0.4 0.3\nnewmtl Std_Upper_Teeth\nKd 0.9 0.9 0.8\n' > "$T/m.mtl"
+printf 'mtllib m.mtl\nv 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nusemtl Std_Skin_Head\nf 1 2 3\nusemtl Std_Upper_Teeth\nf 1 3 4\n' > "$T/tiny.obj"
+"$ET" scene show "$T/tiny.obj" --set parts.Std_Skin_Head.model=generic | grep -q 'Std_Skin_Head .* generic .*preset' && ok || bad "scene show FILE with a part override"
+"$ET" render --mesh "$T/tiny.obj" --view face --out "$T/tiny.png" --size 64x64 >/dev/null 2>&1 && [[ -s "$T/tiny.png" ]] && ok || bad "render --mesh an OBJ"
+expect_fail 2 "nope.obj" -- render --mesh "$T/nope.obj" --out "$T/y.png"
+printf 'not a mesh' > "$T/junk.glb"
+expect_fail 2 "junk.glb" -- render --mesh "$T/junk.glb" --out "$T/y.png"
+expect_fail 2 "did you mean 'face'" -- render --view fase --out "$T/y.png" --size 32x32
+expect_fail 2 "did you mean 'skin'" -- render --set parts.M_Face.model=skn --out "$T/y.png"
+rm -f "$T/tiny.png"
+
 chmod 555 "$T"; mkdir -p "$T/ro" 2>/dev/null
 if [[ $(id -u) -ne 0 ]]; then expect_fail 2 "not writable" -- render --out "$T/x.png"; fi
 chmod 755 "$T"

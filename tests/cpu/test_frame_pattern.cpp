@@ -198,3 +198,26 @@ TEST(Turntable, PixelHashFollowsWhatDecidesPixels) {
 
 }  // namespace
 }  // namespace eyetooth
+
+namespace eyetooth {
+
+TEST(Turntable, BlendshapeRampsAnimateWeightsFromFirstToLastFrame) {
+  TurntableSettings s;
+  s.frames = 5;
+  BlendshapeRamp r;
+  ASSERT_EQ(parseBlendshapeRamp("mouthSmile_L=0:0.8", r), "");
+  s.blendshapes.push_back(r);
+  const Look base;
+  EXPECT_FLOAT_EQ(frameLook(base, s, 1).blendshapes.at("mouthSmile_L"), 0.0f);
+  EXPECT_FLOAT_EQ(frameLook(base, s, 3).blendshapes.at("mouthSmile_L"), 0.4f);
+  EXPECT_FLOAT_EQ(frameLook(base, s, 5).blendshapes.at("mouthSmile_L"), 0.8f);
+  EXPECT_EQ(frameLook(base, s, 5).blendshapes.at("jawOpen"), base.blendshapes.at("jawOpen"));  // others untouched
+  ASSERT_EQ(parseBlendshapeRamp("jawOpen=0.3", r), "");
+  EXPECT_FLOAT_EQ(r.from, 0.3f);
+  EXPECT_FLOAT_EQ(r.to, 0.3f);
+  EXPECT_NE(parseBlendshapeRamp("jawOpen", r), "");
+  EXPECT_NE(parseBlendshapeRamp("jawOpen=0:9", r), "");
+  EXPECT_NE(parseBlendshapeRamp("=0:1", r), "");
+}
+
+}  // namespace eyetooth

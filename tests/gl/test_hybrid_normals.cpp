@@ -49,7 +49,7 @@ protected:
   // Renders the sphere with the given maps (unit -> texture) and returns the centre pixel.
   glm::vec3 centre(const std::vector<TextureBinding>& maps, const EnvironmentGpu* env = nullptr) {
     Scene scene;
-    scene.objects.push_back({sphere_.get(), glm::mat4(1.0f), ET_MATERIAL_SURFACE, "surface.frag", maps});
+    scene.objects.push_back({sphere_.get(), glm::mat4(1.0f), ET_MATERIAL_GENERIC, "surface.frag", maps});
     scene.environment = env;
     targets_.ensure(kSize, kSize);
     runSurfacePass(shaders(), scene, Camera::fromLook(look_), look_, targets_);

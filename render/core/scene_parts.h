@@ -1,0 +1,94 @@
+// The scene as a list of parts, built from the look without GL: a part is a mesh
+// (shared, blendshapes applied), a transform, a shading model with where it came
+// from, visibility and texture slots, plus the per-part data its shading model needs
+// (the eye it belongs to, the dentition frame of teeth and gums). Sources of parts:
+// a loaded file (scene.mesh), the shipped ICT head (scene.model = head), or the
+// generators (sphere, eyes, teeth). The GL renderer (render/gl/scene.h), the baker
+// and the path tracer all draw from this.
+#pragma once
+#include <glm/glm.hpp>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/core/mesh_data.h"
+#include "render/core/mesh_import.h"
+#include "render/core/shading_models.h"
+
+namespace eyetooth {
+
+class Look;
+
+// One eye of the scene: the eye-local frame of render/core/eye_model.h (origin at the
+// eyeball centre, +z the optical axis, mm) placed in the world.
+struct SceneEye {
+  glm::mat4 eyeToWorld{1.0f};
+  glm::mat4 worldToEye{1.0f};
+  glm::vec4 geometry{0.0f};   // eye-local mm: apex z, limbus z, iris plane z, cap height (u_eyeGeometry)
+  glm::vec3 centre{0.0f};     // world
+  glm::vec3 apex{0.0f};       // world: the corneal apex (where the pupil's adapting light is measured)
+  float radius = 12.0f;       // fitted (loaded) or generated sclera radius, mm
+  bool subjectRight = true;   // the subject's right eye (image left for a camera in front)
+  bool fitted = false;        // from a loaded mesh (render/core/eye_fit.h) rather than generated
+};
+
+// Teeth and gums: the spec's per-arch cylinders (1.2.4) in the part's object space and
+// the crown layout the shader needs.
+struct SceneDentition {
+  glm::vec3 cylinderPoint[2] = {glm::vec3(0.0f), glm::vec3(0.0f)};  // [0] upper arch, [1] lower
+  glm::vec3 cylinderAxis[2] = {glm::vec3(0, 1, 0), glm::vec3(0, 1, 0)};
+  // Generated dentition: uv.x < 0.5 upper arch, uv.y crown height. Loaded teeth: the arch
+  // and crown height come from object-space y: lower gum line, occlusal split, upper gum line.
+  bool proceduralUv = true;
+  glm::vec3 archY{0.0f};      // (lower gum line y, occlusal plane y, upper gum line y), object space
+};
+
+struct ScenePart {
+  std::string name;            // part name (mapping, presets' "parts", the editor)
+  std::string materialName;    // the file's material name ("" for generated parts)
+  ShadingModel model = ShadingModel::Generic;
+  std::string modelSource;     // why this model: a synonym, a keyword, the preset, the generator
+  std::shared_ptr<const MeshData> mesh;  // blendshapes applied; a new pointer whenever it changes
+  glm::mat4 transform{1.0f};   // object -> world
+  bool visible = true;
+  std::map<std::string, TextureRef> textures;  // slot name -> texture (from the file or the preset)
+  int eye = -1;                // index into SceneParts::eyes (sclera, iris, cornea parts)
+  int dentition = -1;          // index into SceneParts::dentitions (teeth, gums)
+  size_t triangles() const { return mesh ? mesh->indices.size() / 3 : 0; }
+};
+
+struct SceneParts {
+  std::string source;          // "ICT-FaceKit head (assets/...)", a file path, "generated eyes and teeth", ...
+  std::vector<ScenePart> parts;
+  std::vector<SceneEye> eyes;
+  std::vector<SceneDentition> dentitions;
+  std::vector<std::string> blendshapes;  // the names the scene's meshes know
+  glm::vec3 faceFront{0, 0, 1};          // n_f of spec 1.2.4 (world)
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // visible parts, world
+  std::string unitsNote;       // e.g. "units: centimetres, guessed from a 33.8-unit extent (scene.units)"
+  std::vector<std::string> warnings;  // one line each: unknown blendshape or part names, missing textures, ...
+};
+
+// The shipped default head, resolved against the executable's install or source tree.
+std::string defaultHeadPath();
+
+// Builds the parts of a look; caches loaded files and generated meshes between calls
+// (rebuilding only what the changed parameters touch). Throws MeshImportError (or
+// std::runtime_error) when the look's mesh cannot be loaded: callers keep their
+// previous scene then.
+class SceneBuilder {
+public:
+  SceneBuilder();
+  ~SceneBuilder();
+  const SceneParts& build(const Look& look);
+  struct Cache;  // loaded file, blendshape state, generated meshes (scene_parts.cpp)
+
+private:
+  std::unique_ptr<Cache> cache_;
+};
+
+// World-space bounds of the parts with model m (any part when none has it); false if empty.
+bool partBounds(const SceneParts& s, ShadingModel m, glm::vec3& lo, glm::vec3& hi);
+
+}  // namespace eyetooth

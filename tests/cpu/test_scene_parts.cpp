@@ -1,0 +1,230 @@
+// The scene of parts without GL: the shading-model registry, part-name mapping,
+// preset sections for blendshapes and parts, eye fitting, framing and the builder.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <set>
+
+#include "render/core/eye_fit.h"
+#include "render/core/eye_model.h"
+#include "render/core/framing.h"
+#include "render/core/params.h"
+#include "render/core/part_mapping.h"
+#include "render/core/preset.h"
+#include "render/core/scene_parts.h"
+#include "render/core/shading_models.h"
+
+namespace eyetooth {
+namespace {
+
+TEST(ShadingModels, EveryModelOfTheIssueIsDeclaredOnceWithAUniqueId) {
+  const std::vector<std::string> expected = {"skin",      "sclera",        "iris",      "cornea",  "teeth",  "gums",
+                                             "tongue",    "eyelashes",     "eye_occlusion", "tear_film", "generic",
+                                             "hidden"};
+  std::set<int> ids;
+  std::set<std::string> names;
+  for (const auto& m : shadingModels()) {
+    EXPECT_TRUE(ids.insert(m.materialId).second) << m.name;
+    EXPECT_TRUE(names.insert(m.name).second) << m.name;
+    EXPECT_NE(m.materialId, ET_MATERIAL_NONE) << m.name;
+    EXPECT_LT(m.materialId, ET_MATERIAL_COUNT) << m.name;
+    EXPECT_EQ(int(m.model), m.materialId) << m.name;
+    EXPECT_EQ(shadingModelForMaterialId(m.materialId), &m);
+    if (m.blend != BlendMode::None) EXPECT_STRNE(m.shader, "") << m.name;
+  }
+  EXPECT_EQ(names, std::set<std::string>(expected.begin(), expected.end()));
+  EXPECT_EQ(shadingModelForMaterialId(ET_MATERIAL_NONE), nullptr);
+}
+
+TEST(ShadingModels, SkinNeverReceivesAoAndTheMouthAndEyesDo) {
+  EXPECT_FALSE(shadingModelInfo(ShadingModel::Skin).receivesAo);
+  EXPECT_FALSE(shadingModelInfo(ShadingModel::Eyelashes).receivesAo);
+  for (ShadingModel m : {ShadingModel::Sclera, ShadingModel::Iris, ShadingModel::Teeth, ShadingModel::Gums})
+    EXPECT_TRUE(shadingModelInfo(m).receivesAo) << shadingModelInfo(m).name;
+  // The generated GLSL names exactly the receiving ids.
+  const std::string glsl = shadingModelGlslDeclarations();
+  EXPECT_NE(glsl.find("material == " + std::to_string(ET_MATERIAL_TEETH)), std::string::npos);
+  EXPECT_EQ(glsl.find("material == " + std::to_string(ET_MATERIAL_SKIN) + " ||"), std::string::npos);
+}
+
+TEST(ShadingModels, SurfaceShadedModelsHaveTheirConstantsInTheTable) {
+  for (const auto& m : shadingModels()) {
+    if (std::string(m.shader) != "surface.frag") continue;
+    for (const char* f : {".diffuse_albedo", ".specular_albedo", ".specular_exponent", ".ior"})
+      EXPECT_TRUE(findParam(std::string(m.group) + f)) << m.name << f;
+  }
+}
+
+struct MapCase {
+  const char* material;
+  const char* part;
+  ShadingModel model;
+};
+
+TEST(PartMapping, EachNamingFamilyMapsToItsModel) {
+  const MapCase cases[] = {
+      // ICT-FaceKit
+      {"M_Face", "", ShadingModel::Skin}, {"M_ScleraLeft", "", ShadingModel::Sclera},
+      {"M_IrisRight", "", ShadingModel::Iris}, {"M_GumsTongue", "", ShadingModel::Gums},
+      {"M_LacrimalFluid", "", ShadingModel::TearFilm}, {"M_EyeOcclusion", "", ShadingModel::EyeOcclusion},
+      {"M_EyeLashes", "", ShadingModel::Eyelashes}, {"M_Teeth", "", ShadingModel::Teeth},
+      // Character Creator
+      {"Std_Skin_Head", "", ShadingModel::Skin}, {"Std_Eye_L", "", ShadingModel::Sclera},
+      {"Std_Cornea_R", "", ShadingModel::Cornea}, {"Std_Upper_Teeth", "", ShadingModel::Teeth},
+      {"Std_Tearline_L", "", ShadingModel::TearFilm}, {"Std_Eye_Occlusion_L", "", ShadingModel::EyeOcclusion},
+      // MetaHuman
+      {"head", "", ShadingModel::Skin}, {"eyeLeft", "", ShadingModel::Sclera}, {"eyeshell", "", ShadingModel::EyeOcclusion},
+      {"eyeEdge", "", ShadingModel::TearFilm}, {"saliva", "", ShadingModel::TearFilm},
+      {"eyelashes", "", ShadingModel::Eyelashes}, {"teeth", "", ShadingModel::Teeth},
+      // Daz
+      {"Lips", "", ShadingModel::Skin}, {"Irises", "", ShadingModel::Iris}, {"EyeMoisture", "", ShadingModel::TearFilm},
+      {"Gums", "", ShadingModel::Gums}, {"Mouth", "", ShadingModel::Gums}, {"Cornea", "", ShadingModel::Cornea},
+      // keywords, part names, and nothing
+      {"", "UpperJaw_teeth_geo", ShadingModel::Teeth}, {"Material.001", "Tongue", ShadingModel::Tongue},
+      {"Material.001", "Cube", ShadingModel::Generic}, {"left_eyebrow", "", ShadingModel::Eyelashes},
+  };
+  for (const auto& c : cases) {
+    const PartAssignment a = mapPartName(c.material, c.part);
+    EXPECT_EQ(int(a.model), int(c.model)) << c.material << " / " << c.part << ": " << a.source;
+    EXPECT_FALSE(a.source.empty());
+  }
+}
+
+TEST(PresetMeshSections, BlendshapesAndPartsRoundTripAndAreValidated) {
+  Look look;
+  ASSERT_EQ(applyOverride("blendshapes.mouthSmile_L=0.4", look), "");
+  ASSERT_EQ(applyOverride("parts.M_Face.model=generic", look), "");
+  ASSERT_EQ(applyOverride("parts.M_Face.visible=false", look), "");
+  ASSERT_EQ(applyOverride("parts.M_Face.textures.albedo=face.png", look), "");
+  EXPECT_FLOAT_EQ(look.blendshapes.at("mouthSmile_L"), 0.4f);
+  EXPECT_EQ(look.parts.at("M_Face").model, "generic");
+  EXPECT_EQ(look.parts.at("M_Face").visible, 0);
+  const std::string text = serializePreset(look);
+  Look back;
+  ASSERT_TRUE(parsePreset(text, back).empty());
+  EXPECT_TRUE(back == look);
+  EXPECT_EQ(serializePreset(back), text);
+  // The defaults write no "parts" section; their "blendshapes" are the default smile.
+  EXPECT_EQ(serializePreset(Look()).find("\"parts\""), std::string::npos);
+  EXPECT_EQ(Look().blendshapes, defaultBlendshapes());
+
+  EXPECT_NE(applyOverride("parts.M_Face.model=skinn", look).find("did you mean 'skin'"), std::string::npos);
+  EXPECT_NE(applyOverride("blendshapes.jawOpen=5", look), "");
+  EXPECT_NE(applyOverride("parts.M_Face.textures.albedoo=x.png", look).find("albedo"), std::string::npos);
+  Look l2;
+  auto problems = parsePreset(R"({"parts": {"M_Face": {"modle": "skin"}}, "blendshapes": {"a": "x"}})", l2);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].path, "parts.M_Face.modle");
+  EXPECT_EQ(problems[1].path, "blendshapes.a");
+}
+
+// A generated eyeball (sclera sphere + corneal cap), placed and rotated: the fit recovers
+// its centre, radius and optical axis despite the bulge.
+TEST(EyeFit, RecoversAGeneratedEyeballPlacedAndRotated) {
+  EyeGeometry g;
+  const MeshData eye = makeEyeballMesh(g, 64, 32, 16);
+  const glm::vec3 centre(31.5f, 12.25f, -7.0f);
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), centre);
+  m = glm::rotate(m, glm::radians(23.0f), glm::normalize(glm::vec3(0.3f, 1.0f, 0.2f)));
+  std::vector<glm::dvec3> pts;
+  for (const auto& p : eye.positions) pts.push_back(glm::dvec3(m * glm::vec4(p, 1.0f)));
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(m * glm::vec4(0, 0, 1, 0)));
+  auto fit = fitEye(pts, nullptr, glm::dvec3(0, 0, 1));
+  ASSERT_TRUE(fit);
+  EXPECT_NEAR(glm::length(fit->centre - glm::dvec3(centre)), 0.0, 0.05);
+  EXPECT_NEAR(fit->radius, g.scleraRadius, 0.05);
+  EXPECT_LT(glm::degrees(std::acos(std::min(1.0, glm::dot(fit->axis, axis)))), 2.0);
+  // With an iris centre the axis points at it.
+  const glm::dvec3 iris = glm::dvec3(centre) + axis * 9.0;
+  auto fit2 = fitEye(pts, &iris, glm::dvec3(0, 0, 1));
+  ASSERT_TRUE(fit2);
+  EXPECT_LT(glm::degrees(std::acos(std::min(1.0, glm::dot(fit2->axis, axis)))), 0.5);
+  EXPECT_FALSE(fitEye({}, nullptr, glm::dvec3(0, 0, 1)));
+}
+
+TEST(SceneBuilder, GeneratedSourcesKeepRenderingAsParts) {
+  SceneBuilder b;
+  Look look;
+  ASSERT_EQ(applyOverride("scene.model=eyes_teeth", look), "");
+  const SceneParts& s = b.build(look);
+  ASSERT_EQ(s.parts.size(), 4u);
+  EXPECT_EQ(s.eyes.size(), 2u);
+  EXPECT_EQ(s.parts[0].model, ShadingModel::Sclera);
+  EXPECT_EQ(s.parts[2].model, ShadingModel::Teeth);
+  EXPECT_EQ(s.parts[3].model, ShadingModel::Gums);
+  EXPECT_EQ(s.parts[2].dentition, 0);
+  EXPECT_TRUE(s.eyes[0].subjectRight);
+  EXPECT_LT(s.eyes[0].centre.x, 0.0f);
+  // A part override hides the gums.
+  ASSERT_EQ(applyOverride("parts.gums.visible=false", look), "");
+  EXPECT_FALSE(b.build(look).parts[3].visible);
+  ASSERT_EQ(applyOverride("parts.nope.visible=false", look), "");
+  EXPECT_FALSE(b.build(look).warnings.empty());
+  Look sphere;
+  ASSERT_EQ(applyOverride("scene.model=sphere", sphere), "");
+  EXPECT_EQ(b.build(sphere).parts.at(0).model, ShadingModel::Generic);
+}
+
+TEST(Framing, ViewsFrameTheirLandmarks) {
+  SceneBuilder b;
+  Look look;
+  ASSERT_EQ(applyOverride("scene.model=eyes_teeth", look), "");
+  const SceneParts& s = b.build(look);
+  Look l = look;
+  ASSERT_EQ(applyView(s, "eye_right", 16.0f / 9.0f, l), "");
+  EXPECT_NEAR(l.v3(P::camera_target).x, s.eyes[0].apex.x, 1e-3f);
+  EXPECT_GT(l.v3(P::camera_position).z, l.v3(P::camera_target).z);
+  const float dEye = glm::length(l.v3(P::camera_position) - l.v3(P::camera_target));
+  ASSERT_EQ(applyView(s, "face", 16.0f / 9.0f, l), "");
+  EXPECT_GT(glm::length(l.v3(P::camera_position) - l.v3(P::camera_target)), 2.0f * dEye);
+  ASSERT_EQ(applyView(s, "profile", 16.0f / 9.0f, l), "");
+  const glm::vec3 d = l.v3(P::camera_position) - l.v3(P::camera_target);
+  EXPECT_LT(d.x, -0.99f * glm::length(d));  // from the subject's right side
+  EXPECT_NE(applyView(s, "fase", 1.0f, l).find("did you mean 'face'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace eyetooth
+
+namespace eyetooth {
+namespace {
+
+// The table's camera default claims to be the default head's face view: keep it true.
+TEST(DefaultScene, IsTheIctHeadFramedOnTheFaceWithTheTeethShowing) {
+  Look look;
+  SceneBuilder b;
+  const SceneParts& s = b.build(look);
+  EXPECT_EQ(s.parts.size(), 12u);
+  EXPECT_EQ(s.eyes.size(), 2u);
+  EXPECT_EQ(s.blendshapes.size(), 17u);
+  Look framed = look;
+  ASSERT_EQ(applyView(s, "face", 16.0f / 9.0f, framed), "");
+  EXPECT_LT(glm::length(framed.v3(P::camera_position) - look.v3(P::camera_position)), 0.5f);
+  EXPECT_LT(glm::length(framed.v3(P::camera_target) - look.v3(P::camera_target)), 0.5f);
+  for (const auto& [name, w] : look.blendshapes)
+    EXPECT_NE(std::find(s.blendshapes.begin(), s.blendshapes.end(), name), s.blendshapes.end()) << name;
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+}
+
+}  // namespace
+}  // namespace eyetooth
+
+namespace eyetooth {
+namespace {
+
+// A preset called default renders the defaults: loading it gives exactly Look().
+TEST(ShippedPresets, DefaultIsExactlyTheDefaultsAndOthersNameTheirScene) {
+  Look fromFile;
+  loadPresetFile(std::string(EYETOOTH_SOURCE_DIR) + "/presets/default.json", fromFile);
+  EXPECT_TRUE(fromFile == Look());
+  EXPECT_EQ(serializePreset(fromFile), serializePreset(Look()));
+  for (const char* name : {"eyes-blue", "eyes-brown", "eyes-green", "eyes-grey", "eyes-hazel", "teeth-closeup",
+                           "reference-sphere", "eyes-and-teeth"}) {
+    Look l;
+    loadPresetFile(std::string(EYETOOTH_SOURCE_DIR) + "/presets/" + name + ".json", l);
+    EXPECT_NE(l.i(P::scene_model), Look().i(P::scene_model)) << name << " must say which scene it shows";
+  }
+}
+
+}  // namespace
+}  // namespace eyetooth

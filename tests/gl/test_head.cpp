@@ -1,0 +1,87 @@
+// The default scene on the GPU: the shipped ICT head renders headless, its material AOV
+// holds each part's shading-model id, overlays leave the material target alone, and a
+// mesh that cannot be loaded throws without disturbing the renderer.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "render/core/params.h"
+#include "render/core/preset.h"
+#include "tests/gl_test.h"
+
+using namespace eyetooth;
+
+namespace {
+
+std::map<int, int> materialCounts(const Image& img) {
+  std::map<int, int> n;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) ++n[int(img.at(x, y)[0] + 0.5f)];
+  return n;
+}
+
+}  // namespace
+
+class HeadGl : public test::GlTest {};
+
+TEST_F(HeadGl, DefaultHeadMaterialAovHoldsSkinEyesTeethAndGums) {
+  Look look;  // the defaults: the ICT head, smiling, framed on the face
+  look.setI(P::eye_texture_size, 256);
+  Renderer r(shaders());
+  r.render(look, 320, 180);
+  auto n = materialCounts(r.readAov(Aov::MaterialId, look));
+  EXPECT_GT(n[ET_MATERIAL_SKIN], 320 * 180 / 5);
+  EXPECT_GT(n[ET_MATERIAL_SCLERA], 20);
+  EXPECT_GT(n[ET_MATERIAL_IRIS], 20);
+  EXPECT_GT(n[ET_MATERIAL_TEETH], 20);
+  EXPECT_GT(n[ET_MATERIAL_GUMS], 0);
+  EXPECT_GT(n[ET_MATERIAL_NONE], 0);  // background around the head
+  // Overlays (eye occlusion, tear film) never write the material target.
+  EXPECT_EQ(n[ET_MATERIAL_EYE_OCCLUSION], 0);
+  EXPECT_EQ(n[ET_MATERIAL_TEAR_FILM], 0);
+  EXPECT_TRUE(r.sceneWarnings().empty());
+}
+
+TEST_F(HeadGl, PartOverrideChangesTheMaterialAovAndHidingRemovesThePart) {
+  Look look;
+  look.setI(P::eye_texture_size, 256);
+  Renderer r(shaders());
+  ASSERT_EQ(applyOverride("parts.M_Teeth.model=generic", look), "");
+  r.render(look, 320, 180);
+  auto n = materialCounts(r.readAov(Aov::MaterialId, look));
+  EXPECT_EQ(n[ET_MATERIAL_TEETH], 0);
+  EXPECT_GT(n[ET_MATERIAL_GENERIC], 20);
+  ASSERT_EQ(applyOverride("parts.M_Face.visible=false", look), "");
+  r.render(look, 320, 180);
+  auto m = materialCounts(r.readAov(Aov::MaterialId, look));
+  EXPECT_LT(m[ET_MATERIAL_SKIN], n[ET_MATERIAL_SKIN] / 2);  // the back of the head still shows
+}
+
+TEST_F(HeadGl, BlendshapeWeightsMoveTheMouth) {
+  Look look;
+  look.setI(P::eye_texture_size, 256);
+  Renderer r(shaders());
+  r.render(look, 320, 180);
+  const int smiling = materialCounts(r.readAov(Aov::MaterialId, look))[ET_MATERIAL_TEETH];
+  for (auto& [name, w] : look.blendshapes) w = 0.0f;  // neutral: the lips close over the teeth
+  r.render(look, 320, 180);
+  const int neutral = materialCounts(r.readAov(Aov::MaterialId, look))[ET_MATERIAL_TEETH];
+  EXPECT_GT(smiling, 4 * std::max(neutral, 1));
+}
+
+TEST_F(HeadGl, AMeshThatCannotBeLoadedThrowsAndTheRendererStillWorks) {
+  Renderer r(shaders());
+  Look good;
+  good.setI(P::eye_texture_size, 256);
+  r.render(good, 64, 36);
+  Look bad = good;
+  bad[P::scene_mesh].path = "/nonexistent/head.obj";
+  try {
+    r.render(bad, 64, 36);
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/head.obj"), std::string::npos) << e.what();
+  }
+  r.render(good, 64, 36);  // the previous scene still renders
+  EXPECT_GT(materialCounts(r.readAov(Aov::MaterialId, good))[ET_MATERIAL_SKIN], 100);
+}
