@@ -151,7 +151,7 @@ int cmdBench(const std::vector<std::string>& argv) {
       }
       mesh["ict_head_ready_on_gpu_ms"] = headMs;
       const std::string obj = (fs::path(dir) / "bench_1m.obj").string();
-      writeBenchmarkObj(obj, 1000000);
+      writeBenchmarkObj(obj, 1004000);  // the poles' degenerate triangles are dropped: >= 1M remain
       t = Clock::now();
       const ImportedAsset big = importMesh(obj);
       mesh["obj_1m_triangles_import_ms"] = msSince(t);
