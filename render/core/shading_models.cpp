@@ -52,7 +52,7 @@ std::vector<ShadingModelInfo> makeRegistry() {
        "dark, slightly specular lash strands; never in the AO mask"},
       {M::EyeOcclusion, "eye_occlusion", ET_MATERIAL_EYE_OCCLUSION, "eye_occlusion.frag", false, "eye_occlusion", none,
        BlendMode::Multiply, "", {0.5f, 0.2f, 0.5f},
-       "soft multiplicative darkening of the eye towards the lids and corners (a shell over the eye)"},
+       "soft multiplicative darkening of the eye towards the lids and corners (a shell over the eye)", true},
       {M::TearFilm, "tear_film", ET_MATERIAL_TEAR_FILM, "tear_film.frag", false, "tear_film", none, BlendMode::Add, "",
        {0.8f, 1.0f, 1.0f}, "thin wet layer along the lid margin: specular only, no diffuse"},
       {M::Hidden, "hidden", ET_MATERIAL_HIDDEN, "", false, "", none, BlendMode::None, "", {0.0f, 0.0f, 0.0f},

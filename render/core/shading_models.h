@@ -60,6 +60,7 @@ struct ShadingModelInfo {
   const char* cpuTwin;        // CPU reference of the shading ("" none)
   glm::vec3 maskColor;        // shading.debug_view = mask
   const char* help;
+  bool overEyesOnly = false;  // overlays: applied only where an eyeball part (eye >= 0) is below (stencil)
 };
 
 // Every model, in material-id order.

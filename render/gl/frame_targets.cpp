@@ -10,7 +10,7 @@ void FrameTargets::ensure(int w, int h) {
   diffuse = Texture2D(GL_RGBA16F, w, h);
   specular = Texture2D(GL_RGBA16F, w, h);
   normalMaterial = Texture2D(GL_RGBA16F, w, h);
-  depth = Texture2D(GL_DEPTH_COMPONENT32F, w, h);
+  depth = Texture2D(GL_DEPTH32F_STENCIL8, w, h);  // stencil: which pixels show an eyeball (overlays)
   aoRaw = Texture2D(GL_R16F, w, h);
   ao = Texture2D(GL_R16F, w, h);
   composited = Texture2D(GL_RGBA16F, w, h);
@@ -20,8 +20,8 @@ void FrameTargets::ensure(int w, int h) {
     glTextureParameteri(t->id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(t->id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   }
-  surfaceFbo.attach({&linear, &diffuse, &specular, &normalMaterial}, &depth);
-  backgroundFbo.attach({&linear}, &depth);
+  surfaceFbo.attach({&linear, &diffuse, &specular, &normalMaterial}, &depth, true);
+  backgroundFbo.attach({&linear}, &depth, true);
   aoRawFbo.attach({&aoRaw}, nullptr);
   aoFbo.attach({&ao}, nullptr);
   compositeFbo.attach({&composited}, nullptr);

@@ -16,7 +16,7 @@ struct FrameTargets {
   Texture2D diffuse;         // RGBA16F: the D terms (AOV)
   Texture2D specular;        // RGBA16F: the S terms (AOV)
   Texture2D normalMaterial;  // RGBA16F: world normal, material id (ET_MATERIAL_*, 0 = background)
-  Texture2D depth;           // DEPTH32F
+  Texture2D depth;           // DEPTH32F_STENCIL8; stencil 1 where an eyeball part is the nearest surface
   Texture2D aoRaw, ao;       // R16F ambient occlusion factor, 1 = unoccluded
   Texture2D composited;      // RGBA16F: linear with AO applied
   Texture2D display;         // RGBA8, exposure + tone map + sRGB encoding

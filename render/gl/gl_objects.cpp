@@ -40,7 +40,7 @@ Framebuffer& Framebuffer::operator=(Framebuffer&& o) noexcept {
   return *this;
 }
 
-void Framebuffer::attach(const std::vector<const Texture2D*>& colors, const Texture2D* depth) {
+void Framebuffer::attach(const std::vector<const Texture2D*>& colors, const Texture2D* depth, bool depthHasStencil) {
   if (!id_) glCreateFramebuffers(1, &id_);
   std::vector<GLenum> bufs;
   for (size_t i = 0; i < colors.size(); ++i) {
@@ -48,7 +48,8 @@ void Framebuffer::attach(const std::vector<const Texture2D*>& colors, const Text
     bufs.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
   }
   glNamedFramebufferDrawBuffers(id_, GLsizei(bufs.size()), bufs.data());
-  if (depth) glNamedFramebufferTexture(id_, GL_DEPTH_ATTACHMENT, depth->id(), 0);
+  if (depth)
+    glNamedFramebufferTexture(id_, depthHasStencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT, depth->id(), 0);
   const GLenum status = glCheckNamedFramebufferStatus(id_, GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("framebuffer incomplete (status 0x" + std::to_string(status) + ")");

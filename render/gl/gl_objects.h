@@ -38,7 +38,7 @@ public:
 
   // Attaches colour textures to COLOR0.. and an optional depth texture; throws
   // std::runtime_error when the framebuffer is incomplete.
-  void attach(const std::vector<const Texture2D*>& colors, const Texture2D* depth);
+  void attach(const std::vector<const Texture2D*>& colors, const Texture2D* depth, bool depthHasStencil = false);
   void bind(int w, int h) const;
   GLuint id() const { return id_; }
 

@@ -47,8 +47,12 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   glClearNamedFramebufferfv(t.surfaceFbo.id(), GL_COLOR, 0, clearColor);
   for (int i = 1; i <= 3; ++i) glClearNamedFramebufferfv(t.surfaceFbo.id(), GL_COLOR, i, zero);
-  glClearNamedFramebufferfv(t.surfaceFbo.id(), GL_DEPTH, 0, &clearDepth);
+  glClearNamedFramebufferfi(t.surfaceFbo.id(), GL_DEPTH_STENCIL, 0, clearDepth, 0);
   glEnable(GL_DEPTH_TEST);
+  // Stencil 1 where an eyeball part (sclera, iris, cornea) is the nearest surface, so overlays
+  // such as the eye-occlusion shell darken the eye and never the lids or corners' skin below them.
+  glEnable(GL_STENCIL_TEST);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
@@ -67,6 +71,13 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       glEnable(GL_BLEND);
       glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       glColorMaski(3, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    }
+    if (overlays) {
+      glStencilFunc(o.overEyesOnly ? GL_EQUAL : GL_ALWAYS, 1, 0xFF);
+      glStencilMask(0x00);
+    } else {
+      glStencilFunc(GL_ALWAYS, o.eye ? 1 : 0, 0xFF);
+      glStencilMask(0xFF);
     }
     if (overlays) {
       const bool add = o.blend == BlendMode::Add;
@@ -118,6 +129,8 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     glUniform1i(prog.uniform("u_colorMapMask"), maps >> 4);
     o.mesh->draw();
   }
+  glStencilMask(0xFF);
+  glDisable(GL_STENCIL_TEST);
   if (overlays) {
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);

@@ -84,6 +84,7 @@ Scene SceneAssets::build(const Look& look) {
     o.group = info.group;
     o.blend = info.blend;
     o.uvRect = it->second.uvRect;
+    o.overEyesOnly = info.overEyesOnly;
     if (p.eye >= 0) {
       o.eye = &sp.eyes[size_t(p.eye)];
       o.textures = {{ET_TEX_IRIS, iris_.id()}, {ET_TEX_SCLERA, sclera_.id()}};

@@ -30,7 +30,8 @@ struct SceneObject {
   std::vector<TextureBinding> textures;
   std::string group = "surface";              // look group of surface.frag's constants (diffuse_albedo, ...)
   BlendMode blend = BlendMode::Opaque;
-  const SceneEye* eye = nullptr;              // eye.frag: the eye's frame
+  const SceneEye* eye = nullptr;              // eye.frag: the eye's frame (also marks the stencil)
+  bool overEyesOnly = false;                  // an overlay applied only over eyeball pixels
   const SceneDentition* dentition = nullptr;  // teeth.frag: the arch cylinders
   glm::vec4 uvRect{0, 0, 1, 1};               // the part's UV bounds (min u, min v, max u, max v)
 };

@@ -6,7 +6,9 @@
 #include <map>
 
 #include "render/core/params.h"
+#include "render/core/framing.h"
 #include "render/core/preset.h"
+#include "render/core/scene_parts.h"
 #include "tests/gl_test.h"
 
 using namespace eyetooth;
@@ -84,4 +86,35 @@ TEST_F(HeadGl, AMeshThatCannotBeLoadedThrowsAndTheRendererStillWorks) {
   }
   r.render(good, 64, 36);  // the previous scene still renders
   EXPECT_GT(materialCounts(r.readAov(Aov::MaterialId, good))[ET_MATERIAL_SKIN], 100);
+}
+
+// The eye-occlusion shell darkens only the eyeball below it (stencil), never the skin of the
+// lids and corners that the shell also covers.
+TEST_F(HeadGl, EyeOcclusionDarkensTheEyeAndNeverTheSkin) {
+  Look with;
+  with.setI(P::eye_texture_size, 256);
+  with.setI(P::post_tonemap, 0);
+  Renderer r(shaders());
+  SceneBuilder b;
+  ASSERT_EQ(applyView(b.build(with), "eye_right", 1.0f, with), "");
+  r.render(with, 160, 160);
+  const Image a = r.readLinear(with), mat = r.readAov(Aov::MaterialId, with);
+  Look without = with;
+  ASSERT_EQ(applyOverride("parts.M_EyeOcclusion.visible=false", without), "");
+  ASSERT_EQ(applyOverride("parts.M_EyeBlend.visible=false", without), "");
+  r.render(without, 160, 160);
+  const Image b2 = r.readLinear(without);
+  int skinSame = 0, skinDiff = 0, eyeDarker = 0;
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 160; ++x) {
+      const int m = int(mat.at(x, y)[0] + 0.5f);
+      const float* p = a.at(x, y);
+      const float* q = b2.at(x, y);
+      const bool same = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+      if (m == ET_MATERIAL_SKIN) (same ? skinSame : skinDiff)++;
+      if ((m == ET_MATERIAL_SCLERA || m == ET_MATERIAL_IRIS) && p[0] < q[0] * 0.98f) ++eyeDarker;
+    }
+  EXPECT_GT(skinSame, 1000);
+  EXPECT_EQ(skinDiff, 0);
+  EXPECT_GT(eyeDarker, 50);
 }
