@@ -41,6 +41,9 @@
 // Values of the per-material normal_space enums (surface.normal_space).
 #define ET_NORMAL_SPACE_TANGENT 0
 #define ET_NORMAL_SPACE_OBJECT 1
+
+// Face regions of the procedural skin variation (render/core/skin_color.cpp skinRegions()).
+#define ET_SKIN_REGIONS 10
 // Specular prefilter chain: level j holds the Blinn-Phong exponent k_j = ET_ENV_K_MAX / 2^(j/2),
 // j = 0 .. ET_ENV_SPEC_LEVELS-1 (k from 2048 down to 1, a factor sqrt(2) apart), stored in one
 // cube-map array at mip m = min(j / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1), layer

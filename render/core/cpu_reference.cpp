@@ -5,6 +5,8 @@
 
 #include "render/core/camera.h"
 #include "render/core/environment.h"
+#include "render/core/material_constants.h"
+#include "render/core/skin_color.h"
 #include "render/core/params.h"
 #include "render/core/shading.h"
 
@@ -12,8 +14,67 @@ namespace eyetooth {
 
 namespace {
 
+// Light i's direction towards p's light and irradiance (common_lights.glsl sampleLight).
+bool lightAt(const Look& look, const LightParams& L, const glm::dvec3& p, glm::dvec3& l, glm::dvec3& e) {
+  if (!look.b(L.enabled)) return false;
+  const glm::dvec3 pos(look.v3(L.position));
+  e = glm::dvec3(look.v3(L.color)) * double(look.f(L.intensity));
+  if (look.i(L.type) == 1) {  // point
+    const glm::dvec3 d = pos - p;
+    const double d2 = std::max(glm::dot(d, d), 1e-12);
+    l = d / std::sqrt(d2);
+    e /= d2;
+  } else {
+    l = glm::normalize(pos);
+  }
+  return true;
+}
 
 }  // namespace
+
+glm::dvec3 skinRegionTintAt(const Look& look, const glm::dvec2& uv) {
+  const MaterialConstants c = materialConstants(look, "skin");
+  glm::dvec3 t(1.0);
+  if (c.regionStrength <= 0.0f || c.regionTints.size() != skinRegions().size()) return t;
+  const glm::dvec2 q(uv.x, 1.0 - uv.y);
+  for (size_t i = 0; i < skinRegions().size(); ++i) {
+    const SkinRegion& r = skinRegions()[i];
+    const glm::dvec2 d = (q - glm::dvec2(r.centre)) / glm::dvec2(r.radius);
+    const double e = glm::clamp((glm::length(d) - r.inner) / (1.0 - r.inner), 0.0, 1.0), m = 1.0 - e * e * (3.0 - 2.0 * e);
+    t *= glm::max(glm::dvec3(0.0), glm::mix(glm::dvec3(1.0), glm::dvec3(c.regionTints[i]), double(c.regionStrength) * m));
+  }
+  return t;
+}
+
+glm::dvec3 shadeSkinPoint(const Look& look, const SkinPoint& s, const ReferenceOptions& options) {
+  const MaterialConstants c = materialConstants(look, "skin");
+  const glm::dvec3 albedo = glm::dvec3(c.albedo) * skinRegionTintAt(look, s.uv);
+  const double w = c.specularMix, ior = c.ior, k1 = c.specularExponent, k2 = c.specularExponent2;
+  const bool lambertModel = look.i(P::shading_diffuse_model) == 1;
+  auto term = [&](double nl) { return lambertModel ? shading::lambert(nl) : shading::softTerminator(nl); };
+  glm::dvec3 out(0.0);
+  for (const LightParams& L : kLightParams) {
+    glm::dvec3 l, e;
+    if (!lightAt(look, L, s.p, l, e)) continue;
+    if (options.diffuse)
+      out += e * albedo * glm::dvec3(term(glm::dot(s.nd[0], l)), term(glm::dot(s.nd[1], l)), term(glm::dot(s.nd[2], l)));
+    if (options.specular)
+      out += e * double(c.specularAlbedo) *
+             ((1.0 - w) * shading::specular(s.ns, s.ng, l, s.v, k1, ior) + w * shading::specular(s.ns, s.ng, l, s.v, k2, ior));
+  }
+  if (look.b(P::env_enabled) && options.environment) {
+    const double rot = look.f(P::env_rotation), scale = std::exp2(double(look.f(P::env_intensity)));
+    const EnvironmentReference& env = *options.environment;
+    if (options.diffuse)
+      for (int ch = 0; ch < 3; ++ch) out[ch] += scale * albedo[ch] * env.diffuse(worldToEnvironment(s.nd[ch], rot))[ch];
+    if (options.specular) {
+      const glm::dvec3 r = worldToEnvironment(2.0 * glm::dot(s.ns, s.v) * s.ns - s.v, rot);
+      out += scale * double(c.specularAlbedo) * ((1.0 - w) * env.specular(r, k1) + w * env.specular(r, k2)) *
+             shading::fresnel(ior, glm::dot(s.ns, s.v));
+    }
+  }
+  return out;
+}
 
 EnvironmentReference::EnvironmentReference(const Image& img) {
   auto finish = [](Level& L) {

@@ -53,4 +53,21 @@ Image renderReferenceSphere(const Look& look, int width, int height, const Refer
 glm::dvec3 shadeReferencePoint(const Look& look, const glm::dvec3& p, const glm::dvec3& ng, const glm::dvec3& v,
                                const ReferenceOptions& options);
 
+// A surface point of the skin model (shaders/skin.frag): world position, geometry normal,
+// view direction, the per-channel diffuse normals and the specular normal (already decoded
+// from the hybrid maps; all = ng without maps), and the UV for the face regions.
+struct SkinPoint {
+  glm::dvec3 p, ng, v;
+  glm::dvec3 nd[3];
+  glm::dvec3 ns;
+  glm::dvec2 uv{0.0};
+};
+
+// Radiance of the skin model at one point for the look's lights and environment (no exposure):
+// D per channel with the soft terminator, S = (1 - w) S(k) + w S(k_2) with skin.* from
+// materialConstants(look, "skin"), the albedo from the colour model and its face regions.
+glm::dvec3 shadeSkinPoint(const Look& look, const SkinPoint& s, const ReferenceOptions& options);
+// The face-region albedo multiplier of skin.frag's regionTint() at uv (1 without regions).
+glm::dvec3 skinRegionTintAt(const Look& look, const glm::dvec2& uv);
+
 }  // namespace eyetooth

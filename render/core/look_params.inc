@@ -34,10 +34,18 @@ ET_FLOAT(surface, specular_exponent, 50.0, 1.0, 2000.0, "", "Blinn-Phong exponen
 ET_FLOAT(surface, ior, 1.4, 1.0, 3.0, "", "Index of refraction i of the Schlick Fresnel term (spec 1.3.1)")
 ET_ENUM (surface, normal_space, 0, "tangent|object", "Space of the hybrid normal maps (spec 1.2.2) bound to this material; without maps all four normals are the geometry normal")
 
-// ---- skin (spec 1.4): loaded faces; the full skin model is docs/HEADS.md's next step ----------
-ET_COLOR(skin, diffuse_albedo, 0.55, 0.38, 0.30, "Diffuse albedo of skin without a map (a light skin tone; an albedo map multiplies it)")
+// ---- skin (spec 1.4): shaders/skin.frag, colour model render/core/skin_color.cpp, docs/SKIN.md ----
+ET_ENUM (skin, albedo_mode, 0, "physical|constant", "Diffuse albedo without an albedo map: physical = two-layer Kubelka-Munk skin from melanin and haemoglobin (Donner & Jensen 2006), constant = skin.diffuse_albedo")
+ET_COLOR(skin, diffuse_albedo, 0.55, 0.38, 0.30, "Diffuse albedo of skin when albedo_mode = constant (an albedo map multiplies it)")
+ET_FLOAT(skin, melanin, 0.05, 0.0, 0.5, "", "Melanosome volume fraction of the epidermis C_m (Jacques 1998: 0.013-0.063 light, 0.11-0.16 medium, 0.18-0.43 dark skin)")
+ET_FLOAT(skin, melanin_blend, 0.6, 0.0, 1.0, "", "Eumelanin share beta_m of the melanin, the rest pheomelanin (Donner & Jensen 2006; lower = more yellow-red)")
+ET_FLOAT(skin, haemoglobin, 0.03, 0.0, 0.2, "", "Blood volume fraction of the dermis C_h (Donner & Jensen 2006: 0.001-0.1; Jacques 1998: about 0.002-0.07)")
+ET_FLOAT(skin, oxygenation, 0.75, 0.0, 1.0, "", "Oxygenated share of the dermis's haemoglobin (arterial 0.97, venous about 0.7; lower = bluer)")
+ET_FLOAT(skin, region_strength, 1.0, 0.0, 2.0, "", "Procedural variation by face region of the ICT UV layout (lips, cheeks, nose, ears redder; around the eyes darker and bluish; brows hair-toned): 0 = uniform, 1 = as designed")
 ET_FLOAT(skin, specular_albedo, 0.5, 0.0, 1.0, "", "Specular albedo of skin (a specular map multiplies it)")
-ET_FLOAT(skin, specular_exponent, 30.0, 1.0, 2000.0, "", "Blinn-Phong exponent of skin (spec 1.3.1)")
+ET_FLOAT(skin, specular_exponent, 40.0, 1.0, 2000.0, "", "Blinn-Phong exponent of skin's broad lobe (spec 1.3.1: a blend of 40 and 100; two lobes after Ghosh et al. 2008)")
+ET_FLOAT(skin, specular_exponent_2, 100.0, 1.0, 2000.0, "", "Blinn-Phong exponent of skin's sharp lobe (spec 1.3.1; the oily layer of Ghosh et al. 2008)")
+ET_FLOAT(skin, specular_mix, 0.5, 0.0, 1.0, "", "Weight of the sharp lobe: S = (1 - mix) S(k) + mix S(k_2) (spec 1.3.1's blend; Weyrich et al. 2006 fit both lobes per region)")
 ET_FLOAT(skin, ior, 1.38, 1.0, 2.0, "", "IOR of skin's Fresnel term (Weyrich et al. 2006: about 1.38)")
 ET_ENUM (skin, normal_space, 0, "tangent|object", "Space of skin's hybrid normal maps (spec 1.2.2)")
 

@@ -36,9 +36,10 @@ std::vector<ShadingModelInfo> makeRegistry() {
        "enamel and dentin (spec 1.6) with diffuse normals from the fitted cylinder (1.2.4)"},
       {M::Gums, "gums", ET_MATERIAL_GUMS, "teeth.frag", true, "gums", none, BlendMode::Opaque, "", {1.0f, 0.3f, 0.3f},
        "wet gingiva with the teeth's cylinder blend (spec 1.2.4)"},
-      {M::Skin, "skin", ET_MATERIAL_SKIN, "surface.frag", false, "skin", hybridSlots(), BlendMode::Opaque,
-       "cpuReference (render/core/cpu_reference.h)", {0.6f, 0.4f, 0.3f},
-       "skin (spec 1.4): hybrid normal maps, soft terminator, Blinn-Phong; never receives SSAO"},
+      {M::Skin, "skin", ET_MATERIAL_SKIN, "skin.frag", false, "skin", hybridSlots(), BlendMode::Opaque,
+       "shadeSkinPoint (render/core/cpu_reference.h)", {0.6f, 0.4f, 0.3f},
+       "skin (spec 1.4): hybrid normal maps, soft terminator, two Blinn-Phong lobes; melanin/haemoglobin colour "
+       "with face regions (docs/SKIN.md); never receives SSAO"},
       {M::Iris, "iris", ET_MATERIAL_IRIS, "eye.frag", true, "iris", none, BlendMode::Opaque,
        "traceToIris (render/core/eye_model.h)", {0.1f, 0.8f, 0.6f},
        "the iris seen through the cornea (spec 1.5); a loaded iris mesh shades in its eye's frame"},

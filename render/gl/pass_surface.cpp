@@ -1,10 +1,11 @@
 #include "render/gl/pass_surface.h"
 
 #include <glm/gtc/type_ptr.hpp>
-#include <map>
-#include <optional>
+#include <vector>
 
 #include "render/core/camera.h"
+#include "render/core/material_constants.h"
+#include "render/core/skin_color.h"
 #include "render/gl/environment_gpu.h"
 #include "render/gl/frame_targets.h"
 #include "render/core/params.h"
@@ -16,24 +17,29 @@ namespace eyetooth {
 
 namespace {
 
-// surface.frag's material constants from the look group of the part's shading model
-// (group.diffuse_albedo, .specular_albedo, .specular_exponent, .ior, .normal_space).
+// The part's material constants from its shading model's look group (render/core/material_constants.h):
+// surface.frag and skin.frag read the uniforms they declare; the others are ignored (location -1).
 void setMaterialConstants(ShaderProgram& prog, const Look& look, const std::string& group) {
   if (group.empty()) return;
-  struct Ids { std::optional<P> albedo, specAlbedo, k, ior, space; };
-  static std::map<std::string, Ids> cache;
-  auto it = cache.find(group);
-  if (it == cache.end()) {
-    Ids ids{findParam(group + ".diffuse_albedo"), findParam(group + ".specular_albedo"),
-            findParam(group + ".specular_exponent"), findParam(group + ".ior"), findParam(group + ".normal_space")};
-    it = cache.emplace(group, ids).first;
+  const MaterialConstants c = materialConstants(look, group);
+  glUniform3fv(prog.uniform("u_albedo"), 1, glm::value_ptr(c.albedo));
+  glUniform1i(prog.uniform("u_albedoFromModel"), c.albedoFromModel ? 1 : 0);
+  glUniform1f(prog.uniform("u_specularAlbedo"), c.specularAlbedo);
+  glUniform1f(prog.uniform("u_specularExponent"), c.specularExponent);
+  glUniform1f(prog.uniform("u_specularExponent2"), c.specularExponent2);
+  glUniform1f(prog.uniform("u_specularMix"), c.specularMix);
+  glUniform1f(prog.uniform("u_ior"), c.ior);
+  glUniform1i(prog.uniform("u_normalSpace"), c.normalSpace);
+  const int regions = c.regionTints.size() == skinRegions().size() ? int(c.regionTints.size()) : 0;
+  glUniform1f(prog.uniform("u_regionStrength"), regions ? c.regionStrength : 0.0f);
+  if (regions) {
+    std::vector<glm::vec4> ellipses;
+    for (const SkinRegion& r : skinRegions()) ellipses.push_back({r.centre, r.radius});
+    glUniform4fv(prog.uniform("u_regionEllipse"), regions, glm::value_ptr(ellipses[0]));
+    std::vector<glm::vec4> tints;  // rgb tint, a: where the falloff starts
+    for (int i = 0; i < regions; ++i) tints.push_back({c.regionTints[size_t(i)], skinRegions()[size_t(i)].inner});
+    glUniform4fv(prog.uniform("u_regionTint"), regions, glm::value_ptr(tints[0]));
   }
-  const Ids& ids = it->second;
-  if (ids.albedo) glUniform3fv(prog.uniform("u_albedo"), 1, glm::value_ptr(look.v3(*ids.albedo)));
-  if (ids.specAlbedo) glUniform1f(prog.uniform("u_specularAlbedo"), look.f(*ids.specAlbedo));
-  if (ids.k) glUniform1f(prog.uniform("u_specularExponent"), look.f(*ids.k));
-  if (ids.ior) glUniform1f(prog.uniform("u_ior"), look.f(*ids.ior));
-  glUniform1i(prog.uniform("u_normalSpace"), ids.space ? look.i(*ids.space) : 0);
 }
 
 }  // namespace
