@@ -38,6 +38,9 @@ constexpr int kSize = 96;
 // the face regions at u = 0.5 (nose, lips) fall on the visible side.
 const glm::dmat3 kTurn(glm::rotate(glm::dmat4(1.0), shading::kPi, glm::dvec3(0, 1, 0)));
 
+// skin.frag's srgbToLinear.
+double srgbDecode(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
 Texture2D normalTexture(glm::vec3 n) {
   n = glm::normalize(n);
   Texture2D t(GL_RGBA32F, 1, 1);
@@ -190,6 +193,33 @@ TEST_F(SkinSphere, EachSpecularLobeAndTheBlendMatchCpu) {
     expectMatch({}, std::string("specular_geometry_mix") + mix);
     expectMatch(kHybrid, std::string("specular_hybrid_mix") + mix);
   }
+}
+
+TEST_F(SkinSphere, AnAlbedoMapReplacesTheColourModel) {
+  ASSERT_EQ(applyOverride("shading.debug_view=diffuse", look_), "");
+  Texture2D albedo(GL_RGBA32F, 1, 1);
+  const float texel[4] = {0.8f, 0.5f, 0.3f, 1.0f};  // sRGB-encoded, as a colour map
+  glTextureSubImage2D(albedo.id(), 0, 0, 0, 1, 1, GL_RGBA, GL_FLOAT, texel);
+  auto centre = [&] {
+    Scene scene;
+    SceneObject o{sphere_.get(), glm::mat4(glm::dmat4(kTurn)), ET_MATERIAL_SKIN, "skin.frag",
+                  {{ET_TEX_ALBEDO, albedo.id()}}};
+    o.group = "skin";
+    scene.objects.push_back(o);
+    targets_.ensure(kSize, kSize);
+    runSurfacePass(shaders(), scene, Camera::fromLook(look_), look_, targets_);
+    std::vector<float> px(size_t(kSize) * kSize * 4);
+    glGetTextureImage(targets_.linear.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
+    const float* c = &px[(size_t(kSize / 2) * kSize + kSize / 2) * 4];
+    return glm::vec3(c[0], c[1], c[2]);
+  };
+  const glm::vec3 a = centre();
+  ASSERT_EQ(applyOverride("skin.melanin=0.4", look_), "");
+  ASSERT_EQ(applyOverride("skin.region_strength=2", look_), "");
+  EXPECT_EQ(a, centre());  // neither the pigments nor the regions reach a mapped albedo
+  // The channel ratios are the map's (linearized), the same normal lights all three.
+  for (int c = 1; c < 3; ++c)
+    EXPECT_NEAR(a[c] / a[0], srgbDecode(texel[c]) / srgbDecode(texel[0]), 2e-3) << c;
 }
 
 TEST_F(SkinSphere, EnvironmentOnBothTermsMatchesCpu) {
