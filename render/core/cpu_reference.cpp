@@ -163,17 +163,8 @@ glm::dvec3 shadeReferencePoint(const Look& look, const glm::dvec3& p, const glm:
   const bool lambertModel = look.i(P::shading_diffuse_model) == 1;
   glm::dvec3 c(0.0);
   for (const LightParams& L : kLightParams) {
-    if (!look.b(L.enabled)) continue;
-    const glm::dvec3 pos(look.v3(L.position));
-    glm::dvec3 l, e = glm::dvec3(look.v3(L.color)) * double(look.f(L.intensity));
-    if (look.i(L.type) == 1) {  // point
-      const glm::dvec3 d = pos - p;
-      const double d2 = std::max(glm::dot(d, d), 1e-12);
-      l = d / std::sqrt(d2);
-      e /= d2;
-    } else {
-      l = glm::normalize(pos);
-    }
+    glm::dvec3 l, e;
+    if (!lightAt(look, L, p, l, e)) continue;
     const double nl = glm::dot(ng, l);
     glm::dvec3 contrib(0.0);
     if (options.diffuse) contrib += albedo * (lambertModel ? shading::lambert(nl) : shading::softTerminator(nl));
