@@ -38,6 +38,16 @@
 // Colour maps of loaded parts (texture slots "albedo" and "specular" of the shading models).
 #define ET_TEX_ALBEDO 16
 #define ET_TEX_SPECULAR_ALBEDO 17
+// Shadow maps (render/gl/pass_shadow.cpp, shaders/common_shadow.glsl, docs/SHADOWS.md): one
+// layer per light (layer i = light i) and one for the environment's dominant direction.
+#define ET_TEX_SHADOW 18          // the lights' maps (2D array): linear view depth, 0..1 over near..far; compare sampler
+#define ET_TEX_SHADOW_DEPTH 19    // the same texture, raw depth (blocker search)
+#define ET_TEX_SHADOW_ENV 20      // the environment's map (2D, shadow.resolution / 4): compare sampler
+#define ET_TEX_SHADOW_ENV_DEPTH 21 // the same, raw depth
+#define ET_SHADOW_MAPS 5          // ET_MAX_LIGHTS + 1
+#define ET_SHADOW_ENV 4           // the environment's layer
+#define ET_SHADOW_BLOCKER_TAPS 12 // PCSS blocker search samples
+#define ET_SHADOW_FILTER_TAPS 24  // PCF samples (the first ET_SHADOW_BLOCKER_TAPS also search)
 // Values of the per-material normal_space enums (surface.normal_space).
 #define ET_NORMAL_SPACE_TANGENT 0
 #define ET_NORMAL_SPACE_OBJECT 1

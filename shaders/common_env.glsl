@@ -17,11 +17,21 @@ vec3 envLocal(vec3 d) {
 
 float envScale() { return env.enabled ? exp2(env.intensity) : 0.0; }
 
+// The environment's shadow (docs/SHADOWS.md): the visibility towards its dominant light
+// u_envDominant (world), set per fragment by beginShadows() (common_shadow.glsl; 1 without).
+// The lookups lose shadow.environment of what comes from that side: diffuse in proportion to
+// max(0, n.d), specular to max(0, r.d)^2 (a narrower lobe for the mirror direction).
+uniform vec3 u_envDominant;
+float g_envVisibility = 1.0;
+float envShadow(vec3 dir, float power) {
+  return 1.0 - shadow.environment * (1.0 - g_envVisibility) * pow(max(dot(dir, u_envDominant), 0.0), power);
+}
+
 // E_d(n) (spec 1.2.1): (1/pi) * integral of L(w) max(0, n.w) dw, i.e. irradiance / pi,
 // so a uniform environment of radiance 1 gives 1. D = alpha_d * envDiffuse(n_d).
 vec3 envDiffuse(vec3 n) {
   if (!env.enabled) return vec3(0.0);
-  return envScale() * textureLod(u_envDiffuse, envLocal(n), 0.0).rgb;
+  return envScale() * envShadow(n, 1.0) * textureLod(u_envDiffuse, envLocal(n), 0.0).rgb;
 }
 
 // Prefilter level j (0 = sharpest, k_j = ET_ENV_K_MAX / 2^(j/2)) in direction d (env frame).
@@ -43,7 +53,7 @@ vec3 envSpecular(vec3 r, float k) {
   float k0 = ET_ENV_K_MAX * exp2(-0.5 * float(j0)), k1 = k0 * 0.70710678;
   float t = clamp((1.0 / k - 1.0 / k0) / (1.0 / k1 - 1.0 / k0), 0.0, 1.0);
   vec3 d = envLocal(r);
-  return envScale() * mix(envSpecularLevel(d, j0), envSpecularLevel(d, j0 + 1), t);
+  return envScale() * envShadow(r, 2.0) * mix(envSpecularLevel(d, j0), envSpecularLevel(d, j0 + 1), t);
 }
 
 // The unfiltered environment radiance in world direction d (backgrounds).

@@ -1,5 +1,6 @@
 // Point and directional lights of the look (light0..light3, ET_MAX_LIGHTS).
 #include "common_brdf.glsl"
+#include "common_shadow.glsl"
 
 struct LightSample {
   vec3 l;          // unit direction towards the light
@@ -22,3 +23,15 @@ LightSample sampleLight(int type, vec3 color, float intensity, vec3 position, ve
 
 // The members of light group L as sampleLight's arguments.
 #define ET_LIGHT_ARGS(L) L.type, L.color, L.intensity, L.position
+
+// Light i (0..ET_MAX_LIGHTS-1) at p, its irradiance times the light's shadow visibility at
+// this fragment (beginShadows() in common_shadow.glsl; 1 when not called or unshadowed).
+LightSample lightSample(int i, vec3 p) {
+  LightSample s;
+  if (i == 0) s = sampleLight(ET_LIGHT_ARGS(light0), p);
+  else if (i == 1) s = sampleLight(ET_LIGHT_ARGS(light1), p);
+  else if (i == 2) s = sampleLight(ET_LIGHT_ARGS(light2), p);
+  else s = sampleLight(ET_LIGHT_ARGS(light3), p);
+  s.irradiance *= g_visibility[i];
+  return s;
+}

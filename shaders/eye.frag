@@ -40,10 +40,10 @@ vec3 shadeLights(vec3 p, vec3 nd, vec3 ns, vec3 ng, vec3 v, vec3 albedo, float s
   vec3 d = vec3(0.0), s = vec3(0.0);
   LightSample ls[ET_MAX_LIGHTS];
   bool on[ET_MAX_LIGHTS];
-  ls[0] = sampleLight(ET_LIGHT_ARGS(light0), p); on[0] = light0.enabled;
-  ls[1] = sampleLight(ET_LIGHT_ARGS(light1), p); on[1] = light1.enabled;
-  ls[2] = sampleLight(ET_LIGHT_ARGS(light2), p); on[2] = light2.enabled;
-  ls[3] = sampleLight(ET_LIGHT_ARGS(light3), p); on[3] = light3.enabled;
+  ls[0] = lightSample(0, p); on[0] = light0.enabled;
+  ls[1] = lightSample(1, p); on[1] = light1.enabled;
+  ls[2] = lightSample(2, p); on[2] = light2.enabled;
+  ls[3] = lightSample(3, p); on[3] = light3.enabled;
   for (int i = 0; i < ET_MAX_LIGHTS; ++i) {
     if (!on[i]) continue;
     d += ls[i].irradiance * albedo * diffuseTerm(dot(nd, ls[i].l));
@@ -54,6 +54,7 @@ vec3 shadeLights(vec3 p, vec3 nd, vec3 ns, vec3 ng, vec3 v, vec3 albedo, float s
 }
 
 void main() {
+  beginShadows(vWorldPos, vNormal);
   vec3 v = normalize(u_cameraPos - vWorldPos);
   vec3 camL = (u_worldToEye * vec4(u_cameraPos, 1.0)).xyz;
   vec3 pL = (u_worldToEye * vec4(vWorldPos, 1.0)).xyz;

@@ -50,6 +50,7 @@ void shadeEnvironment(mat3 nd, vec3 ns, vec3 v, vec3 albedo, float specAlbedo, f
 }
 
 void main() {
+  beginShadows(vWorldPos, vNormal);
   vec3 ng = normalize(vNormal);
   vec3 v = normalize(u_cameraPos - vWorldPos);
   mat3 nd;
@@ -63,10 +64,10 @@ void main() {
   float ior = u_ior;
 
   vec3 d = vec3(0.0), s = vec3(0.0);
-  if (light0.enabled) shadeLight(sampleLight(ET_LIGHT_ARGS(light0), vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);
-  if (light1.enabled) shadeLight(sampleLight(ET_LIGHT_ARGS(light1), vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);
-  if (light2.enabled) shadeLight(sampleLight(ET_LIGHT_ARGS(light2), vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);
-  if (light3.enabled) shadeLight(sampleLight(ET_LIGHT_ARGS(light3), vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);
+  if (light0.enabled) shadeLight(lightSample(0, vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);
+  if (light1.enabled) shadeLight(lightSample(1, vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);
+  if (light2.enabled) shadeLight(lightSample(2, vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);
+  if (light3.enabled) shadeLight(lightSample(3, vWorldPos), nd, ns, ng, v, albedo, specAlbedo, k, ior, d, s);
   if (env.enabled) shadeEnvironment(nd, ns, v, albedo, specAlbedo, k, ior, d, s);
   writeSurface(d, s, ns, u_material);
 }

@@ -57,6 +57,7 @@ vec3 toothAlbedo(vec3 pObj, float h, float toothId) {
 }
 
 void main() {
+  beginShadows(vWorldPos, vNormal);
   vec3 v = normalize(u_cameraPos - vWorldPos);
   vec3 ng = normalize(vNormal);
   vec3 pObj = (u_modelInverse * vec4(vWorldPos, 1.0)).xyz;
@@ -85,10 +86,10 @@ void main() {
   vec3 specular = specAlbedo * envSpecular(reflect(-v, ns), k) * fresnelSpec(ior, dot(ns, v));
   LightSample ls[ET_MAX_LIGHTS];
   bool on[ET_MAX_LIGHTS];
-  ls[0] = sampleLight(ET_LIGHT_ARGS(light0), vWorldPos); on[0] = light0.enabled;
-  ls[1] = sampleLight(ET_LIGHT_ARGS(light1), vWorldPos); on[1] = light1.enabled;
-  ls[2] = sampleLight(ET_LIGHT_ARGS(light2), vWorldPos); on[2] = light2.enabled;
-  ls[3] = sampleLight(ET_LIGHT_ARGS(light3), vWorldPos); on[3] = light3.enabled;
+  ls[0] = lightSample(0, vWorldPos); on[0] = light0.enabled;
+  ls[1] = lightSample(1, vWorldPos); on[1] = light1.enabled;
+  ls[2] = lightSample(2, vWorldPos); on[2] = light2.enabled;
+  ls[3] = lightSample(3, vWorldPos); on[3] = light3.enabled;
   for (int i = 0; i < ET_MAX_LIGHTS; ++i) {
     if (!on[i]) continue;
     diffuse += ls[i].irradiance * albedo * diffuseTerm(dot(nd, ls[i].l));

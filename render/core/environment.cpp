@@ -30,6 +30,32 @@ glm::dvec3 worldToEnvironment(const glm::dvec3& d, double rotationDeg) {
   return {c * d.x + s * d.z, d.y, -s * d.x + c * d.z};
 }
 
+glm::dvec3 environmentToWorld(const glm::dvec3& d, double rotationDeg) {
+  return worldToEnvironment(d, -rotationDeg);
+}
+
+DominantLight dominantLight(const EnvironmentMap& map) {
+  const Image& img = map.equirect;
+  glm::dvec3 sum(0.0);
+  double total = 0.0;
+  for (int y = 0; y < img.height; ++y) {
+    // Solid angle of a texel of row y: (2 pi / w) (pi / h) sin(theta), theta from +y.
+    const double dOmega = std::sin(kPi * (y + 0.5) / img.height) * (2.0 * kPi / img.width) * (kPi / img.height);
+    for (int x = 0; x < img.width; ++x) {
+      const float* px = img.at(x, y);
+      const double lum = 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2];  // Rec.709 Y
+      sum += lum * dOmega * equirectDirection((x + 0.5) / img.width, (y + 0.5) / img.height);
+      total += lum * dOmega;
+    }
+  }
+  DominantLight d;
+  if (total > 0.0 && glm::length(sum) > 1e-12 * total) {
+    d.direction = glm::normalize(sum);
+    d.directionality = glm::length(sum) / total;
+  }
+  return d;
+}
+
 EnvironmentMap loadEnvironmentMap(const std::string& path) {
   const ImageFileKind kind = imageFileKindFor(path);
   if (kind != ImageFileKind::Exr && kind != ImageFileKind::Hdr)

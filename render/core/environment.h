@@ -42,5 +42,16 @@ glm::dvec2 equirectUv(const glm::dvec3& dir);
 // Direction `dir` in the environment's own frame when the environment is turned by
 // `rotationDeg` about +y (env.rotation): the inverse rotation applied to dir.
 glm::dvec3 worldToEnvironment(const glm::dvec3& dir, double rotationDeg);
+// The inverse: a direction of the environment's frame in the world.
+glm::dvec3 environmentToWorld(const glm::dvec3& dir, double rotationDeg);
+
+// The environment's dominant light (its shadow: docs/SHADOWS.md): the luminance-weighted
+// mean direction of the map, D = integral of Y(w) w dw, normalised (environment frame),
+// and its directionality |D| / integral of Y(w) dw: 0 for a uniform field, 1 for a point.
+struct DominantLight {
+  glm::dvec3 direction{0.0, 1.0, 0.0};
+  double directionality = 0.0;
+};
+DominantLight dominantLight(const EnvironmentMap& map);
 
 }  // namespace eyetooth

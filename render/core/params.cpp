@@ -114,10 +114,14 @@ std::string fmtFloat(float x) {
 }  // namespace
 
 const LightParams kLightParams[4] = {
-    {P::light0_enabled, P::light0_type, P::light0_color, P::light0_intensity, P::light0_position},
-    {P::light1_enabled, P::light1_type, P::light1_color, P::light1_intensity, P::light1_position},
-    {P::light2_enabled, P::light2_type, P::light2_color, P::light2_intensity, P::light2_position},
-    {P::light3_enabled, P::light3_type, P::light3_color, P::light3_intensity, P::light3_position},
+    {P::light0_enabled, P::light0_type, P::light0_color, P::light0_intensity, P::light0_position,
+     P::light0_shadow, P::light0_softness},
+    {P::light1_enabled, P::light1_type, P::light1_color, P::light1_intensity, P::light1_position,
+     P::light1_shadow, P::light1_softness},
+    {P::light2_enabled, P::light2_type, P::light2_color, P::light2_intensity, P::light2_position,
+     P::light2_shadow, P::light2_softness},
+    {P::light3_enabled, P::light3_type, P::light3_color, P::light3_intensity, P::light3_position,
+     P::light3_shadow, P::light3_softness},
 };
 static_assert(sizeof(kLightParams) / sizeof(kLightParams[0]) == ET_MAX_LIGHTS, "one entry per light group");
 

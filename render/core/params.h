@@ -78,6 +78,7 @@ std::vector<std::string> paramGroups();
 // The parameters of light i (light0..light3), for code that loops over the lights.
 struct LightParams {
   P enabled, type, color, intensity, position;
+  P shadow, softness;  // casts shadows; angular diameter of the source (deg)
 };
 extern const LightParams kLightParams[4];
 

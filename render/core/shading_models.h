@@ -61,6 +61,10 @@ struct ShadingModelInfo {
   glm::vec3 maskColor;        // shading.debug_view = mask
   const char* help;
   bool overEyesOnly = false;  // overlays: applied only where an eyeball part (eye >= 0) is below (stencil)
+  // Opaque parts: drawn into the shadow maps. Not the eyeball's parts: their meshes only
+  // carry the analytic eye (a loaded iris shell or corneal bulge would shadow the eye it
+  // stands for), and they sit behind the lids, which cast onto them.
+  bool castsShadow = true;
 };
 
 // Every model, in material-id order.

@@ -189,6 +189,7 @@ void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
                     diffuseTexels.data());
   diffuseTexels_ = std::move(diffuseTexels);
   tex_ = std::move(t);
+  dominant_ = dominantLight(map);
   sourceName_ = map.source;
   timing_ = timing;
 }
@@ -227,6 +228,10 @@ glm::vec3 EnvironmentGpu::diffuseAt(const glm::vec3& dirIn, const Look& look) co
   const int y = std::clamp(int((tc / ma + 1.0) * 0.5 * n), 0, n - 1);
   const float* px = &diffuseTexels_[((size_t(face) * n + y) * n + x) * 4];
   return glm::vec3(px[0], px[1], px[2]) * std::exp2(look.f(P::env_intensity));
+}
+
+glm::vec3 EnvironmentGpu::dominantDirection(const Look& look) const {
+  return glm::vec3(environmentToWorld(dominant_.direction, look.f(P::env_rotation)));
 }
 
 void EnvironmentGpu::bind(ShaderProgram&) const {

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "render/core/environment.h"
 #include "render/gl/gl.h"
 
 namespace eyetooth {
 
-struct EnvironmentMap;
 class Look;
 class ShaderLibrary;
 class ShaderProgram;
@@ -56,6 +56,11 @@ public:
   // CPU-side consumers such as the pupil's adapting light.
   glm::vec3 diffuseAt(const glm::vec3& dir, const Look& look) const;
 
+  // The loaded map's dominant light (render/core/environment.h): its world direction under
+  // env.rotation, and how directional the map is (0 uniform .. 1 a point).
+  glm::vec3 dominantDirection(const Look& look) const;
+  double directionality() const { return dominant_.directionality; }
+
   const std::string& sourceName() const { return sourceName_; }
   int sourceFaceSize() const;
   // Time of the last upload(), measured with glFinish() around each step.
@@ -66,7 +71,8 @@ private:
   std::unique_ptr<Textures> tex_;
   std::string sourceName_;
   EnvironmentTiming timing_;
-  std::vector<float> diffuseTexels_;  // RGBA, 6 faces of ET_ENV_DIFFUSE_SIZE^2
+  std::vector<float> diffuseTexels_;
+  DominantLight dominant_;  // RGBA, 6 faces of ET_ENV_DIFFUSE_SIZE^2
   std::string requested_, error_, warning_;
   bool hasRequest_ = false;
 };

@@ -7,6 +7,7 @@
 #include "render/core/material_constants.h"
 #include "render/core/skin_color.h"
 #include "render/gl/environment_gpu.h"
+#include "render/gl/pass_shadow.h"
 #include "render/gl/frame_targets.h"
 #include "render/core/params.h"
 #include "render/gl/scene.h"
@@ -102,6 +103,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       glUniform3fv(prog.uniform("u_faceFront"), 1, glm::value_ptr(scene.faceFront));
       glUniform1f(prog.uniform("u_pupilDiameter"), scene.pupilDiameterMm);
       if (scene.environment) scene.environment->bind(prog);
+      if (scene.shadows) scene.shadows->bind(prog);
     }
     // Mirrored transforms (the left eye) flip the winding.
     const bool mirrored = glm::determinant(glm::mat3(o.model)) < 0.0f;

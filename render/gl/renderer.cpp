@@ -8,6 +8,7 @@
 #include "render/gl/pass_background.h"
 #include "render/gl/pass_ao.h"
 #include "render/gl/pass_composite.h"
+#include "render/gl/pass_shadow.h"
 #include "render/gl/pass_surface.h"
 #include "render/gl/pass_tonemap.h"
 #include "render/gl/readback_convert.h"
@@ -28,6 +29,9 @@ void Renderer::render(const Look& look, int width, int height) {
   scene.pupilDiameterMm = float(pupil_.diameter());
   env_.update(shaders_, look);
   scene.environment = &env_;
+  if (!shadows_) shadows_ = std::make_unique<ShadowMaps>();
+  runShadowPass(shaders_, scene, look, &env_, *shadows_);
+  scene.shadows = shadows_.get();
   runSurfacePass(shaders_, scene, camera, look, targets_);
   runBackgroundPass(shaders_, camera, look, &env_, targets_);
   runAoPass(shaders_, look, camera.projection(float(width) / float(height)), camera.view(), targets_);

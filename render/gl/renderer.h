@@ -16,6 +16,7 @@ namespace eyetooth {
 
 class Look;
 class ShaderLibrary;
+class ShadowMaps;
 
 // Largest accepted output width or height, in pixels.
 constexpr int kMaxImageDim = 16384;
@@ -76,6 +77,7 @@ private:
   FrameTargets targets_;
   EnvironmentGpu env_;
   PupilState pupil_;
+  std::unique_ptr<ShadowMaps> shadows_;  // created with the first frame (needs the GL context)
 };
 
 }  // namespace eyetooth

@@ -85,6 +85,7 @@ Scene SceneAssets::build(const Look& look) {
     o.blend = info.blend;
     o.uvRect = it->second.uvRect;
     o.overEyesOnly = info.overEyesOnly;
+    o.castsShadow = info.blend == BlendMode::Opaque && info.castsShadow;
     if (p.eye >= 0) {
       o.eye = &sp.eyes[size_t(p.eye)];
       o.textures = {{ET_TEX_IRIS, iris_.id()}, {ET_TEX_SCLERA, sclera_.id()}};

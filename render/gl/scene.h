@@ -15,6 +15,7 @@
 namespace eyetooth {
 
 class EnvironmentGpu;
+class ShadowMaps;
 class Look;
 
 struct TextureBinding {
@@ -34,6 +35,7 @@ struct SceneObject {
   bool overEyesOnly = false;                  // an overlay applied only over eyeball pixels
   const SceneDentition* dentition = nullptr;  // teeth.frag: the arch cylinders
   glm::vec4 uvRect{0, 0, 1, 1};               // the part's UV bounds (min u, min v, max u, max v)
+  bool castsShadow = true;                    // drawn into the shadow maps (render/gl/pass_shadow.h)
 };
 
 struct Scene {
@@ -44,6 +46,8 @@ struct Scene {
   std::vector<glm::vec3> pupilProbes;
   // The environment light, bound for every material program by the surface pass (null: none).
   const EnvironmentGpu* environment = nullptr;
+  // The shadow maps, bound for every material program by the surface pass (null: unshadowed).
+  const ShadowMaps* shadows = nullptr;
   const SceneParts* parts = nullptr;  // the CPU description the objects came from
 };
 

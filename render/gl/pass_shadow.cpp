@@ -1,0 +1,145 @@
+#include "render/gl/pass_shadow.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "render/core/params.h"
+#include "render/gl/environment_gpu.h"
+#include "render/gl/scene.h"
+#include "render/gl/shader_program.h"
+
+namespace eyetooth {
+
+ShadowMaps::ShadowMaps() {
+  glCreateSamplers(1, &compareSampler_);
+  glCreateSamplers(1, &depthSampler_);
+  for (GLuint s : {compareSampler_, depthSampler_}) {
+    glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  // Hardware 2x2 bilinear percentage-closer compare: lit where receiver <= stored depth.
+  glSamplerParameteri(compareSampler_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glSamplerParameteri(compareSampler_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glSamplerParameteri(compareSampler_, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glSamplerParameteri(compareSampler_, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glSamplerParameteri(depthSampler_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glSamplerParameteri(depthSampler_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glCreateFramebuffers(1, &fbo_);
+  ensure(1, 1);
+}
+
+ShadowMaps::~ShadowMaps() {
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteTextures(1, &lights_);
+  glDeleteTextures(1, &env_);
+  glDeleteSamplers(1, &compareSampler_);
+  glDeleteSamplers(1, &depthSampler_);
+}
+
+void ShadowMaps::ensure(int lights, int env) {
+  if (lights != lightRes_) {
+    glDeleteTextures(1, &lights_);
+    glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &lights_);
+    glTextureStorage3D(lights_, 1, GL_DEPTH_COMPONENT32F, lights, lights, ET_MAX_LIGHTS);
+    lightRes_ = lights;
+  }
+  if (env != envRes_) {
+    glDeleteTextures(1, &env_);
+    glCreateTextures(GL_TEXTURE_2D, 1, &env_);
+    glTextureStorage2D(env_, 1, GL_DEPTH_COMPONENT32F, env, env);
+    envRes_ = env;
+  }
+}
+
+void ShadowMaps::bind(ShaderProgram& prog) const {
+  glBindTextureUnit(ET_TEX_SHADOW, lights_);
+  glBindTextureUnit(ET_TEX_SHADOW_DEPTH, lights_);
+  glBindTextureUnit(ET_TEX_SHADOW_ENV, env_);
+  glBindTextureUnit(ET_TEX_SHADOW_ENV_DEPTH, env_);
+  glBindSampler(ET_TEX_SHADOW, compareSampler_);
+  glBindSampler(ET_TEX_SHADOW_DEPTH, depthSampler_);
+  glBindSampler(ET_TEX_SHADOW_ENV, compareSampler_);
+  glBindSampler(ET_TEX_SHADOW_ENV_DEPTH, depthSampler_);
+  glm::mat4 view[ET_SHADOW_MAPS];
+  glm::vec4 frame[ET_SHADOW_MAPS], source[ET_SHADOW_MAPS];
+  for (int i = 0; i < ET_SHADOW_MAPS; ++i) {
+    const auto& v = views[size_t(i)];
+    view[i] = v ? v->view : glm::mat4(1.0f);
+    frame[i] = v ? glm::vec4(1.0f, v->perspective ? 1.0f : 0.0f, v->nearPlane, v->farPlane) : glm::vec4(0, 0, 0, 1);
+    source[i] = v ? glm::vec4(v->scale, v->sourceSize, float(i == ET_SHADOW_ENV ? envRes_ : lightRes_), 0.0f)
+                  : glm::vec4(1, 0, 1, 0);
+  }
+  glUniformMatrix4fv(prog.uniform("u_shadowView"), ET_SHADOW_MAPS, GL_FALSE, glm::value_ptr(view[0]));
+  glUniform4fv(prog.uniform("u_shadowFrame"), ET_SHADOW_MAPS, glm::value_ptr(frame[0]));
+  glUniform4fv(prog.uniform("u_shadowSource"), ET_SHADOW_MAPS, glm::value_ptr(source[0]));
+  glUniform3fv(prog.uniform("u_envDominant"), 1, glm::value_ptr(envDominant));
+}
+
+namespace {
+
+// The casters' depth through view v into the bound framebuffer's depth attachment.
+void drawCasters(ShaderProgram& prog, const Scene& scene, const ShadowView& v) {
+  glUniformMatrix4fv(prog.uniform("u_lightViewProj"), 1, GL_FALSE, glm::value_ptr(v.viewProj));
+  glUniformMatrix4fv(prog.uniform("u_lightView"), 1, GL_FALSE, glm::value_ptr(v.view));
+  glUniform2f(prog.uniform("u_depthRange"), v.nearPlane, v.farPlane);
+  for (const SceneObject& o : scene.objects) {
+    if (!o.castsShadow || o.material == ET_MATERIAL_EYELASHES) continue;
+    glUniformMatrix4fv(prog.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(o.model));
+    o.mesh->draw();
+  }
+}
+
+}  // namespace
+
+void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
+                   ShadowMaps& maps) {
+  for (auto& v : maps.views) v.reset();
+  if (!look.b(P::shadow_enabled) || !scene.parts) return;
+  const int res = look.i(P::shadow_resolution);
+  maps.ensure(res, std::max(256, res / 4));
+  const glm::vec3 lo = scene.parts->boundsMin, hi = scene.parts->boundsMax;
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const float radius = 0.5f * glm::length(hi - lo);
+
+  for (int i = 0; i < ET_MAX_LIGHTS; ++i) {
+    const LightParams& L = kLightParams[i];
+    if (!look.b(L.enabled) || !look.b(L.shadow) || !(look.f(L.intensity) > 0.0f)) continue;
+    maps.views[size_t(i)] = look.i(L.type) == 1
+                                ? pointShadowView(look.v3(L.position), centre, radius, look.f(L.softness))
+                                : directionalShadowView(look.v3(L.position), centre, radius, look.f(L.softness));
+  }
+  if (env && look.b(P::env_enabled) && look.f(P::shadow_environment) > 0.0f) {
+    maps.envDominant = env->dominantDirection(look);
+    maps.views[ET_SHADOW_ENV] =
+        directionalShadowView(maps.envDominant, centre, radius, look.f(P::shadow_environment_softness));
+  }
+
+  ShaderProgram& prog = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {}});
+  glUseProgram(prog.id());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_CULL_FACE);  // open meshes (a head's shell, lids) cast from both sides
+  glDisable(GL_BLEND);
+  glNamedFramebufferDrawBuffer(maps.framebuffer(), GL_NONE);
+  glNamedFramebufferReadBuffer(maps.framebuffer(), GL_NONE);
+  for (int i = 0; i < ET_SHADOW_MAPS; ++i) {
+    const auto& v = maps.views[size_t(i)];
+    if (!v) continue;
+    const bool isEnv = i == ET_SHADOW_ENV;
+    if (isEnv) glNamedFramebufferTexture(maps.framebuffer(), GL_DEPTH_ATTACHMENT, maps.envTexture(), 0);
+    else glNamedFramebufferTextureLayer(maps.framebuffer(), GL_DEPTH_ATTACHMENT, maps.lightTexture(), 0, i);
+    if (glCheckNamedFramebufferStatus(maps.framebuffer(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("shadow map framebuffer incomplete");
+    glBindFramebuffer(GL_FRAMEBUFFER, maps.framebuffer());
+    const int size = isEnv ? maps.envResolution() : maps.lightResolution();
+    glViewport(0, 0, size, size);
+    const float one = 1.0f;
+    glClearNamedFramebufferfv(maps.framebuffer(), GL_DEPTH, 0, &one);
+    drawCasters(prog, scene, *v);
+  }
+  glDisable(GL_DEPTH_TEST);
+}
+
+}  // namespace eyetooth

@@ -1,0 +1,54 @@
+// Shadow pass: the depth of the scene's shadow casters seen from each shadowed light
+// (lightN.shadow, layer N of one 2D-array map) and from the environment's dominant light
+// (its own, coarser map), through the frusta of render/core/shadow_view.h fitted to the
+// scene's bounds. Inputs: scene (casters, bounds), look (lights, shadow.*), environment
+// (its dominant direction; may be null). Output: ShadowMaps, which the surface pass binds
+// for every material program; shaders/common_shadow.glsl filters them. docs/SHADOWS.md.
+#pragma once
+#include <array>
+#include <optional>
+
+#include "render/core/shadow_view.h"
+#include "render/gl/gl.h"
+#include "shaders/common_constants.h"
+
+namespace eyetooth {
+
+struct Scene;
+class EnvironmentGpu;
+class Look;
+class ShaderLibrary;
+class ShaderProgram;
+
+class ShadowMaps {
+public:
+  ShadowMaps();
+  ~ShadowMaps();
+  ShadowMaps(const ShadowMaps&) = delete;
+  ShadowMaps& operator=(const ShadowMaps&) = delete;
+
+  // (Re)allocates the maps: `lights` texels square for the lights, `env` for the environment.
+  void ensure(int lights, int env);
+  // Binds the maps to ET_TEX_SHADOW* and sets common_shadow.glsl's uniforms on `program`
+  // (maps without a view are off there; all off when nothing was rendered).
+  void bind(ShaderProgram& program) const;
+
+  // What the last pass rendered: a view per map (nullopt: unshadowed), and the
+  // environment's dominant direction (world).
+  std::array<std::optional<ShadowView>, ET_SHADOW_MAPS> views;
+  glm::vec3 envDominant{0.0f, 1.0f, 0.0f};
+  int lightResolution() const { return lightRes_; }
+  int envResolution() const { return envRes_; }
+  GLuint lightTexture() const { return lights_; }
+  GLuint envTexture() const { return env_; }
+  GLuint framebuffer() const { return fbo_; }
+
+private:
+  GLuint lights_ = 0, env_ = 0, fbo_ = 0, compareSampler_ = 0, depthSampler_ = 0;
+  int lightRes_ = 0, envRes_ = 0;
+};
+
+void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
+                   ShadowMaps& maps);
+
+}  // namespace eyetooth

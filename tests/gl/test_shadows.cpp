@@ -1,0 +1,184 @@
+// Shadow maps (render/gl/pass_shadow.h, shaders/common_shadow.glsl): a square occluder over a
+// ground plane darkens exactly the region a CPU ray test puts in its shadow, for a directional
+// and a point light; lit pixels are unchanged by shadows (no acne); the convex reference sphere
+// does not shadow itself; every shadow parameter moves pixels.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "render/core/camera.h"
+#include "render/core/params.h"
+#include "render/core/preset.h"
+#include "tests/gl_test.h"
+#include "tests/test_looks.h"
+
+using namespace eyetooth;
+
+namespace {
+
+constexpr float kGround = 60.0f;    // ground quad half-size, mm (y = 0)
+constexpr float kOccluder = 12.0f;  // occluder square half-size, mm
+constexpr float kHeight = 25.0f;    // occluder height above the ground, mm
+constexpr int kW = 200, kH = 150;
+
+// Ground and occluder as an OBJ (two parts, both the generic model).
+std::string writeOccluderScene() {
+  const std::string dir = std::string(EYETOOTH_TEST_OUTPUT_DIR) + "/shadows";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/occluder.obj";
+  std::ofstream f(path);
+  const float g = kGround, o = kOccluder, h = kHeight;
+  f << "o ground\nv " << -g << " 0 " << -g << "\nv " << g << " 0 " << -g << "\nv " << g << " 0 " << g << "\nv " << -g
+    << " 0 " << g << "\nvn 0 1 0\nf 4//1 3//1 2//1 1//1\n";
+  f << "o occluder\nv " << -o << " " << h << " " << -o << "\nv " << o << " " << h << " " << -o << "\nv " << o << " "
+    << h << " " << o << "\nv " << -o << " " << h << " " << o << "\nvn 0 1 0\nf 8//2 7//2 6//2 5//2\n";
+  return path;
+}
+
+Look occluderLook(const std::string& mesh) {
+  Look look;
+  for (const char* a : {"env.enabled=false", "ao.enabled=false", "scene.units=mm", "light0.softness=1",
+                        "camera.position=0,160,110", "camera.target=0,0,0", "camera.fov=40",
+                        "surface.specular_albedo=0"})
+    EXPECT_EQ(applyOverride(a, look), "") << a;
+  look[P::scene_mesh].path = mesh;
+  return look;
+}
+
+struct Classified {
+  int shadowed = 0, lit = 0, wrongShadowed = 0, wrongLit = 0;
+};
+
+// Each ground pixel well inside (or outside) the occluder's shadow by more than the penumbra
+// plus the filter's 2 texels must be dark (or keep its unshadowed value within 1 %).
+// `towardsLight(p)`: unit direction from ground point p to the light.
+template <class F>
+Classified classify(const Look& look, const Image& shadowed, const Image& unshadowed, F towardsLight,
+                    float penumbraPerMm, float texelMm) {
+  const Camera cam = Camera::fromLook(look);
+  Classified c;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      glm::dvec3 o, d;
+      cam.primaryRay(x + 0.5, y + 0.5, kW, kH, o, d);
+      if (d.y >= 0.0) continue;
+      // The occluder itself in front: not a ground pixel.
+      const double to = (kHeight - o.y) / d.y;
+      const glm::dvec3 qo = o + to * d;
+      if (std::abs(qo.x) < kOccluder + 1 && std::abs(qo.z) < kOccluder + 1) continue;
+      const glm::dvec3 p = o + (-o.y / d.y) * d;
+      if (std::abs(p.x) > kGround - 2 || std::abs(p.z) > kGround - 2) continue;
+      const glm::dvec3 l = towardsLight(p);
+      const double t = kHeight / l.y;
+      const glm::dvec3 q = p + t * l;  // where the ray to the light crosses the occluder's plane
+      const double inside = std::min(kOccluder - std::abs(q.x), kOccluder - std::abs(q.z));  // > 0: blocked
+      const double margin = penumbraPerMm * t + 2.5 * texelMm;
+      const float s = shadowed.at(x, y)[1], u = unshadowed.at(x, y)[1];
+      if (inside > margin) {
+        ++c.shadowed;
+        if (s > 0.02f * u) ++c.wrongShadowed;
+      } else if (inside < -margin) {
+        ++c.lit;
+        if (std::abs(s - u) > 0.01f * u + 1e-6f) ++c.wrongLit;
+      }
+    }
+  return c;
+}
+
+}  // namespace
+
+class ShadowGl : public test::GlTest {};
+
+TEST_F(ShadowGl, DirectionalLightDarkensExactlyTheOccludersShadow) {
+  Look look = occluderLook(writeOccluderScene());
+  ASSERT_EQ(applyOverride("light0.position=0.35,1,-0.3", look), "");
+  Renderer r(shaders());
+  r.render(look, kW, kH);
+  const Image on = r.readAov(Aov::Diffuse, look);
+  ASSERT_EQ(applyOverride("shadow.enabled=false", look), "");
+  r.render(look, kW, kH);
+  const Image off = r.readAov(Aov::Diffuse, look);
+  const glm::dvec3 l = glm::normalize(glm::dvec3(0.35, 1, -0.3));
+  // Scene bounds: the ground's diagonal; the map covers the bounding sphere.
+  const float texelMm = 2.0f * std::sqrt(2.0f * kGround * kGround + kHeight * kHeight / 4) / 2048.0f;
+  const Classified c = classify(look, on, off, [&](const glm::dvec3&) { return l; },
+                                float(2.0 * std::tan(glm::radians(0.5))), texelMm);
+  EXPECT_GT(c.shadowed, 300);
+  EXPECT_GT(c.lit, 5000);
+  EXPECT_LE(c.wrongShadowed, c.shadowed / 200) << "shadowed pixels left lit";
+  EXPECT_EQ(c.wrongLit, 0) << "lit ground changed by shadowing (acne or a misplaced shadow)";
+}
+
+TEST_F(ShadowGl, PointLightDarkensExactlyTheOccludersShadow) {
+  Look look = occluderLook(writeOccluderScene());
+  for (const char* a : {"light0.type=point", "light0.position=-20,140,-40", "light0.intensity=10000"})
+    ASSERT_EQ(applyOverride(a, look), "") << a;
+  Renderer r(shaders());
+  r.render(look, kW, kH);
+  const Image on = r.readAov(Aov::Diffuse, look);
+  ASSERT_EQ(applyOverride("light0.shadow=false", look), "");
+  r.render(look, kW, kH);
+  const Image off = r.readAov(Aov::Diffuse, look);
+  const glm::dvec3 lp(-20, 140, -40);
+  // Texels at the ground (~150 mm from the light) over a ~90° cone are below 0.15 mm: 0.2 is generous.
+  const Classified c = classify(look, on, off, [&](const glm::dvec3& p) { return glm::normalize(lp - p); },
+                                float(2.0 * std::tan(glm::radians(0.5))) * 1.3f, 0.2f);
+  EXPECT_GT(c.shadowed, 300);
+  EXPECT_GT(c.lit, 5000);
+  EXPECT_LE(c.wrongShadowed, c.shadowed / 200);
+  EXPECT_EQ(c.wrongLit, 0);
+}
+
+TEST_F(ShadowGl, TheConvexSphereDoesNotShadowItsLitSide) {
+  Look look = test::sphereLook();
+  ASSERT_EQ(applyOverride("light0.position=1,0.6,0.4", look), "");
+  Renderer r(shaders());
+  r.render(look, 128, 128);
+  const Image on = r.readLinear(look);
+  ASSERT_EQ(applyOverride("shadow.enabled=false", look), "");
+  r.render(look, 128, 128);
+  const Image off = r.readLinear(look);
+  const std::vector<unsigned char> mask = test::sphereInteriorMask(look, 128, 128);
+  int compared = 0, differ = 0;
+  for (int i = 0; i < 128 * 128; ++i) {
+    if (!mask[size_t(i)]) continue;
+    ++compared;
+    for (int ch = 0; ch < 3; ++ch)
+      if (std::abs(on.pixels[size_t(i) * 4 + ch] - off.pixels[size_t(i) * 4 + ch]) >
+          0.002f * off.pixels[size_t(i) * 4 + ch] + 1e-5f) {
+        ++differ;
+        break;
+      }
+  }
+  EXPECT_GT(compared, 5000);
+  EXPECT_EQ(differ, 0) << "self-shadowing (acne or a terminator artefact) on the convex sphere";
+}
+
+// On the default head (the nose, lids and lips cast; the studio's key is the environment's
+// dominant light), each parameter changes at least 20 pixels by more than 0.5 %.
+TEST_F(ShadowGl, EveryShadowParameterMovesPixels) {
+  Look base;
+  base.setI(P::eye_texture_size, 256);
+  Renderer r(shaders());
+  const int w = 192, h = 144;
+  r.render(base, w, h);
+  const Image ref = r.readLinear(base);
+  for (const char* a : {"shadow.enabled=false", "light0.shadow=false", "light0.softness=12", "shadow.resolution=256",
+                        "shadow.bias=20", "shadow.normal_offset=20", "shadow.environment=0",
+                        "shadow.environment_softness=2"}) {
+    Look look = base;
+    ASSERT_EQ(applyOverride(a, look), "") << a;
+    r.render(look, w, h);
+    const Image img = r.readLinear(look);
+    int moved = 0;
+    for (size_t i = 0; i < img.pixels.size(); i += 4)
+      for (size_t c = 0; c < 3; ++c)
+        if (std::abs(img.pixels[i + c] - ref.pixels[i + c]) > 0.005f * ref.pixels[i + c] + 1e-5f) {
+          ++moved;
+          break;
+        }
+    EXPECT_GE(moved, 20) << a << " moves no pixel";
+  }
+}
