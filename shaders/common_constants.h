@@ -17,6 +17,11 @@
 #define ET_ATTR_NORMAL 1
 #define ET_ATTR_UV 2
 #define ET_ATTR_TANGENT 3
+#define ET_ATTR_PART_DATA 4   // per-part derived data (render/core/part_geometry.h): lash strand coordinates, tongue mask
+
+// Eye-occlusion rims (render/core/part_geometry.h OcclusionRim, shaders/eye_occlusion.frag).
+#define ET_RIM_MAX_POINTS 192
+#define ET_RIM_MAX_LOOPS 4
 
 // Texture units.
 #define ET_TEX_SOURCE 0

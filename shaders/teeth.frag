@@ -8,6 +8,7 @@ in vec3 vWorldPos;
 in vec3 vNormal;
 in vec2 vUv;  // x < 0.5: upper arch; teeth: x = tooth index / 28, y = height along the crown (0 gum line, 1 edge)
 in vec4 vTangent;
+in vec4 vPartData;  // gums parts: x = 1 on the tongue's island (render/core/part_geometry.h tongueMask)
 
 uniform vec3 u_cameraPos;
 uniform int u_material;
@@ -17,8 +18,15 @@ uniform vec3 u_cylinderPoint[2];  // object space; [0] upper arch, [1] lower
 uniform vec3 u_cylinderAxis[2];
 // (lower gum line y, occlusal plane y, upper gum line y, procedural uv): w = 1 for the generated
 // dentition (uv.x < 0.5 upper arch, uv.y crown height); 0 for loaded teeth, whose arch and crown
-// height come from object-space y.
+// height come from object-space y; -1 without a dentition (a tongue alone: n_c = n_g).
 uniform vec4 u_teethLayout;
+// Colour map of gums and tongue (slot "albedo", sRGB texels).
+uniform int u_colorMapMask;
+layout(binding = ET_TEX_ALBEDO) uniform sampler2D u_albedoMap;
+
+vec3 srgbToLinear(vec3 c) {
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
 
 #include "common_surface_out.glsl"
 
@@ -72,15 +80,22 @@ void main() {
   vec3 d = pObj - u_cylinderPoint[arch];
   vec3 radial = d - dot(d, u_cylinderAxis[arch]) * u_cylinderAxis[arch];
   vec3 nc = normalize(mat3(u_model) * (length(radial) > 1e-6 ? radial : vec3(0, 0, 1)));
+  if (u_teethLayout.w < -0.5) nc = ng;
 
+  // Soft tissue: gums, and the tongue (its own part, or the tongue island of a gums part), wet
+  // with the teeth's scattering blend towards the arch cylinder (spec 1.2.4) and its own colour.
   bool isTooth = u_material == ET_MATERIAL_TEETH;
-  float w = isTooth ? teeth.scatter_blend : gums.scatter_blend;
+  bool isTongue = u_material == ET_MATERIAL_TONGUE || (u_material == ET_MATERIAL_GUMS && vPartData.x > 0.5);
+  int material = isTongue ? ET_MATERIAL_TONGUE : u_material;
+  float w = isTooth ? teeth.scatter_blend : isTongue ? tongue.scatter_blend : gums.scatter_blend;
   vec3 nd = normalize(w * nc + (1.0 - w) * ng);  // spec 1.2.4: 90% by the cylinder's normals
   vec3 ns = ng;
-  vec3 albedo = isTooth ? toothAlbedo(pObj, h, toothId) : gums.color * (0.9 + 0.2 * valueNoise(pObj * 0.8));
-  float k = isTooth ? teeth.specular_exponent : gums.specular_exponent;
-  float ior = isTooth ? teeth.ior : gums.ior;
-  float specAlbedo = isTooth ? teeth.specular_albedo : gums.specular_albedo;
+  vec3 tissue = isTongue ? tongue.diffuse_albedo : gums.color;
+  if (!isTooth && (u_colorMapMask & 1) != 0) tissue *= srgbToLinear(texture(u_albedoMap, vUv).rgb);
+  vec3 albedo = isTooth ? toothAlbedo(pObj, h, toothId) : tissue * (0.9 + 0.2 * valueNoise(pObj * 0.8));
+  float k = isTooth ? teeth.specular_exponent : isTongue ? tongue.specular_exponent : gums.specular_exponent;
+  float ior = isTooth ? teeth.ior : isTongue ? tongue.ior : gums.ior;
+  float specAlbedo = isTooth ? teeth.specular_albedo : isTongue ? tongue.specular_albedo : gums.specular_albedo;
 
   vec3 diffuse = albedo * envDiffuse(nd);
   vec3 specular = specAlbedo * envSpecular(reflect(-v, ns), k) * fresnelSpec(ior, dot(ns, v));
@@ -95,5 +110,5 @@ void main() {
     diffuse += ls[i].irradiance * albedo * diffuseTerm(dot(nd, ls[i].l));
     specular += ls[i].irradiance * specAlbedo * specularLobe(ns, ng, ls[i].l, v, k, ior);
   }
-  writeSurface(diffuse, specular, nd, u_material);
+  writeSurface(diffuse, specular, nd, material);
 }

@@ -54,19 +54,25 @@ ET_COLOR(tongue, diffuse_albedo, 0.45, 0.12, 0.13, "Albedo of the tongue")
 ET_FLOAT(tongue, specular_albedo, 0.6, 0.0, 1.0, "", "Specular albedo of the wet tongue")
 ET_FLOAT(tongue, specular_exponent, 60.0, 1.0, 2000.0, "", "Blinn-Phong exponent of the wet tongue")
 ET_FLOAT(tongue, ior, 1.4, 1.0, 2.0, "", "IOR of the tongue's Fresnel term")
-ET_ENUM (tongue, normal_space, 0, "tangent|object", "Space of the tongue's normal maps")
-ET_COLOR(eyelashes, diffuse_albedo, 0.02, 0.015, 0.012, "Albedo of the lashes (dark brown-black)")
+ET_COLOR(eyelashes, diffuse_albedo, 0.02, 0.015, 0.012, "Albedo of the lashes (dark brown-black; an albedo map multiplies it)")
 ET_FLOAT(eyelashes, specular_albedo, 0.3, 0.0, 1.0, "", "Specular albedo of the lashes")
 ET_FLOAT(eyelashes, specular_exponent, 40.0, 1.0, 2000.0, "", "Blinn-Phong exponent of the lashes")
 ET_FLOAT(eyelashes, ior, 1.55, 1.0, 2.0, "", "IOR of hair keratin (about 1.55)")
-ET_ENUM (eyelashes, normal_space, 0, "tangent|object", "Space of the lashes' normal maps")
 
 // ---- eye_occlusion and tear_film: the thin shells over a loaded eye --------------------------
-ET_FLOAT(eye_occlusion, strength, 0.45, 0.0, 1.0, "", "Darkening where the shell is thickest: radiance *= 1 - strength × mask")
-ET_FLOAT(eye_occlusion, softness, 0.6, 0.01, 1.0, "", "Width of the gradient from the shell's open centre to its edge (fraction of the shell's UV half-size)")
+ET_FLOAT(eye_occlusion, strength, 0.45, 0.0, 1.0, "", "Darkening of the eye at the lid margin: radiance *= 1 - strength × mask, the mask 1 on the shell's rim (the lids and corners) easing to 0 inside")
+ET_FLOAT(eye_occlusion, softness, 0.6, 0.01, 1.0, "", "How far the darkening reaches in from the lids: the fraction of the eye opening's depth (rim to the point furthest from it) over which the mask eases to 0")
 ET_FLOAT(tear_film, specular_albedo, 1.0, 0.0, 1.0, "", "Specular albedo of the wet line along the lids (no diffuse)")
 ET_FLOAT(tear_film, specular_exponent, 600.0, 1.0, 4000.0, "", "Blinn-Phong exponent of the tear film")
 ET_FLOAT(tear_film, ior, 1.336, 1.0, 2.0, "", "IOR of tears (about water's)")
+
+// ---- small parts: lash strands, the eye-occlusion rim, the tongue (docs/SMALL_PARTS.md) -------
+ET_FLOAT(eyelashes, density, 2.0, 0.2, 4.0, "1/mm", "Procedural strands per mm of lid on each lash card (the ICT head has three cards per lid: 6/mm in all; Elder 1997: 90-160 upper and 75-80 lower lashes over a lid of about 30 mm)")
+ET_FLOAT(eyelashes, thickness, 0.1, 0.02, 0.4, "mm", "Width of a procedural strand at its root, tapering towards the tip (lash shafts are about 0.1 mm thick)")
+ET_FLOAT(eyelashes, spread, 0.8, 0.0, 2.0, "mm", "Random lean and curl of each procedural strand along the lid, reached at its tip (0: parallel strands)")
+ET_FLOAT(eyelashes, lower_density, 0.4, 0.0, 1.0, "", "Density of the lower lid's strands as a fraction of eyelashes.density (Elder 1997: about half as many lower lashes, and finer)")
+ET_FLOAT(eye_occlusion, lower_lid, 0.5, 0.0, 1.0, "", "Darkening along the lower lid as a fraction of the upper lid's (the upper lid and its lashes overhang the eye more)")
+ET_FLOAT(tongue, scatter_blend, 0.5, 0.0, 1.0, "", "Scattering blend of the tongue as for the teeth (spec 1.2.4): n_d = normalize(w n_c + (1-w) n_g), n_c the lower arch cylinder's normal")
 
 // ---- eye: generic eye geometry (REFERENCES.md: Nishino & Nayar 2004; ANATOMY.md) ----------
 ET_FLOAT(eye, sclera_radius, 12.0, 10.0, 14.0, "mm", "Eyeball (sclera sphere) radius; adult axial length ≈ 24 mm")

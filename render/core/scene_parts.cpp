@@ -316,15 +316,8 @@ const SceneParts& SceneBuilder::build(const Look& look) {
       it->textures[slot] = ref;
     }
   }
-  for (ScenePart& p : s.parts) {
+  for (ScenePart& p : s.parts)
     if (p.model == ShadingModel::Hidden) p.visible = false;
-    // Lash cards are drawn only with a coverage map: without one they are opaque sheets
-    // over the lids (the ICT head ships none). docs/HEADS.md.
-    if (p.model == ShadingModel::Eyelashes && !p.textures.count("albedo") && p.visible) {
-      p.visible = false;
-      p.modelSource += " (not drawn: lash cards need an albedo map with coverage)";
-    }
-  }
 
   // ---- loaded eyes: fit each sclera part, then give iris and cornea parts their nearest eye ----
   if (loaded) {

@@ -21,6 +21,10 @@ const std::vector<TextureSlot>& hybridSlots() {
   return s;
 }
 
+// The wet tissue of the mouth (teeth.frag) and the lash cards take a colour map only; the
+// lashes' alpha is their coverage.
+std::vector<TextureSlot> albedoSlot(const char* help) { return {{"albedo", ET_TEX_ALBEDO, help}}; }
+
 std::vector<ShadingModelInfo> makeRegistry() {
   using M = ShadingModel;
   const std::vector<TextureSlot> none;
@@ -34,8 +38,10 @@ std::vector<ShadingModelInfo> makeRegistry() {
       {M::Teeth, "teeth", ET_MATERIAL_TEETH, "teeth.frag", true, "teeth", none, BlendMode::Opaque,
        "fitCylinder (render/core/teeth_model.h)", {1.0f, 1.0f, 0.6f},
        "enamel and dentin (spec 1.6) with diffuse normals from the fitted cylinder (1.2.4)"},
-      {M::Gums, "gums", ET_MATERIAL_GUMS, "teeth.frag", true, "gums", none, BlendMode::Opaque, "", {1.0f, 0.3f, 0.3f},
-       "wet gingiva with the teeth's cylinder blend (spec 1.2.4)"},
+      {M::Gums, "gums", ET_MATERIAL_GUMS, "teeth.frag", true, "gums",
+       albedoSlot("diffuse albedo (sRGB colour map), multiplies gums.color / tongue.diffuse_albedo"), BlendMode::Opaque,
+       "", {1.0f, 0.3f, 0.3f},
+       "wet gingiva with the teeth's cylinder blend (spec 1.2.4); a gums part's tongue island shades as tongue"},
       {M::Skin, "skin", ET_MATERIAL_SKIN, "skin.frag", false, "skin", hybridSlots(), BlendMode::Opaque,
        "shadeSkinPoint (render/core/cpu_reference.h)", {0.6f, 0.4f, 0.3f},
        "skin (spec 1.4): hybrid normal maps, soft terminator, two Blinn-Phong lobes; melanin/haemoglobin colour "
@@ -46,11 +52,15 @@ std::vector<ShadingModelInfo> makeRegistry() {
       {M::Cornea, "cornea", ET_MATERIAL_CORNEA, "eye.frag", true, "cornea", none, BlendMode::Opaque,
        "traceToIris (render/core/eye_model.h)", {0.7f, 0.9f, 1.0f},
        "the corneal shell: tear-film reflection over the refracted iris (spec 1.5)", false, false},
-      {M::Tongue, "tongue", ET_MATERIAL_TONGUE, "surface.frag", true, "tongue", hybridSlots(), BlendMode::Opaque,
-       "cpuReference (render/core/cpu_reference.h)", {0.9f, 0.4f, 0.6f}, "wet tongue tissue"},
-      {M::Eyelashes, "eyelashes", ET_MATERIAL_EYELASHES, "surface.frag", false, "eyelashes", hybridSlots(),
-       BlendMode::Opaque, "cpuReference (render/core/cpu_reference.h)", {0.3f, 0.3f, 0.3f},
-       "dark, slightly specular lash strands; never in the AO mask"},
+      {M::Tongue, "tongue", ET_MATERIAL_TONGUE, "teeth.frag", true, "tongue",
+       albedoSlot("diffuse albedo (sRGB colour map), multiplies tongue.diffuse_albedo"), BlendMode::Opaque, "",
+       {0.9f, 0.4f, 0.6f}, "wet tongue tissue, its own colour, with the teeth's scattering blend (spec 1.2.4)"},
+      {M::Eyelashes, "eyelashes", ET_MATERIAL_EYELASHES, "eyelashes.frag", false, "eyelashes",
+       albedoSlot("lash colour (sRGB, multiplies eyelashes.diffuse_albedo) and coverage (alpha); without it the "
+                  "strands are procedural"),
+       BlendMode::Opaque, "", {0.3f, 0.3f, 0.3f},
+       "dark, slightly specular strands on the lash cards, hashed alpha tested (docs/SMALL_PARTS.md); never in the AO "
+       "mask"},
       {M::EyeOcclusion, "eye_occlusion", ET_MATERIAL_EYE_OCCLUSION, "eye_occlusion.frag", false, "eye_occlusion", none,
        BlendMode::Multiply, "", {0.5f, 0.2f, 0.5f},
        "soft multiplicative darkening of the eye towards the lids and corners (a shell over the eye)", true},

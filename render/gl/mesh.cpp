@@ -6,26 +6,30 @@
 
 namespace eyetooth {
 
-GpuMesh::GpuMesh(const MeshData& data) {
+GpuMesh::GpuMesh(const MeshData& data, const std::vector<glm::vec4>* partData) {
   const size_t n = data.positions.size();
+  constexpr int kStride = 16;
   std::vector<float> interleaved;
-  interleaved.reserve(n * 12);
+  interleaved.reserve(n * kStride);
   for (size_t i = 0; i < n; ++i) {
     const glm::vec3 p = data.positions[i];
     const glm::vec3 nn = i < data.normals.size() ? data.normals[i] : glm::vec3(0, 0, 1);
     const glm::vec2 uv = i < data.uvs.size() ? data.uvs[i] : glm::vec2(0);
     const glm::vec4 t = i < data.tangents.size() ? data.tangents[i] : glm::vec4(1, 0, 0, 1);
-    interleaved.insert(interleaved.end(), {p.x, p.y, p.z, nn.x, nn.y, nn.z, uv.x, uv.y, t.x, t.y, t.z, t.w});
+    const glm::vec4 d = partData && i < partData->size() ? (*partData)[i] : glm::vec4(0.0f);
+    interleaved.insert(interleaved.end(),
+                       {p.x, p.y, p.z, nn.x, nn.y, nn.z, uv.x, uv.y, t.x, t.y, t.z, t.w, d.x, d.y, d.z, d.w});
   }
   glCreateVertexArrays(1, &vao_);
   glCreateBuffers(1, &vbo_);
   glCreateBuffers(1, &ibo_);
   glNamedBufferStorage(vbo_, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), 0);
   glNamedBufferStorage(ibo_, GLsizeiptr(data.indices.size() * sizeof(uint32_t)), data.indices.data(), 0);
-  glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, 12 * sizeof(float));
+  glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, kStride * sizeof(float));
   glVertexArrayElementBuffer(vao_, ibo_);
   const struct { GLuint loc; GLint size; GLuint offset; } attrs[] = {
-      {ET_ATTR_POSITION, 3, 0}, {ET_ATTR_NORMAL, 3, 3}, {ET_ATTR_UV, 2, 6}, {ET_ATTR_TANGENT, 4, 8}};
+      {ET_ATTR_POSITION, 3, 0}, {ET_ATTR_NORMAL, 3, 3}, {ET_ATTR_UV, 2, 6}, {ET_ATTR_TANGENT, 4, 8},
+      {ET_ATTR_PART_DATA, 4, 12}};
   for (auto& a : attrs) {
     glEnableVertexArrayAttrib(vao_, a.loc);
     glVertexArrayAttribFormat(vao_, a.loc, a.size, GL_FLOAT, GL_FALSE, a.offset * sizeof(float));

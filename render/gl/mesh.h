@@ -1,5 +1,6 @@
 // The GPU copy of a MeshData (render/core/mesh_data.h): one VAO with the
-// ET_ATTR_* attribute locations.
+// ET_ATTR_* attribute locations. ET_ATTR_PART_DATA holds the part's derived per-vertex
+// data when given (render/core/part_geometry.h), else zeros.
 #pragma once
 #include "render/core/mesh_data.h"
 #include "render/gl/gl.h"
@@ -9,7 +10,7 @@ namespace eyetooth {
 class GpuMesh {
 public:
   GpuMesh() = default;
-  explicit GpuMesh(const MeshData& data);
+  explicit GpuMesh(const MeshData& data, const std::vector<glm::vec4>* partData = nullptr);
   ~GpuMesh();
   GpuMesh(GpuMesh&& o) noexcept;
   GpuMesh& operator=(GpuMesh&& o) noexcept;

@@ -43,6 +43,14 @@ void setMaterialConstants(ShaderProgram& prog, const Look& look, const std::stri
   }
 }
 
+// The eye-occlusion shell's rim (render/core/part_geometry.h) for eye_occlusion.frag.
+void setRimUniforms(ShaderProgram& prog, const OcclusionRim& rim) {
+  glUniform4fv(prog.uniform("u_rimPoints"), GLsizei(rim.points.size()), glm::value_ptr(rim.points[0]));
+  glUniform1i(prog.uniform("u_rimPointCount"), GLint(rim.points.size()));
+  glUniform4fv(prog.uniform("u_rimLoops"), GLsizei(rim.loops.size()), glm::value_ptr(rim.loops[0]));
+  glUniform4fv(prog.uniform("u_rimLoopExtent"), GLsizei(rim.loopExtent.size()), glm::value_ptr(rim.loopExtent[0]));
+}
+
 }  // namespace
 
 void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
@@ -105,6 +113,8 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       if (scene.environment) scene.environment->bind(prog);
       if (scene.shadows) scene.shadows->bind(prog);
     }
+    if (o.twoSided) glDisable(GL_CULL_FACE);
+    else glEnable(GL_CULL_FACE);
     // Mirrored transforms (the left eye) flip the winding.
     const bool mirrored = glm::determinant(glm::mat3(o.model)) < 0.0f;
     glFrontFace(mirrored ? GL_CW : GL_CCW);
@@ -126,7 +136,10 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       glUniform3fv(prog.uniform("u_cylinderAxis"), 2, glm::value_ptr(o.dentition->cylinderAxis[0]));
       glUniform4f(prog.uniform("u_teethLayout"), o.dentition->archY.x, o.dentition->archY.y, o.dentition->archY.z,
                   o.dentition->proceduralUv ? 1.0f : 0.0f);
+    } else {
+      glUniform4f(prog.uniform("u_teethLayout"), 0.0f, 0.0f, 0.0f, -1.0f);  // no cylinders (a tongue without teeth)
     }
+    if (o.rim) setRimUniforms(prog, *o.rim);
     int maps = 0;  // bit i: map ET_TEX_NORMAL_DIFFUSE_R + i bound (common_hybrid_normals.glsl; 4 albedo, 5 specular)
     for (const TextureBinding& b : o.textures) {
       glBindTextureUnit(GLuint(b.unit), b.texture);

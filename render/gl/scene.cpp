@@ -27,6 +27,22 @@ Texture2D uploadTexture(const Image& img, GLenum wrapS) {
   return tex;
 }
 
+// The per-vertex data a part's model derives from its geometry (ET_ATTR_PART_DATA): lash strand
+// coordinates, the tongue island of a gums part; empty for the others.
+std::vector<glm::vec4> partData(const SceneParts& sp, const ScenePart& p) {
+  if (p.model == ShadingModel::Eyelashes) {
+    const glm::vec3 front = glm::normalize(glm::mat3(glm::inverse(p.transform)) * sp.faceFront);
+    return lashStrandCoordinates(*p.mesh, front);
+  }
+  if (p.model == ShadingModel::Gums && p.dentition >= 0 && !sp.dentitions[size_t(p.dentition)].proceduralUv) {
+    std::vector<const MeshData*> teeth;
+    for (const ScenePart& q : sp.parts)
+      if (q.model == ShadingModel::Teeth && q.dentition == p.dentition && q.mesh) teeth.push_back(q.mesh.get());
+    return tongueMask(*p.mesh, sp.dentitions[size_t(p.dentition)], teeth);
+  }
+  return {};
+}
+
 glm::vec4 uvBounds(const MeshData& m) {
   if (m.uvs.empty()) return {0, 0, 1, 1};
   glm::vec2 lo(1e30f), hi(-1e30f);
@@ -67,13 +83,16 @@ Scene SceneAssets::build(const Look& look) {
   for (const ScenePart& p : sp.parts) {
     const ShadingModelInfo& info = shadingModelInfo(p.model);
     if (!p.visible || !p.mesh || info.blend == BlendMode::None) continue;
-    auto it = meshes_.find(p.mesh.get());
+    const auto meshKey = std::make_pair(p.mesh.get(), p.model);
+    auto it = meshes_.find(meshKey);
     if (it == meshes_.end()) {
       GpuPart g;
       g.cpu = p.mesh;
-      g.gpu = GpuMesh(*p.mesh);
+      const std::vector<glm::vec4> data = partData(sp, p);
+      g.gpu = GpuMesh(*p.mesh, data.empty() ? nullptr : &data);
       g.uvRect = uvBounds(*p.mesh);
-      it = meshes_.emplace(p.mesh.get(), std::move(g)).first;
+      if (p.model == ShadingModel::EyeOcclusion) g.rim = occlusionRim(*p.mesh);
+      it = meshes_.emplace(meshKey, std::move(g)).first;
     }
     it->second.used = true;
     SceneObject o;
@@ -85,6 +104,9 @@ Scene SceneAssets::build(const Look& look) {
     o.blend = info.blend;
     o.uvRect = it->second.uvRect;
     o.overEyesOnly = info.overEyesOnly;
+    if (!it->second.rim.empty()) o.rim = &it->second.rim;
+    // Lash cards and the tear film are single sheets whose shaders face their normal to the camera.
+    o.twoSided = p.model == ShadingModel::Eyelashes || p.model == ShadingModel::TearFilm;
     o.castsShadow = info.blend == BlendMode::Opaque && info.castsShadow;
     if (p.eye >= 0) {
       o.eye = &sp.eyes[size_t(p.eye)];
@@ -110,9 +132,11 @@ Scene SceneAssets::build(const Look& look) {
   for (const SceneEye& e : sp.eyes) scene.pupilProbes.push_back(e.apex);
   // Drop GPU meshes no part uses any more (an old blendshape state, a previous file).
   for (auto it = meshes_.begin(); it != meshes_.end();) it = it->second.used ? std::next(it) : meshes_.erase(it);
-  // Opaque parts first, then the overlays that blend onto them.
-  std::stable_sort(scene.objects.begin(), scene.objects.end(), [](const SceneObject& a, const SceneObject& b) {
-    return (a.blend != BlendMode::Opaque) < (b.blend != BlendMode::Opaque);
+  // Opaque parts first, then the overlays that blend onto them: darkening shells, then wet layers,
+  // so a tear film's reflection is not darkened by the occlusion shell under which it lies.
+  auto order = [](BlendMode m) { return m == BlendMode::Opaque ? 0 : m == BlendMode::Multiply ? 1 : 2; };
+  std::stable_sort(scene.objects.begin(), scene.objects.end(), [&](const SceneObject& a, const SceneObject& b) {
+    return order(a.blend) < order(b.blend);
   });
   return scene;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render/core/part_geometry.h"
 #include "render/core/scene_parts.h"
 #include "render/gl/gl_objects.h"
 #include "render/gl/mesh.h"
@@ -35,6 +36,8 @@ struct SceneObject {
   bool overEyesOnly = false;                  // an overlay applied only over eyeball pixels
   const SceneDentition* dentition = nullptr;  // teeth.frag: the arch cylinders
   glm::vec4 uvRect{0, 0, 1, 1};               // the part's UV bounds (min u, min v, max u, max v)
+  const OcclusionRim* rim = nullptr;          // eye_occlusion.frag: the shell's open rim (object space)
+  bool twoSided = false;                      // cards and films seen from either side: no back-face culling
   bool castsShadow = true;                    // drawn into the shadow maps (render/gl/pass_shadow.h)
 };
 
@@ -66,13 +69,14 @@ public:
 private:
   struct GpuPart {
     std::shared_ptr<const MeshData> cpu;  // keeps the key alive
-    GpuMesh gpu;
+    GpuMesh gpu;                          // with the model's part data (render/core/part_geometry.h)
     glm::vec4 uvRect;
+    OcclusionRim rim;                     // eye-occlusion shells
     bool used = false;
   };
   SceneBuilder builder_;
   const SceneParts* parts_ = nullptr;
-  std::map<const MeshData*, GpuPart> meshes_;
+  std::map<std::pair<const MeshData*, ShadingModel>, GpuPart> meshes_;  // by mesh and model (its part data)
   struct GpuTexture { Texture2D tex; std::string warning; };
   std::map<std::string, GpuTexture> textures_;  // by file path or embedded image address
   std::vector<std::string> textureWarnings_;
