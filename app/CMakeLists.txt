@@ -40,7 +40,7 @@ if(EYETOOTH_BUILD_EDITOR)
   target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli eyetooth_export)
 endif()
 
-set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_scene.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp cmd_mesh.cpp)
+set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_scene.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp cmd_mesh.cpp cmd_env.cpp)
 if(EYETOOTH_BUILD_EDITOR)
   list(APPEND EYETOOTH_APP_SOURCES cmd_edit.cpp)
 else()

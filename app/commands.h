@@ -23,6 +23,7 @@ int cmdTurntable(const std::vector<std::string>& args);  // app/cmd_turntable.cp
 int cmdScene(const std::vector<std::string>& args);      // app/cmd_scene.cpp
 int cmdBench(const std::vector<std::string>& args);      // app/cmd_bench.cpp
 int cmdMesh(const std::vector<std::string>& args);       // app/cmd_mesh.cpp
+int cmdEnv(const std::vector<std::string>& args);        // app/cmd_env.cpp
 
 // Prints "eyetooth: <msg>" to stderr.
 void printError(const std::string& msg);

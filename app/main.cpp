@@ -24,6 +24,7 @@ const Command kCommands[] = {
     {"scene", "Describe a scene's parts, shading models, eyes and material ids", cmdScene},
     {"bench", "Measure render-only versus export time per frame (JSON)", cmdBench},
     {"mesh", "Convert mesh files to glb, or show their parts, units and blendshapes", cmdMesh},
+    {"env", "Export the built-in environments, or show a map's dominant light", cmdEnv},
 };
 
 void printUsage(FILE* f) {

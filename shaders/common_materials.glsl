@@ -7,5 +7,5 @@
 bool debugViewIsData() {
   int v = shading.debug_view;
   return v == SHADING_DEBUG_VIEW_NORMALS || v == SHADING_DEBUG_VIEW_IRIS_HIT || v == SHADING_DEBUG_VIEW_AO ||
-         v == SHADING_DEBUG_VIEW_MASK;
+         v == SHADING_DEBUG_VIEW_MASK || v == SHADING_DEBUG_VIEW_SHADOWS;
 }

@@ -32,6 +32,9 @@ const vec2 kShadowDisk[ET_SHADOW_FILTER_TAPS] = vec2[ET_SHADOW_FILTER_TAPS](
 
 // Largest PCSS kernel radius, texels (wider penumbrae are clipped to it).
 const float kShadowMaxRadiusTexels = 24.0;
+// Smallest PCF radius, texels: hard edges still cover a few texels (no stair steps), and the
+// hashed, texel-sized pattern of lash strands (shadow.eyelash_opacity) averages to a faint shade.
+const float kShadowMinRadiusTexels = 2.0;
 
 float shadowDepthAt(int i, vec2 uv) {
   return i == ET_SHADOW_ENV ? textureLod(u_shadowEnvDepth, uv, 0.0).r
@@ -58,8 +61,9 @@ float shadowVisibility(int i, vec3 p, vec3 ng, vec2 rot) {
   float depth = max(-q.z, 1e-6);
   float halfExtent = persp ? src.x * depth : src.x;
   vec2 uv = 0.5 + 0.5 * q.xy / halfExtent;
-  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
   float zr = (depth - near) / range;
+  // Outside the map (nothing was rendered there): unshadowed.
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || zr > 1.0) return 1.0;
   // Receiver plane: view depth rises by n.xy / n.z per unit of x, y; per unit of uv, 2 halfExtent.
   float nz = n.z >= 0.0 ? max(n.z, 0.02) : min(n.z, -0.02);
   vec2 slope = n.xy / nz * (2.0 * halfExtent / range);
@@ -79,7 +83,7 @@ float shadowVisibility(int i, vec3 p, vec3 ng, vec2 rot) {
   if (blockers == 0.0) return 1.0;
   float zb = near + range * sumDepth / blockers;
   float penumbra = persp ? src.y * (depth - zb) / max(zb, 1e-6) : src.y * (depth - zb);
-  float filterR = clamp(penumbra / (2.0 * halfExtent), 1.0 * uvTexel, kShadowMaxRadiusTexels * uvTexel);
+  float filterR = clamp(penumbra / (2.0 * halfExtent), kShadowMinRadiusTexels * uvTexel, kShadowMaxRadiusTexels * uvTexel);
   float lit = 0.0;
   for (int t = 0; t < ET_SHADOW_FILTER_TAPS; ++t) {
     vec2 o = filterR * vec2(rot.x * kShadowDisk[t].x - rot.y * kShadowDisk[t].y,

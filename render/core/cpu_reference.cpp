@@ -188,9 +188,7 @@ Image renderReferenceSphere(const Look& look, int width, int height, const Refer
   ReferenceOptions options = optionsIn;
   std::unique_ptr<EnvironmentReference> ownEnv;
   if (look.b(P::env_enabled) && !options.environment) {
-    const std::string& path = look.path(P::env_path);
-    ownEnv = std::make_unique<EnvironmentReference>(
-        (path.empty() ? makeStudioEnvironment() : loadEnvironmentMap(path)).equirect);
+    ownEnv = std::make_unique<EnvironmentReference>(loadLookEnvironment(look).equirect);
     options.environment = ownEnv.get();
   }
   const Camera cam = Camera::fromLook(look);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/core/params.h"
 #include "render/core/shading.h"
 
 namespace fs = std::filesystem;
@@ -35,24 +36,51 @@ glm::dvec3 environmentToWorld(const glm::dvec3& d, double rotationDeg) {
 }
 
 DominantLight dominantLight(const EnvironmentMap& map) {
+  // On a coarse copy (at most 128 x 64, box-filtered), each texel's luminance times its solid
+  // angle: the flux from its direction.
   const Image& img = map.equirect;
-  glm::dvec3 sum(0.0);
-  double total = 0.0;
+  const int w = std::max(1, std::min(128, img.width)), h = std::max(1, std::min(64, img.height));
+  std::vector<double> flux(size_t(w) * h, 0.0);
+  std::vector<glm::dvec3> dir(size_t(w) * h);
   for (int y = 0; y < img.height; ++y) {
-    // Solid angle of a texel of row y: (2 pi / w) (pi / h) sin(theta), theta from +y.
+    // Solid angle of a texel of row y: (2 pi / W) (pi / H) sin(theta), theta from +y.
     const double dOmega = std::sin(kPi * (y + 0.5) / img.height) * (2.0 * kPi / img.width) * (kPi / img.height);
     for (int x = 0; x < img.width; ++x) {
       const float* px = img.at(x, y);
-      const double lum = 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2];  // Rec.709 Y
-      sum += lum * dOmega * equirectDirection((x + 0.5) / img.width, (y + 0.5) / img.height);
-      total += lum * dOmega;
+      flux[size_t(y * h / img.height) * w + size_t(x * w / img.width)] +=
+          (0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2]) * dOmega;  // Rec.709 Y
     }
   }
+  double total = 0.0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      dir[size_t(y) * w + x] = equirectDirection((x + 0.5) / w, (y + 0.5) / h);
+      total += flux[size_t(y) * w + x];
+    }
   DominantLight d;
-  if (total > 0.0 && glm::length(sum) > 1e-12 * total) {
-    d.direction = glm::normalize(sum);
-    d.directionality = glm::length(sum) / total;
-  }
+  if (!(total > 0.0)) return d;
+  // The brightest direction seen through a lobe of about 15 deg (cos^32): a key light or the sun,
+  // not the mean of lights on opposite sides (which cancel). Then the flux-weighted mean
+  // direction within 25 deg of it, and the share of all flux that arrives from there.
+  double best = -1.0;
+  glm::dvec3 peak(0, 1, 0);
+  for (int cy = 0; cy < 32; ++cy)
+    for (int cx = 0; cx < 64; ++cx) {
+      const glm::dvec3 c = equirectDirection((cx + 0.5) / 64.0, (cy + 0.5) / 32.0);
+      double sum = 0.0;
+      for (size_t i = 0; i < flux.size(); ++i) {
+        const double cosA = glm::dot(c, dir[i]);
+        if (cosA > 0.8) sum += flux[i] * std::pow(cosA, 32.0);
+      }
+      if (sum > best) best = sum, peak = c;
+    }
+  const double cosCone = std::cos(25.0 * kPi / 180.0);
+  glm::dvec3 mean(0.0);
+  double inCone = 0.0;
+  for (size_t i = 0; i < flux.size(); ++i)
+    if (glm::dot(peak, dir[i]) > cosCone) mean += flux[i] * dir[i], inCone += flux[i];
+  d.direction = glm::length(mean) > 0.0 ? glm::normalize(mean) : peak;
+  d.directionality = inCone / total;
   return d;
 }
 
@@ -139,6 +167,48 @@ EnvironmentMap makeStudioEnvironment(int width) {
       px[0] = float(c.r); px[1] = float(c.g); px[2] = float(c.b); px[3] = 1.0f;
     }
   return env;
+}
+
+const glm::dvec3 kSkySunDirection = glm::normalize(
+    glm::dvec3(std::sin(40.0 * kPi / 180.0) * std::cos(40.0 * kPi / 180.0), std::sin(40.0 * kPi / 180.0),
+               std::cos(40.0 * kPi / 180.0) * std::cos(40.0 * kPi / 180.0)));
+
+EnvironmentMap makeSkyEnvironment(int width) {
+  const int w = std::max(8, width), h = std::max(4, width / 2);
+  // Linear radiances: the sky alone gives E_d of about 0.6 facing up and 0.35 facing the horizon,
+  // a sixth of a light0 sun of intensity 3 at normal incidence (clear-sky daylight: the sun is
+  // some 80-85 % of the illuminance on a surface facing it).
+  const glm::dvec3 zenith(0.10, 0.22, 0.62), horizon(0.62, 0.72, 0.86), ground(0.11, 0.10, 0.085);
+  const glm::dvec3 glow(1.6, 1.35, 1.0);  // circumsolar aureole, warm
+  EnvironmentMap env;
+  env.source = "<sky>";
+  env.equirect = Image(w, h, 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const glm::dvec3 d = equirectDirection((x + 0.5) / w, (y + 0.5) / h);
+      const double up = std::max(d.y, 0.0);
+      glm::dvec3 sky = glm::mix(horizon, zenith, std::pow(up, 0.45));
+      const double angle = std::acos(glm::clamp(glm::dot(d, kSkySunDirection), -1.0, 1.0));
+      sky += glow * (std::exp(-0.5 * (angle / 0.12) * (angle / 0.12)) + 0.25 * std::exp(-angle / 0.6));
+      // Ground: darker away from the horizon (haze brightens it near the horizon line).
+      const glm::dvec3 below = glm::mix(ground, 0.5 * (ground + horizon), std::exp(d.y * 12.0));
+      const glm::dvec3 c = glm::mix(below, sky, glm::smoothstep(-0.02, 0.02, d.y));
+      float* px = env.equirect.at(x, y);
+      px[0] = float(c.r); px[1] = float(c.g); px[2] = float(c.b); px[3] = 1.0f;
+    }
+  return env;
+}
+
+EnvironmentMap loadLookEnvironment(const Look& look) {
+  const std::string& path = look.path(P::env_path);
+  if (!path.empty()) return loadEnvironmentMap(resolveLookPath(look, path));
+  return look.i(P::env_builtin) == 1 ? makeSkyEnvironment() : makeStudioEnvironment();
+}
+
+std::string environmentKey(const Look& look) {
+  const std::string& path = look.path(P::env_path);
+  if (!path.empty()) return resolveLookPath(look, path);
+  return look.i(P::env_builtin) == 1 ? "<sky>" : "<studio>";
 }
 
 }  // namespace eyetooth

@@ -13,6 +13,8 @@
 
 namespace eyetooth {
 
+class Look;
+
 // Largest accepted map: 8192x4096 (32 Mpx; 512 MiB as float RGBA on the CPU and the GPU).
 // Larger files are refused before their pixels are read.
 constexpr int kMaxEnvWidth = 8192;
@@ -35,6 +37,19 @@ EnvironmentMap loadEnvironmentMap(const std::string& path);
 // subject, a dimmer fill on the left and a rim light behind. Deterministic; width x width/2.
 EnvironmentMap makeStudioEnvironment(int width = 256);
 
+// The built-in outdoor sky (env.builtin = sky): a blue zenith over a bright horizon, a
+// dark ground lit by sun and sky, and a soft glow round the sun at azimuth 40 deg to the
+// subject's left of the camera (+x), elevation 40 deg (kSkySunDirection); the sun itself is
+// not in the map: a directional light0 gives its sharp light and shadows (presets/head-outdoor.json).
+EnvironmentMap makeSkyEnvironment(int width = 256);
+extern const glm::dvec3 kSkySunDirection;
+
+// The environment a look asks for: env.path (resolved against the preset's folder) or,
+// when empty, the built-in env.builtin. Throws like loadEnvironmentMap. environmentKey()
+// names it: equal keys, the same map.
+EnvironmentMap loadLookEnvironment(const Look& look);
+std::string environmentKey(const Look& look);
+
 // Unit direction of equirect coordinates (u, v) in [0,1]^2, and back.
 glm::dvec3 equirectDirection(double u, double v);
 glm::dvec2 equirectUv(const glm::dvec3& dir);
@@ -45,9 +60,10 @@ glm::dvec3 worldToEnvironment(const glm::dvec3& dir, double rotationDeg);
 // The inverse: a direction of the environment's frame in the world.
 glm::dvec3 environmentToWorld(const glm::dvec3& dir, double rotationDeg);
 
-// The environment's dominant light (its shadow: docs/SHADOWS.md): the luminance-weighted
-// mean direction of the map, D = integral of Y(w) w dw, normalised (environment frame),
-// and its directionality |D| / integral of Y(w) dw: 0 for a uniform field, 1 for a point.
+// The environment's dominant light (its shadow: docs/SHADOWS.md): the direction the most
+// flux comes from through a lobe of about 15 deg (a key light, the sun), refined to the
+// flux-weighted mean within 25 deg of it (environment frame), and its directionality: the
+// share of the map's flux arriving from within those 25 deg (0 uniform .. 1 a single light).
 struct DominantLight {
   glm::dvec3 direction{0.0, 1.0, 0.0};
   double directionality = 0.0;

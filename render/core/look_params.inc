@@ -154,7 +154,7 @@ ET_FLOAT(ao, bias, 0.05, 0.0, 0.5, "", "Angle bias (sine) ignoring tessellation 
 ET_BOOL (ao, blur, true, "Edge-aware (depth and normal) 5x5 blur of the AO term")
 
 // ---- shading -----------------------------------------------------------------------
-ET_ENUM (shading, debug_view, 0, "beauty|diffuse|specular|normals|iris_hit|ao|mask", "What the viewport shows: the full shading, only D, only S, the shading normal (0.5 + 0.5 n), the refracted iris-plane hit (x, y in mm; z = 1 on the cornea), the ambient occlusion term, or the AO mask (white: AO applied; material colours)")
+ET_ENUM (shading, debug_view, 0, "beauty|diffuse|specular|normals|iris_hit|ao|mask|shadows", "What the viewport shows: the full shading, only D, only S, the shading normal (0.5 + 0.5 n), the refracted iris-plane hit (x, y in mm; z = 1 on the cornea), the ambient occlusion term, the AO mask (white: AO applied; material colours), or the shadow visibilities (red and green: the lights' product, blue: the environment's; white lit, black in both shadows)")
 ET_ENUM (shading, diffuse_model, 0, "soft_terminator|lambert", "Point-light diffuse: the spec's soft shadow terminator (1.2.1) or Lambert for comparison")
 
 // ---- lights: up to ET_MAX_LIGHTS (shaders/common_constants.h) ------------------------------
@@ -194,9 +194,11 @@ ET_FLOAT(shadow, bias, 1.0, 0.0, 20.0, "texels", "Constant depth bias, in shadow
 ET_FLOAT(shadow, normal_offset, 1.5, 0.0, 20.0, "texels", "The lookup moves this far along the geometric normal, scaled by sin of the light angle (no acne at grazing light)")
 ET_FLOAT(shadow, environment, 0.6, 0.0, 1.0, "", "How much the environment's dominant direction is shadowed: its share of env diffuse and specular towards it that the shadow removes")
 ET_FLOAT(shadow, environment_softness, 20.0, 0.0, 45.0, "deg", "Angular diameter of the environment's dominant light (penumbra of its shadow)")
+ET_FLOAT(shadow, eyelash_opacity, 0.5, 0.0, 1.0, "", "Lashes cast their strands' coverage times this: a faint shadow on the eye (0: none)")
 
 // ---- env: image-based lighting (spec 1.1, 1.2.1, 1.3.1; docs/ENVIRONMENT.md) ---------------
-ET_PATH (env, path, "", "Equirectangular HDR/EXR environment (+y up, image centre = -z); empty: the built-in procedural studio")
+ET_PATH (env, path, "", "Equirectangular HDR/EXR environment (+y up, image centre = -z); relative to the preset's folder; empty: the built-in env.builtin")
+ET_ENUM (env, builtin, 0, "studio|sky", "The procedural environment when env.path is empty: a dark studio with key, fill and rim boxes, or an outdoor sky (blue zenith, bright horizon, ground bounce, a glow round the sun at azimuth 40 deg right, elevation 40 deg: aim a sun light0 there)")
 ET_BOOL (env, enabled, true, "Environment lighting on (D = alpha_d E_d(n_d), S = alpha_s E_k(r) F); off: point lights only, background.color behind")
 ET_FLOAT(env, intensity, 0.0, -16.0, 16.0, "stops", "Environment radiance scale 2^intensity (lighting and background)")
 ET_FLOAT(env, rotation, 0.0, -360.0, 360.0, "deg", "Environment rotation about +y (counter-clockwise seen from above)")

@@ -184,7 +184,7 @@ void appendTooth(MeshData& m, ToothType type, const ToothSize& s, const ArchFram
       const glm::dvec3& p = grid[r][i];
       const glm::dvec3 du = grid[r][(i + 1) % ns] - grid[r][(i + ns - 1) % ns];
       const glm::dvec3 dv = grid[std::min(r + 1, rows - 1)][i] - grid[std::max(r - 1, 0)][i];
-      glm::dvec3 nn = glm::cross(du, dv);
+      glm::dvec3 nn = glm::cross(dv, du);  // outward: phi turns x towards z, rows climb the wall then close the lid
       if (glm::length(nn) < 1e-9) nn = glm::dvec3(0, 1, 0);  // the lid centre
       nn = glm::normalize(nn);
       if (r == rows - 1) nn = glm::dvec3(0, 1, 0);

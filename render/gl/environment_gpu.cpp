@@ -196,16 +196,16 @@ void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
 
 void EnvironmentGpu::update(ShaderLibrary& shaders, const Look& look) {
   if (!look.b(P::env_enabled)) return;
-  const std::string& path = look.path(P::env_path);
-  if (valid() && hasRequest_ && path == requested_) return;
-  requested_ = path;
+  const std::string key = environmentKey(look);
+  if (valid() && hasRequest_ && key == requested_) return;
+  requested_ = key;
   hasRequest_ = true;
   error_.clear();
   warning_.clear();
   try {
-    const EnvironmentMap map = path.empty() ? makeStudioEnvironment() : loadEnvironmentMap(path);
+    const EnvironmentMap map = loadLookEnvironment(look);
     if (map.nonFiniteTexels)
-      warning_ = "'" + path + "': " + std::to_string(map.nonFiniteTexels) + " NaN/Inf values replaced by 0";
+      warning_ = "'" + key + "': " + std::to_string(map.nonFiniteTexels) + " NaN/Inf values replaced by 0";
     upload(shaders, map);
   } catch (const std::exception& e) {
     error_ = e.what();

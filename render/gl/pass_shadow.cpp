@@ -5,6 +5,7 @@
 #include <string>
 
 #include "render/core/params.h"
+#include "render/core/scene_parts.h"
 #include "render/gl/environment_gpu.h"
 #include "render/gl/scene.h"
 #include "render/gl/shader_program.h"
@@ -78,15 +79,29 @@ void ShadowMaps::bind(ShaderProgram& prog) const {
 
 namespace {
 
-// The casters' depth through view v into the bound framebuffer's depth attachment.
-void drawCasters(ShaderProgram& prog, const Scene& scene, const ShadowView& v) {
-  glUniformMatrix4fv(prog.uniform("u_lightViewProj"), 1, GL_FALSE, glm::value_ptr(v.viewProj));
-  glUniformMatrix4fv(prog.uniform("u_lightView"), 1, GL_FALSE, glm::value_ptr(v.view));
-  glUniform2f(prog.uniform("u_depthRange"), v.nearPlane, v.farPlane);
-  for (const SceneObject& o : scene.objects) {
-    if (!o.castsShadow || o.material == ET_MATERIAL_EYELASHES) continue;
-    glUniformMatrix4fv(prog.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(o.model));
-    o.mesh->draw();
+// The casters' depth through view v into the bound framebuffer's depth attachment: opaque
+// parts with `plain`, lash cards (alpha tested strands) with `lashes`.
+void drawCasters(ShaderProgram& plain, ShaderProgram& lashes, const Scene& scene, const Look& look,
+                 const ShadowView& v) {
+  for (ShaderProgram* prog : {&plain, &lashes}) {
+    const bool lashPass = prog == &lashes;
+    if (lashPass && !(look.f(P::shadow_eyelash_opacity) > 0.0f)) continue;
+    glUseProgram(prog->id());
+    if (lashPass) prog->uploadLook(look);
+    glUniformMatrix4fv(prog->uniform("u_lightViewProj"), 1, GL_FALSE, glm::value_ptr(v.viewProj));
+    glUniformMatrix4fv(prog->uniform("u_lightView"), 1, GL_FALSE, glm::value_ptr(v.view));
+    glUniform2f(prog->uniform("u_depthRange"), v.nearPlane, v.farPlane);
+    for (const SceneObject& o : scene.objects) {
+      if (!o.castsShadow || (o.material == ET_MATERIAL_EYELASHES) != lashPass) continue;
+      glUniformMatrix4fv(prog->uniform("u_model"), 1, GL_FALSE, glm::value_ptr(o.model));
+      if (lashPass) {
+        int albedoMap = 0;
+        for (const TextureBinding& b : o.textures)
+          if (b.unit == ET_TEX_ALBEDO) glBindTextureUnit(GLuint(b.unit), b.texture), albedoMap = 1;
+        glUniform1i(prog->uniform("u_colorMapMask"), albedoMap);
+      }
+      o.mesh->draw();
+    }
   }
 }
 
@@ -98,7 +113,17 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
   if (!look.b(P::shadow_enabled) || !scene.parts) return;
   const int res = look.i(P::shadow_resolution);
   maps.ensure(res, std::max(256, res / 4));
-  const glm::vec3 lo = scene.parts->boundsMin, hi = scene.parts->boundsMax;
+  // The frusta enclose every visible part (SceneParts::boundsMin/Max frame the camera on the skin).
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const ScenePart& p : scene.parts->parts) {
+    if (!p.visible || !p.mesh || shadingModelInfo(p.model).blend == BlendMode::None) continue;
+    for (const glm::vec3& v : p.mesh->positions) {
+      const glm::vec3 w = glm::vec3(p.transform * glm::vec4(v, 1.0f));
+      lo = glm::min(lo, w);
+      hi = glm::max(hi, w);
+    }
+  }
+  if (!(lo.x <= hi.x)) return;
   const glm::vec3 centre = 0.5f * (lo + hi);
   const float radius = 0.5f * glm::length(hi - lo);
 
@@ -115,8 +140,8 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
         directionalShadowView(maps.envDominant, centre, radius, look.f(P::shadow_environment_softness));
   }
 
-  ShaderProgram& prog = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {}});
-  glUseProgram(prog.id());
+  ShaderProgram& plain = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {}});
+  ShaderProgram& lashes = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {"ET_SHADOW_LASHES"}});
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -137,7 +162,7 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
     glViewport(0, 0, size, size);
     const float one = 1.0f;
     glClearNamedFramebufferfv(maps.framebuffer(), GL_DEPTH, 0, &one);
-    drawCasters(prog, scene, *v);
+    drawCasters(plain, lashes, scene, look, *v);
   }
   glDisable(GL_DEPTH_TEST);
 }

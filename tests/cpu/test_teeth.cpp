@@ -69,6 +69,28 @@ TEST(Dentition, TwentyEightTeethInAnatomicalProportions) {
   }
 }
 
+// Crowns are closed shells: normals and triangle winding face out of each tooth (the shadow
+// maps draw both sides, so an inside-out crown shadows itself; the shading's 10 % of n_g, spec
+// 1.2.4, would also turn away from the viewer).
+TEST(Dentition, CrownNormalsAndWindingFaceOutward) {
+  const Dentition d = makeDentition(DentitionParams{});
+  const MeshData& m = d.teeth;
+  std::vector<glm::dvec3> centre(28, glm::dvec3(0.0));
+  std::vector<int> count(28, 0);
+  auto tooth = [&](size_t v) { return std::min(27, int(std::lround(m.uvs[v].x * 28))); };
+  for (size_t v = 0; v < m.positions.size(); ++v) centre[size_t(tooth(v))] += glm::dvec3(m.positions[v]), ++count[size_t(tooth(v))];
+  for (int t = 0; t < 28; ++t) centre[size_t(t)] /= std::max(count[size_t(t)], 1);
+  size_t outward = 0, windingOut = 0, tris = m.indices.size() / 3;
+  for (size_t v = 0; v < m.positions.size(); ++v)
+    if (glm::dot(glm::dvec3(m.normals[v]), glm::dvec3(m.positions[v]) - centre[size_t(tooth(v))]) > 0) ++outward;
+  for (size_t i = 0; i < m.indices.size(); i += 3) {
+    const glm::dvec3 a(m.positions[m.indices[i]]), b(m.positions[m.indices[i + 1]]), c(m.positions[m.indices[i + 2]]);
+    if (glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0 - centre[size_t(tooth(m.indices[i]))]) > 0) ++windingOut;
+  }
+  EXPECT_GT(outward, m.positions.size() * 95 / 100);
+  EXPECT_GT(windingOut, tris * 95 / 100);
+}
+
 TEST(Dentition, DeterministicPerSeed) {
   DentitionParams p;
   const Dentition a = makeDentition(p), b = makeDentition(p);

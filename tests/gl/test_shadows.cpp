@@ -9,6 +9,8 @@
 #include <fstream>
 
 #include "render/core/camera.h"
+#include "render/core/framing.h"
+#include "render/core/scene_parts.h"
 #include "render/core/params.h"
 #include "render/core/preset.h"
 #include "tests/gl_test.h"
@@ -167,7 +169,7 @@ TEST_F(ShadowGl, EveryShadowParameterMovesPixels) {
   const Image ref = r.readLinear(base);
   for (const char* a : {"shadow.enabled=false", "light0.shadow=false", "light0.softness=12", "shadow.resolution=256",
                         "shadow.bias=20", "shadow.normal_offset=20", "shadow.environment=0",
-                        "shadow.environment_softness=2"}) {
+                        "shadow.environment_softness=2", "shadow.eyelash_opacity=0"}) {
     Look look = base;
     ASSERT_EQ(applyOverride(a, look), "") << a;
     r.render(look, w, h);
@@ -181,4 +183,37 @@ TEST_F(ShadowGl, EveryShadowParameterMovesPixels) {
         }
     EXPECT_GE(moved, 20) << a << " moves no pixel";
   }
+}
+
+// The lashes' strands cast a faint shadow on the eye (shadow.eyelash_opacity): with the key
+// light grazing over the upper lid, the eyeball's diffuse darkens a little, more at full opacity.
+TEST_F(ShadowGl, EyelashesCastAFaintShadowOnTheEye) {
+  Look look;
+  look.setI(P::eye_texture_size, 256);
+  for (const char* a : {"env.enabled=false", "ao.enabled=false", "light0.position=0.3,1.2,1", "light0.softness=1"})
+    ASSERT_EQ(applyOverride(a, look), "") << a;
+  SceneBuilder b;
+  ASSERT_EQ(applyView(b.build(look), "eye_right", 4.0f / 3.0f, look), "");
+  Renderer r(shaders());
+  auto eyeDiffuse = [&](const char* opacity) {
+    Look l = look;
+    EXPECT_EQ(applyOverride(std::string("shadow.eyelash_opacity=") + opacity, l), "");
+    r.render(l, 160, 120);
+    const Image mat = r.readAov(Aov::MaterialId, l), d = r.readAov(Aov::Diffuse, l);
+    double sum = 0.0;
+    int n = 0;
+    for (int y = 0; y < 120; ++y)
+      for (int x = 0; x < 160; ++x) {
+        const int m = int(mat.at(x, y)[0] + 0.5f);
+        if (m != ET_MATERIAL_SCLERA && m != ET_MATERIAL_IRIS) continue;
+        sum += d.at(x, y)[1];
+        ++n;
+      }
+    EXPECT_GT(n, 500);
+    return sum / std::max(n, 1);
+  };
+  const double none = eyeDiffuse("0"), faint = eyeDiffuse("0.5"), full = eyeDiffuse("1");
+  EXPECT_LT(faint, 0.995 * none) << "lashes cast no shadow on the eye";
+  EXPECT_GT(faint, 0.8 * none) << "lash shadows are not faint";
+  EXPECT_LT(full, faint);
 }
