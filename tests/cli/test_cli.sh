@@ -72,5 +72,13 @@ expect_fail 1 "bad_env.exr" -- render --out "$T/env.png" --size 32x32 --set env.
 err=$("$ET" render --out "$T/env.exr" --size 32x32 --verbose --set env.path= 2>&1 >/dev/null)
 grep -q "environment <studio>: .* prefilter [0-9.]* ms" <<<"$err" && ok || bad "--verbose prints the prefilter time: $err"
 
+# eyetooth env: the built-in maps as files, and a map's dominant light (docs/SHADOWS.md)
+"$ET" env export "$T/sky.exr" --builtin sky --width 64 | grep -q 'wrote .*sky.exr (64x32, <sky>)' && ok || bad "env export"
+"$ET" env info "$T/sky.exr" --json | grep -q '"dominant_azimuth_deg"' && ok || bad "env info FILE --json"
+"$ET" env info | grep -q 'dominant light .*elevation 3[0-9].[0-9] deg, azimuth 4[0-9].[0-9] deg' && ok || bad "env info: the studio's key"
+expect_fail 2 "expected studio or sky" -- env export "$T/x.exr" --builtin moon
+expect_fail 2 "bad_env.exr" -- env info "$T/bad_env.exr"
+"$ET" render --out "$T/sky.png" --size 32x32 --set env.builtin=sky >/dev/null && [[ -s "$T/sky.png" ]] && ok || bad "render under the built-in sky"
+
 echo "cli: $passes passed, $fails failed"
 [[ $fails -eq 0 ]]
