@@ -1,6 +1,7 @@
 // eyetooth scene show [FILE] [--preset P] [--set ...] [--json]: every part of a scene
 // (name, material, triangles, shading model and where it came from), the fitted eyes and
 // teeth, and the material ids of the `material` AOV. GL-free: the scene is built on the CPU.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -79,13 +80,55 @@ int cmdScene(const std::vector<std::string>& argv) {
       j["parts"].push_back(pj);
     }
     j["eyes"] = nlohmann::ordered_json::array();
-    for (const SceneEye& e : s->eyes)
-      j["eyes"].push_back({{"side", e.subjectRight ? "right" : "left"},
-                           {"centre_mm", vec(e.centre)},
-                           {"radius_mm", e.radius},
-                           {"gaze", vec(glm::normalize(glm::vec3(e.eyeToWorld[2])))},
-                           {"apex_mm", vec(e.apex)},
-                           {"fitted", e.fitted}});
+    for (const SceneEye& e : s->eyes) {
+      nlohmann::ordered_json ej = {{"side", e.subjectRight ? "right" : "left"},
+                                   {"centre_mm", vec(e.centre)},
+                                   {"radius_mm", e.radius},
+                                   {"gaze", vec(glm::normalize(glm::vec3(e.eyeToWorld[2])))},
+                                   {"apex_mm", vec(e.apex)},
+                                   {"fitted", e.fitted}};
+      // Eye-local millimetres (z along the gaze from the centre), as the shader uses them.
+      ej["limbus_radius_mm"] = e.shape.x;
+      ej["limbus_z_mm"] = e.geometry.y;
+      ej["iris_plane_z_mm"] = e.geometry.z;
+      ej["apex_z_mm"] = e.geometry.x;
+      ej["cap_height_mm"] = e.geometry.w;
+      ej["cornea_apex_radius_mm"] = e.shape.y;
+      if (e.fitted) {
+        auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+        ej["geometry"] = e.geometryFromMesh ? "mesh" : "sphere (eye.fit)";
+        ej["fit"] = {{"inliers", e.fit.inliers},
+                     {"rms_mm", e.fit.rms},
+                     {"axis_from", e.fit.axisFrom},
+                     {"limbus_from", e.fit.limbusFrom},
+                     {"limbus_radius_mm", num(e.fit.limbusRadius)},
+                     {"limbus_z_mm", num(e.fit.limbusZ)},
+                     {"iris_plane_z_mm", num(e.fit.irisZ)},
+                     {"apex_z_mm", num(e.fit.apexZ)},
+                     {"cornea_rim_radius_mm", num(e.fit.ringRadius)}};
+      }
+      j["eyes"].push_back(ej);
+    }
+    j["dentitions"] = nlohmann::ordered_json::array();
+    for (const SceneDentition& d : s->dentitions) {
+      nlohmann::ordered_json dj = {{"layout", d.proceduralUv ? "generated" : "fitted"}};
+      for (int k = 0; k < 2; ++k)
+        dj[k == 0 ? "upper" : "lower"] = {{"cylinder_point_mm", vec(d.cylinderPoint[k])},
+                                          {"cylinder_axis", vec(d.cylinderAxis[k])}};
+      if (d.teethUv) {
+        dj["upper"]["teeth"] = d.fit.teeth[0];
+        dj["lower"]["teeth"] = d.fit.teeth[1];
+        dj["upper"]["cylinder_radius_mm"] = d.fit.cylinders[0].radius;
+        dj["lower"]["cylinder_radius_mm"] = d.fit.cylinders[1].radius;
+        dj["upper"]["gum_line_y_mm"] = d.fit.gumLine[0];
+        dj["lower"]["gum_line_y_mm"] = d.fit.gumLine[1];
+        dj["upper"]["crown_length_mm"] = d.fit.crownLength[0];
+        dj["lower"]["crown_length_mm"] = d.fit.crownLength[1];
+        dj["occlusal_plane_y_mm"] = d.fit.occlusal;
+        dj["split_by"] = d.fit.byComponents ? "connected components" : "height";
+      }
+      j["dentitions"].push_back(dj);
+    }
     j["views"] = nlohmann::ordered_json::object();  // cameras at 16:9 with the look's fov
     for (const std::string& v : viewNames()) {
       Look l = look;
@@ -111,6 +154,19 @@ int cmdScene(const std::vector<std::string>& argv) {
     std::printf("eye (%s, %s): centre (%.2f, %.2f, %.2f) mm, radius %.2f mm, gaze (%.3f, %.3f, %.3f)\n",
                 e.subjectRight ? "right" : "left", e.fitted ? "fitted" : "generated", e.centre.x, e.centre.y,
                 e.centre.z, e.radius, g.x, g.y, g.z);
+    std::printf("  limbus radius %.2f mm at z %.2f, iris plane z %.2f, apex z %.2f (cap %.2f, cornea R %.2f) mm%s\n",
+                e.shape.x, e.geometry.y, e.geometry.z, e.geometry.x, e.geometry.w, e.shape.y,
+                !e.fitted ? "" : e.geometryFromMesh ? ", from the mesh" : ", from eye.* (eye.fit = sphere)");
+    if (e.fitted)
+      std::printf("  fit: %zu sclera vertices, rms %.3f mm; axis from the %s; limbus from the %s\n", e.fit.inliers,
+                  e.fit.rms, e.fit.axisFrom.c_str(), e.fit.limbusFrom.empty() ? "parameters" : e.fit.limbusFrom.c_str());
+  }
+  for (const SceneDentition& d : s->dentitions) {
+    if (!d.teethUv) continue;
+    std::printf("teeth (fitted, split by %s): upper %d teeth, cylinder r %.1f mm, crown %.1f mm; lower %d teeth, "
+                "cylinder r %.1f mm, crown %.1f mm; occlusal plane y %.1f mm\n",
+                d.fit.byComponents ? "connected components" : "height", d.fit.teeth[0], d.fit.cylinders[0].radius,
+                d.fit.crownLength[0], d.fit.teeth[1], d.fit.cylinders[1].radius, d.fit.crownLength[1], d.fit.occlusal);
   }
   if (!s->blendshapes.empty()) {
     std::string names;

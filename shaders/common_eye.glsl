@@ -4,17 +4,23 @@
 // u_eyeGeometry = (apex z, limbus z, iris plane z, cap height), computed on the CPU.
 
 uniform vec4 u_eyeGeometry;
+// (limbus radius, cornea apex radius R, sclera radius, 0) in mm, per eye: a loaded eye's come
+// from its fit (render/core/eye_fit.h); 0 where unset: the look's eye.* parameters.
+uniform vec4 u_eyeShape;
+
+float limbusRadius() { return u_eyeShape.x > 0.0 ? u_eyeShape.x : eye.limbus_radius; }
+float corneaApexRadius() { return u_eyeShape.y > 0.0 ? u_eyeShape.y : eye.cornea_apex_radius; }
 
 float corneaP() { return 1.0 - eye.cornea_eccentricity * eye.cornea_eccentricity; }
 
 vec3 corneaNormalAt(vec3 q) {
   float za = u_eyeGeometry.x - q.z;
-  return normalize(vec3(q.xy, eye.cornea_apex_radius - corneaP() * za));
+  return normalize(vec3(q.xy, corneaApexRadius() - corneaP() * za));
 }
 
 // First hit of o + t d with the corneal cap (Nishino & Nayar ellipsoid); false on a miss.
 bool intersectCornea(vec3 o, vec3 d, out vec3 q, out vec3 n) {
-  float p = corneaP(), R = eye.cornea_apex_radius, A = u_eyeGeometry.x - o.z;
+  float p = corneaP(), R = corneaApexRadius(), A = u_eyeGeometry.x - o.z;
   float a = p * d.z * d.z + dot(d.xy, d.xy);
   float b = -2.0 * p * A * d.z + 2.0 * R * d.z + 2.0 * dot(o.xy, d.xy);
   float c = p * A * A - 2.0 * R * A + dot(o.xy, o.xy);
@@ -48,8 +54,8 @@ bool traceToIrisPlane(vec3 q, vec3 n, vec3 d, out vec3 irisPoint) {
 // Concave normal for the iris caustics (spec 1.5): the corneal normal above
 // iris point xy, inverted in x and y, z scaled by iris.caustic_z_scale.
 vec3 concaveIrisNormal(vec2 xy) {
-  float rho = min(length(xy), eye.limbus_radius);
-  float R = eye.cornea_apex_radius, p = corneaP();
+  float rho = min(length(xy), limbusRadius());
+  float R = corneaApexRadius(), p = corneaP();
   float za = (R - sqrt(max(0.0, R * R - p * rho * rho))) / p;
   vec3 nc = normalize(vec3(xy, R - p * za));
   return normalize(vec3(-nc.xy, nc.z * iris.caustic_z_scale));

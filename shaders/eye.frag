@@ -53,6 +53,13 @@ vec3 shadeLights(vec3 p, vec3 nd, vec3 ns, vec3 ng, vec3 v, vec3 albedo, float s
   return d;
 }
 
+// Texture gradients from the derivatives of a branch's inputs can be garbage where a 2×2 quad
+// straddles the cornea's edge; a footprint beyond a twentieth of the texture is one anyway.
+vec2 clampGrad(vec2 g) {
+  float l = length(g);
+  return l > 0.05 ? g * (0.05 / l) : g;
+}
+
 void main() {
   beginShadows(vWorldPos, vNormal);
   vec3 v = normalize(u_cameraPos - vWorldPos);
@@ -60,45 +67,57 @@ void main() {
   vec3 pL = (u_worldToEye * vec4(vWorldPos, 1.0)).xyz;
   vec3 dL = normalize(pL - camL);
   float limbusZ = u_eyeGeometry.y;
+  float irisR = limbusRadius(), pupilR = 0.5 * u_pupilDiameter;
 
-  vec3 diffuse = vec3(0.0), specular = vec3(0.0), normalOut;
-  int material = ET_MATERIAL_SCLERA;  // the material AOV: sclera, or iris / cornea where the cornea shows them
-  vec3 q, nC;
-  bool onCornea = pL.z > limbusZ - 0.02 && length(pL.xy) < eye.limbus_radius + 0.02 && intersectCornea(camL, dL, q, nC);
-  if (onCornea) {
-    // Cornea: tear-film reflection on top of the refracted view of the iris.
+  // The corneal trace runs for every fragment (uniform control flow), so that its screen-space
+  // derivatives filter the limbus: the iris's edge seen through the cornea (rho = irisR on the
+  // iris plane), the pupil's edge, and the cornea's rim on the eyeball (rhoS = irisR) blend over
+  // the fragment's footprint (fwidth, mm per pixel) instead of switching between pixels.
+  vec3 q, nC, irisP = vec3(0.0);
+  bool hitCornea = pL.z > limbusZ - 0.02 && intersectCornea(camL, dL, q, nC);
+  bool reaches = hitCornea && traceToIrisPlane(q, nC, dL, irisP);
+  float rhoS = length(pL.xy), rho = length(irisP.xy);
+  float fpS = max(fwidth(rhoS), 1e-4);
+  float fpI = reaches ? clamp(fwidth(rho), 1e-4, 4.0 * fpS) : fpS;
+  vec2 dIx = dFdx(irisP.xy), dIy = dFdy(irisP.xy);
+  // The rim blends just inside the cap: beyond it the analytic cornea does not exist.
+  float wCornea = hitCornea ? 1.0 - smoothstep(irisR - 1.5 * fpS, irisR, rhoS) : 0.0;
+  float wIris = reaches ? 1.0 - smoothstep(irisR - fpI, irisR + fpI, rho) : 0.0;
+  float wPupil = smoothstep(pupilR - fpI, pupilR + fpI, rho);  // 0 in the pupil, 1 on the iris
+
+  vec3 dC = vec3(0.0), sC = vec3(0.0), nCo = vec3(0.0);  // cornea: the refracted iris under the tear film
+  vec3 dS = vec3(0.0), sS = vec3(0.0), nS = vec3(0.0);   // sclera
+  if (wCornea > 0.0) {
     vec3 nCw = toWorldDir(nC);
     vec3 pW = (u_eyeToWorld * vec4(q, 1.0)).xyz;
-    vec3 irisP;
-    bool reaches = traceToIrisPlane(q, nC, dL, irisP);
-    float rho = length(irisP.xy);
-    float pupilR = 0.5 * u_pupilDiameter, irisR = eye.limbus_radius;
-    vec3 albedo;
     vec3 ndL = vec3(0.0, 0.0, 1.0);
-    material = reaches && rho < irisR ? ET_MATERIAL_IRIS : ET_MATERIAL_CORNEA;
-    if (!reaches || rho >= irisR) {
-      albedo = texture(u_sclera, scleraUv(normalize(irisP))).rgb * sclera.tint * 0.35;  // limbus seen from inside
-    } else if (rho < pupilR) {
-      albedo = vec3(0.004);  // the pupil: light that enters the eye rarely returns
-    } else {
-      float t = (rho - pupilR) / (irisR - pupilR);
+    vec3 albedo = texture(u_sclera, scleraUv(normalize(irisP))).rgb * sclera.tint * 0.35;  // limbus seen from inside
+    if (wIris > 0.0) {
+      float t = clamp((rho - pupilR) / (irisR - pupilR), 0.0, 1.0);
       float u = atan(irisP.y, irisP.x) / (2.0 * ET_PI) + 0.5;
-      albedo = texture(u_iris, vec2(u, t)).rgb * iris.tint * irisDarkening(t);
-      albedo *= 1.0 - iris.limbal_ring * smoothstep(0.82, 1.0, t);
-      ndL = normalize(mix(vec3(0.0, 0.0, 1.0), concaveIrisNormal(irisP.xy), iris.caustic_blend));
+      // (u, t)'s gradients from the iris point's: no seam where u wraps, none from the branch.
+      vec2 gu = rho > 1e-5 ? vec2(-irisP.y, irisP.x) / (rho * rho * 2.0 * ET_PI) : vec2(0.0);
+      vec2 gt = rho > 1e-5 ? irisP.xy / (rho * (irisR - pupilR)) : vec2(0.0);
+      vec2 gx = clampGrad(vec2(dot(gu, dIx), dot(gt, dIx))), gy = clampGrad(vec2(dot(gu, dIy), dot(gt, dIy)));
+      vec3 irisAlbedo = textureGrad(u_iris, vec2(u, t), gx, gy).rgb * iris.tint * irisDarkening(t);
+      irisAlbedo *= 1.0 - iris.limbal_ring * smoothstep(0.82, 1.0, t);
+      irisAlbedo = mix(vec3(0.004), irisAlbedo, wPupil);  // the pupil: light that enters the eye rarely returns
+      albedo = mix(albedo, irisAlbedo, wIris);
+      ndL = normalize(mix(vec3(0.0, 0.0, 1.0), concaveIrisNormal(irisP.xy), iris.caustic_blend * wIris * wPupil));
     }
     vec3 ndW = toWorldDir(ndL);
     vec3 irisW = (u_eyeToWorld * vec4(irisP, 1.0)).xyz;
     vec3 unusedSpec;
     // Light reaches the iris through the cornea: transmission (1 - F) in and out.
     float tOut = 1.0 - fresnelSpec(cornea.specular_ior, dot(nCw, v));
-    diffuse = (shadeLights(irisW, ndW, ndW, nCw, v, albedo, 0.0, 1.0, 1.0, unusedSpec) + albedo * envDiffuse(ndW)) * tOut;
+    dC = (shadeLights(irisW, ndW, ndW, nCw, v, albedo, 0.0, 1.0, 1.0, unusedSpec) + albedo * envDiffuse(ndW)) * tOut;
     vec3 corneaSpec;
     shadeLights(pW, nCw, nCw, nCw, v, vec3(0.0), 1.0, cornea.specular_exponent, cornea.specular_ior, corneaSpec);
-    specular = corneaSpec + envSpecular(reflect(-v, nCw), cornea.specular_exponent) *
-                                fresnelSpec(cornea.specular_ior, dot(nCw, v));
-    normalOut = nCw;
-  } else {
+    sC = corneaSpec + envSpecular(reflect(-v, nCw), cornea.specular_exponent) *
+                          fresnelSpec(cornea.specular_ior, dot(nCw, v));
+    nCo = nCw;
+  }
+  if (wCornea < 1.0) {
     // Sclera: diffuse normal blended towards the face front (spec 1.2.4), bumped specular normal.
     vec3 ng = normalize(vNormal);
     vec3 nd = normalize(sclera.scatter_blend * u_faceFront + (1.0 - sclera.scatter_blend) * ng);
@@ -110,22 +129,26 @@ void main() {
     float h0 = scleraHeight(dir);
     float h1 = scleraHeight(normalize(dir + t1 * stepRad));
     float h2 = scleraHeight(normalize(dir + t2 * stepRad));
-    float stepMm = stepRad * eye.sclera_radius;
+    float stepMm = stepRad * (u_eyeShape.z > 0.0 ? u_eyeShape.z : eye.sclera_radius);
     vec3 nsL = normalize(dir - sclera.bump_strength * kBumpDepthMm * ((h1 - h0) / stepMm * t1 + (h2 - h0) / stepMm * t2));
     vec3 ns = toWorldDir(nsL);
     vec3 albedo = texture(u_sclera, scleraUv(dir)).rgb * sclera.tint;
-    diffuse = shadeLights(vWorldPos, nd, ns, ng, v, albedo, sclera.specular_albedo, sclera.specular_exponent,
-                          sclera.ior, specular);
-    diffuse += albedo * envDiffuse(nd);
-    specular += sclera.specular_albedo * envSpecular(reflect(-v, ns), sclera.specular_exponent) *
+    dS = shadeLights(vWorldPos, nd, ns, ng, v, albedo, sclera.specular_albedo, sclera.specular_exponent,
+                          sclera.ior, sS);
+    dS += albedo * envDiffuse(nd);
+    sS += sclera.specular_albedo * envSpecular(reflect(-v, ns), sclera.specular_exponent) *
                 fresnelSpec(sclera.ior, dot(ns, v));
-    normalOut = ns;
+    nS = ns;
   }
+  vec3 diffuse = mix(dS, dC, wCornea), specular = mix(sS, sC, wCornea);
+  vec3 normalOut = normalize(mix(nS, nCo, wCornea));
+  // The material AOV: iris wherever the iris (or pupil) contributes, cornea where the cornea shows
+  // the limbus, else sclera.
+  int material = wCornea * wIris > 0.0 ? ET_MATERIAL_IRIS : wCornea >= 0.5 ? ET_MATERIAL_CORNEA : ET_MATERIAL_SCLERA;
   writeSurface(diffuse, specular, normalOut, material);
   if (shading.debug_view == SHADING_DEBUG_VIEW_IRIS_HIT) {
-    vec3 irisP = vec3(0.0);
     vec3 c = vec3(0.0);
-    if (onCornea && traceToIrisPlane(q, nC, dL, irisP)) c = vec3(irisP.xy, 1.0);
+    if (reaches && rhoS < irisR + 0.02) c = vec3(irisP.xy, 1.0);
     outLinear = vec4(c, 1.0);
   }
 }

@@ -69,7 +69,8 @@ void main() {
   vec3 v = normalize(u_cameraPos - vWorldPos);
   vec3 ng = normalize(vNormal);
   vec3 pObj = (u_modelInverse * vec4(vWorldPos, 1.0)).xyz;
-  bool procedural = u_teethLayout.w > 0.5;
+  // w = 2: loaded teeth carry the generated layout in their UVs (render/core/teeth_fit.h), their gums do not.
+  bool procedural = u_teethLayout.w > 1.5 ? u_material == ET_MATERIAL_TEETH : u_teethLayout.w > 0.5;
   int arch = procedural ? (vUv.x < 0.5 ? 0 : 1) : (pObj.y >= u_teethLayout.y ? 0 : 1);
   // Crown height: 0 at the gum line, 1 at the incisal edge.
   float h = procedural ? vUv.y

@@ -18,6 +18,7 @@ EyeGeometry EyeGeometry::fromLook(const Look& look) {
 }
 
 double EyeGeometry::limbusZ() const {
+  if (std::isfinite(limbusZFixed)) return limbusZFixed;
   const double r = std::min(limbusRadius, scleraRadius * 0.95);
   return std::sqrt(scleraRadius * scleraRadius - r * r);
 }
@@ -31,7 +32,9 @@ double EyeGeometry::corneaDepthAt(double rho) const {
 
 double EyeGeometry::capHeight() const { return corneaDepthAt(limbusRadius); }
 
-double EyeGeometry::irisZ() const { return std::min(apexZ() - irisDepth, limbusZ()); }
+double EyeGeometry::irisZ() const {
+  return std::min(std::isfinite(irisZFixed) ? irisZFixed : apexZ() - irisDepth, limbusZ());
+}
 
 glm::dvec3 EyeGeometry::corneaNormal(const glm::dvec3& q) const {
   const double za = apexZ() - q.z;

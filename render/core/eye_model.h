@@ -9,6 +9,7 @@
 // Iris: a plane disc at a depth behind the apex (anterior chamber ≈ 3 mm).
 #pragma once
 #include <glm/glm.hpp>
+#include <cmath>
 #include <optional>
 
 #include "render/core/mesh_data.h"
@@ -23,11 +24,15 @@ struct EyeGeometry {
   double corneaEccentricity = 0.5; // e
   double limbusRadius = 5.5;       // mm, r_L (also the visible iris radius)
   double irisDepth = 3.0;          // mm from the corneal apex to the iris plane
+  // Fitted eyes (render/core/eye_fit.h) say where their limbus and iris are; NaN: the
+  // generated eye's rule (limbus on the sphere, iris irisDepth behind the apex).
+  double limbusZFixed = NAN;       // z of the limbus plane
+  double irisZFixed = NAN;         // z of the iris plane
 
   static EyeGeometry fromLook(const Look& look);
 
   double p() const { return 1.0 - corneaEccentricity * corneaEccentricity; }
-  // z of the limbus circle (where the cornea meets the sclera sphere).
+  // z of the limbus circle (where the cornea meets the sclera sphere, or limbusZFixed).
   double limbusZ() const;
   // Cornea cap height from the limbus plane to the apex (≈ 2.16 mm by default).
   double capHeight() const;

@@ -23,8 +23,8 @@ ET_PATH (scene, blendshape_dir, "", "OBJ only: a folder of same-topology OBJs, o
 ET_FLOAT(scene, rotation_y, 0.0, -360.0, 360.0, "deg", "Model rotation about the vertical axis (turntables turn this)")
 
 // ---- camera ------------------------------------------------------------------------
-ET_VEC3 (camera, position, 0.0, 5.5, 469.8, -10000.0, 10000.0, "scene units", "Camera position (mm for the face assets; the default frames the default head's face, --view face)")
-ET_VEC3 (camera, target, 0.0, 5.5, 95.3, -10000.0, 10000.0, "scene units", "Point the camera looks at (up is +y)")
+ET_VEC3 (camera, position, 0.0, 5.2, 468.0, -10000.0, 10000.0, "scene units", "Camera position (mm for the face assets; the default frames the default head's face, --view face)")
+ET_VEC3 (camera, target, 0.0, 5.2, 96.5, -10000.0, 10000.0, "scene units", "Point the camera looks at (up is +y)")
 ET_FLOAT(camera, fov, 30.0, 1.0, 120.0, "deg", "Vertical field of view (focal length = 12 mm / tan(fov/2) on a 24 mm-high sensor)")
 
 // ---- surface: the generic material of the reference sphere ----------------------------
@@ -85,6 +85,7 @@ ET_FLOAT(eye, right_yaw, 0.0, -40.0, 40.0, "deg", "Gaze of the subject's right e
 ET_FLOAT(eye, right_pitch, 0.0, -30.0, 30.0, "deg", "Gaze of the subject's right eye: + looks up")
 ET_FLOAT(eye, left_yaw, 0.0, -40.0, 40.0, "deg", "Gaze of the subject's left eye (image right): + looks to image right")
 ET_FLOAT(eye, left_pitch, 0.0, -30.0, 30.0, "deg", "Gaze of the subject's left eye: + looks up")
+ET_ENUM (eye, fit, 0, "mesh|sphere", "Loaded eyeballs: mesh takes the limbus, corneal apex and iris plane from the mesh (docs/HEADS.md, fitting); sphere keeps only the fitted centre, radius and axis and shapes the cornea, limbus and iris from the eye.* parameters as for generated eyes, for a mesh whose fit reads wrong")
 ET_INT  (eye, texture_size, 1024, 256, 4096, "px", "Resolution of the generated iris and sclera textures (cached on disk)")
 
 // ---- sclera (spec 1.2.4, 1.5) --------------------------------------------------------

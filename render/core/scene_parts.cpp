@@ -11,6 +11,7 @@
 #include "render/core/eye_model.h"
 #include "render/core/params.h"
 #include "render/core/part_mapping.h"
+#include "render/core/teeth_fit.h"
 #include "render/core/teeth_model.h"
 
 namespace eyetooth {
@@ -47,6 +48,7 @@ SceneEye makeEye(const EyeGeometry& g, const glm::mat4& eyeToWorld, bool subject
   e.eyeToWorld = eyeToWorld;
   e.worldToEye = glm::inverse(eyeToWorld);
   e.geometry = glm::vec4(float(g.apexZ()), float(g.limbusZ()), float(g.irisZ()), float(g.capHeight()));
+  e.shape = glm::vec4(float(g.limbusRadius), float(g.corneaApexRadius), float(g.scleraRadius), 0.0f);
   e.centre = transformPoint(eyeToWorld, glm::vec3(0.0f));
   e.apex = transformPoint(eyeToWorld, glm::vec3(0, 0, float(g.apexZ())));
   e.radius = float(g.scleraRadius);
@@ -83,11 +85,17 @@ struct SceneBuilder::Cache {
   std::string dentitionKey;
   std::shared_ptr<const MeshData> teeth, gums;
   Cylinder cylinders[2];
-  // Fits of loaded parts, by the (morphed) mesh they were made from.
-  // The shared_ptrs pin the meshes, so an address is never reused for another mesh while cached.
-  std::map<const MeshData*, std::pair<std::shared_ptr<const MeshData>, std::optional<EyeFit>>> eyeFits;
-  std::vector<std::shared_ptr<const MeshData>> dentitionMeshes;
+  // Fits of loaded parts, by the (morphed) meshes they were made from (an eye: its sclera, then
+  // every cornea and iris mesh of the scene). The shared_ptrs pin the meshes, so an address is
+  // never reused for another mesh while cached.
+  struct CachedEyeFit {
+    std::vector<std::shared_ptr<const MeshData>> meshes;
+    std::optional<EyeFit> fit;
+  };
+  std::map<std::vector<const MeshData*>, CachedEyeFit> eyeFits;
+  std::vector<std::shared_ptr<const MeshData>> dentitionMeshes;  // teeth, then gums
   SceneDentition dentition;
+  std::vector<std::shared_ptr<const MeshData>> fittedTeeth;     // the teeth meshes with the fitted layout
   // Last result
   SceneParts scene;
   std::string sceneKey;
@@ -131,7 +139,7 @@ std::string sceneKey(const Look& look) {
   for (P id : {P::scene_model, P::scene_mesh, P::scene_units, P::scene_subdivision, P::scene_blendshape_dir,
                P::scene_rotation_y, P::eye_sclera_radius, P::eye_cornea_apex_radius, P::eye_cornea_eccentricity,
                P::eye_limbus_radius, P::eye_iris_depth, P::eye_interpupillary_distance, P::eye_right_yaw,
-               P::eye_right_pitch, P::eye_left_yaw, P::eye_left_pitch, P::teeth_position, P::teeth_arch_width,
+               P::eye_right_pitch, P::eye_left_yaw, P::eye_left_pitch, P::eye_fit, P::teeth_position, P::teeth_arch_width,
                P::teeth_arch_depth, P::teeth_arch_shape, P::teeth_variation, P::teeth_wear, P::teeth_seed})
     k += "|" + formatParamValue(id, look[id]);
   for (const auto& [name, w] : look.blendshapes) k += "|b:" + name + "=" + std::to_string(w);
@@ -319,27 +327,34 @@ const SceneParts& SceneBuilder::build(const Look& look) {
   for (ScenePart& p : s.parts)
     if (p.model == ShadingModel::Hidden) p.visible = false;
 
-  // ---- loaded eyes: fit each sclera part, then give iris and cornea parts their nearest eye ----
+  // ---- loaded eyes: fit each sclera part (with the cornea and iris parts near it), then give
+  // iris and cornea parts their nearest eye ----
   if (loaded) {
+    std::vector<const ScenePart*> corneas, irises;
+    for (const ScenePart& q : s.parts) {
+      if (q.model == ShadingModel::Cornea && q.mesh) corneas.push_back(&q);
+      if (q.model == ShadingModel::Iris && q.mesh) irises.push_back(&q);
+    }
+    const bool fromMesh = look.i(P::eye_fit) == 0;
     for (ScenePart& p : s.parts) {
       if (p.model != ShadingModel::Sclera || !p.mesh) continue;
-      const glm::vec3 sc = centroid(*p.mesh);
-      const ScenePart* iris = nullptr;
-      float best = 1e30f;
-      for (const ScenePart& q : s.parts)
-        if (q.model == ShadingModel::Iris && q.mesh) {
-          const float d = glm::length(centroid(*q.mesh) - sc);
-          if (d < best) best = d, iris = &q;
-        }
-      auto cached = c.eyeFits.find(p.mesh.get());
+      std::vector<const MeshData*> key = {p.mesh.get()};
+      for (const ScenePart* q : corneas) key.push_back(q->mesh.get());
+      key.push_back(nullptr);  // corneas | irises
+      for (const ScenePart* q : irises) key.push_back(q->mesh.get());
+      auto cached = c.eyeFits.find(key);
       if (cached == c.eyeFits.end()) {
-        std::vector<glm::dvec3> pts(p.mesh->positions.begin(), p.mesh->positions.end());
-        glm::dvec3 irisC = iris ? glm::dvec3(centroid(*iris->mesh)) : glm::dvec3(0.0);
         if (c.eyeFits.size() > 64) c.eyeFits.clear();  // old blendshape states
-        cached = c.eyeFits.emplace(p.mesh.get(), std::make_pair(p.mesh, fitEye(pts, iris ? &irisC : nullptr,
-                                                                                  glm::dvec3(0, 0, 1)))).first;
+        EyeFitInput in;
+        in.sclera = p.mesh.get();
+        Cache::CachedEyeFit entry;
+        entry.meshes.push_back(p.mesh);
+        for (const ScenePart* q : corneas) in.corneas.push_back(q->mesh.get()), entry.meshes.push_back(q->mesh);
+        for (const ScenePart* q : irises) in.irises.push_back(q->mesh.get()), entry.meshes.push_back(q->mesh);
+        entry.fit = fitEye(in);
+        cached = c.eyeFits.emplace(key, std::move(entry)).first;
       }
-      const std::optional<EyeFit>& fit = cached->second.second;
+      const std::optional<EyeFit>& fit = cached->second.fit;
       if (!fit || fit->radius < 3.0 || fit->radius > 30.0) {
         s.warnings.push_back("part " + p.name + ": no eyeball sphere fits its vertices; shaded as generic");
         p.model = ShadingModel::Generic;
@@ -348,6 +363,7 @@ const SceneParts& SceneBuilder::build(const Look& look) {
       }
       EyeGeometry g = eyeG;
       g.scleraRadius = fit->radius;
+      if (fromMesh) g = eyeGeometryFromFit(*fit, eyeG);
       const bool right = fit->centre.x < 0.0;  // the subject's right eye is on -x (image left)
       const glm::vec3 c3(fit->centre);
       const glm::mat4 rot = right ? gaze(look.f(P::eye_right_yaw), look.f(P::eye_right_pitch))
@@ -355,7 +371,10 @@ const SceneParts& SceneBuilder::build(const Look& look) {
       const glm::mat4 turn = glm::translate(glm::mat4(1.0f), c3) * rot * glm::translate(glm::mat4(1.0f), -c3);
       const glm::mat4 eyeToObject = turn * eyeFrame(c3, glm::vec3(fit->axis));
       p.eye = int(s.eyes.size());
-      s.eyes.push_back(makeEye(g, head * eyeToObject, right, true));
+      SceneEye e = makeEye(g, head * eyeToObject, right, true);
+      e.fit = *fit;
+      e.geometryFromMesh = fromMesh;
+      s.eyes.push_back(e);
       p.transform = head * turn;
     }
     for (ScenePart& p : s.parts) {
@@ -375,39 +394,45 @@ const SceneParts& SceneBuilder::build(const Look& look) {
       for (const ScenePart& q : s.parts)
         if (q.model == ShadingModel::Sclera && q.eye == p.eye) p.transform = q.transform;
     }
-    // Teeth and gums: one dentition, split into arches at the occlusal plane, a cylinder per arch.
-    std::vector<std::shared_ptr<const MeshData>> teethMeshes;
-    std::vector<glm::dvec3> teethPts;
+    // Teeth and gums: one dentition, split into teeth and arches, a cylinder per arch
+    // (render/core/teeth_fit.h). The teeth get the generated layout in their UVs; the gums keep
+    // theirs and find their arch by height.
+    std::vector<std::shared_ptr<const MeshData>> meshes;
+    std::vector<const MeshData*> teethMeshes, gumMeshes;
     for (const ScenePart& p : s.parts)
-      if (p.model == ShadingModel::Teeth && p.mesh) {
-        teethMeshes.push_back(p.mesh);
-        teethPts.insert(teethPts.end(), p.mesh->positions.begin(), p.mesh->positions.end());
+      if (p.model == ShadingModel::Teeth && p.mesh) meshes.push_back(p.mesh), teethMeshes.push_back(p.mesh.get());
+    for (const ScenePart& p : s.parts)
+      if (p.model == ShadingModel::Gums && p.mesh) meshes.push_back(p.mesh), gumMeshes.push_back(p.mesh.get());
+    size_t teethVertices = 0;
+    for (const MeshData* m : teethMeshes) teethVertices += m->positions.size();
+    if (teethVertices >= 20 && meshes != c.dentitionMeshes) {
+      DentitionFit fit = fitDentition(teethMeshes, gumMeshes);
+      c.fittedTeeth.clear();
+      for (size_t k = 0; k < teethMeshes.size(); ++k) {
+        auto m = std::make_shared<MeshData>(*teethMeshes[k]);
+        m->uvs = fit.uvs[k];
+        c.fittedTeeth.push_back(m);
       }
-    const bool sameTeeth = teethMeshes == c.dentitionMeshes && !teethMeshes.empty();
-    if (sameTeeth) {
-      s.dentitions.push_back(c.dentition);
-      for (ScenePart& p : s.parts)
-        if (p.model == ShadingModel::Teeth || p.model == ShadingModel::Gums) p.dentition = 0;
-    } else if (teethPts.size() >= 20) {
-      double lo = 1e30, hi = -1e30;
-      for (const auto& q : teethPts) lo = std::min(lo, q.y), hi = std::max(hi, q.y);
-      const double split = 0.5 * (lo + hi);
-      std::vector<glm::dvec3> arch[2];
-      for (const auto& q : teethPts) arch[q.y >= split ? 0 : 1].push_back(q);
+      fit.uvs.clear();
       SceneDentition den;
-      den.proceduralUv = false;
-      den.archY = glm::vec3(float(lo), float(split), float(hi));
       for (int k = 0; k < 2; ++k) {
-        if (arch[k].size() < 10) arch[k] = teethPts;
-        const Cylinder cy = fitCylinder(arch[k], glm::dvec3(0, 1, 0));
-        den.cylinderPoint[k] = glm::vec3(cy.point);
-        den.cylinderAxis[k] = glm::vec3(cy.axis);
+        den.cylinderPoint[k] = glm::vec3(fit.cylinders[k].point);
+        den.cylinderAxis[k] = glm::vec3(fit.cylinders[k].axis);
       }
-      s.dentitions.push_back(den);
+      den.archY = glm::vec3(float(fit.lowest), float(fit.occlusal), float(fit.highest));
+      den.fit = fit;
+      den.proceduralUv = false;
+      den.teethUv = true;
       c.dentition = den;
-      c.dentitionMeshes = teethMeshes;
-      for (ScenePart& p : s.parts)
+      c.dentitionMeshes = meshes;
+    }
+    if (teethVertices >= 20) {
+      s.dentitions.push_back(c.dentition);
+      size_t k = 0;
+      for (ScenePart& p : s.parts) {
+        if (p.model == ShadingModel::Teeth && p.mesh) p.mesh = c.fittedTeeth[k++];
         if (p.model == ShadingModel::Teeth || p.model == ShadingModel::Gums) p.dentition = 0;
+      }
     } else {
       for (ScenePart& p : s.parts)
         if (p.model == ShadingModel::Teeth || p.model == ShadingModel::Gums) {

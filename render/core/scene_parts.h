@@ -12,9 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "render/core/eye_fit.h"
 #include "render/core/mesh_data.h"
 #include "render/core/mesh_import.h"
 #include "render/core/shading_models.h"
+#include "render/core/teeth_fit.h"
 
 namespace eyetooth {
 
@@ -26,11 +28,14 @@ struct SceneEye {
   glm::mat4 eyeToWorld{1.0f};
   glm::mat4 worldToEye{1.0f};
   glm::vec4 geometry{0.0f};   // eye-local mm: apex z, limbus z, iris plane z, cap height (u_eyeGeometry)
+  glm::vec4 shape{0.0f};      // mm: limbus radius, cornea apex radius R, sclera radius, 0 (u_eyeShape)
   glm::vec3 centre{0.0f};     // world
   glm::vec3 apex{0.0f};       // world: the corneal apex (where the pupil's adapting light is measured)
   float radius = 12.0f;       // fitted (loaded) or generated sclera radius, mm
   bool subjectRight = true;   // the subject's right eye (image left for a camera in front)
   bool fitted = false;        // from a loaded mesh (render/core/eye_fit.h) rather than generated
+  EyeFit fit;                 // what the fit found (fitted eyes; the object space of the part, mm)
+  bool geometryFromMesh = false;  // limbus, cornea and iris from the fit (eye.fit = mesh), else eye.*
 };
 
 // Teeth and gums: the spec's per-arch cylinders (1.2.4) in the part's object space and
@@ -41,7 +46,11 @@ struct SceneDentition {
   // Generated dentition: uv.x < 0.5 upper arch, uv.y crown height. Loaded teeth: the arch
   // and crown height come from object-space y: lower gum line, occlusal split, upper gum line.
   bool proceduralUv = true;
-  glm::vec3 archY{0.0f};      // (lower gum line y, occlusal plane y, upper gum line y), object space
+  // Loaded teeth carry the generated layout in their UVs (render/core/teeth_fit.h replaces them);
+  // loaded gums keep their own UVs and find their arch by height (archY).
+  bool teethUv = false;
+  glm::vec3 archY{0.0f};      // loaded: (lowest teeth y, occlusal plane y, highest teeth y), object space
+  DentitionFit fit;           // loaded teeth: what the fit found (uvs cleared)
 };
 
 struct ScenePart {

@@ -130,12 +130,13 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       glUniformMatrix4fv(prog.uniform("u_eyeToWorld"), 1, GL_FALSE, glm::value_ptr(o.eye->eyeToWorld));
       glUniformMatrix4fv(prog.uniform("u_worldToEye"), 1, GL_FALSE, glm::value_ptr(o.eye->worldToEye));
       glUniform4fv(prog.uniform("u_eyeGeometry"), 1, glm::value_ptr(o.eye->geometry));
+      glUniform4fv(prog.uniform("u_eyeShape"), 1, glm::value_ptr(o.eye->shape));
     }
     if (o.dentition) {
       glUniform3fv(prog.uniform("u_cylinderPoint"), 2, glm::value_ptr(o.dentition->cylinderPoint[0]));
       glUniform3fv(prog.uniform("u_cylinderAxis"), 2, glm::value_ptr(o.dentition->cylinderAxis[0]));
       glUniform4f(prog.uniform("u_teethLayout"), o.dentition->archY.x, o.dentition->archY.y, o.dentition->archY.z,
-                  o.dentition->proceduralUv ? 1.0f : 0.0f);
+                  o.dentition->proceduralUv ? 1.0f : o.dentition->teethUv ? 2.0f : 0.0f);
     } else {
       glUniform4f(prog.uniform("u_teethLayout"), 0.0f, 0.0f, 0.0f, -1.0f);  // no cylinders (a tongue without teeth)
     }

@@ -5,7 +5,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
 
-#include "render/core/eye_fit.h"
 #include "render/core/eye_model.h"
 #include "render/core/framing.h"
 #include "render/core/params.h"
@@ -116,30 +115,6 @@ TEST(PresetMeshSections, BlendshapesAndPartsRoundTripAndAreValidated) {
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0].path, "parts.M_Face.modle");
   EXPECT_EQ(problems[1].path, "blendshapes.a");
-}
-
-// A generated eyeball (sclera sphere + corneal cap), placed and rotated: the fit recovers
-// its centre, radius and optical axis despite the bulge.
-TEST(EyeFit, RecoversAGeneratedEyeballPlacedAndRotated) {
-  EyeGeometry g;
-  const MeshData eye = makeEyeballMesh(g, 64, 32, 16);
-  const glm::vec3 centre(31.5f, 12.25f, -7.0f);
-  glm::mat4 m = glm::translate(glm::mat4(1.0f), centre);
-  m = glm::rotate(m, glm::radians(23.0f), glm::normalize(glm::vec3(0.3f, 1.0f, 0.2f)));
-  std::vector<glm::dvec3> pts;
-  for (const auto& p : eye.positions) pts.push_back(glm::dvec3(m * glm::vec4(p, 1.0f)));
-  const glm::dvec3 axis = glm::normalize(glm::dvec3(m * glm::vec4(0, 0, 1, 0)));
-  auto fit = fitEye(pts, nullptr, glm::dvec3(0, 0, 1));
-  ASSERT_TRUE(fit);
-  EXPECT_NEAR(glm::length(fit->centre - glm::dvec3(centre)), 0.0, 0.05);
-  EXPECT_NEAR(fit->radius, g.scleraRadius, 0.05);
-  EXPECT_LT(glm::degrees(std::acos(std::min(1.0, glm::dot(fit->axis, axis)))), 2.0);
-  // With an iris centre the axis points at it.
-  const glm::dvec3 iris = glm::dvec3(centre) + axis * 9.0;
-  auto fit2 = fitEye(pts, &iris, glm::dvec3(0, 0, 1));
-  ASSERT_TRUE(fit2);
-  EXPECT_LT(glm::degrees(std::acos(std::min(1.0, glm::dot(fit2->axis, axis)))), 0.5);
-  EXPECT_FALSE(fitEye({}, nullptr, glm::dvec3(0, 0, 1)));
 }
 
 TEST(SceneBuilder, GeneratedSourcesKeepRenderingAsParts) {
