@@ -76,6 +76,10 @@ int cmdRender(const std::vector<std::string>& argv) {
       if (auto e = applyView(parts, view, float(w) / float(h), look); !e.empty()) {
         printError("render: --view: " + e);
         return kExitUsage;
+      } else if (verbose) {  // the camera the view chose, as overrides to keep it in a preset
+        const glm::vec3 p = look.v3(P::camera_position), t = look.v3(P::camera_target);
+        std::fprintf(stderr, "eyetooth: view %s: --set camera.position=%.1f,%.1f,%.1f --set camera.target=%.1f,%.1f,%.1f"
+                     " --set camera.fov=%.1f\n", view.c_str(), p.x, p.y, p.z, t.x, t.y, t.z, look.f(P::camera_fov));
       }
     renderer.updatePupil(look, -1.0);  // a still image shows the settled pupil
     renderer.render(look, w, h);

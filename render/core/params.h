@@ -131,9 +131,12 @@ public:
   // preset's folder when loaded from a file, else "" (the working directory). Not saved,
   // not compared: the same look loaded from two places is the same look.
   std::string baseDir;
+  // What the look is for, one or two sentences ("description" in presets; the docs and the
+  // editor's preset list show it). Not a parameter: it does not change a pixel.
+  std::string description;
 
   bool operator==(const Look& o) const {
-    return values_ == o.values_ && blendshapes == o.blendshapes && parts == o.parts;
+    return values_ == o.values_ && blendshapes == o.blendshapes && parts == o.parts && description == o.description;
   }
   bool operator!=(const Look& o) const { return !(*this == o); }
 

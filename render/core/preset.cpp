@@ -305,11 +305,17 @@ std::vector<PresetProblem> parsePreset(const std::string& text, Look& out) {
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string& g = it.key();
     if (g == "format" || g == "version") continue;
+    if (g == "description") {
+      if (it.value().is_string()) look.description = it.value().get<std::string>();
+      else problems.push_back({g, std::string("expected a string, got ") + jsonTypeName(it.value())});
+      continue;
+    }
     if (g == "blendshapes") { readBlendshapes(it.value(), look, problems); continue; }
     if (g == "parts") { readParts(it.value(), look, problems); continue; }
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) {
       groups.push_back("blendshapes");
       groups.push_back("parts");
+      groups.push_back("description");
       std::string msg = "unknown key";
       if (auto s = suggestName(g, groups); !s.empty()) msg += " (did you mean '" + s + "'?)";
       problems.push_back({g, msg});
@@ -341,6 +347,7 @@ std::string serializePreset(const Look& look) {
   json root;
   root["format"] = kPresetFormat;
   root["version"] = kPresetVersion;
+  if (!look.description.empty()) root["description"] = look.description;
   const auto& t = paramTable();
   for (size_t i = 0; i < t.size(); ++i) root[t[i].group][t[i].field] = writeValue(P(i), look[P(i)]);
   // Per-mesh sections, only when used (a look without them round-trips to the same text as before).

@@ -32,6 +32,23 @@ TEST(Preset, SaveLoadSaveIsByteIdentical) {
   EXPECT_NE(a.find("\"fov\": 33.3"), std::string::npos) << "floats are written in shortest form:\n" << a;
 }
 
+// "description" says what a look is for: kept through save and load, and a string or an error.
+TEST(Preset, DescriptionRoundTripsAndMustBeAString) {
+  Look l;
+  l.description = "Outdoor daylight: the built-in sky with a sharp sun.";
+  const std::string text = serializePreset(l);
+  Look back;
+  ASSERT_TRUE(parsePreset(text, back).empty());
+  EXPECT_EQ(back.description, l.description);
+  EXPECT_EQ(serializePreset(back), text);
+  EXPECT_EQ(serializePreset(Look()).find("description"), std::string::npos) << "no empty description is written";
+  Look bad;
+  const auto problems = parsePreset(R"({"description": 3})", bad);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].path, "description");
+  EXPECT_EQ(problems[0].message, "expected a string, got a number");
+}
+
 TEST(Preset, PartialPresetKeepsOtherDefaults) {
   Look l;
   ASSERT_TRUE(parsePreset(R"({"format":"eyetooth-preset","version":1,"post":{"exposure":1.5}})", l).empty());
