@@ -28,4 +28,11 @@ std::vector<unsigned char> sphereInteriorMask(const Look& look, int w, int h) {
   return m;
 }
 
+std::map<int, int> materialCounts(const Image& img) {
+  std::map<int, int> n;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) ++n[int(img.at(x, y)[0] + 0.5f)];
+  return n;
+}
+
 }  // namespace eyetooth::test

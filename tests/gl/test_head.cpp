@@ -10,19 +10,9 @@
 #include "render/core/preset.h"
 #include "render/core/scene_parts.h"
 #include "tests/gl_test.h"
+#include "tests/test_looks.h"
 
 using namespace eyetooth;
-
-namespace {
-
-std::map<int, int> materialCounts(const Image& img) {
-  std::map<int, int> n;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) ++n[int(img.at(x, y)[0] + 0.5f)];
-  return n;
-}
-
-}  // namespace
 
 class HeadGl : public test::GlTest {};
 
@@ -31,7 +21,7 @@ TEST_F(HeadGl, DefaultHeadMaterialAovHoldsSkinEyesTeethAndGums) {
   look.setI(P::eye_texture_size, 256);
   Renderer r(shaders());
   r.render(look, 320, 180);
-  auto n = materialCounts(r.readAov(Aov::MaterialId, look));
+  auto n = test::materialCounts(r.readAov(Aov::MaterialId, look));
   EXPECT_GT(n[ET_MATERIAL_SKIN], 320 * 180 / 5);
   EXPECT_GT(n[ET_MATERIAL_SCLERA], 20);
   EXPECT_GT(n[ET_MATERIAL_IRIS], 20);
@@ -50,12 +40,12 @@ TEST_F(HeadGl, PartOverrideChangesTheMaterialAovAndHidingRemovesThePart) {
   Renderer r(shaders());
   ASSERT_EQ(applyOverride("parts.M_Teeth.model=generic", look), "");
   r.render(look, 320, 180);
-  auto n = materialCounts(r.readAov(Aov::MaterialId, look));
+  auto n = test::materialCounts(r.readAov(Aov::MaterialId, look));
   EXPECT_EQ(n[ET_MATERIAL_TEETH], 0);
   EXPECT_GT(n[ET_MATERIAL_GENERIC], 20);
   ASSERT_EQ(applyOverride("parts.M_Face.visible=false", look), "");
   r.render(look, 320, 180);
-  auto m = materialCounts(r.readAov(Aov::MaterialId, look));
+  auto m = test::materialCounts(r.readAov(Aov::MaterialId, look));
   EXPECT_LT(m[ET_MATERIAL_SKIN], n[ET_MATERIAL_SKIN] / 2);  // the back of the head still shows
 }
 
@@ -64,10 +54,10 @@ TEST_F(HeadGl, BlendshapeWeightsMoveTheMouth) {
   look.setI(P::eye_texture_size, 256);
   Renderer r(shaders());
   r.render(look, 320, 180);
-  const int smiling = materialCounts(r.readAov(Aov::MaterialId, look))[ET_MATERIAL_TEETH];
+  const int smiling = test::materialCounts(r.readAov(Aov::MaterialId, look))[ET_MATERIAL_TEETH];
   for (auto& [name, w] : look.blendshapes) w = 0.0f;  // neutral: the lips close over the teeth
   r.render(look, 320, 180);
-  const int neutral = materialCounts(r.readAov(Aov::MaterialId, look))[ET_MATERIAL_TEETH];
+  const int neutral = test::materialCounts(r.readAov(Aov::MaterialId, look))[ET_MATERIAL_TEETH];
   EXPECT_GT(smiling, 4 * std::max(neutral, 1));
 }
 
@@ -85,7 +75,7 @@ TEST_F(HeadGl, AMeshThatCannotBeLoadedThrowsAndTheRendererStillWorks) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/head.obj"), std::string::npos) << e.what();
   }
   r.render(good, 64, 36);  // the previous scene still renders
-  EXPECT_GT(materialCounts(r.readAov(Aov::MaterialId, good))[ET_MATERIAL_SKIN], 100);
+  EXPECT_GT(test::materialCounts(r.readAov(Aov::MaterialId, good))[ET_MATERIAL_SKIN], 100);
 }
 
 // The eye-occlusion shell darkens only the eyeball below it (stencil), never the skin of the

@@ -9,6 +9,7 @@
 #include "render/core/environment.h"
 #include "render/core/preset.h"
 #include "tests/gl_test.h"
+#include "tests/test_looks.h"
 
 using namespace eyetooth;
 
@@ -25,13 +26,6 @@ Look preset(const std::string& name) {
 
 double angleDeg(const glm::dvec3& a, const glm::dvec3& b) {
   return std::acos(glm::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180.0 / M_PI;
-}
-
-std::map<int, int> materialCounts(const Image& img) {
-  std::map<int, int> n;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) ++n[int(img.at(x, y)[0] + 0.5f)];
-  return n;
 }
 
 }  // namespace
@@ -52,16 +46,16 @@ TEST_F(LookPresetsGl, CloseUpsFillTheFrameWithTheirSubject) {
   Renderer r(shaders());
   const Look eye = preset("head-eye-closeup");
   r.render(eye, 160, 90);
-  auto n = materialCounts(r.readAov(Aov::MaterialId, eye));
+  auto n = test::materialCounts(r.readAov(Aov::MaterialId, eye));
   EXPECT_GT(n[ET_MATERIAL_SCLERA] + n[ET_MATERIAL_IRIS] + n[ET_MATERIAL_CORNEA], 160 * 90 / 12);
   const Look smile = preset("head-smile-closeup");
   r.render(smile, 160, 90);
-  auto m = materialCounts(r.readAov(Aov::MaterialId, smile));
+  auto m = test::materialCounts(r.readAov(Aov::MaterialId, smile));
   EXPECT_GT(m[ET_MATERIAL_TEETH], 160 * 90 / 20);
   Look usual = smile;  // the broad smile opens the lips wider than the default one
   usual.blendshapes = Look().blendshapes;
   r.render(usual, 160, 90);
-  auto u = materialCounts(r.readAov(Aov::MaterialId, usual));
+  auto u = test::materialCounts(r.readAov(Aov::MaterialId, usual));
   const auto mouth = [](std::map<int, int>& c) {
     return c[ET_MATERIAL_TEETH] + c[ET_MATERIAL_GUMS] + c[ET_MATERIAL_TONGUE];
   };
