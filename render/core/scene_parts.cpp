@@ -431,7 +431,9 @@ const SceneParts& SceneBuilder::build(const Look& look) {
       size_t k = 0;
       for (ScenePart& p : s.parts) {
         if (p.model == ShadingModel::Teeth && p.mesh) p.mesh = c.fittedTeeth[k++];
-        if (p.model == ShadingModel::Teeth || p.model == ShadingModel::Gums) p.dentition = 0;
+        // Tongue parts shade with teeth.frag too (the lower arch's cylinder, spec 1.2.4).
+        if (p.model == ShadingModel::Teeth || p.model == ShadingModel::Gums || p.model == ShadingModel::Tongue)
+          p.dentition = 0;
       }
     } else {
       for (ScenePart& p : s.parts)

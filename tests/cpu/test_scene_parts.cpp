@@ -181,6 +181,22 @@ TEST(DefaultScene, IsTheIctHeadFramedOnTheFaceWithTheTeethShowing) {
   EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
 }
 
+// Teeth, gums and a tongue of its own (e.g. Character Creator's Std_Tongue) all get the fitted
+// dentition: teeth.frag's scattering blend needs the arch cylinders.
+TEST(DefaultScene, TeethGumsAndATongueShareTheFittedDentition) {
+  Look look;
+  ASSERT_EQ(applyOverride("parts.M_GumsTongue.model=tongue", look), "");
+  SceneBuilder b;
+  const SceneParts& s = b.build(look);
+  ASSERT_EQ(s.dentitions.size(), 1u);
+  int tongues = 0;
+  for (const ScenePart& p : s.parts) {
+    if (p.model == ShadingModel::Teeth || p.model == ShadingModel::Tongue) EXPECT_EQ(p.dentition, 0) << p.name;
+    tongues += p.model == ShadingModel::Tongue;
+  }
+  EXPECT_EQ(tongues, 1);
+}
+
 }  // namespace
 }  // namespace eyetooth
 
