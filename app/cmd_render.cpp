@@ -72,15 +72,17 @@ int cmdRender(const std::vector<std::string>& argv) {
     const SceneParts& parts = renderer.sceneParts(look);
     if (!parts.unitsNote.empty() && parts.unitsNote.find("guessed") != std::string::npos)
       std::fprintf(stderr, "eyetooth: %s\n", parts.unitsNote.c_str());
-    if (const std::string view = viewFromArgs(args); !view.empty())
+    if (const std::string view = viewFromArgs(args); !view.empty()) {
       if (auto e = applyView(parts, view, float(w) / float(h), look); !e.empty()) {
         printError("render: --view: " + e);
         return kExitUsage;
-      } else if (verbose) {  // the camera the view chose, as overrides to keep it in a preset
+      }
+      if (verbose) {  // the camera the view chose, as overrides to keep it in a preset
         const glm::vec3 p = look.v3(P::camera_position), t = look.v3(P::camera_target);
         std::fprintf(stderr, "eyetooth: view %s: --set camera.position=%.1f,%.1f,%.1f --set camera.target=%.1f,%.1f,%.1f"
                      " --set camera.fov=%.1f\n", view.c_str(), p.x, p.y, p.z, t.x, t.y, t.z, look.f(P::camera_fov));
       }
+    }
     renderer.updatePupil(look, -1.0);  // a still image shows the settled pupil
     renderer.render(look, w, h);
     const EnvironmentGpu& env = renderer.environment();

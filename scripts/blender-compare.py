@@ -4,9 +4,11 @@
 #   blender -b --python-expr "import numpy; numpy.bool = bool" --python scripts/blender-compare.py -- \
 #       HEAD.glb STUDIO.exr OUT.exr WIDTH HEIGHT SAMPLES
 import math
+import os
 import sys
 
 import bpy
+from mathutils import Vector
 
 head, studio, out, width, height, samples = sys.argv[sys.argv.index("--") + 1:]
 bpy.ops.wm.read_factory_settings(use_empty=True)
@@ -101,11 +103,10 @@ sun_obj = bpy.data.objects.new("light0", sun)
 bpy.context.scene.collection.objects.link(sun_obj)
 d = blender((1.0, 1.0, 1.0))
 sun_obj.rotation_mode = "QUATERNION"
-from mathutils import Vector
 sun_obj.rotation_quaternion = Vector(d).normalized().to_track_quat("Z", "Y")
 
 # World: the studio map. eyetooth's equirect has +y up and the image centre at -z (its frame),
-# i.e. Blender's +Y; Blender puts the centre of an equirect at -X: so the lookup turns -90 deg about Z (+Y to +X).
+# i.e. Blender's +Y; Cycles puts the centre of an equirect at +X: the lookup turns -90 deg about Z (+Y to +X).
 world = bpy.data.worlds.new("studio")
 bpy.context.scene.world = world
 world.use_nodes = True
@@ -114,7 +115,7 @@ env = nt.nodes.new("ShaderNodeTexEnvironment")
 env.image = bpy.data.images.load(studio)
 mapping = nt.nodes.new("ShaderNodeMapping")
 coord = nt.nodes.new("ShaderNodeTexCoord")
-mapping.inputs["Rotation"].default_value = (0.0, 0.0, math.radians(float(__import__("os").environ.get("ET_ENV_ROT", "-90"))))
+mapping.inputs["Rotation"].default_value = (0.0, 0.0, math.radians(float(os.environ.get("ET_ENV_ROT", "-90"))))
 nt.links.new(coord.outputs["Generated"], mapping.inputs["Vector"])
 nt.links.new(mapping.outputs["Vector"], env.inputs["Vector"])
 nt.links.new(env.outputs["Color"], nt.nodes["Background"].inputs["Color"])
@@ -122,7 +123,7 @@ nt.links.new(env.outputs["Color"], nt.nodes["Background"].inputs["Color"])
 scene = bpy.context.scene
 scene.render.engine = "CYCLES"
 scene.cycles.samples = int(samples)
-scene.cycles.use_denoising = bool(int(__import__("os").environ.get("ET_DENOISE", "1")))
+scene.cycles.use_denoising = bool(int(os.environ.get("ET_DENOISE", "1")))
 scene.render.resolution_x = int(width)
 scene.render.resolution_y = int(height)
 scene.render.resolution_percentage = 100

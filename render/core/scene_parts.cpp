@@ -444,6 +444,17 @@ const SceneParts& SceneBuilder::build(const Look& look) {
     }
   }
   if (!partBounds(s, ShadingModel::Skin, s.boundsMin, s.boundsMax)) s.boundsMin = s.boundsMax = glm::vec3(0.0f);
+  s.extentMin = glm::vec3(1e30f);
+  s.extentMax = glm::vec3(-1e30f);
+  for (const ScenePart& p : s.parts) {
+    if (!p.visible || !p.mesh || shadingModelInfo(p.model).blend == BlendMode::None) continue;
+    for (const glm::vec3& v : p.mesh->positions) {
+      const glm::vec3 w = transformPoint(p.transform, v);
+      s.extentMin = glm::min(s.extentMin, w);
+      s.extentMax = glm::max(s.extentMax, w);
+    }
+  }
+  if (!(s.extentMin.x <= s.extentMax.x)) s.extentMin = s.extentMax = glm::vec3(0.0f);
   c.scene = std::move(s);
   c.sceneKey = key;
   c.hasScene = true;

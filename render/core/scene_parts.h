@@ -74,7 +74,8 @@ struct SceneParts {
   std::vector<SceneDentition> dentitions;
   std::vector<std::string> blendshapes;  // the names the scene's meshes know
   glm::vec3 faceFront{0, 0, 1};          // n_f of spec 1.2.4 (world)
-  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // visible parts, world
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // the skin (what views frame), else every visible part; world
+  glm::vec3 extentMin{0.0f}, extentMax{0.0f};  // every drawn part (what shadow maps cover); world
   std::string unitsNote;       // e.g. "units: centimetres, guessed from a 33.8-unit extent (scene.units)"
   std::vector<std::string> warnings;  // one line each: unknown blendshape or part names, missing textures, ...
 };

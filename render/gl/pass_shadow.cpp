@@ -113,17 +113,9 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
   if (!look.b(P::shadow_enabled) || !scene.parts) return;
   const int res = look.i(P::shadow_resolution);
   maps.ensure(res, std::max(256, res / 4));
-  // The frusta enclose every visible part (SceneParts::boundsMin/Max frame the camera on the skin).
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const ScenePart& p : scene.parts->parts) {
-    if (!p.visible || !p.mesh || shadingModelInfo(p.model).blend == BlendMode::None) continue;
-    for (const glm::vec3& v : p.mesh->positions) {
-      const glm::vec3 w = glm::vec3(p.transform * glm::vec4(v, 1.0f));
-      lo = glm::min(lo, w);
-      hi = glm::max(hi, w);
-    }
-  }
-  if (!(lo.x <= hi.x)) return;
+  // The frusta enclose every drawn part (computed once per scene build).
+  const glm::vec3 lo = scene.parts->extentMin, hi = scene.parts->extentMax;
+  if (!(hi.x > lo.x || hi.y > lo.y || hi.z > lo.z)) return;
   const glm::vec3 centre = 0.5f * (lo + hi);
   const float radius = 0.5f * glm::length(hi - lo);
 

@@ -191,7 +191,9 @@ TEST(DefaultScene, TeethGumsAndATongueShareTheFittedDentition) {
   ASSERT_EQ(s.dentitions.size(), 1u);
   int tongues = 0;
   for (const ScenePart& p : s.parts) {
-    if (p.model == ShadingModel::Teeth || p.model == ShadingModel::Tongue) EXPECT_EQ(p.dentition, 0) << p.name;
+    if (p.model == ShadingModel::Teeth || p.model == ShadingModel::Tongue) {
+      EXPECT_EQ(p.dentition, 0) << p.name;
+    }
     tongues += p.model == ShadingModel::Tongue;
   }
   EXPECT_EQ(tongues, 1);

@@ -93,44 +93,55 @@ Classified classify(const Look& look, const Image& shadowed, const Image& unshad
 
 class ShadowGl : public test::GlTest {};
 
-TEST_F(ShadowGl, DirectionalLightDarkensExactlyTheOccludersShadow) {
-  Look look = occluderLook(writeOccluderScene());
-  ASSERT_EQ(applyOverride("light0.position=0.35,1,-0.3", look), "");
-  Renderer r(shaders());
+namespace {
+
+// Renders the diffuse AOV with shadows, then with `unshadow` applied, and classifies.
+template <class F>
+Classified renderAndClassify(ShaderLibrary& shaders, Look look, const char* unshadow, F towardsLight,
+                             float penumbraPerMm, float texelMm) {
+  Renderer r(shaders);
   r.render(look, kW, kH);
   const Image on = r.readAov(Aov::Diffuse, look);
-  ASSERT_EQ(applyOverride("shadow.enabled=false", look), "");
+  EXPECT_EQ(applyOverride(unshadow, look), "");
   r.render(look, kW, kH);
   const Image off = r.readAov(Aov::Diffuse, look);
-  const glm::dvec3 l = glm::normalize(glm::dvec3(0.35, 1, -0.3));
-  // Scene bounds: the ground's diagonal; the map covers the bounding sphere.
-  const float texelMm = 2.0f * std::sqrt(2.0f * kGround * kGround + kHeight * kHeight / 4) / 2048.0f;
-  const Classified c = classify(look, on, off, [&](const glm::dvec3&) { return l; },
-                                float(2.0 * std::tan(glm::radians(0.5))), texelMm);
+  return classify(look, on, off, towardsLight, penumbraPerMm, texelMm);
+}
+
+// The occluder's shadow covers about 700 ground pixels at 200x150 (measured), some 400 of them
+// farther than the margin inside; the rest of the ground (~15000 pixels) is lit.
+void expectExactlyTheShadow(const Classified& c) {
   EXPECT_GT(c.shadowed, 300);
   EXPECT_GT(c.lit, 5000);
   EXPECT_LE(c.wrongShadowed, c.shadowed / 200) << "shadowed pixels left lit";
   EXPECT_EQ(c.wrongLit, 0) << "lit ground changed by shadowing (acne or a misplaced shadow)";
 }
 
+}  // namespace
+
+TEST_F(ShadowGl, DirectionalLightDarkensExactlyTheOccludersShadow) {
+  Look look = occluderLook(writeOccluderScene());
+  ASSERT_EQ(applyOverride("light0.position=0.35,1,-0.3", look), "");
+  const glm::dvec3 l = glm::normalize(glm::dvec3(0.35, 1, -0.3));
+  // The map covers the scene's bounding sphere: half the diagonal of ground and occluder.
+  const float texelMm = 2.0f * std::sqrt(2.0f * kGround * kGround + kHeight * kHeight / 4) / 2048.0f;
+  // light0.softness = 1 deg: the penumbra widens by 2 tan(0.5 deg) per mm below the occluder.
+  expectExactlyTheShadow(renderAndClassify(shaders(), look, "shadow.enabled=false",
+                                           [&](const glm::dvec3&) { return l; },
+                                           float(2.0 * std::tan(glm::radians(0.5))), texelMm));
+}
+
 TEST_F(ShadowGl, PointLightDarkensExactlyTheOccludersShadow) {
   Look look = occluderLook(writeOccluderScene());
   for (const char* a : {"light0.type=point", "light0.position=-20,140,-40", "light0.intensity=10000"})
     ASSERT_EQ(applyOverride(a, look), "") << a;
-  Renderer r(shaders());
-  r.render(look, kW, kH);
-  const Image on = r.readAov(Aov::Diffuse, look);
-  ASSERT_EQ(applyOverride("light0.shadow=false", look), "");
-  r.render(look, kW, kH);
-  const Image off = r.readAov(Aov::Diffuse, look);
   const glm::dvec3 lp(-20, 140, -40);
-  // Texels at the ground (~150 mm from the light) over a ~90° cone are below 0.15 mm: 0.2 is generous.
-  const Classified c = classify(look, on, off, [&](const glm::dvec3& p) { return glm::normalize(lp - p); },
-                                float(2.0 * std::tan(glm::radians(0.5))) * 1.3f, 0.2f);
-  EXPECT_GT(c.shadowed, 300);
-  EXPECT_GT(c.lit, 5000);
-  EXPECT_LE(c.wrongShadowed, c.shadowed / 200);
-  EXPECT_EQ(c.wrongLit, 0);
+  // A point source subtends light0.softness from the scene centre (~150 mm away) and the
+  // occluder is ~115 mm from it, so the penumbra per mm is 150/115 = 1.3 times the directional
+  // one. Texels at the ground (~150 mm from the light, a ~90 deg cone) are under 0.15 mm: 0.2 is generous.
+  expectExactlyTheShadow(renderAndClassify(shaders(), look, "light0.shadow=false",
+                                           [&](const glm::dvec3& p) { return glm::normalize(lp - p); },
+                                           float(2.0 * std::tan(glm::radians(0.5))) * 1.3f, 0.2f));
 }
 
 TEST_F(ShadowGl, TheConvexSphereDoesNotShadowItsLitSide) {
