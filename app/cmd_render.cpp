@@ -11,6 +11,7 @@
 #include "render/gl/gl_debug.h"
 #include "render/core/framing.h"
 #include "render/core/image.h"
+#include "render/core/memory_budget.h"
 #include "render/core/mesh_import.h"
 #include "render/gl/renderer.h"
 #include "render/gl/shader_program.h"
@@ -21,6 +22,7 @@ int cmdRender(const std::vector<std::string>& argv) {
   std::vector<cli::OptionSpec> specs = {
       {"out", "FILE", "Output image: .png/.jpg (tone-mapped sRGB) or .exr (linear half float); default eyetooth.png"},
       {"size", "WxH", "Image size in pixels (default 1280x720)"},
+      {"memory-limit", "SIZE", "Refuse sizes whose estimate exceeds SIZE (e.g. 8G, 50%; default 3/4 of RAM, env EYETOOTH_MEMORY_LIMIT)"},
       {"help", "", "Show this help"},
   };
   for (auto& s : lookOptionSpecs()) specs.push_back(s);
@@ -38,6 +40,17 @@ int cmdRender(const std::vector<std::string>& argv) {
   const std::string out = args.get("out", "eyetooth.png");
   int w = 1280, h = 720;
   if (auto e = cli::parseSize(args.get("size", "1280x720"), kMaxImageDim, w, h); !e.empty()) {
+    printError("render: " + e);
+    return kExitUsage;
+  }
+  size_t memoryLimit = 0;
+  if (auto e = memoryLimitBytes(args.get("memory-limit"), memoryLimit); !e.empty()) {
+    printError("render: " + e);
+    return kExitUsage;
+  }
+  if (auto e = checkMemory("a render of " + std::to_string(w) + "x" + std::to_string(h),
+                           estimateFrameMemory(w, h, 0, 0, 1), memoryLimit);
+      !e.empty()) {
     printError("render: " + e);
     return kExitUsage;
   }

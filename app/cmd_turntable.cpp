@@ -137,6 +137,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
       {"overwrite", "", "Replace existing frames"},
       {"no-async", "", "Read back and write each frame before rendering the next (for comparison)"},
       {"writers", "N", "Writer threads (default 2)"},
+      {"memory-limit", "SIZE", "Refuse jobs whose memory estimate exceeds SIZE (e.g. 8G, 50%; default 3/4 of RAM, env EYETOOTH_MEMORY_LIMIT)"},
       {"quiet", "", "No progress output"},
       {"help", "", "Show this help"},
   };
@@ -215,6 +216,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
     if (auto e = parseNumber("writers", n); !e.empty() || n != std::floor(n)) return usage("--writers: expected 1..16");
     s.writerThreads = int(n);
   }
+  s.memoryLimit = args.get("memory-limit");
   s.manifestPath = args.get("manifest");
   s.resume = args.has("resume");
   s.overwrite = args.has("overwrite");

@@ -30,6 +30,24 @@ constexpr size_t kPipelineBudgetBytes = size_t(4) << 30;
 
 }  // namespace
 
+PipelineShape pipelineShape(const TurntableSettings& s) {
+  PipelineShape p;
+  const size_t px = size_t(s.width) * s.supersample * size_t(s.height) * s.supersample;
+  const size_t frameBytes = px * (kRawBytesPerPixel + kConvertedBytesPerPixel);
+  const size_t maxFrames = std::max<size_t>(3, kPipelineBudgetBytes / std::max<size_t>(frameBytes, 1));
+  p.writers = int(std::min<size_t>(size_t(std::max(s.writerThreads, 1)), std::max<size_t>(1, maxFrames / 3)));
+  p.slots = maxFrames >= 6 ? 2 : 1;
+  p.queue = std::max<size_t>(1, std::min<size_t>(size_t(p.writers), maxFrames - size_t(p.slots + p.writers)));
+  return p;
+}
+
+MemoryEstimate turntableMemoryEstimate(const TurntableSettings& s) {
+  const int w = s.width * s.supersample, h = s.height * s.supersample;
+  if (!s.async) return estimateFrameMemory(w, h, 0, 0, 1);
+  const PipelineShape p = pipelineShape(s);
+  return estimateFrameMemory(w, h, size_t(p.slots), p.queue, size_t(p.writers));
+}
+
 TurntableExporter::TurntableExporter(Renderer& renderer, const Look& base, const TurntableSettings& settings)
     : renderer_(renderer), base_(base), s_(settings) {}
 
@@ -56,6 +74,14 @@ struct OutputCheck {
 
 std::string checkOutputsInto(const TurntableSettings& s, OutputCheck& out) {
   if (auto e = validateSettings(s); !e.empty()) return e;
+  size_t limit = 0;
+  if (auto e = memoryLimitBytes(s.memoryLimit, limit); !e.empty()) return e;
+  const std::string what = std::to_string(s.width) + "x" + std::to_string(s.height) +
+                           (s.supersample > 1 ? " with supersample " + std::to_string(s.supersample) + " (" +
+                                                    std::to_string(s.width * s.supersample) + "x" +
+                                                    std::to_string(s.height * s.supersample) + " rendered)"
+                                              : std::string());
+  if (auto e = checkMemory("a turntable of " + what, turntableMemoryEstimate(s), limit); !e.empty()) return e;
   std::set<std::string> firstNames;
   for (const std::string& o : s.outputs) {
     FramePattern p;
@@ -175,12 +201,10 @@ std::string TurntableExporter::prepare() {
 }
 
 void TurntableExporter::startWriters() {
-  const size_t frameBytes = size_t(s_.width) * s_.supersample * s_.height * s_.supersample * 200;  // bytes a pixel: raw readback of every target + converted images
-  const size_t maxFrames = std::max<size_t>(3, kPipelineBudgetBytes / std::max<size_t>(frameBytes, 1));
-  const int writers = int(std::min<size_t>(size_t(s_.writerThreads), std::max<size_t>(1, maxFrames / 3)));
-  const int slots = maxFrames >= 6 ? 2 : 1;
-  queueCapacity_ = std::max<size_t>(1, std::min<size_t>(size_t(writers), maxFrames - size_t(slots + writers)));
-  readback_ = std::make_unique<AsyncReadback>(slots);
+  const PipelineShape shape = pipelineShape(s_);
+  const int writers = shape.writers;
+  queueCapacity_ = shape.queue;
+  readback_ = std::make_unique<AsyncReadback>(shape.slots);
   stopping_ = false;
   for (int i = 0; i < writers; ++i)
     writers_.emplace_back([this] {

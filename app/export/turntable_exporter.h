@@ -25,6 +25,7 @@
 
 #include "app/export/frame_encoder.h"
 #include "app/export/turntable_settings.h"
+#include "render/core/memory_budget.h"
 #include "render/gl/async_readback.h"
 
 namespace eyetooth {
@@ -50,7 +51,18 @@ struct FrameRecord {
   std::vector<std::string> files;
 };
 
-// The checks of TurntableExporter::checkOutputs(), callable before a GL context exists.
+// How many frames the pipeline holds at once (TurntableExporter sizes itself with this, and
+// the memory estimate counts the same frames): PBO ring slots, queued jobs, writer threads.
+struct PipelineShape {
+  int slots = 1, writers = 1;
+  size_t queue = 1;
+};
+PipelineShape pipelineShape(const TurntableSettings& settings);
+// Memory the turntable needs (render/core/memory_budget.h), before anything is allocated.
+MemoryEstimate turntableMemoryEstimate(const TurntableSettings& settings);
+
+// The checks of TurntableExporter::checkOutputs(), callable before a GL context exists,
+// including the memory estimate against the limit.
 std::string checkTurntableOutputs(const TurntableSettings& settings);
 
 class TurntableExporter {

@@ -56,6 +56,7 @@ struct TurntableSettings {
   bool async = true;        // PBO readback + writer threads; false: read and write inline
   int writerThreads = 2;    // 1..16
   std::vector<BlendshapeRamp> blendshapes;  // animated weights (--blendshape)
+  std::string memoryLimit;  // --memory-limit ("8G", "50%"); "" = $EYETOOTH_MEMORY_LIMIT or 3/4 of RAM
 };
 
 // Checks ranges and combinations; "" or a one-line error.

@@ -31,6 +31,10 @@ expect_fail 2 "must be 1" -- render --out "$T/x.png" --size 100000x100000
 expect_fail 2 "did you mean 'post.exposure'" -- render --out "$T/x.png" --set post.exposur=1
 expect_fail 2 "no such file\|cannot open" -- render --out "$T/x.png" --preset "$T/none.json"
 expect_fail 2 "unknown command" -- frobnicate
+# Memory (#15 item 1): refused before anything is allocated, naming size, estimate and limit.
+expect_fail 2 "render of 16384x16384 needs about .* GiB.*limit of 1.0 GiB" -- render --out "$T/x.png" --size 16384x16384 --memory-limit 1G
+EYETOOTH_MEMORY_LIMIT=2G expect_fail 2 "4096x4096 with supersample 4.*limit of 2.0 GiB" -- turntable --out "$T/f_####.png" --size 4096x4096 --supersample 4 --frames 2
+expect_fail 2 "memory limit 'lots'" -- render --out "$T/x.png" --memory-limit lots
 expect_fail 2 "not one of auto" -- render --out "$T/x.png" --gl bogus
 # Heads: the default scene is the ICT head; scene show describes parts; bad meshes are refused.
 "$ET" scene show | grep -q 'M_Face .* skin .*ICT-FaceKit' && ok || bad "scene show: M_Face is skin by its ICT name"
