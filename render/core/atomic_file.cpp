@@ -1,8 +1,10 @@
 #include "render/core/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -43,18 +45,55 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
+std::string regularFileError(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    return errno == ENOENT || errno == ENOTDIR ? "no such file" : std::string("cannot open: ") + std::strerror(errno);
+  if (S_ISDIR(st.st_mode)) return "is a directory";
+  if (!S_ISREG(st.st_mode)) return "is not a regular file (a FIFO, device or socket)";
+  return "";
+}
+
 std::string readFile(const std::string& path, size_t maxBytes) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw std::runtime_error("'" + path + "' is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("'" + path + "': cannot open: " + std::strerror(errno));
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > maxBytes)
-    throw std::runtime_error("'" + path + "': file is " + std::to_string(size) + " bytes, over the limit of " +
-                             std::to_string(maxBytes));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  // O_NONBLOCK: opening a FIFO returns at once instead of waiting for a writer; fstat then
+  // refuses it. Regular files ignore the flag.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) {
+    if (errno == ENOENT) throw std::runtime_error("'" + path + "': cannot open: no such file");
+    throw std::runtime_error("'" + path + "': cannot open: " + std::strerror(errno));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const bool dir = S_ISDIR(st.st_mode);
+    ::close(fd);
+    throw std::runtime_error("'" + path + "' " + (dir ? "is a directory" : "is not a regular file (a FIFO, device or socket)"));
+  }
+  auto tooLarge = [&](const std::string& size) {
+    ::close(fd);
+    return std::runtime_error("'" + path + "': file is " + size + " bytes, over the limit of " + std::to_string(maxBytes));
+  };
+  if (size_t(st.st_size) > maxBytes) throw tooLarge(std::to_string(st.st_size));
+  std::string out;
+  out.resize(size_t(st.st_size));
+  size_t done = 0;
+  for (;;) {
+    if (done == out.size()) {
+      if (out.size() > maxBytes) throw tooLarge("more than " + std::to_string(maxBytes));
+      out.resize(std::min(maxBytes + 1, std::max<size_t>(out.size() * 2, 4096)));  // the file grew
+    }
+    const ssize_t n = ::read(fd, &out[done], out.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string err = std::strerror(errno);
+      ::close(fd);
+      throw std::runtime_error("'" + path + "': read failed: " + err);
+    }
+    if (n == 0) break;
+    done += size_t(n);
+  }
+  ::close(fd);
+  out.resize(done);
+  return out;
 }
 
 }  // namespace eyetooth

@@ -9,8 +9,13 @@ namespace eyetooth {
 // Throws std::runtime_error naming the file on failure; the target is untouched then.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
-// Reads a whole file; throws std::runtime_error naming the file. Refuses files
-// larger than maxBytes.
+// Reads a whole regular file; throws std::runtime_error naming the file. Refuses anything
+// else (a directory, FIFO, device or socket: /dev/zero would never end, a FIFO would block)
+// and files larger than maxBytes, counting the bytes read, not only the size stat reports.
 std::string readFile(const std::string& path, size_t maxBytes = size_t(64) << 20);
+
+// "" when `path` (after symlinks) is a regular file, else why not: "no such file",
+// "is a directory", "is not a regular file (a FIFO, device or socket)".
+std::string regularFileError(const std::string& path);
 
 }  // namespace eyetooth

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/core/atomic_file.h"
 #include "render/core/params.h"
 #include "render/core/shading.h"
 
@@ -88,18 +89,11 @@ EnvironmentMap loadEnvironmentMap(const std::string& path) {
   const ImageFileKind kind = imageFileKindFor(path);
   if (kind != ImageFileKind::Exr && kind != ImageFileKind::Hdr)
     throw std::runtime_error("'" + path + "': environment maps must be .exr or .hdr");
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw std::runtime_error("'" + path + "': is a directory, not an environment map");
-  // Only the two HDR formats reach OIIO's readers (PITFALLS.md: untrusted input), and the
-  // size is checked from the header before any pixel is read.
-  {
-    auto in = OIIO::ImageInput::open(path);
-    if (in) {
-      const std::string fmt = in->format_name();
-      if (fmt != "openexr" && fmt != "hdr")
-        throw std::runtime_error("'" + path + "': is a '" + fmt + "' file, not an OpenEXR or Radiance HDR image");
-    }
-  }
+  // Only the two HDR formats reach OIIO, each through its own reader (never OIIO's fallback
+  // through every format), only for regular files (a FIFO or /dev/zero named .exr would block
+  // or never end), and the size is checked from the header before any pixel is read.
+  if (auto e = regularFileError(path); !e.empty())
+    throw std::runtime_error("'" + path + "': " + e + (e == "is a directory" ? ", not an environment map" : ""));
   EnvironmentMap env;
   env.source = path;
   env.equirect = readImage(path, kMaxEnvWidth, kMaxEnvHeight);

@@ -1,5 +1,8 @@
 #include "render/core/image.h"
 
+#include "render/core/atomic_file.h"
+#include "render/core/image_read.h"
+
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
@@ -82,15 +85,108 @@ void writeImage(const std::string& path, const Image& image, const ImageWriteOpt
   }
 }
 
+namespace imageio {
+
+const char* readerFor(ImageFileKind kind) {
+  switch (kind) {
+    case ImageFileKind::Exr: return "openexr";
+    case ImageFileKind::Png: return "png";
+    case ImageFileKind::Jpeg: return "jpeg";
+    case ImageFileKind::Hdr: return "hdr";
+    case ImageFileKind::Unknown: return nullptr;
+  }
+  return nullptr;
+}
+
+std::string open(const char* format, const std::string& path, Filesystem::IOProxy* proxy,
+                 std::unique_ptr<ImageInput>& in) {
+  in = ImageInput::create(format);  // by format name: this reader, no other
+  if (!in) return std::string("no ") + format + " reader: " + OIIO::geterror();
+  // OIIO's thread pool only converts pixels here, and waking it costs more than it saves.
+  in->threads(1);
+  if (proxy && !in->set_ioproxy(proxy)) return std::string("the ") + format + " reader cannot read from memory";
+  ImageSpec config, spec;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  if (!in->open(path, spec, config)) {
+    std::string e = in->geterror();
+    OIIO::geterror();  // clear the thread's error so it does not leak into a later message
+    in.reset();
+    return "not a valid " + std::string(format) + " file" + (e.empty() ? std::string() : ": " + e.substr(0, 200));
+  }
+  return "";
+}
+
+namespace {
+
+struct ChannelSpan {
+  int ch[4];      // file channel of R, G, B, A (-1: A missing)
+  int lo, hi;     // span read: [lo, hi)
+};
+
+ChannelSpan channelSpan(const ImageSpec& spec, bool alphaFromLast) {
+  const int nc = spec.nchannels;
+  auto find = [&](const char* n) {
+    for (int i = 0; i < nc; ++i)
+      if (spec.channelnames[size_t(i)] == n) return i;
+    return -1;
+  };
+  ChannelSpan s{{find("R"), find("G"), find("B"), find("A")}, 0, 1};
+  if (s.ch[0] < 0) s.ch[0] = 0;
+  if (s.ch[1] < 0) s.ch[1] = nc >= 3 ? 1 : s.ch[0];
+  if (s.ch[2] < 0) s.ch[2] = nc >= 3 ? 2 : s.ch[0];
+  if (s.ch[3] < 0 && alphaFromLast && (nc == 2 || nc == 4)) s.ch[3] = nc - 1;
+  s.lo = nc;
+  s.hi = 0;
+  for (int c : s.ch)
+    if (c >= 0) s.lo = std::min(s.lo, c), s.hi = std::max(s.hi, c + 1);
+  return s;
+}
+
+}  // namespace
+
+size_t readBytes(const ImageSpec& spec) {
+  const ChannelSpan s = channelSpan(spec, true);
+  return size_t(std::max(spec.width, 0)) * size_t(std::max(spec.height, 0)) * size_t(s.hi - s.lo) * sizeof(float);
+}
+
+std::string readRgba(ImageInput& in, size_t maxBytes, bool alphaFromLast, Image& out) {
+  const ImageSpec& spec = in.spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return "image has no pixels";
+  const ChannelSpan s = channelSpan(spec, alphaFromLast);
+  const int n = s.hi - s.lo;
+  // What the header claims, checked before anything is allocated: a header may claim
+  // 8192x4096 x 16 channels in a file of a few bytes.
+  const size_t bytes = size_t(spec.width) * size_t(spec.height) * size_t(n) * sizeof(float);
+  if (bytes > maxBytes)
+    return "image claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " x " +
+           std::to_string(n) + " channels (" + std::to_string(bytes >> 20) + " MiB as float), over the limit of " +
+           std::to_string(maxBytes >> 20) + " MiB";
+  try {
+    std::vector<float> raw(size_t(spec.width) * spec.height * size_t(n));
+    if (!in.read_image(0, 0, s.lo, s.hi, TypeDesc::FLOAT, raw.data())) {
+      const std::string e = in.geterror();
+      return "truncated or corrupt image" + (e.empty() ? std::string() : ": " + e.substr(0, 200));
+    }
+    out = Image(spec.width, spec.height, 4);
+    for (size_t p = 0; p < size_t(spec.width) * spec.height; ++p)
+      for (int c = 0; c < 4; ++c) out.pixels[p * 4 + c] = s.ch[c] >= 0 ? raw[p * n + size_t(s.ch[c] - s.lo)] : 1.0f;
+  } catch (const std::bad_alloc&) {
+    return "out of memory for " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " pixels";
+  }
+  return "";
+}
+
+}  // namespace imageio
+
 Image readImage(const std::string& path, int maxDim) { return readImage(path, maxDim, maxDim); }
 
 Image readImage(const std::string& path, int maxWidth, int maxHeight) {
-  auto in = ImageInput::open(path);
-  if (!in) {
-    std::string e = OIIO::geterror();
-    if (!fs::exists(path)) e = "no such file";
-    throw std::runtime_error("'" + path + "': cannot read image: " + e);
-  }
+  auto fail = [&](const std::string& why) { return std::runtime_error("'" + path + "': cannot read image: " + why); };
+  if (auto e = regularFileError(path); !e.empty()) throw fail(e);
+  const char* format = imageio::readerFor(imageFileKindFor(path));
+  if (!format) throw fail("unknown image extension (use .exr, .hdr, .png or .jpg)");
+  std::unique_ptr<ImageInput> in;
+  if (auto e = imageio::open(format, path, nullptr, in); !e.empty()) throw fail(e);
   const ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw std::runtime_error("'" + path + "': image has no pixels");
@@ -98,23 +194,10 @@ Image readImage(const std::string& path, int maxWidth, int maxHeight) {
     throw std::runtime_error("'" + path + "': image is " + std::to_string(spec.width) + "x" +
                              std::to_string(spec.height) + ", larger than the limit " + std::to_string(maxWidth) +
                              "x" + std::to_string(maxHeight));
-  // Look channels up by name: EXR channel order is not the written order.
-  auto find = [&](const char* n) {
-    for (int i = 0; i < spec.nchannels; ++i)
-      if (spec.channelnames[i] == n) return i;
-    return -1;
-  };
-  const int nc = spec.nchannels;
-  std::vector<float> raw(size_t(spec.width) * spec.height * nc);
-  if (!in->read_image(0, 0, 0, nc, TypeDesc::FLOAT, raw.data()))
-    throw std::runtime_error("'" + path + "': truncated or corrupt image: " + in->geterror());
-  int ch[4] = {find("R"), find("G"), find("B"), find("A")};
-  if (ch[0] < 0) ch[0] = 0;
-  if (ch[1] < 0) ch[1] = nc >= 3 ? 1 : ch[0];
-  if (ch[2] < 0) ch[2] = nc >= 3 ? 2 : ch[0];
-  Image img(spec.width, spec.height, 4);
-  for (size_t p = 0; p < size_t(spec.width) * spec.height; ++p)
-    for (int c = 0; c < 4; ++c) img.pixels[p * 4 + c] = ch[c] >= 0 ? raw[p * nc + ch[c]] : 1.0f;
+  // At most the float RGBA image the caller accepts.
+  const size_t maxBytes = size_t(maxWidth) * size_t(maxHeight) * 4 * sizeof(float);
+  Image img;
+  if (auto e = imageio::readRgba(*in, maxBytes, false, img); !e.empty()) throw std::runtime_error("'" + path + "': " + e);
   return img;
 }
 

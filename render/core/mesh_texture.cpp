@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "render/core/atomic_file.h"
+#include "render/core/image_read.h"
 #include "render/core/mesh_import_internal.h"
 
 namespace fs = std::filesystem;
@@ -17,6 +19,9 @@ namespace eyetooth {
 namespace {
 
 constexpr int kMaxTextureDim = 16384;
+// The float RGBA of the largest texture (4 GiB); a header claiming more (dimensions × the
+// channels read) is refused before its pixels are allocated.
+constexpr size_t kMaxTextureBytes = size_t(kMaxTextureDim) * kMaxTextureDim * 4 * sizeof(float);
 
 // The OIIO format an image's first bytes show, or nullptr.
 const char* formatOf(const unsigned char* d, size_t n) {
@@ -29,53 +34,19 @@ const char* formatOf(const unsigned char* d, size_t n) {
 
 bool readAs(const char* format, const std::string& name, OIIO::Filesystem::IOProxy* proxy, Image& out,
             std::string& why) {
-  auto in = OIIO::ImageInput::create(format);
-  if (!in) {
-    why = std::string("no ") + format + " reader: " + OIIO::geterror();
+  std::unique_ptr<OIIO::ImageInput> in;
+  if (auto e = imageio::open(format, name, proxy, in); !e.empty()) {
+    why = "corrupt " + std::string(format) + " image: " + e;
     return false;
   }
-  // OIIO's thread pool only converts pixels here, and waking it costs more than it saves
-  // (1.6 s instead of 0.17 s for the 480 small images of the corrupt-file test).
-  in->threads(1);
-  if (proxy && !in->set_ioproxy(proxy)) {
-    why = std::string("the ") + format + " reader cannot read from memory";
-    return false;
-  }
-  OIIO::ImageSpec config, spec;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  if (!in->open(name, spec, config)) {
-    why = "corrupt " + std::string(format) + " image: " + in->geterror();
-    return false;
-  }
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-    why = "image has no pixels";
-    return false;
-  }
+  const OIIO::ImageSpec& spec = in->spec();
   if (spec.width > kMaxTextureDim || spec.height > kMaxTextureDim) {
     why = "image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", larger than " +
           std::to_string(kMaxTextureDim) + "x" + std::to_string(kMaxTextureDim);
     return false;
   }
-  const int nc = spec.nchannels;
-  std::vector<float> raw(size_t(spec.width) * spec.height * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, raw.data())) {
-    why = "truncated or corrupt image: " + in->geterror();
-    return false;
-  }
-  auto find = [&](const char* c) {
-    for (int i = 0; i < nc; ++i)
-      if (spec.channelnames[size_t(i)] == c) return i;
-    return -1;
-  };
-  int ch[4] = {find("R"), find("G"), find("B"), find("A")};
-  if (ch[0] < 0) ch[0] = 0;
-  if (ch[1] < 0) ch[1] = nc >= 3 ? 1 : ch[0];
-  if (ch[2] < 0) ch[2] = nc >= 3 ? 2 : ch[0];
-  if (ch[3] < 0 && (nc == 2 || nc == 4)) ch[3] = nc - 1;
-  out = Image(spec.width, spec.height, 4);
-  for (size_t p = 0; p < size_t(spec.width) * spec.height; ++p)
-    for (int c = 0; c < 4; ++c) out.pixels[p * 4 + c] = ch[c] >= 0 ? raw[p * nc + size_t(ch[c])] : 1.0f;
-  return true;
+  why = imageio::readRgba(*in, kMaxTextureBytes, true, out);
+  return why.empty();
 }
 
 }  // namespace
@@ -117,9 +88,8 @@ Image loadTextureOrChecker(const TextureRef& ref, std::string& warning) {
     warning = "texture slot is empty; using a checker";
     return meshio::checkerImage();
   }
-  std::error_code ec;
-  if (!fs::exists(ref.path, ec)) return checker("texture not found");
-  if (fs::is_directory(ref.path, ec)) return checker("is a directory, not a texture");
+  if (auto e = regularFileError(ref.path); !e.empty())
+    return checker(e == "no such file" ? "texture not found" : e == "is a directory" ? "is a directory, not a texture" : e);
   unsigned char head[16] = {};
   std::ifstream f(ref.path, std::ios::binary);
   if (!f) return checker("cannot open texture");

@@ -154,7 +154,7 @@ expect_fail 2 "turns about y only" -- turntable "${LOOK[@]}" --axis x --out "$T/
 expect_fail 2 "not one of model" -- turntable "${LOOK[@]}" --turn head --out "$T/e/f_####.exr"
 expect_fail 2 "exclude each other" -- turntable "${LOOK[@]}" --resume --overwrite --out "$T/e/f_####.exr"
 expect_fail 2 "compression 'lzw'" -- turntable "${LOOK[@]}" --compression lzw --out "$T/e/f_####.exr"
-expect_fail 1 "none.exr.*cannot read image" -- turntable --frames 2 --size 32x24 --set env.path="$T/none.exr" --out "$T/e/f_#.png"
+expect_fail 1 "none.exr.*no such file" -- turntable --frames 2 --size 32x24 --set env.path="$T/none.exr" --out "$T/e/f_#.png"
 err=$(PATH=/nonexistent "$ET" turntable "${LOOK[@]}" --out "$T/e/f_####.png" --mp4 "$T/e/t.mp4" 2>&1); rc=$?
 [[ $rc -eq 2 && "$err" == *"ffmpeg was not found on PATH"* ]] && ok || bad "missing ffmpeg: $rc $err"
 if [[ $(id -u) -ne 0 ]]; then
