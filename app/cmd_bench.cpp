@@ -1,7 +1,11 @@
-// eyetooth bench: what a turntable frame costs. Prints JSON to stdout:
-//   render-only ms/frame (render + glFinish), full export ms/frame through the synchronous
-//   path (read back, encode and write before the next render) and through the asynchronous
-//   one (PBO ring + writer threads), plus the one-off costs of the first frame.
+// eyetooth bench: what every pass and every user-visible operation costs (issue 14).
+// Per size: GL timer-query times per pass, the whole frame (wall clock, render + glFinish),
+// the baseline shader's frame, the editor's interaction frame, one still end to end (the
+// `eyetooth render` process, warm caches), a turntable frame exported versus rendered only,
+// and the supersampled still. Once: environment prefilter, texture generation, mesh load.
+// A table on stdout, or JSON with --json. docs/PERFORMANCE.md explains the numbers.
+#include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,15 +14,19 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "render/core/mesh_import.h"
-
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/export/turntable_exporter.h"
-#include "app/timing.h"
 #include "app/look_args.h"
+#include "app/timing.h"
 #include "render/core/atomic_file.h"
+#include "render/core/environment.h"
+#include "render/core/eye_textures.h"
+#include "render/core/interaction.h"
+#include "render/core/mesh_import.h"
+#include "render/core/preset.h"
 #include "render/gl/gl_context.h"
+#include "render/gl/pass_timer.h"
 #include "render/gl/shader_program.h"
 
 namespace fs = std::filesystem;
@@ -30,14 +38,110 @@ namespace {
 
 using Clock = SteadyClock;
 
+// The passes in frame order: the table's rows and the JSON's passes_ms keys.
+const char* const kPasses[] = {"shadow", "surface", "background", "ao", "blur", "composite", "tonemap", "readback"};
+
+struct SizeResult {
+  int width = 0, height = 0;
+  std::vector<std::pair<std::string, double>> passesMs;      // GL timer queries per pass (readback: CPU clock)
+  std::vector<std::pair<std::string, double>> passesWallMs;  // glFinish at each boundary + CPU clock
+  double fullMs = 0, fullReusedShadowsMs = 0, baselineMs = 0, interactiveMs = 0, stillTotalMs = 0;
+  double renderOnlyMs = 0, exportMs = 0, exportSyncMs = 0;
+  double supersampleMs = 0;  // render --supersample 2, end to end
+};
+
+// Mean wall time of `frames` renders (each finished with glFinish), after one warm-up.
+template <typename F>
+double meanWallMs(int frames, F&& renderOne) {
+  renderOne(0);
+  glFinish();
+  const auto t = Clock::now();
+  for (int f = 1; f <= frames; ++f) {
+    renderOne(f);
+    glFinish();
+  }
+  return msSince(t) / frames;
+}
+
+// Runs this executable with `args` (no shell); the wall time in ms, or -1 when it failed.
+double timeSelf(const std::vector<std::string>& args) {
+  std::vector<char*> av;
+  std::string self = fs::read_symlink("/proc/self/exe").string();
+  av.push_back(self.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) av.push_back(a.data());
+  av.push_back(nullptr);
+  const auto t = Clock::now();
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    if (devnull >= 0) dup2(devnull, STDOUT_FILENO);
+    execv(self.c_str(), av.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double ms = msSince(t);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? ms : -1;
+}
+
+std::string sizeName(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+void printTable(const json& j, const std::vector<SizeResult>& sizes) {
+  std::printf("eyetooth bench on %s (%s), %d frames per measurement\n\n", j["gl"]["renderer"].get<std::string>().c_str(),
+              j["gl"]["platform"].get<std::string>().c_str(), j["frames"].get<int>());
+  auto passTable = [&](const char* title, auto member) {
+    std::printf("%-34s", title);
+    for (const auto& s : sizes) std::printf("%12s", sizeName(s.width, s.height).c_str());
+    std::printf("\n");
+    for (const char* p : kPasses) {
+      std::printf("  %-32s", p);
+      for (const auto& s : sizes) {
+        double ms = 0;
+        for (const auto& [name, v] : s.*member)
+          if (name == p) ms = v;
+        std::printf("%12.1f", ms);
+      }
+      std::printf("\n");
+    }
+  };
+  passTable("ms per pass, GL timer queries", &SizeResult::passesMs);
+  passTable("ms per pass, glFinish + clock", &SizeResult::passesWallMs);
+  auto row = [&](const char* label, auto value, const char* fmt = "%12.1f") {
+    std::printf("%-34s", label);
+    for (const auto& s : sizes) std::printf(fmt, double(value(s)));
+    std::printf("\n");
+  };
+  row("full frame (wall, render+finish)", [](const SizeResult& s) { return s.fullMs; });
+  row("full frame, shadow maps reused", [](const SizeResult& s) { return s.fullReusedShadowsMs; });
+  row("baseline shader frame", [](const SizeResult& s) { return s.baselineMs; });
+  row("full / baseline", [](const SizeResult& s) { return s.fullMs / s.baselineMs; }, "%12.2f");
+  row("interaction frame (editor)", [](const SizeResult& s) { return s.interactiveMs; });
+  row("still end to end (render cmd)", [](const SizeResult& s) { return s.stillTotalMs; });
+  row("still --supersample 2, e2e", [](const SizeResult& s) { return s.supersampleMs; });
+  row("turntable render only / frame", [](const SizeResult& s) { return s.renderOnlyMs; });
+  row("turntable EXR+PNG export / frame", [](const SizeResult& s) { return s.exportMs; });
+  row("export / render", [](const SizeResult& s) { return s.exportMs / s.renderOnlyMs; }, "%12.2f");
+  row("export (sync writes) / render", [](const SizeResult& s) { return s.exportSyncMs / s.renderOnlyMs; }, "%12.2f");
+  const json& env = j["environment_prefilter_ms"];
+  std::printf("\nenvironment prefilter: %.0f ms uncached, %.0f ms from the disk cache\n", env["uncached"].get<double>(),
+              env["cached"].get<double>());
+  const json& tex = j["texture_generation_ms"];
+  std::printf("texture generation (%d px): iris %.0f ms, sclera %.0f ms\n", tex["size"].get<int>(),
+              tex["iris"].get<double>(), tex["sclera"].get<double>());
+  std::printf("mesh load (ICT head ready on the GPU, warm): %.0f ms\n", j["mesh"]["ict_head_ready_on_gpu_ms"].get<double>());
+  std::printf("total %.1f s\n", j["total_s"].get<double>());
+}
+
 }  // namespace
 
 int cmdBench(const std::vector<std::string>& argv) {
   std::vector<cli::OptionSpec> specs = {
-      {"size", "WxH", "Frame size (default 480x270)"},
-      {"frames", "N", "Frames per measurement (default 6; three measurements run)"},
-      {"supersample", "S", "Supersampling 1..4 (default 1)"},
-      {"keep", "DIR", "Write the benchmark's frames into DIR (an existing folder) and keep them"},
+      {"sizes", "LIST", "Comma-separated sizes (default 640x360,1280x720,1920x1080)"},
+      {"frames", "N", "Frames per measurement (default 3)"},
+      {"json", "", "Print JSON instead of the table"},
+      {"keep", "DIR", "Write the benchmark's files into DIR (an existing folder) and keep them"},
       {"help", "", "Show this help"},
   };
   for (auto& s : lookOptionSpecs()) specs.push_back(s);
@@ -48,27 +152,32 @@ int cmdBench(const std::vector<std::string>& argv) {
   };
   if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) return usage(e);
   if (args.has("help")) {
-    std::printf("usage: eyetooth bench [--size WxH] [--frames N] [--preset FILE] [--set NAME=VALUE]...\n\n"
-                "Measures render-only versus full turntable export time per frame (EXR + PNG), with and\n"
-                "without asynchronous readback, and prints JSON. About 10 s with the defaults on llvmpipe.\n\n"
+    std::printf("usage: eyetooth bench [--sizes WxH,...] [--frames N] [--json] [--preset FILE] [--set NAME=VALUE]...\n\n"
+                "Measures every pass (GL timer queries), the whole frame against a baseline shader, the editor's\n"
+                "interaction frame, a still end to end, a turntable frame exported versus rendered, and the one-off\n"
+                "costs (environment prefilter, texture generation, mesh load). About 2 minutes with the defaults on\n"
+                "llvmpipe; docs/PERFORMANCE.md.\n\n"
                 "options:\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
   }
-  TurntableSettings s;
-  if (auto e = cli::parseSize(args.get("size", "480x270"), kMaxImageDim, s.width, s.height); !e.empty())
-    return usage(e);
-  s.frames = 6;
-  if (args.has("frames"))
-    if (auto e = parseFrameCount(args.get("frames"), s.frames); !e.empty()) return usage(e);
-  if (s.frames > 10000) return usage("--frames: at most 10000 for a benchmark");
-  s.range = {1, s.frames};
-  if (args.has("supersample")) {
-    const std::string v = args.get("supersample");
-    if (v.size() != 1 || v[0] < '1' || v[0] > '4') return usage("--supersample '" + v + "' is not one of 1, 2, 3, 4");
-    s.supersample = v[0] - '0';
+  std::vector<std::pair<int, int>> sizes;
+  {
+    const std::string list = args.get("sizes", "640x360,1280x720,1920x1080");
+    size_t start = 0;
+    while (start <= list.size()) {
+      const size_t comma = std::min(list.find(',', start), list.size());
+      int w = 0, h = 0;
+      if (auto e = cli::parseSize(list.substr(start, comma - start), kMaxImageDim, w, h); !e.empty())
+        return usage("--sizes: " + e);
+      sizes.emplace_back(w, h);
+      start = comma + 1;
+    }
   }
-  s.overwrite = true;
+  int frames = 3;
+  if (args.has("frames"))
+    if (auto e = parseFrameCount(args.get("frames"), frames); !e.empty()) return usage(e);
+  if (frames > 1000) return usage("--frames: at most 1000 for a benchmark");
   Look look;
   if (auto e = lookFromArgs(args, look); !e.empty()) return usage(e);
   HeadlessOptions gl;
@@ -90,69 +199,144 @@ int cmdBench(const std::vector<std::string>& argv) {
     const GlInfo gi = queryGlInfo();
     ShaderLibrary shaders(ShaderSources::fromEnvironment());
     Renderer renderer(shaders);
-    const int rw = s.width * s.supersample, rh = s.height * s.supersample;
-
-    // First frame: shader compilation, environment prefilter, eye textures (cached on disk).
-    auto t = Clock::now();
+    const std::string preset = (fs::path(dir) / "bench-look.json").string();
+    savePresetFile(preset, look);  // the still's subprocess renders exactly this look
     renderer.updatePupil(look, -1.0);
-    renderer.render(look, rw, rh);
-    glFinish();
-    const double firstMs = msSince(t);
 
-    t = Clock::now();
-    for (int f = 1; f <= s.frames; ++f) {
-      const Look l = frameLook(look, s, f);
-      renderer.updatePupil(l, -1.0);
-      renderer.render(l, rw, rh);
+    std::vector<SizeResult> results;
+    for (const auto& [w, h] : sizes) {
+      SizeResult r;
+      r.width = w;
+      r.height = h;
+      // The whole frame, and per pass in the same frames.
+      renderer.setOptions({});
+      renderer.render(look, w, h);  // targets, shaders, environment, textures
       glFinish();
-    }
-    const double renderMs = msSince(t) / s.frames;
+      // Per pass, through each kind of timer (render/gl/pass_timer.h).
+      auto measurePasses = [&](PassTimer& timer) {
+        RenderOptions o;
+        o.timer = &timer;
+        renderer.setOptions(o);
+        std::vector<std::pair<std::string, double>> sum;
+        double readbackMs = 0;
+        for (int f = 0; f < frames; ++f) {
+          renderer.invalidateShadows();  // a still or a turning model redraws them
+          renderer.render(look, w, h);
+          for (const auto& [name, ms] : timer.results()) {
+            auto it = std::find_if(sum.begin(), sum.end(), [&](auto& p) { return p.first == name; });
+            if (it == sum.end()) sum.emplace_back(name, ms);
+            else it->second += ms;
+          }
+          const auto t = Clock::now();
+          const Image lin = renderer.readLinear(look);
+          const Image disp = renderer.readDisplay();
+          readbackMs += msSince(t);  // synchronous reads: the CPU clock
+        }
+        std::vector<std::pair<std::string, double>> mean;
+        for (auto& [name, ms] : sum) mean.emplace_back(name, ms / frames);
+        mean.emplace_back("readback", readbackMs / frames);
+        return mean;
+      };
+      PassTimer queries(PassTimer::Mode::GpuQueries), clocked(PassTimer::Mode::FinishAndClock);
+      r.passesMs = measurePasses(queries);
+      r.passesWallMs = measurePasses(clocked);
+      renderer.setOptions({});
+      r.fullMs = meanWallMs(frames, [&](int) {
+        renderer.invalidateShadows();
+        renderer.render(look, w, h);
+      });
+      // The same frame when the shadow maps still hold (a camera move, a material edit).
+      r.fullReusedShadowsMs = meanWallMs(frames, [&](int) { renderer.render(look, w, h); });
+      renderer.setOptions({true, nullptr});
+      r.baselineMs = meanWallMs(frames, [&](int) { renderer.render(look, w, h); });
+      renderer.setOptions({});
+      // The editor's frame while a slider or the camera moves (render/core/interaction.h).
+      const InteractionFrame ia = interactionFrame(look, w, h);
+      r.interactiveMs = meanWallMs(frames, [&](int f) {
+        Look l = look;
+        l.setF(P::camera_fov, look.f(P::camera_fov) + 0.01f * float(f));  // a moving camera
+        renderer.render(l, ia.width, ia.height);
+      });
 
-    json exports = json::object();
-    std::vector<std::vector<std::string>> files;
-    for (bool async : {false, true}) {
-      TurntableSettings e = s;
-      e.async = async;
-      const std::string tag = async ? "async" : "sync";
-      e.outputs = {(fs::path(dir) / (tag + "_####.exr")).string(), (fs::path(dir) / (tag + "_####.png")).string()};
-      TurntableExporter ex(renderer, look, e);
-      t = Clock::now();
-      if (auto err = ex.run(nullptr, nullptr); !err.empty()) throw std::runtime_error(err);
-      const double ms = msSince(t) / s.frames;
-      double enc = 0, rend = 0;
-      for (auto& r : ex.records()) {
-        enc += r.encodeMs;
-        rend += r.renderMs + r.readMs;
+      // A turntable frame: rendered only, then exported (EXR with AOVs + PNG), both orders.
+      TurntableSettings s;
+      s.width = w;
+      s.height = h;
+      s.frames = frames;
+      s.range = {1, frames};
+      s.overwrite = true;
+      r.renderOnlyMs = meanWallMs(frames, [&](int f) {
+        const Look l = frameLook(look, s, std::max(f, 1));
+        renderer.updatePupil(l, -1.0);
+        renderer.render(l, w, h);
+      });
+      for (bool async : {false, true}) {
+        TurntableSettings e = s;
+        e.async = async;
+        const std::string tag = sizeName(w, h) + (async ? "_async" : "_sync");
+        e.outputs = {(fs::path(dir) / (tag + "_####.exr")).string(), (fs::path(dir) / (tag + "_####.png")).string()};
+        TurntableExporter ex(renderer, look, e);
+        const auto t = Clock::now();
+        if (auto err = ex.run(nullptr, nullptr); !err.empty()) throw std::runtime_error(err);
+        (async ? r.exportMs : r.exportSyncMs) = msSince(t) / frames;
       }
-      exports[tag] = {{"ms_per_frame", ms},
-                      {"main_thread_ms_per_frame", rend / s.frames},
-                      {"encode_ms_per_frame", enc / s.frames},
-                      {"overhead_vs_render", ms / renderMs}};
-      std::vector<std::string> fl;
-      for (auto& r : ex.records())
-        for (auto& f : r.files) fl.push_back(f);
-      std::sort(fl.begin(), fl.end());  // records come in completion order; names differ only by tag
-      files.push_back(fl);
-    }
-    bool identical = files[0].size() == files[1].size();
-    for (size_t i = 0; identical && i < files[0].size(); ++i) identical = readFile(files[0][i]) == readFile(files[1][i]);
+      renderer.updatePupil(look, -1.0);
 
-    // Heads (issue 10's targets: the ICT head with its blendshapes ready on the GPU < 0.5 s warm;
-    // a 1M-triangle OBJ < 3 s). Warm: the second of two loads, so the file is in the OS cache.
+      // One still end to end, as a user runs it: the first run warms the caches.
+      const std::string still = (fs::path(dir) / ("still_" + sizeName(w, h) + ".png")).string();
+      const std::vector<std::string> stillArgs = {"render", "--preset", preset, "--size", sizeName(w, h), "--out", still};
+      timeSelf(stillArgs);
+      r.stillTotalMs = timeSelf(stillArgs);
+      std::vector<std::string> ss = stillArgs;
+      ss.insert(ss.end(), {"--supersample", "2"});
+      r.supersampleMs = timeSelf(ss);
+      results.push_back(r);
+    }
+
+    // Environment prefilter: the built-in studio uncached (GPU) and from the disk cache.
+    json envJ;
+    {
+      const EnvironmentMap studio = makeStudioEnvironment();
+      EnvironmentGpu fresh;
+      fresh.upload(shaders, studio);
+      envJ["uncached"] = fresh.timing().totalMs();
+      envJ["uncached_steps"] = {{"upload", fresh.timing().uploadMs}, {"cube", fresh.timing().cubeMs},
+                                {"diffuse", fresh.timing().diffuseMs}, {"specular", fresh.timing().specularMs}};
+      EnvironmentGpu cached;
+      const auto t = Clock::now();
+      cached.update(shaders, look);  // the look's environment through the cache (warm after the stills)
+      glFinish();
+      envJ["cached"] = msSince(t);
+    }
+    // Texture generation: the eye's iris and sclera at the look's size, uncached.
+    json texJ;
+    {
+      const int size = look.i(P::eye_texture_size);
+      auto t = Clock::now();
+      generateIrisTexture({IrisColor(look.i(P::iris_color)), uint32_t(look.i(P::iris_seed)), size});
+      texJ["iris"] = msSince(t);
+      t = Clock::now();
+      generateScleraTexture({uint32_t(look.i(P::sclera_seed)), look.f(P::sclera_vascularity), size});
+      texJ["sclera"] = msSince(t);
+      texJ["size"] = size;
+    }
+    // Mesh load: the ICT head with its blendshapes ready on the GPU, warm (the second of two
+    // loads, so the file is in the OS cache).
     json mesh;
     {
       double headMs = 0;
       for (int k = 0; k < 2; ++k) {
         Renderer fresh(shaders);
-        t = Clock::now();
-        fresh.sceneParts(Look());  // import, blendshapes, eye fit, GPU upload
+        const auto t = Clock::now();
+        fresh.sceneParts(Look());
         glFinish();
         headMs = msSince(t);
       }
       mesh["ict_head_ready_on_gpu_ms"] = headMs;
+      // Issue 10's target: a 1M-triangle OBJ imported in < 3 s.
       const std::string obj = (fs::path(dir) / "bench_1m.obj").string();
       writeBenchmarkObj(obj, 1004000);  // the poles' degenerate triangles are dropped: >= 1M remain
-      t = Clock::now();
+      const auto t = Clock::now();
       const ImportedAsset big = importMesh(obj);
       mesh["obj_1m_triangles_import_ms"] = msSince(t);
       size_t tris = 0;
@@ -164,23 +348,35 @@ int cmdBench(const std::vector<std::string>& argv) {
     json j;
     j["gl"] = {{"vendor", gi.vendor}, {"renderer", gi.renderer}, {"version", gi.version},
                {"platform", context->platform()}};
-    j["size"] = {s.width, s.height};
-    j["supersample"] = s.supersample;
-    j["frames"] = s.frames;
-    j["outputs"] = "EXR (beauty + " + std::to_string(renderer.availableAovs().size()) + " AOV layers, zip) + PNG";
-    j["first_frame_ms"] = firstMs;
-    const EnvironmentGpu& env = renderer.environment();
-    if (env.valid()) {
-      const EnvironmentTiming& et = env.timing();
-      j["environment_prefilter_ms"] = {{"total", et.totalMs()}, {"upload", et.uploadMs}, {"cube", et.cubeMs},
-                                       {"diffuse", et.diffuseMs}, {"specular", et.specularMs}};
+    j["frames"] = frames;
+    json sj = json::array();
+    for (const SizeResult& r : results) {
+      json passes = json::object(), passesWall = json::object();
+      for (const auto& [name, ms] : r.passesMs) passes[name] = ms;
+      for (const auto& [name, ms] : r.passesWallMs) passesWall[name] = ms;
+      sj.push_back({{"width", r.width},
+                    {"height", r.height},
+                    {"passes_ms", passes},
+                    {"passes_wall_ms", passesWall},
+                    {"full_ms", r.fullMs},
+                    {"full_reused_shadows_ms", r.fullReusedShadowsMs},
+                    {"baseline_ms", r.baselineMs},
+                    {"full_over_baseline", r.fullMs / r.baselineMs},
+                    {"interactive_ms", r.interactiveMs},
+                    {"still_total_ms", r.stillTotalMs},
+                    {"still_supersample2_total_ms", r.supersampleMs},
+                    {"render_only_ms", r.renderOnlyMs},
+                    {"export_ms", r.exportMs},
+                    {"export_over_render", r.exportMs / r.renderOnlyMs},
+                    {"export_sync_over_render", r.exportSyncMs / r.renderOnlyMs}});
     }
-    j["render_only_ms_per_frame"] = renderMs;
-    j["export"] = exports;
-    j["sync_and_async_files_identical"] = identical;
+    j["sizes"] = sj;
+    j["environment_prefilter_ms"] = envJ;
+    j["texture_generation_ms"] = texJ;
     j["mesh"] = mesh;
     j["total_s"] = msSince(tStart) / 1000.0;
-    std::printf("%s\n", j.dump(2).c_str());
+    if (args.has("json")) std::printf("%s\n", j.dump(2).c_str());
+    else printTable(j, results);
   } catch (const std::exception& e) {
     printError(std::string("bench: ") + e.what());
     rc = kExitFailure;

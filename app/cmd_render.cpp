@@ -5,6 +5,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/export/frame_encoder.h"
 #include "app/look_args.h"
 #include "app/timing.h"
 #include "render/gl/gl_context.h"
@@ -22,6 +23,7 @@ int cmdRender(const std::vector<std::string>& argv) {
   std::vector<cli::OptionSpec> specs = {
       {"out", "FILE", "Output image: .png/.jpg (tone-mapped sRGB) or .exr (linear half float); default eyetooth.png"},
       {"size", "WxH", "Image size in pixels (default 1280x720)"},
+      {"supersample", "S", "1 (default), 2, 3 or 4: render S*S samples a pixel and filter down (as turntable)"},
       {"memory-limit", "SIZE", "Refuse sizes whose estimate exceeds SIZE (e.g. 8G, 50%; default 3/4 of RAM, env EYETOOTH_MEMORY_LIMIT)"},
       {"help", "", "Show this help"},
   };
@@ -32,7 +34,7 @@ int cmdRender(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args.has("help")) {
-    std::printf("usage: eyetooth render [--out FILE] [--size WxH] [--preset FILE] [--mesh FILE] [--view NAME] [--set NAME=VALUE]...\n\n"
+    std::printf("usage: eyetooth render [--out FILE] [--size WxH] [--supersample S] [--preset FILE] [--mesh FILE] [--view NAME] [--set NAME=VALUE]...\n\n"
                 "Renders one image of the look headless and writes it atomically.\n\noptions:\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
@@ -43,13 +45,27 @@ int cmdRender(const std::vector<std::string>& argv) {
     printError("render: " + e);
     return kExitUsage;
   }
+  int ss = 1;  // antialiasing: render ss*w x ss*h, filtered down like a turntable frame (app/export/frame_encoder.h)
+  if (args.has("supersample")) {
+    const std::string v = args.get("supersample");
+    if (v.size() != 1 || v[0] < '1' || v[0] > '4') {
+      printError("render: --supersample '" + v + "' is not one of 1, 2, 3, 4");
+      return kExitUsage;
+    }
+    ss = v[0] - '0';
+    if (w * ss > kMaxImageDim || h * ss > kMaxImageDim) {
+      printError("render: --supersample " + v + ": " + std::to_string(w * ss) + "x" + std::to_string(h * ss) +
+                 " exceeds " + std::to_string(kMaxImageDim));
+      return kExitUsage;
+    }
+  }
   size_t memoryLimit = 0;
   if (auto e = memoryLimitBytes(args.get("memory-limit"), memoryLimit); !e.empty()) {
     printError("render: " + e);
     return kExitUsage;
   }
-  if (auto e = checkMemory("a render of " + std::to_string(w) + "x" + std::to_string(h),
-                           estimateFrameMemory(w, h, 0, 0, 1), memoryLimit);
+  if (auto e = checkMemory("a render of " + std::to_string(w * ss) + "x" + std::to_string(h * ss),
+                           estimateFrameMemory(w * ss, h * ss, 0, 0, 1), memoryLimit);
       !e.empty()) {
     printError("render: " + e);
     return kExitUsage;
@@ -80,9 +96,12 @@ int cmdRender(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "eyetooth: GL %s | %s | %s (%s)\n", info.vendor.c_str(), info.renderer.c_str(),
                    info.version.c_str(), context->platform().c_str());
     }
+    const double contextMs = msSince(t0);
     ShaderLibrary shaders(ShaderSources::fromEnvironment());
     Renderer renderer(shaders);
+    auto tPhase = SteadyClock::now();
     const SceneParts& parts = renderer.sceneParts(look);
+    const double sceneMs = msSince(tPhase);
     if (!parts.unitsNote.empty() && parts.unitsNote.find("guessed") != std::string::npos)
       std::fprintf(stderr, "eyetooth: %s\n", parts.unitsNote.c_str());
     if (const std::string view = viewFromArgs(args); !view.empty()) {
@@ -97,26 +116,38 @@ int cmdRender(const std::vector<std::string>& argv) {
       }
     }
     renderer.updatePupil(look, -1.0);  // a still image shows the settled pupil
-    renderer.render(look, w, h);
+    tPhase = SteadyClock::now();
+    renderer.render(look, w * ss, h * ss);
+    glFinish();
+    const double renderMs = msSince(tPhase);
     const EnvironmentGpu& env = renderer.environment();
     if (!env.error().empty()) throw std::runtime_error(env.error());
     if (!env.warning().empty()) std::fprintf(stderr, "eyetooth: warning: %s\n", env.warning().c_str());
     if (verbose && env.valid()) {
       const EnvironmentTiming& t = env.timing();
-      std::fprintf(stderr, "eyetooth: environment %s: %d^2 cube, prefilter %.1f ms (upload %.1f, cube %.1f, E_d %.1f, E_k %.1f)\n",
-                   env.sourceName().c_str(), env.sourceFaceSize(), t.totalMs(), t.uploadMs, t.cubeMs, t.diffuseMs,
-                   t.specularMs);
+      std::fprintf(stderr, "eyetooth: environment %s: %d^2 cube, prefilter %.1f ms (%s: upload %.1f, cube %.1f, E_d %.1f, "
+                   "E_k %.1f, cache %.1f)\n", env.sourceName().c_str(), env.sourceFaceSize(), t.totalMs(),
+                   t.fromCache ? "from the disk cache" : "computed", t.uploadMs, t.cubeMs, t.diffuseMs, t.specularMs,
+                   t.cacheMs);
     }
     const ImageFileKind kind = imageFileKindFor(out);
-    const Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
+    tPhase = SteadyClock::now();
+    Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
+    if (ss > 1) img = isDisplayKind(kind) ? downsampleDisplay(img, w, h) : downsampleColour(img, w, h);
     for (const std::string& warning : renderer.sceneWarnings())
       std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());
+    const double readMs = msSince(tPhase);
+    tPhase = SteadyClock::now();
     writeImage(out, img);
+    const double writeMs = msSince(tPhase);
     const double ms = msSince(t0);
     std::printf("wrote %s (%dx%d)\n", out.c_str(), w, h);
     if (verbose && !renderer.sceneParts(look).eyes.empty())
       std::fprintf(stderr, "eyetooth: pupil %.2f mm\n", renderer.pupilDiameterMm());
-    if (verbose) std::fprintf(stderr, "eyetooth: total %.1f ms\n", ms);
+    if (verbose)
+      std::fprintf(stderr, "eyetooth: total %.1f ms (GL context %.0f, scene %.0f, first frame with shaders, textures and "
+                   "environment %.0f, read back and filter %.0f, write %.0f)\n", ms, contextMs, sceneMs, renderMs, readMs,
+                   writeMs);
   } catch (const MeshImportError& e) {  // bad input: the mesh file
     printError(std::string("render: ") + e.what());
     return kExitUsage;

@@ -15,6 +15,7 @@
 #include "render/core/camera.h"
 #include "render/core/framing.h"
 #include "render/core/image.h"
+#include "render/core/interaction.h"
 #include "render/gl/shader_program.h"
 
 namespace eyetooth::editor {
@@ -255,11 +256,16 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
-  // While a drag edits the look, half resolution keeps software GL interactive;
-  // at rest (and for screenshots) the viewport has its full pixel size.
-  const float res = s.doc.inGesture() && s.screenshotPath.empty() ? 0.5f : 1.0f;
-  const int w = std::clamp(int(avail.x * scale.x * res), 1, kMaxImageDim);
-  const int h = std::clamp(int(avail.y * scale.y * res), 1, kMaxImageDim);
+  // While a drag edits the look, the interaction frame (render/core/interaction.h: fewer
+  // pixels) keeps software GL interactive; at rest (and for screenshots) the viewport
+  // refines to its full pixel size on the next frame.
+  int w = std::clamp(int(avail.x * scale.x), 1, kMaxImageDim);
+  int h = std::clamp(int(avail.y * scale.y), 1, kMaxImageDim);
+  if (s.doc.inGesture() && s.screenshotPath.empty()) {
+    const InteractionFrame f = interactionFrame(s.doc.look(), w, h);
+    w = f.width;
+    h = f.height;
+  }
   const ImVec2 size(std::max(avail.x, 1.0f), std::max(avail.y, 1.0f));
   r.width = w;
   r.height = h;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "render/core/environment.h"
+#include "render/core/environment_cache.h"
+#include "render/gl/gl_context.h"
 #include "render/gl/gl_objects.h"
 #include "render/core/params.h"
 #include "render/gl/shader_program.h"
@@ -93,100 +95,144 @@ void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
   glDisable(GL_BLEND);
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 
-  // Rows go up in the order of the image (row 0 = +y at t = 0): common_cubemap.glsl's
-  // equirectUv reads t = v directly. Float32: suns in real maps exceed half's 65504.
-  Texture2D equirect(GL_RGBA32F, img.width, img.height);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage2D(equirect.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, img.pixels.data());
-  glTextureParameteri(equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-  timing.uploadMs = clock.lapMs();
-
   auto t = std::make_unique<Textures>();
   t->sourceSize = sourceSizeFor(img.width);
   const int S = t->sourceSize;
+  // The chain's mip 0 needs no more texels than the source has (maps up to 256 wide: 64^2).
+  const int specSize = std::min(ET_ENV_SPEC_SIZE, S);
+  static_assert(ET_ENV_SPEC_LAYERS == ET_ENV_SPEC_LEVELS - ET_ENV_SPEC_LEVELS_PER_MIP * (ET_ENV_SPEC_MIPS - 1));
+  const int specMips = ET_ENV_SPEC_MIPS, sourceMips = mipCount(S);
+
+  // The disk cache (render/core/environment_cache.h): the prefilter's output depends on the
+  // map, these programs' sources and the device.
+  const GlInfo device = queryGlInfo();
+  std::string context = device.renderer + "|" + device.version;
+  for (ShaderProgram* prog : {&toCube, &brute, &grid})
+    for (const std::string& f : prog->files()) context += "|" + f + "\n" + shaders.sources().read(f).value_or("");
+  const std::string cacheKey = environmentCacheKey(map, context);
+  PrefilteredEnvironment cached;
+  const bool hit = readCachedEnvironment(cacheKey, cached) && cached.sourceSize == S && cached.specSize == specSize &&
+                   int(cached.source.size()) == sourceMips && int(cached.specular.size()) == specMips;
+
+  // Rows go up in the order of the image (row 0 = +y at t = 0): common_cubemap.glsl's
+  // equirectUv reads t = v directly. Float32: suns in real maps exceed half's 65504.
+  Texture2D equirect;
+  if (!hit) {
+    equirect = Texture2D(GL_RGBA32F, img.width, img.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(equirect.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, img.pixels.data());
+    glTextureParameteri(equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    timing.uploadMs = clock.lapMs();
+  }
+
   glTextureStorage2D(t->source.id, mipCount(S), GL_RGBA32F, S, S);
   glTextureParameteri(t->source.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTextureParameteri(t->source.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureStorage2D(t->diffuse.id, 1, GL_RGBA32F, ET_ENV_DIFFUSE_SIZE, ET_ENV_DIFFUSE_SIZE);
   glTextureParameteri(t->diffuse.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(t->diffuse.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  // The chain's mip 0 needs no more texels than the source has (maps up to 256 wide: 64^2).
-  const int specSize = std::min(ET_ENV_SPEC_SIZE, S);
-  static_assert(ET_ENV_SPEC_LAYERS == ET_ENV_SPEC_LEVELS - ET_ENV_SPEC_LEVELS_PER_MIP * (ET_ENV_SPEC_MIPS - 1));
-  const int specMips = ET_ENV_SPEC_MIPS;
   glTextureStorage3D(t->specular.id, specMips, GL_RGBA32F, specSize, specSize, 6 * ET_ENV_SPEC_LAYERS);
   glTextureParameteri(t->specular.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glTextureParameteri(t->specular.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(t->specular.id, GL_TEXTURE_MAX_LEVEL, specMips - 1);
 
-  GLuint fbo = 0;
-  glCreateFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  auto renderFaces = [&](ShaderProgram& prog, GLuint tex, int level, int layerBase, int size) {
-    glUniform1f(prog.uniform("u_size"), float(size));
-    glViewport(0, 0, size, size);
-    for (int face = 0; face < 6; ++face) {
-      glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, tex, level, layerBase + face);
-      if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("environment prefilter: incomplete framebuffer");
-      glUniform1i(prog.uniform("u_face"), face);
-      drawFullscreenTriangle();
+  if (hit) {
+    for (int m = 0; m < sourceMips; ++m) {
+      const int size = std::max(1, S >> m);
+      glTextureSubImage3D(t->source.id, m, 0, 0, 0, size, size, 6, GL_RGBA, GL_FLOAT, cached.source[size_t(m)].data());
     }
-  };
-
-  try {
-    glUseProgram(toCube.id());
-    glUniform1i(toCube.uniform("u_samples"), img.width > 4 * S ? 4 : 2);
-    glBindTextureUnit(ET_TEX_SOURCE, equirect.id());
-    renderFaces(toCube, t->source.id, 0, 0, S);
-    glGenerateTextureMipmap(t->source.id);
-    timing.cubeMs = clock.lapMs();
-
-    // Brute force reads exact texels of one mip: texelFetch from the cube's faces as a 2D array.
-    GLuint faces = 0;
-    glGenTextures(1, &faces);
-    glTextureView(faces, GL_TEXTURE_2D_ARRAY, t->source.id, GL_RGBA32F, 0, GLuint(mipCount(S)), 0, 6);
-    glBindTextureUnit(ET_TEX_SOURCE, faces);
-    glBindTextureUnit(ET_TEX_ENV_SOURCE, t->source.id);
-    auto bruteForce = [&](GLuint tex, int level, int layerBase, int size, float exponent, int sourceFace) {
-      glUseProgram(brute.id());
-      glUniform1f(brute.uniform("u_exponent"), exponent);
-      glUniform1f(brute.uniform("u_sourceSize"), float(sourceFace));
-      glUniform1f(brute.uniform("u_sourceLod"), std::log2(float(S) / float(sourceFace)));
-      renderFaces(brute, tex, level, layerBase, size);
+    glTextureSubImage3D(t->diffuse.id, 0, 0, 0, 0, ET_ENV_DIFFUSE_SIZE, ET_ENV_DIFFUSE_SIZE, 6, GL_RGBA, GL_FLOAT,
+                        cached.diffuse.data());
+    for (int m = 0; m < specMips; ++m) {
+      const int size = std::max(1, specSize >> m);
+      glTextureSubImage3D(t->specular.id, m, 0, 0, 0, size, size, 6 * ET_ENV_SPEC_LAYERS, GL_RGBA, GL_FLOAT,
+                          cached.specular[size_t(m)].data());
+    }
+    timing.cacheMs = clock.lapMs();
+    timing.fromCache = true;
+  } else {
+    GLuint fbo = 0;
+    glCreateFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    auto renderFaces = [&](ShaderProgram& prog, GLuint tex, int level, int layerBase, int size) {
+      glUniform1f(prog.uniform("u_size"), float(size));
+      glViewport(0, 0, size, size);
+      for (int face = 0; face < 6; ++face) {
+        glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, tex, level, layerBase + face);
+        if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+          throw std::runtime_error("environment prefilter: incomplete framebuffer");
+        glUniform1i(prog.uniform("u_face"), face);
+        drawFullscreenTriangle();
+      }
     };
 
-    // E_d: the cosine lobe (n = 1, normalised to 1/pi), from 32^2 source faces (2.8 deg
-    // texels: a sun moves by at most 1.4 deg, which matters only near its terminator).
-    bruteForce(t->diffuse.id, 0, 0, ET_ENV_DIFFUSE_SIZE, 1.0f, std::min(32, S));
-    timing.diffuseMs = clock.lapMs();
+    try {
+      glUseProgram(toCube.id());
+      glUniform1i(toCube.uniform("u_samples"), img.width > 4 * S ? 4 : 2);
+      glBindTextureUnit(ET_TEX_SOURCE, equirect.id());
+      renderFaces(toCube, t->source.id, 0, 0, S);
+      glGenerateTextureMipmap(t->source.id);
+      timing.cubeMs = clock.lapMs();
 
-    for (int j = 0; j < ET_ENV_SPEC_LEVELS; ++j) {
-      const int mip = std::min(j / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1);
-      const int layer = j - ET_ENV_SPEC_LEVELS_PER_MIP * mip, size = std::max(1, specSize >> mip);
-      const float exponent = float(ET_ENV_K_MAX / std::exp2(0.5 * j) / 4.0);
-      const LevelPlan plan = planFor(j);
-      if (plan.bruteForce) {
-        bruteForce(t->specular.id, mip, 6 * layer, size, exponent, std::min(plan.sourceFace, S));
-      } else {
-        glUseProgram(grid.id());
-        glUniform1f(grid.uniform("u_exponent"), exponent);
-        glUniform1f(grid.uniform("u_sourceSize"), float(S));
-        renderFaces(grid, t->specular.id, mip, 6 * layer, size);
+      // Brute force reads exact texels of one mip: texelFetch from the cube's faces as a 2D array.
+      GLuint faces = 0;
+      glGenTextures(1, &faces);
+      glTextureView(faces, GL_TEXTURE_2D_ARRAY, t->source.id, GL_RGBA32F, 0, GLuint(mipCount(S)), 0, 6);
+      glBindTextureUnit(ET_TEX_SOURCE, faces);
+      glBindTextureUnit(ET_TEX_ENV_SOURCE, t->source.id);
+      auto bruteForce = [&](GLuint tex, int level, int layerBase, int size, float exponent, int sourceFace) {
+        glUseProgram(brute.id());
+        glUniform1f(brute.uniform("u_exponent"), exponent);
+        glUniform1f(brute.uniform("u_sourceSize"), float(sourceFace));
+        glUniform1f(brute.uniform("u_sourceLod"), std::log2(float(S) / float(sourceFace)));
+        renderFaces(brute, tex, level, layerBase, size);
+      };
+
+      // E_d: the cosine lobe (n = 1, normalised to 1/pi), from 32^2 source faces (2.8 deg
+      // texels: a sun moves by at most 1.4 deg, which matters only near its terminator).
+      bruteForce(t->diffuse.id, 0, 0, ET_ENV_DIFFUSE_SIZE, 1.0f, std::min(32, S));
+      timing.diffuseMs = clock.lapMs();
+
+      for (int j = 0; j < ET_ENV_SPEC_LEVELS; ++j) {
+        const int mip = std::min(j / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1);
+        const int layer = j - ET_ENV_SPEC_LEVELS_PER_MIP * mip, size = std::max(1, specSize >> mip);
+        const float exponent = float(ET_ENV_K_MAX / std::exp2(0.5 * j) / 4.0);
+        const LevelPlan plan = planFor(j);
+        if (plan.bruteForce) {
+          bruteForce(t->specular.id, mip, 6 * layer, size, exponent, std::min(plan.sourceFace, S));
+        } else {
+          glUseProgram(grid.id());
+          glUniform1f(grid.uniform("u_exponent"), exponent);
+          glUniform1f(grid.uniform("u_sourceSize"), float(S));
+          renderFaces(grid, t->specular.id, mip, 6 * layer, size);
+        }
       }
+      glDeleteTextures(1, &faces);
+      timing.specularMs = clock.lapMs();
+    } catch (...) {
+      glDeleteFramebuffers(1, &fbo);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      throw;
     }
-    glDeleteTextures(1, &faces);
-    timing.specularMs = clock.lapMs();
-  } catch (...) {
     glDeleteFramebuffers(1, &fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    throw;
+    // Store every level for the next process (raw floats: a cached environment renders bit for bit alike).
+    auto levelTexels = [](GLuint tex, int level, int size, int faces) {
+      std::vector<float> v(size_t(size) * size * faces * 4);
+      glGetTextureImage(tex, level, GL_RGBA, GL_FLOAT, GLsizei(v.size() * sizeof(float)), v.data());
+      return v;
+    };
+    cached = {};
+    cached.sourceSize = S;
+    cached.specSize = specSize;
+    for (int m = 0; m < sourceMips; ++m) cached.source.push_back(levelTexels(t->source.id, m, std::max(1, S >> m), 6));
+    cached.diffuse = levelTexels(t->diffuse.id, 0, ET_ENV_DIFFUSE_SIZE, 6);
+    for (int m = 0; m < specMips; ++m)
+      cached.specular.push_back(levelTexels(t->specular.id, m, std::max(1, specSize >> m), 6 * ET_ENV_SPEC_LAYERS));
+    writeCachedEnvironment(cacheKey, cached);
+    timing.cacheMs = clock.lapMs();
   }
-  glDeleteFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  std::vector<float> diffuseTexels(size_t(6) * ET_ENV_DIFFUSE_SIZE * ET_ENV_DIFFUSE_SIZE * 4);
-  glGetTextureImage(t->diffuse.id, 0, GL_RGBA, GL_FLOAT, GLsizei(diffuseTexels.size() * sizeof(float)),
-                    diffuseTexels.data());
+  std::vector<float> diffuseTexels = std::move(cached.diffuse);
   diffuseTexels_ = std::move(diffuseTexels);
   tex_ = std::move(t);
   dominant_ = dominantLight(map);

@@ -22,7 +22,9 @@ struct EnvironmentTiming {
   double cubeMs = 0;      // equirect -> cube, mips
   double diffuseMs = 0;   // E_d
   double specularMs = 0;  // the E_k chain
-  double totalMs() const { return uploadMs + cubeMs + diffuseMs + specularMs; }
+  double cacheMs = 0;     // reading the disk cache (a hit), or reading back and writing it (a miss)
+  bool fromCache = false; // the levels came from the disk cache (cube, diffuse, specular are 0 then)
+  double totalMs() const { return uploadMs + cubeMs + diffuseMs + specularMs + cacheMs; }
 };
 
 class EnvironmentGpu {
@@ -43,7 +45,8 @@ public:
   EnvironmentGpu(const EnvironmentGpu&) = delete;
   EnvironmentGpu& operator=(const EnvironmentGpu&) = delete;
 
-  // Converts and prefilters `map`. The previous textures are replaced only when every
+  // Converts and prefilters `map`, or reads its levels from the disk cache
+  // (render/core/environment_cache.h) when an earlier run stored them. The previous textures are replaced only when every
   // step succeeded (a shader error throws std::runtime_error and keeps them).
   void upload(ShaderLibrary& shaders, const EnvironmentMap& map);
   bool valid() const;

@@ -1,5 +1,6 @@
 #include "render/gl/mesh.h"
 
+#include <atomic>
 #include <cmath>
 
 #include "shaders/common_constants.h"
@@ -36,6 +37,8 @@ GpuMesh::GpuMesh(const MeshData& data, const std::vector<glm::vec4>* partData) {
     glVertexArrayAttribBinding(vao_, a.loc, 0);
   }
   indexCount_ = GLsizei(data.indices.size());
+  static std::atomic<uint64_t> uploads{0};
+  generation_ = ++uploads;
 }
 
 GpuMesh::~GpuMesh() { release(); }
@@ -45,9 +48,10 @@ GpuMesh::GpuMesh(GpuMesh&& o) noexcept { *this = std::move(o); }
 GpuMesh& GpuMesh::operator=(GpuMesh&& o) noexcept {
   if (this != &o) {
     release();
-    vao_ = o.vao_; vbo_ = o.vbo_; ibo_ = o.ibo_; indexCount_ = o.indexCount_;
+    vao_ = o.vao_; vbo_ = o.vbo_; ibo_ = o.ibo_; indexCount_ = o.indexCount_; generation_ = o.generation_;
     o.vao_ = o.vbo_ = o.ibo_ = 0;
     o.indexCount_ = 0;
+    o.generation_ = 0;
   }
   return *this;
 }

@@ -2,6 +2,8 @@
 // ET_ATTR_* attribute locations. ET_ATTR_PART_DATA holds the part's derived per-vertex
 // data when given (render/core/part_geometry.h), else zeros.
 #pragma once
+#include <cstdint>
+
 #include "render/core/mesh_data.h"
 #include "render/gl/gl.h"
 
@@ -17,11 +19,15 @@ public:
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;
   void draw() const;
+  // Unique per upload in this process (moves keep it): what a cache of derived GPU data
+  // (the shadow maps) compares, since a freed mesh's address or GL names can be reused.
+  uint64_t generation() const { return generation_; }
 
 private:
   void release();
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
   GLsizei indexCount_ = 0;
+  uint64_t generation_ = 0;
 };
 
 }  // namespace eyetooth

@@ -3,6 +3,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/gl/frame_targets.h"
+#include "render/gl/pass_timer.h"
 #include "render/core/params.h"
 #include "render/gl/shader_program.h"
 #include "shaders/common_constants.h"
@@ -10,7 +11,8 @@
 namespace eyetooth {
 
 void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projection, const glm::mat4& view,
-               FrameTargets& t) {
+               FrameTargets& t, PassTimer* timer) {
+  if (timer) timer->begin("ao");
   if (!look.b(P::ao_enabled)) {
     const float one[4] = {1, 1, 1, 1};
     glClearNamedFramebufferfv(t.aoFbo.id(), GL_COLOR, 0, one);
@@ -30,6 +32,7 @@ void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projec
     drawFullscreenTriangle();
   }
   {
+    if (timer) timer->begin("blur");
     t.aoFbo.bind(t.width, t.height);
     ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "post_ao_blur.frag", {}});
     glUseProgram(prog.id());

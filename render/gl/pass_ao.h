@@ -9,9 +9,11 @@ namespace eyetooth {
 
 struct FrameTargets;
 class Look;
+class PassTimer;
 class ShaderLibrary;
 
+// `timer` (may be null) times the estimate as "ao" and the blur as "blur".
 void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projection, const glm::mat4& view,
-               FrameTargets& targets);
+               FrameTargets& targets, PassTimer* timer = nullptr);
 
 }  // namespace eyetooth

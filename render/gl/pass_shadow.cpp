@@ -44,12 +44,14 @@ void ShadowMaps::ensure(int lights, int env) {
     glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &lights_);
     glTextureStorage3D(lights_, 1, GL_DEPTH_COMPONENT32F, lights, lights, ET_MAX_LIGHTS);
     lightRes_ = lights;
+    contents.clear();
   }
   if (env != envRes_) {
     glDeleteTextures(1, &env_);
     glCreateTextures(GL_TEXTURE_2D, 1, &env_);
     glTextureStorage2D(env_, 1, GL_DEPTH_COMPONENT32F, env, env);
     envRes_ = env;
+    contents.clear();
   }
 }
 
@@ -105,6 +107,37 @@ void drawCasters(ShaderProgram& plain, ShaderProgram& lashes, const Scene& scene
   }
 }
 
+template <typename T>
+void append(std::string& s, const T& v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+// Everything the maps' texels depend on, as bytes: equal strings, equal maps.
+std::string shadowContents(const ShadowMaps& maps, const Scene& scene, const Look& look, const ShaderProgram& plain,
+                           ShaderProgram& lashes) {
+  std::string s;
+  append(s, maps.lightResolution());
+  append(s, maps.envResolution());
+  append(s, plain.id());
+  append(s, lashes.id());
+  // The look values the lash strands read (eyelashes.*, shadow.eyelash_opacity); no curves among them.
+  lashes.uploadLook(look);
+  for (size_t i = 0; i < paramTable().size(); ++i)
+    if (lashes.usesLookParam(i)) append(s, look[P(i)].v), append(s, look[P(i)].i);
+  for (const auto& v : maps.views) {
+    append(s, v.has_value());
+    if (v) append(s, v->viewProj), append(s, v->view), append(s, v->nearPlane), append(s, v->farPlane);
+  }
+  for (const SceneObject& o : scene.objects) {
+    if (!o.castsShadow) continue;
+    append(s, o.mesh->generation());
+    append(s, o.model);
+    append(s, o.material);
+    for (const TextureBinding& b : o.textures) append(s, b.unit), append(s, b.texture);
+  }
+  return s;
+}
+
 }  // namespace
 
 void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
@@ -134,6 +167,9 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
 
   ShaderProgram& plain = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {}});
   ShaderProgram& lashes = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {"ET_SHADOW_LASHES"}});
+  std::string contents = shadowContents(maps, scene, look, plain, lashes);
+  if (contents == maps.contents) return;  // the maps already show this
+  maps.contents.clear();  // until every map is drawn (a throw below leaves them invalid)
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -157,6 +193,8 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
     drawCasters(plain, lashes, scene, look, *v);
   }
   glDisable(GL_DEPTH_TEST);
+  maps.contents = std::move(contents);
+  ++maps.redraws;
 }
 
 }  // namespace eyetooth

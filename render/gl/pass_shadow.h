@@ -4,9 +4,13 @@
 // scene's bounds. Inputs: scene (casters, bounds), look (lights, shadow.*), environment
 // (its dominant direction; may be null). Output: ShadowMaps, which the surface pass binds
 // for every material program; shaders/common_shadow.glsl filters them. docs/SHADOWS.md.
+// The maps are redrawn only when what they show changes (the views, the casters' meshes and
+// transforms, the lashes' opacity and maps, the resolution, the programs): a camera move or
+// a material edit reuses them.
 #pragma once
 #include <array>
 #include <optional>
+#include <string>
 
 #include "render/core/shadow_view.h"
 #include "render/gl/gl.h"
@@ -42,6 +46,10 @@ public:
   GLuint lightTexture() const { return lights_; }
   GLuint envTexture() const { return env_; }
   GLuint framebuffer() const { return fbo_; }
+  // What the maps hold (runShadowPass compares it; "" = nothing valid), and how many
+  // frames redrew them (tests and the bench check that a camera move does not).
+  std::string contents;
+  int redraws = 0;
 
 private:
   GLuint lights_ = 0, env_ = 0, fbo_ = 0, compareSampler_ = 0, depthSampler_ = 0;

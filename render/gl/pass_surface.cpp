@@ -54,7 +54,8 @@ void setRimUniforms(ShaderProgram& prog, const OcclusionRim& rim) {
 }  // namespace
 
 void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
-                    FrameTargets& t) {
+                    FrameTargets& t, SurfaceShading shading) {
+  const bool baseline = shading == SurfaceShading::Baseline;
   t.surfaceFbo.bind(t.width, t.height);
   const glm::vec3 bg = look.v3(P::background_color);
   const float clearColor[4] = {bg.r, bg.g, bg.b, 0.0f};  // alpha 0: background
@@ -77,7 +78,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   ShaderProgram* current = nullptr;
   bool overlays = false;
   for (const SceneObject& o : scene.objects) {
-    if (o.blend == BlendMode::None) continue;
+    if (o.blend == BlendMode::None || (baseline && o.blend != BlendMode::Opaque)) continue;
     if (o.blend != BlendMode::Opaque && !overlays) {
       // Overlays (scene.build sorts them last): depth-tested, no depth writes, and only the
       // radiance (and, for wet layers, the specular AOV) changes; normal and material stay.
@@ -101,7 +102,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       if (add) glBlendFunc(GL_ONE, GL_ONE);
       else glBlendFunc(GL_ZERO, GL_SRC_COLOR);  // dst * src
     }
-    ShaderProgram& prog = shaders.get({"surface.vert", o.fragmentShader, {}});
+    ShaderProgram& prog = shaders.get({"surface.vert", baseline ? "surface_baseline.frag" : o.fragmentShader, {}});
     if (&prog != current) {
       current = &prog;
       glUseProgram(prog.id());

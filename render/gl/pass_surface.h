@@ -1,5 +1,7 @@
 // Surface pass: shades every scene object into FrameTargets::linear (+ depth).
 // Inputs: scene, camera, look (materials, lights). Output: linear radiance.
+// SurfaceShading::Baseline draws the same opaque geometry with surface_baseline.frag
+// (the bench's reference cost: Lambert + unnormalized Blinn-Phong) and no overlays.
 #pragma once
 
 namespace eyetooth {
@@ -10,7 +12,9 @@ struct Scene;
 class Look;
 class ShaderLibrary;
 
+enum class SurfaceShading { Look, Baseline };
+
 void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
-                    FrameTargets& targets);
+                    FrameTargets& targets, SurfaceShading shading = SurfaceShading::Look);
 
 }  // namespace eyetooth

@@ -10,6 +10,7 @@
 #include "render/gl/pass_composite.h"
 #include "render/gl/pass_shadow.h"
 #include "render/gl/pass_surface.h"
+#include "render/gl/pass_timer.h"
 #include "render/gl/pass_tonemap.h"
 #include "render/gl/readback_convert.h"
 #include "render/gl/shader_program.h"
@@ -23,6 +24,10 @@ void Renderer::render(const Look& look, int width, int height) {
   if (width < 1 || height < 1 || width > kMaxImageDim || height > kMaxImageDim)
     throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
                              " is outside 1.." + std::to_string(kMaxImageDim));
+  PassTimer* timer = options_.timer;
+  auto pass = [timer](const char* name) {
+    if (timer) timer->begin(name);
+  };
   targets_.ensure(width, height);
   const Camera camera = Camera::fromLook(look);
   Scene scene = assets_.build(look);
@@ -30,15 +35,38 @@ void Renderer::render(const Look& look, int width, int height) {
   env_.update(shaders_, look);
   scene.environment = &env_;
   if (!shadows_) shadows_ = std::make_unique<ShadowMaps>();
-  runShadowPass(shaders_, scene, look, &env_, *shadows_);
-  scene.shadows = shadows_.get();
-  runSurfacePass(shaders_, scene, camera, look, targets_);
-  runBackgroundPass(shaders_, camera, look, &env_, targets_);
-  runAoPass(shaders_, look, camera.projection(float(width) / float(height)), camera.view(), targets_);
+  const bool baseline = options_.baseline;
+  if (!baseline) {
+    pass("shadow");
+    runShadowPass(shaders_, scene, look, &env_, *shadows_);
+    scene.shadows = shadows_.get();
+  }
+  pass("surface");
+  runSurfacePass(shaders_, scene, camera, look, targets_, baseline ? SurfaceShading::Baseline : SurfaceShading::Look);
+  if (!baseline) {
+    pass("background");
+    runBackgroundPass(shaders_, camera, look, &env_, targets_);
+  }
+  Look noAo;
+  if (baseline) {
+    noAo = look;
+    noAo.setI(P::ao_enabled, 0);
+  }
+  runAoPass(shaders_, baseline ? noAo : look, camera.projection(float(width) / float(height)), camera.view(), targets_,
+            timer);
+  pass("composite");
   runCompositePass(shaders_, look, targets_);
+  pass("tonemap");
   runTonemapPass(shaders_, look, targets_);
+  if (timer) timer->end();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
+
+void Renderer::invalidateShadows() {
+  if (shadows_) shadows_->contents.clear();
+}
+
+int Renderer::shadowRedraws() const { return shadows_ ? shadows_->redraws : 0; }
 
 const SceneParts& Renderer::sceneParts(const Look& look) {
   assets_.build(look);

@@ -15,6 +15,7 @@
 namespace eyetooth {
 
 class Look;
+class PassTimer;
 class ShaderLibrary;
 class ShadowMaps;
 
@@ -32,6 +33,15 @@ enum class Aov {
 };
 const char* aovName(Aov a);  // EXR layer name: "diffuse", "specular", "ao", "normal", "depth", "material"
 
+// How frames are drawn besides their look: what the bench varies.
+struct RenderOptions {
+  // The bench's baseline: the same opaque geometry with surface_baseline.frag (Lambert +
+  // unnormalized Blinn-Phong), then composite and tone map; no shadows, environment
+  // background, AO or overlays.
+  bool baseline = false;
+  PassTimer* timer = nullptr;  // when set, each pass runs inside a GL timer query of its name
+};
+
 class Renderer {
 public:
   explicit Renderer(ShaderLibrary& shaders);
@@ -39,6 +49,12 @@ public:
 
   // Renders one frame of `look` at w×h (1..kMaxImageDim) with the current pupil state.
   void render(const Look& look, int width, int height);
+  void setOptions(const RenderOptions& options) { options_ = options; }
+  const RenderOptions& options() const { return options_; }
+  // The shadow maps are redrawn only when what they show changes (render/gl/pass_shadow.h);
+  // this forces the next frame to redraw them (the bench measures their cost).
+  void invalidateShadows();
+  int shadowRedraws() const;  // frames that redrew the shadow maps so far
 
   // Moves the pupil towards the diameter the look's light calls for over dt
   // seconds (editor: the frame time); dt < 0 settles it at once (CLI, turntables).
@@ -77,6 +93,7 @@ private:
   FrameTargets targets_;
   EnvironmentGpu env_;
   PupilState pupil_;
+  RenderOptions options_;
   std::unique_ptr<ShadowMaps> shadows_;  // created with the first frame (needs the GL context)
 };
 

@@ -27,6 +27,10 @@ public:
   GLint uniform(const char* name);     // cached glGetUniformLocation
   // Uploads every look parameter this program uses.
   void uploadLook(const Look& look);
+  // Whether the program reads look parameter `index` (after the first uploadLook()).
+  bool usesLookParam(size_t index) const { return index < lookLocations_.size() && lookLocations_[index] >= 0; }
+  // Every file the program was built from (shaders/ names), includes first-seen order.
+  const std::vector<std::string>& files() const { return files_; }
 
 private:
   friend class ShaderLibrary;

@@ -1,0 +1,140 @@
+// What the performance work (issue 14, docs/PERFORMANCE.md) must not change: a prefiltered
+// environment and generated textures read from the disk cache render bit for bit like
+// freshly made ones; the editor's refined frame after interaction frames is the full
+// render; shadow maps are reused only while what they show is unchanged. No timings are
+// asserted.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <string>
+
+#include "render/core/interaction.h"
+#include "render/core/params.h"
+#include "tests/gl_test.h"
+
+using namespace eyetooth;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Points EYETOOTH_CACHE_DIR at a fresh, empty folder for the test's lifetime.
+class TempCacheDir {
+public:
+  TempCacheDir() {
+    std::string t = (fs::temp_directory_path() / "eyetooth-cache-test-XXXXXX").string();
+    if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
+    dir_ = t;
+    if (const char* old = std::getenv("EYETOOTH_CACHE_DIR")) old_ = old, hadOld_ = true;
+    setenv("EYETOOTH_CACHE_DIR", dir_.c_str(), 1);
+  }
+  ~TempCacheDir() {
+    if (hadOld_) setenv("EYETOOTH_CACHE_DIR", old_.c_str(), 1);
+    else unsetenv("EYETOOTH_CACHE_DIR");
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  const std::string& dir() const { return dir_; }
+
+private:
+  std::string dir_, old_;
+  bool hadOld_ = false;
+};
+
+// The generated eyes under the studio with shadows, AO and textures: every cache in play, small and fast.
+Look eyesLook() {
+  Look look;
+  look.setI(P::scene_model, 1);  // eyes
+  look.setI(P::eye_texture_size, 256);
+  look.setI(P::shadow_resolution, 256);
+  return look;
+}
+
+Image render(Renderer& r, const Look& look, int w, int h) {
+  r.updatePupil(look, -1.0);
+  r.render(look, w, h);
+  return r.readLinear(look);
+}
+
+bool samePixels(const Image& a, const Image& b) {
+  return a.width == b.width && a.height == b.height && a.channels == b.channels && a.pixels == b.pixels;
+}
+
+}  // namespace
+
+using PerformanceGl = test::GlTest;
+
+TEST_F(PerformanceGl, CachedEnvironmentAndTexturesRenderBitIdentical) {
+  TempCacheDir cache;
+  const Look look = eyesLook();
+  Renderer cold(shaders());
+  const Image fresh = render(cold, look, 96, 64);
+  ASSERT_TRUE(cold.environment().valid());
+  EXPECT_FALSE(cold.environment().timing().fromCache);
+  ASSERT_TRUE(fs::exists(cache.dir() + "/environments"));
+  EXPECT_FALSE(fs::is_empty(cache.dir() + "/environments"));
+  EXPECT_FALSE(fs::is_empty(cache.dir() + "/textures"));
+
+  Renderer warm(shaders());
+  const Image cached = render(warm, look, 96, 64);
+  EXPECT_TRUE(warm.environment().timing().fromCache);
+  EXPECT_TRUE(samePixels(fresh, cached)) << "a cached environment or texture changed the render";
+}
+
+TEST_F(PerformanceGl, DamagedEnvironmentCacheIsRecomputed) {
+  TempCacheDir cache;
+  Look look = eyesLook();
+  look.setI(P::scene_model, 0);  // the sphere: only the environment matters here
+  Renderer first(shaders());
+  const Image fresh = render(first, look, 64, 64);
+  for (const auto& e : fs::directory_iterator(cache.dir() + "/environments")) fs::resize_file(e.path(), 100);
+  Renderer second(shaders());
+  const Image again = render(second, look, 64, 64);
+  EXPECT_FALSE(second.environment().timing().fromCache);  // the truncated entry was not used
+  EXPECT_TRUE(samePixels(fresh, again));
+}
+
+TEST_F(PerformanceGl, RefinedFrameIsTheFullRender) {
+  const Look look = eyesLook();
+  Renderer reference(shaders());
+  const Image full = render(reference, look, 96, 64);
+
+  // The editor: interaction frames while the camera moves, then the refined frame at rest.
+  Renderer editor(shaders());
+  render(editor, look, 96, 64);
+  const InteractionFrame f = interactionFrame(look, 96, 64);
+  EXPECT_LT(f.width, 96);
+  for (float dx : {5.0f, -3.0f}) {
+    Look moving = look;
+    moving.setV3(P::camera_position, look.v3(P::camera_position) + glm::vec3(dx, 0.0f, 0.0f));
+    render(editor, moving, f.width, f.height);
+  }
+  const Image refined = render(editor, look, 96, 64);
+  EXPECT_TRUE(samePixels(full, refined)) << "the refined frame differs from a full render of the same look";
+}
+
+TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {
+  Look look = eyesLook();
+  Renderer r(shaders());
+  render(r, look, 64, 48);
+  const int first = r.shadowRedraws();
+  EXPECT_EQ(first, 1);
+
+  Look camera = look;  // a camera move and a material edit reuse the maps
+  camera.setV3(P::camera_position, look.v3(P::camera_position) + glm::vec3(4.0f, 2.0f, 0.0f));
+  camera.setF(P::ao_radius, 2.0f);
+  const Image reused = render(r, camera, 64, 48);
+  EXPECT_EQ(r.shadowRedraws(), first);
+  r.invalidateShadows();
+  const Image redrawn = render(r, camera, 64, 48);
+  EXPECT_EQ(r.shadowRedraws(), first + 1);
+  EXPECT_TRUE(samePixels(reused, redrawn)) << "reused shadow maps differ from redrawn ones";
+
+  Look light = camera;  // a light move redraws them
+  light.setV3(P::light0_position, look.v3(P::light0_position) + glm::vec3(10.0f, 0.0f, 0.0f));
+  render(r, light, 64, 48);
+  EXPECT_EQ(r.shadowRedraws(), first + 2);
+  light.setI(P::shadow_resolution, 512);  // and so does their resolution
+  render(r, light, 64, 48);
+  EXPECT_EQ(r.shadowRedraws(), first + 3);
+}
