@@ -15,6 +15,7 @@ target_link_libraries(eyetooth_cli PUBLIC eyetooth_render eyetooth_export)
 # The editor (ImGui + GLFW): app/editor/, docs/EDITOR.md. render/ never sees either.
 if(EYETOOTH_BUILD_EDITOR)
   add_library(eyetooth_editor STATIC
+    editor/bake_job.cpp
     editor/camera_controls.cpp
     editor/compare_pass.cpp
     editor/curve_edit.cpp
@@ -37,10 +38,10 @@ if(EYETOOTH_BUILD_EDITOR)
   target_include_directories(eyetooth_editor PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
   # GLFW_INCLUDE_NONE: GL comes from libepoxy (render/gl/gl.h), never GL/gl.h.
   target_compile_definitions(eyetooth_editor PRIVATE EYETOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)
-  target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli eyetooth_export)
+  target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli eyetooth_export eyetooth_offline)
 endif()
 
-set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_scene.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp cmd_mesh.cpp cmd_env.cpp)
+set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_scene.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp cmd_mesh.cpp cmd_env.cpp cmd_bake.cpp)
 if(EYETOOTH_BUILD_EDITOR)
   list(APPEND EYETOOTH_APP_SOURCES cmd_edit.cpp)
 else()
@@ -49,7 +50,7 @@ endif()
 
 add_executable(eyetooth ${EYETOOTH_APP_SOURCES})
 target_compile_definitions(eyetooth PRIVATE EYETOOTH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(eyetooth PRIVATE eyetooth_cli)
+target_link_libraries(eyetooth PRIVATE eyetooth_cli eyetooth_offline)
 if(EYETOOTH_BUILD_EDITOR)
   target_link_libraries(eyetooth PRIVATE eyetooth_editor)
 endif()

@@ -24,6 +24,7 @@ int cmdScene(const std::vector<std::string>& args);      // app/cmd_scene.cpp
 int cmdBench(const std::vector<std::string>& args);      // app/cmd_bench.cpp
 int cmdMesh(const std::vector<std::string>& args);       // app/cmd_mesh.cpp
 int cmdEnv(const std::vector<std::string>& args);        // app/cmd_env.cpp
+int cmdBake(const std::vector<std::string>& args);       // app/cmd_bake.cpp
 
 // Prints "eyetooth: <msg>" to stderr.
 void printError(const std::string& msg);

@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {"bench", "Measure render-only versus export time per frame (JSON)", cmdBench},
     {"mesh", "Convert mesh files to glb, or show their parts, units and blendshapes", cmdMesh},
     {"env", "Export the built-in environments, or show a map's dominant light", cmdEnv},
+    {"bake", "Bake hybrid normal maps with the Virtual Light Stage (Embree, CPU)", cmdBake},
 };
 
 void printUsage(FILE* f) {

@@ -19,3 +19,11 @@ target_compile_definitions(eyetooth_render
   PRIVATE EYETOOTH_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
           EYETOOTH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(eyetooth_render PUBLIC eyetooth_core PkgConfig::EPOXY)
+
+# The offline renderer (Embree 3, CPU, GL-free): the Virtual Light Stage baker (render/offline/),
+# reused by the path-traced reference.
+find_package(embree 3 REQUIRED)
+file(GLOB EYETOOTH_OFFLINE_SOURCES CONFIGURE_DEPENDS offline/*.cpp)
+add_library(eyetooth_offline STATIC ${EYETOOTH_OFFLINE_SOURCES})
+target_link_libraries(eyetooth_offline PUBLIC eyetooth_core PRIVATE embree)
+target_compile_definitions(eyetooth_offline PRIVATE EYETOOTH_VERSION="${PROJECT_VERSION}")

@@ -17,6 +17,7 @@ required=(
   libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri  # EGL/GL + Mesa llvmpipe
   libepoxy-dev          # GL function loading for EGL and GLX contexts
   xvfb xauth            # editor tests run a real GLFW window under Xvfb
+  libembree-dev         # Embree 3: the offline baker and path tracer (render/offline/)
   libtinyobjloader-dev  # OBJ + MTL loading (render/core/mesh_import.cpp)
   libtinygltf-dev       # glTF 2.0 .gltf/.glb loading and writing
   libosd-dev            # OpenSubdiv: Catmull-Clark subdivision of quad meshes

@@ -40,6 +40,9 @@
 #define ET_TEX_NORMAL_DIFFUSE_G 13
 #define ET_TEX_NORMAL_DIFFUSE_B 14
 #define ET_TEX_NORMAL_SPECULAR 15
+// The eye shader's one baked map: the iris's diffuse normal in the eye's frame, polar layout
+// (u = angle, t = pupil to limbus), from the Virtual Light Stage through the cornea (spec 1.5, 2).
+#define ET_TEX_IRIS_NORMAL ET_TEX_NORMAL_DIFFUSE_R
 // Colour maps of loaded parts (texture slots "albedo" and "specular" of the shading models).
 #define ET_TEX_ALBEDO 16
 #define ET_TEX_SPECULAR_ALBEDO 17

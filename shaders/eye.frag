@@ -18,6 +18,10 @@ uniform mat4 u_eyeToWorld;
 uniform mat4 u_worldToEye;
 uniform float u_pupilDiameter;  // mm
 layout(binding = ET_TEX_IRIS) uniform sampler2D u_iris;
+// The iris's baked diffuse normal (eye frame, 0.5 + 0.5 n; polar like u_iris), bound when bit 0 of
+// u_normalMapMask is set (render/gl/pass_surface.cpp; the Virtual Light Stage, spec 2).
+layout(binding = ET_TEX_IRIS_NORMAL) uniform sampler2D u_irisNormal;
+uniform int u_normalMapMask;
 layout(binding = ET_TEX_SCLERA) uniform sampler2D u_sclera;
 
 #include "common_surface_out.glsl"
@@ -103,7 +107,11 @@ void main() {
       irisAlbedo *= 1.0 - iris.limbal_ring * smoothstep(0.82, 1.0, t);
       irisAlbedo = mix(vec3(0.004), irisAlbedo, wPupil);  // the pupil: light that enters the eye rarely returns
       albedo = mix(albedo, irisAlbedo, wIris);
-      ndL = normalize(mix(vec3(0.0, 0.0, 1.0), concaveIrisNormal(irisP.xy), iris.caustic_blend * wIris * wPupil));
+      // Spec 1.5: the iris normal from the Virtual Light Stage (through the cornea), moved half-way
+      // towards the concave normal for the caustics; without a bake the iris plane's +z.
+      vec3 nIris = vec3(0.0, 0.0, 1.0);
+      if ((u_normalMapMask & 1) != 0) nIris = normalize(textureGrad(u_irisNormal, vec2(u, t), gx, gy).xyz * 2.0 - 1.0);
+      ndL = normalize(mix(nIris, concaveIrisNormal(irisP.xy), iris.caustic_blend * wIris * wPupil));
     }
     vec3 ndW = toWorldDir(ndL);
     vec3 irisW = (u_eyeToWorld * vec4(irisP, 1.0)).xyz;

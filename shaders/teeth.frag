@@ -3,12 +3,14 @@
 // under point lights and the environment.
 #include "common_lights.glsl"
 #include "common_env.glsl"
+#include "common_hybrid_normals.glsl"
 
 in vec3 vWorldPos;
 in vec3 vNormal;
-in vec2 vUv;  // x < 0.5: upper arch; teeth: x = tooth index / 28, y = height along the crown (0 gum line, 1 edge)
+in vec2 vUv;  // generated dentition: x < 0.5 upper arch, x = tooth index / 28, y = height along the crown (0 gum line, 1 edge); loaded parts: the file's UVs
 in vec4 vTangent;
-in vec4 vPartData;  // gums parts: x = 1 on the tongue's island (render/core/part_geometry.h tongueMask)
+in vec4 vPartData;  // gums parts: x = 1 on the tongue's island (render/core/part_geometry.h tongueMask);
+                    // loaded teeth: xy = the crown layout of the generated dentition (MeshData::layoutUvs)
 
 uniform vec3 u_cameraPos;
 uniform int u_material;
@@ -71,13 +73,14 @@ void main() {
   vec3 pObj = (u_modelInverse * vec4(vWorldPos, 1.0)).xyz;
   // w = 2: loaded teeth carry the generated layout in their UVs (render/core/teeth_fit.h), their gums do not.
   bool procedural = u_teethLayout.w > 1.5 ? u_material == ET_MATERIAL_TEETH : u_teethLayout.w > 0.5;
-  int arch = procedural ? (vUv.x < 0.5 ? 0 : 1) : (pObj.y >= u_teethLayout.y ? 0 : 1);
+  vec2 crownUv = u_teethLayout.w > 1.5 ? vPartData.xy : vUv;
+  int arch = procedural ? (crownUv.x < 0.5 ? 0 : 1) : (pObj.y >= u_teethLayout.y ? 0 : 1);
   // Crown height: 0 at the gum line, 1 at the incisal edge.
-  float h = procedural ? vUv.y
+  float h = procedural ? crownUv.y
                        : (arch == 0 ? (u_teethLayout.z - pObj.y) / max(u_teethLayout.z - u_teethLayout.y, 1e-3)
                                     : (pObj.y - u_teethLayout.x) / max(u_teethLayout.y - u_teethLayout.x, 1e-3));
   h = clamp(h, 0.0, 1.0);
-  float toothId = procedural ? vUv.x : floor(atan(pObj.x, pObj.z) * 4.5) / 28.0;
+  float toothId = procedural ? crownUv.x : floor(atan(pObj.x, pObj.z) * 4.5) / 28.0;
   vec3 d = pObj - u_cylinderPoint[arch];
   vec3 radial = d - dot(d, u_cylinderAxis[arch]) * u_cylinderAxis[arch];
   vec3 nc = normalize(mat3(u_model) * (length(radial) > 1e-6 ? radial : vec3(0, 0, 1)));
@@ -91,6 +94,17 @@ void main() {
   float w = isTooth ? teeth.scatter_blend : isTongue ? tongue.scatter_blend : gums.scatter_blend;
   vec3 nd = normalize(w * nc + (1.0 - w) * ng);  // spec 1.2.4: 90% by the cylinder's normals
   vec3 ns = ng;
+  // Virtual Light Stage maps (spec 2: hybrid normals of the teeth with the mouth around them,
+  // baked in the part's UVs, tangent space) replace the cylinder blend, per colour channel.
+  mat3 ndc = mat3(nd, nd, nd);
+  if (u_normalMapMask != 0) {
+    mat3 ndMap;
+    vec3 nsMap;
+    hybridNormals(ng, vTangent, vUv, ET_NORMAL_SPACE_TANGENT, ndMap, nsMap);
+    if ((u_normalMapMask & 7) != 0) ndc = ndMap;
+    if ((u_normalMapMask & 8) != 0) ns = nsMap;
+    nd = normalize(ndc[0] + ndc[1] + ndc[2]);  // the normal AOV
+  }
   vec3 tissue = isTongue ? tongue.diffuse_albedo : gums.color;
   if (!isTooth && (u_colorMapMask & 1) != 0) tissue *= srgbToLinear(texture(u_albedoMap, vUv).rgb);
   vec3 albedo = isTooth ? toothAlbedo(pObj, h, toothId) : tissue * (0.9 + 0.2 * valueNoise(pObj * 0.8));
@@ -98,7 +112,7 @@ void main() {
   float ior = isTooth ? teeth.ior : isTongue ? tongue.ior : gums.ior;
   float specAlbedo = isTooth ? teeth.specular_albedo : isTongue ? tongue.specular_albedo : gums.specular_albedo;
 
-  vec3 diffuse = albedo * envDiffuse(nd);
+  vec3 diffuse = albedo * vec3(envDiffuse(ndc[0]).r, envDiffuse(ndc[1]).g, envDiffuse(ndc[2]).b);
   vec3 specular = specAlbedo * envSpecular(reflect(-v, ns), k) * fresnelSpec(ior, dot(ns, v));
   LightSample ls[ET_MAX_LIGHTS];
   bool on[ET_MAX_LIGHTS];
@@ -108,7 +122,8 @@ void main() {
   ls[3] = lightSample(3, vWorldPos); on[3] = light3.enabled;
   for (int i = 0; i < ET_MAX_LIGHTS; ++i) {
     if (!on[i]) continue;
-    diffuse += ls[i].irradiance * albedo * diffuseTerm(dot(nd, ls[i].l));
+    diffuse += ls[i].irradiance * albedo *
+               vec3(diffuseTerm(dot(ndc[0], ls[i].l)), diffuseTerm(dot(ndc[1], ls[i].l)), diffuseTerm(dot(ndc[2], ls[i].l)));
     specular += ls[i].irradiance * specAlbedo * specularLobe(ns, ng, ls[i].l, v, k, ior);
   }
   writeSurface(diffuse, specular, nd, material);

@@ -14,7 +14,7 @@ target_link_libraries(eyetooth_testlib PUBLIC eyetooth_render eyetooth_cli GTest
 # CPU tests: analytic checks, tables, JSON, parsing. Always run.
 file(GLOB CPU_TESTS CONFIGURE_DEPENDS cpu/*.cpp)
 add_executable(eyetooth_tests_cpu ${CPU_TESTS})
-target_link_libraries(eyetooth_tests_cpu PRIVATE eyetooth_testlib GTest::gtest_main)
+target_link_libraries(eyetooth_tests_cpu PRIVATE eyetooth_testlib eyetooth_offline GTest::gtest_main)
 gtest_discover_tests(eyetooth_tests_cpu PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
 
 # GL tests: need a headless GL 4.5 context (Mesa llvmpipe in CI). Label: gl.
@@ -33,6 +33,9 @@ set_tests_properties(cli.turntable PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.mesh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mesh.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.mesh PROPERTIES LABELS cli)
+add_test(NAME cli.bake
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bake.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bake PROPERTIES LABELS cli TIMEOUT 300)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt AND EYETOOTH_BUILD_EDITOR)
   add_subdirectory(editor)

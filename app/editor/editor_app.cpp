@@ -177,7 +177,7 @@ int runEditor(const EditorOptions& opt) {
       auto lastReload = Clock::now(), lastEvent = Clock::now();
       while (!s.quit) {
         const bool scripting = scriptPos < opt.script.size() || s.input.busy();
-        const bool busy = scripting || ImGui::IsAnyItemActive() ||
+        const bool busy = scripting || ImGui::IsAnyItemActive() || s.bakeJob.running ||
                           std::chrono::duration<double>(Clock::now() - lastEvent).count() < kBusyAfterEvent;
         if (busy) {
           glfwPollEvents();
@@ -226,6 +226,10 @@ int runEditor(const EditorOptions& opt) {
         }
         handleShortcuts(s);
         updateExport(s, shaders);
+        if (stepBakeJob(s.bakeJob, s.doc.look())) {
+          s.message = s.bakeJob.status;
+          s.messageIsError = s.bakeJob.statusIsError;
+        }
         drawEditorUi(s, renderers, info);
         // A gesture whose widget vanished (collapsed, popup closed) ends here.
         if (s.doc.inGesture() && !ImGui::IsAnyItemActive() && ImGui::GetTime() > s.wheelGestureEnd)
@@ -249,6 +253,7 @@ int runEditor(const EditorOptions& opt) {
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
         info.frameMs = info.frameMs == 0.0 ? ms : info.frameMs * 0.9 + ms * 0.1;
       }
+      stopBakeJob();  // a bake in flight is cancelled: nothing half-written lands
       s.settings.window = ctx.geometry();
       if (io.IniFilename) ImGui::SaveIniSettingsToDisk(io.IniFilename);
     }

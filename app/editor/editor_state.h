@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/editor/bake_job.h"
 #include "app/editor/curve_widget.h"
 #include "app/editor/document.h"
 #include "app/editor/editor_settings.h"
@@ -88,6 +89,7 @@ struct EditorState {
   CompareState compare;
   SceneState scene;
   ExportJob exportJob;
+  BakeJob bakeJob;                      // the Virtual Light Stage (app/editor/bake_job.h)
   EditorSettings settings;
   FileBrowser browser;
   PendingAction pending;

@@ -245,6 +245,52 @@ const char* viewLabel(const std::string& view) {
   return view.c_str();
 }
 
+// The Virtual Light Stage: bake the selected part, or the head's skin, mouth and irises, into the
+// cache in the background (app/editor/bake_job.h); A/B against the unbaked shading.
+void bakeSection(EditorState& s) {
+  BakeJob& job = s.bakeJob;
+  const Look& look = s.doc.look();
+  ImGui::TextDisabled("%d texels, %d paths/texel (the Bake group of the look)", look.i(P::bake_size),
+                      look.i(P::bake_samples));
+  ImGui::BeginDisabled(job.running);
+  const bool canSelected = !s.scene.selected.empty();
+  ImGui::BeginDisabled(!canSelected);
+  if (ImGui::Button("Bake selected part")) {
+    job.parts = {s.scene.selected};
+    job.start = true;
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Bake skin, mouth and irises")) {
+    job.parts = {"skin", "teeth", "gums", "iris"};
+    job.start = true;
+  }
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Renders the parts offline under the light stage's gradient illumination (occlusion,\n"
+                      "interreflection, subsurface scattering) and computes their hybrid normal maps.\n"
+                      "The maps go to the bake cache; with bake.use the viewport shows them.");
+  if (job.running) {
+    char overlay[128];
+    std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.2f Mrays/s  ETA %.0f s", job.currentPart.c_str(),
+                  job.fraction * 100.0, job.raysPerSecond * 1e-6, job.etaS < 0 ? 0.0 : job.etaS);
+    ImGui::ProgressBar(float(job.fraction), ImVec2(-80.0f, 0.0f), overlay);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel##bake")) job.cancel = true;
+  } else if (!job.status.empty()) {
+    if (job.statusIsError) ImGui::TextColored(kWarningColor, "%s", job.status.c_str());
+    else ImGui::TextDisabled("%s", job.status.c_str());
+  }
+  if (!s.scene.parts.bakeNote.empty()) ImGui::TextDisabled("%s", s.scene.parts.bakeNote.c_str());
+  if (ImGui::Button("A/B: baked | unbaked")) {
+    s.compare.b = look;
+    s.compare.b.setI(P::bake_use, look.b(P::bake_use) ? 0 : 1);
+    s.compare.hasB = true;
+    s.compare.bLabel = look.b(P::bake_use) ? "unbaked" : "baked";
+    s.compare.mode = ViewMode::Split;
+  }
+}
+
 void drawScenePanel(EditorState& s) {
   SceneState& sc = s.scene;
   s.hoveredSlotPart.clear();
@@ -264,6 +310,7 @@ void drawScenePanel(EditorState& s) {
     ImGui::Spacing();
     selectedPart(s);
   }
+  if (ImGui::CollapsingHeader("Bake (Virtual Light Stage)")) bakeSection(s);
   if (!sc.warnings.empty()) {
     const std::string title = "Warnings (" + std::to_string(sc.warnings.size()) + ")###warnings";
     ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);

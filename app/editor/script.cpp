@@ -30,7 +30,8 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"window-screenshot", {1, -1}}, {"expect-error", {1, -1}}, {"expect-not", {2, -1}},
       {"close", {0, 0}},       {"answer", {1, 1}},     {"expect-prompt", {1, 1}}, {"filter", {0, -1}},
       {"sleep", {1, 1}},       {"expect-shader-error", {1, -1}},
-      {"export", {3, 3}},      {"wait-export", {0, 0}},
+      {"export", {3, 3}},      {"wait-export", {0, 0}}, {"bake", {1, -1}}, {"wait-bake", {0, 0}},
+      {"cancel-bake", {0, 0}},
       {"drag", {3, 3}},        {"click", {1, 2}},      {"key", {1, 1}},
       {"part-model", {2, 2}},  {"part-visible", {2, 2}}, {"isolate", {1, 1}},  {"part-texture", {2, -1}},
       {"select", {1, 1}},      {"expect-selected", {1, 1}}, {"pick-mode", {1, 1}},
@@ -265,6 +266,15 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     j.height = std::atoi(a.args[2].substr(x + 1).c_str());
     j.dialogOpen = true;
     j.start = true;
+  } else if (v == "bake") {  // bake PART|MODEL...: the Parts panel's Bake button for these parts
+    if (s.bakeJob.running) return fail("a bake is already running");
+    s.bakeJob.parts = a.args;
+    s.bakeJob.start = true;
+  } else if (v == "cancel-bake") {
+    s.bakeJob.cancel = true;
+  } else if (v == "wait-bake") {
+    if (s.bakeJob.start || s.bakeJob.running) return ScriptStep::Again;
+    if (s.bakeJob.statusIsError) return fail(s.bakeJob.status);
   } else if (v == "wait-export") {
     if (s.exportJob.start || s.exportJob.running) return ScriptStep::Again;
     if (s.exportJob.statusIsError) return fail(s.exportJob.status);

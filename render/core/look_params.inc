@@ -72,7 +72,7 @@ ET_FLOAT(eyelashes, thickness, 0.1, 0.02, 0.4, "mm", "Width of a procedural stra
 ET_FLOAT(eyelashes, spread, 0.8, 0.0, 2.0, "mm", "Random lean and curl of each procedural strand along the lid, reached at its tip (0: parallel strands)")
 ET_FLOAT(eyelashes, lower_density, 0.4, 0.0, 1.0, "", "Density of the lower lid's strands as a fraction of eyelashes.density (Elder 1997: about half as many lower lashes, and finer)")
 ET_FLOAT(eye_occlusion, lower_lid, 0.5, 0.0, 1.0, "", "Darkening along the lower lid as a fraction of the upper lid's (the upper lid and its lashes overhang the eye more)")
-ET_FLOAT(tongue, scatter_blend, 0.5, 0.0, 1.0, "", "Scattering blend of the tongue as for the teeth (spec 1.2.4): n_d = normalize(w n_c + (1-w) n_g), n_c the lower arch cylinder's normal")
+ET_FLOAT(tongue, scatter_blend, 0.5, 0.0, 1.0, "", "Scattering blend of the tongue as for the teeth (spec 1.2.4): n_d = normalize(w n_c + (1-w) n_g), n_c the lower arch cylinder's normal; where the part has baked maps (bake.use) they replace it")
 
 // ---- eye: generic eye geometry (REFERENCES.md: Nishino & Nayar 2004; ANATOMY.md) ----------
 ET_FLOAT(eye, sclera_radius, 12.0, 10.0, 14.0, "mm", "Eyeball (sclera sphere) radius; adult axial length ≈ 24 mm")
@@ -129,7 +129,7 @@ ET_FLOAT(teeth, arch_shape, 2.2, 1.5, 4.0, "", "Arch curve exponent: 2 parabolic
 ET_FLOAT(teeth, variation, 1.0, 0.0, 2.0, "", "Per-tooth random rotation and size (about ±3°, ±3% at 1)")
 ET_FLOAT(teeth, wear, 0.2, 0.0, 1.0, "", "Flattening of incisal edges and cusps")
 ET_INT  (teeth, seed, 3, 0, 1000000, "", "Seed of the per-tooth variation")
-ET_FLOAT(teeth, scatter_blend, 0.9, 0.0, 1.0, "", "Scattering blend weight w: n_d = normalize(w n_c + (1-w) n_g), n_c the fitted cylinder's normal (spec 1.2.4: 0.9)")
+ET_FLOAT(teeth, scatter_blend, 0.9, 0.0, 1.0, "", "Scattering blend weight w: n_d = normalize(w n_c + (1-w) n_g), n_c the fitted cylinder's normal (spec 1.2.4: 0.9); where the teeth have baked maps (bake.use) they replace it")
 ET_FLOAT(teeth, specular_exponent, 800.0, 1.0, 4000.0, "", "Blinn-Phong exponent k of enamel (spec 1.3.1: 800)")
 ET_FLOAT(teeth, ior, 1.4, 1.0, 2.0, "", "IOR of the enamel's Fresnel term (spec 1.3.1: 1.4)")
 ET_FLOAT(teeth, specular_albedo, 1.0, 0.0, 1.0, "", "Specular albedo (spec 1.6: 1)")
@@ -140,7 +140,7 @@ ET_FLOAT(teeth, stain, 0.0, 0.0, 1.0, "", "Yellow-brown stain towards the gum li
 
 // ---- gums ---------------------------------------------------------------------------
 ET_COLOR(gums, color, 0.40, 0.10, 0.095, "Albedo of the gingiva (pink-red)")
-ET_FLOAT(gums, scatter_blend, 0.5, 0.0, 1.0, "", "Blend of the geometry normal towards the view-independent cylinder normal, softening the gums' diffuse shading like the teeth's")
+ET_FLOAT(gums, scatter_blend, 0.5, 0.0, 1.0, "", "Blend of the geometry normal towards the view-independent cylinder normal, softening the gums' diffuse shading like the teeth's; where the gums have baked maps (bake.use) they replace it")
 ET_FLOAT(gums, specular_exponent, 60.0, 1.0, 2000.0, "", "Blinn-Phong exponent of the wet gums")
 ET_FLOAT(gums, ior, 1.4, 1.0, 2.0, "", "IOR of the gums' Fresnel term")
 ET_FLOAT(gums, specular_albedo, 0.6, 0.0, 1.0, "", "Specular albedo of the wet gums")
@@ -211,3 +211,14 @@ ET_COLOR(background, color, 0.0, 0.0, 0.0, "Background colour (linear); also beh
 // ---- post: exposure and display ------------------------------------------------------
 ET_FLOAT(post, exposure, 0.0, -16.0, 16.0, "stops", "Exposure: linear colour is scaled by 2^exposure (EXR and PNG)")
 ET_ENUM (post, tonemap, 1, "none|filmic", "Display transform for 8-bit output and the viewport; EXR stays linear")
+
+// ---- bake: the Virtual Light Stage (spec 2; render/offline/light_stage.h, docs/VIRTUAL_LIGHT_STAGE.md) ----
+ET_BOOL (bake, use, true, "Use the Virtual Light Stage's baked hybrid normal maps where a part has them (the ICT head ships them; `eyetooth bake` makes them for any mesh); off: the unbaked shading, for A/B")
+ET_INT  (bake, size, 1024, 16, 4096, "texels", "Width and height of the baked maps (in the part's UV layout)")
+ET_INT  (bake, samples, 64, 1, 4096, "paths/texel", "Light paths per texel under the stage's illumination: the quality knob (noise falls as 1/sqrt(samples))")
+ET_INT  (bake, seed, 1, 0, 1000000, "", "Seed of the bake's random numbers (the same seed gives the same maps bit for bit)")
+ET_INT  (bake, bounces, 2, 0, 8, "", "Interreflections a path may make off the surrounding geometry (0: occlusion only)")
+ET_FLOAT(bake, scattering, 1.0, 0.0, 4.0, "", "Scale of the tissues' measured diffusion lengths (0: no subsurface scattering; media in render/offline/media.cpp)")
+ET_FLOAT(bake, detail_scale, 0.45, 0.05, 5.0, "mm", "Pore spacing of the skin's procedural detail height (UV space); applied only where a bake resolves it (3 texels or more: 2048 texels and up for the ICT face)")
+ET_FLOAT(bake, detail_strength, 1.0, 0.0, 4.0, "", "Slope of the skin's pores and fine wrinkles in the specular normals (0: geometry only)")
+ET_INT  (bake, gutter, 8, 0, 64, "texels", "Dilation around every UV island so mipmaps never fetch unbaked texels")

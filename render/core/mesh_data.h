@@ -19,6 +19,9 @@ struct MeshData {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
   std::vector<glm::vec2> uvs;
+  // Loaded teeth: the dentition fit's crown layout per vertex (x: arch and tooth, y: crown height;
+  // render/core/teeth_fit.h), beside the file's own uvs (which the baked maps use). Else empty.
+  std::vector<glm::vec2> layoutUvs;
   std::vector<glm::vec4> tangents;   // xyz tangent, w handedness
   std::vector<uint32_t> indices;     // triangles
   std::vector<MorphTarget> morphs;   // blendshapes that move this mesh (none: empty)

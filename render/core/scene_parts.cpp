@@ -1,5 +1,7 @@
 #include "render/core/scene_parts.h"
 
+#include "render/core/baked_maps.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <algorithm>
 #include <cstdlib>
@@ -54,6 +56,7 @@ SceneEye makeEye(const EyeGeometry& g, const glm::mat4& eyeToWorld, bool subject
   e.radius = float(g.scleraRadius);
   e.subjectRight = subjectRight;
   e.fitted = fitted;
+  e.model = g;
   return e;
 }
 
@@ -143,6 +146,12 @@ std::string sceneKey(const Look& look) {
                P::teeth_arch_depth, P::teeth_arch_shape, P::teeth_variation, P::teeth_wear, P::teeth_seed})
     k += "|" + formatParamValue(id, look[id]);
   for (const auto& [name, w] : look.blendshapes) k += "|b:" + name + "=" + std::to_string(w);
+  // Baked maps: on/off, and which bake (a bake finishing in the cache changes the scene).
+  if (look.b(P::bake_use)) {
+    const std::string cached = bakeCachePath(look);
+    std::error_code ec;
+    k += "|bake:" + cached + (std::filesystem::exists(cached + "/" + kBakeManifestName, ec) ? "+" : "-");
+  }
   for (const auto& [name, o] : look.parts) {
     k += "|p:" + name + "=" + o.model + "," + std::to_string(o.visible);
     for (const auto& [slot, file] : o.textures) k += "," + slot + ":" + file;
@@ -395,8 +404,8 @@ const SceneParts& SceneBuilder::build(const Look& look) {
         if (q.model == ShadingModel::Sclera && q.eye == p.eye) p.transform = q.transform;
     }
     // Teeth and gums: one dentition, split into teeth and arches, a cylinder per arch
-    // (render/core/teeth_fit.h). The teeth get the generated layout in their UVs; the gums keep
-    // theirs and find their arch by height.
+    // (render/core/teeth_fit.h). The teeth get the generated layout beside their UVs (layoutUvs,
+    // the shader's ET_ATTR_PART_DATA); the gums find their arch by height.
     std::vector<std::shared_ptr<const MeshData>> meshes;
     std::vector<const MeshData*> teethMeshes, gumMeshes;
     for (const ScenePart& p : s.parts)
@@ -410,7 +419,8 @@ const SceneParts& SceneBuilder::build(const Look& look) {
       c.fittedTeeth.clear();
       for (size_t k = 0; k < teethMeshes.size(); ++k) {
         auto m = std::make_shared<MeshData>(*teethMeshes[k]);
-        m->uvs = fit.uvs[k];
+        m->layoutUvs = fit.uvs[k];
+        if (m->uvs.empty()) m->uvs = fit.uvs[k];  // the GPU mesh wants UVs; nothing to bake in then
         c.fittedTeeth.push_back(m);
       }
       fit.uvs.clear();
@@ -455,6 +465,17 @@ const SceneParts& SceneBuilder::build(const Look& look) {
     }
   }
   if (!(s.extentMin.x <= s.extentMax.x)) s.extentMin = s.extentMax = glm::vec3(0.0f);
+  attachBakedMaps(look, s);
+  // An eye is shaded as one (eye.frag draws the analytic iris from its sclera, iris and cornea
+  // parts): every part of an eye takes the eye's iris map.
+  for (ScenePart& p : s.parts) {
+    if (p.eye < 0 || !findTextureSlot(p.model, "normal_iris") || p.textures.count("normal_iris")) continue;
+    for (const ScenePart& q : s.parts)
+      if (&q != &p && q.eye == p.eye && q.textures.count("normal_iris")) {
+        p.textures["normal_iris"] = q.textures.at("normal_iris");
+        break;
+      }
+  }
   c.scene = std::move(s);
   c.sceneKey = key;
   c.hasScene = true;

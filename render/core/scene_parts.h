@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "render/core/eye_fit.h"
+#include "render/core/eye_model.h"
 #include "render/core/mesh_data.h"
 #include "render/core/mesh_import.h"
 #include "render/core/shading_models.h"
@@ -36,6 +37,7 @@ struct SceneEye {
   bool fitted = false;        // from a loaded mesh (render/core/eye_fit.h) rather than generated
   EyeFit fit;                 // what the fit found (fitted eyes; the object space of the part, mm)
   bool geometryFromMesh = false;  // limbus, cornea and iris from the fit (eye.fit = mesh), else eye.*
+  EyeGeometry model;          // the analytic eye in its frame (render/core/eye_model.h): the baker's cornea
 };
 
 // Teeth and gums: the spec's per-arch cylinders (1.2.4) in the part's object space and
@@ -76,6 +78,7 @@ struct SceneParts {
   glm::vec3 faceFront{0, 0, 1};          // n_f of spec 1.2.4 (world)
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // the skin (what views frame), else every visible part; world
   glm::vec3 extentMin{0.0f}, extentMax{0.0f};  // every drawn part (what shadow maps cover); world
+  std::string bakeNote;        // which baked maps fill the parts' slots (render/core/baked_maps.h), "" none
   std::string unitsNote;       // e.g. "units: centimetres, guessed from a 33.8-unit extent (scene.units)"
   std::vector<std::string> warnings;  // one line each: unknown blendshape or part names, missing textures, ...
 };

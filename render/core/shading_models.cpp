@@ -21,9 +21,26 @@ const std::vector<TextureSlot>& hybridSlots() {
   return s;
 }
 
-// The wet tissue of the mouth (teeth.frag) and the lash cards take a colour map only; the
-// lashes' alpha is their coverage.
+// The lash cards take a colour map only; their alpha is their coverage.
 std::vector<TextureSlot> albedoSlot(const char* help) { return {{"albedo", ET_TEX_ALBEDO, help}}; }
+
+// The mouth (teeth.frag): the hybrid normal maps the Virtual Light Stage bakes (spec 2) in the
+// part's own UVs (tangent space); with them the cylinder blend of spec 1.2.4 is not used.
+std::vector<TextureSlot> mouthSlots(const char* albedoHelp) {
+  std::vector<TextureSlot> s;
+  if (albedoHelp) s.push_back({"albedo", ET_TEX_ALBEDO, albedoHelp});
+  for (const TextureSlot& t : hybridSlots())
+    if (std::string(t.name).rfind("normal_", 0) == 0) s.push_back(t);
+  return s;
+}
+
+// The eyeball's parts: the iris's baked diffuse normal (the eye is shaded as one, so every part of
+// an eye takes its eye's map).
+std::vector<TextureSlot> irisSlots() {
+  return {{"normal_iris", ET_TEX_IRIS_NORMAL,
+           "the iris's diffuse normal seen through the cornea (Virtual Light Stage, spec 1.5 and 2), eye frame, polar "
+           "layout u = angle, t = pupil to limbus; the caustic blend then moves it towards the concave normal"}};
+}
 
 std::vector<ShadingModelInfo> makeRegistry() {
   using M = ShadingModel;
@@ -32,28 +49,28 @@ std::vector<ShadingModelInfo> makeRegistry() {
       {M::Generic, "generic", ET_MATERIAL_GENERIC, "surface.frag", false, "surface", hybridSlots(), BlendMode::Opaque,
        "cpuReference (render/core/cpu_reference.h)", {0.6f, 0.6f, 0.6f},
        "the spec's soft terminator + normalized Blinn-Phong with hybrid normals (1.2-1.3); the reference sphere"},
-      {M::Sclera, "sclera", ET_MATERIAL_SCLERA, "eye.frag", true, "sclera", none, BlendMode::Opaque,
+      {M::Sclera, "sclera", ET_MATERIAL_SCLERA, "eye.frag", true, "sclera", irisSlots(), BlendMode::Opaque,
        "traceToIris (render/core/eye_model.h)", {0.2f, 0.5f, 1.0f},
        "eyeball (spec 1.5): sclera scattering blend, conjunctiva bump, analytic cornea and iris in the eye's frame", false, false},
-      {M::Teeth, "teeth", ET_MATERIAL_TEETH, "teeth.frag", true, "teeth", none, BlendMode::Opaque,
+      {M::Teeth, "teeth", ET_MATERIAL_TEETH, "teeth.frag", true, "teeth", mouthSlots(nullptr), BlendMode::Opaque,
        "fitCylinder (render/core/teeth_model.h)", {1.0f, 1.0f, 0.6f},
        "enamel and dentin (spec 1.6) with diffuse normals from the fitted cylinder (1.2.4)"},
       {M::Gums, "gums", ET_MATERIAL_GUMS, "teeth.frag", true, "gums",
-       albedoSlot("diffuse albedo (sRGB colour map), multiplies gums.color / tongue.diffuse_albedo"), BlendMode::Opaque,
+       mouthSlots("diffuse albedo (sRGB colour map), multiplies gums.color / tongue.diffuse_albedo"), BlendMode::Opaque,
        "", {1.0f, 0.3f, 0.3f},
        "wet gingiva with the teeth's cylinder blend (spec 1.2.4); a gums part's tongue island shades as tongue"},
       {M::Skin, "skin", ET_MATERIAL_SKIN, "skin.frag", false, "skin", hybridSlots(), BlendMode::Opaque,
        "shadeSkinPoint (render/core/cpu_reference.h)", {0.6f, 0.4f, 0.3f},
        "skin (spec 1.4): hybrid normal maps, soft terminator, two Blinn-Phong lobes; melanin/haemoglobin colour "
        "with face regions (docs/SKIN.md); never receives SSAO"},
-      {M::Iris, "iris", ET_MATERIAL_IRIS, "eye.frag", true, "iris", none, BlendMode::Opaque,
+      {M::Iris, "iris", ET_MATERIAL_IRIS, "eye.frag", true, "iris", irisSlots(), BlendMode::Opaque,
        "traceToIris (render/core/eye_model.h)", {0.1f, 0.8f, 0.6f},
        "the iris seen through the cornea (spec 1.5); a loaded iris mesh shades in its eye's frame", false, false},
-      {M::Cornea, "cornea", ET_MATERIAL_CORNEA, "eye.frag", true, "cornea", none, BlendMode::Opaque,
+      {M::Cornea, "cornea", ET_MATERIAL_CORNEA, "eye.frag", true, "cornea", irisSlots(), BlendMode::Opaque,
        "traceToIris (render/core/eye_model.h)", {0.7f, 0.9f, 1.0f},
        "the corneal shell: tear-film reflection over the refracted iris (spec 1.5)", false, false},
       {M::Tongue, "tongue", ET_MATERIAL_TONGUE, "teeth.frag", true, "tongue",
-       albedoSlot("diffuse albedo (sRGB colour map), multiplies tongue.diffuse_albedo"), BlendMode::Opaque, "",
+       mouthSlots("diffuse albedo (sRGB colour map), multiplies tongue.diffuse_albedo"), BlendMode::Opaque, "",
        {0.9f, 0.4f, 0.6f}, "wet tongue tissue, its own colour, with the teeth's scattering blend (spec 1.2.4)"},
       {M::Eyelashes, "eyelashes", ET_MATERIAL_EYELASHES, "eyelashes.frag", false, "eyelashes",
        albedoSlot("lash colour (sRGB, multiplies eyelashes.diffuse_albedo) and coverage (alpha); without it the "

@@ -1,6 +1,7 @@
 #include "render/gl/scene.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "render/core/eye_textures.h"
 #include "render/core/params.h"
@@ -28,11 +29,16 @@ Texture2D uploadTexture(const Image& img, GLenum wrapS) {
 }
 
 // The per-vertex data a part's model derives from its geometry (ET_ATTR_PART_DATA): lash strand
-// coordinates, the tongue island of a gums part; empty for the others.
+// coordinates, the tongue island of a gums part, loaded teeth's crown layout; empty for the others.
 std::vector<glm::vec4> partData(const SceneParts& sp, const ScenePart& p) {
   if (p.model == ShadingModel::Eyelashes) {
     const glm::vec3 front = glm::normalize(glm::mat3(glm::inverse(p.transform)) * sp.faceFront);
     return lashStrandCoordinates(*p.mesh, front);
+  }
+  if (p.model == ShadingModel::Teeth && !p.mesh->layoutUvs.empty()) {
+    std::vector<glm::vec4> d(p.mesh->layoutUvs.size());
+    for (size_t i = 0; i < d.size(); ++i) d[i] = glm::vec4(p.mesh->layoutUvs[i], 0.0f, 0.0f);
+    return d;
   }
   if (p.model == ShadingModel::Gums && p.dentition >= 0 && !sp.dentitions[size_t(p.dentition)].proceduralUv) {
     std::vector<const MeshData*> teeth;
@@ -116,7 +122,12 @@ Scene SceneAssets::build(const Look& look) {
     for (const auto& [slotName, ref] : p.textures) {
       const TextureSlot* slot = findTextureSlot(p.model, slotName);
       if (!slot) continue;
-      const std::string key = ref.path.empty() ? "embedded:" + std::to_string(uintptr_t(ref.image.get())) : ref.path;
+      // A file's key carries its modification time: a re-bake into the same folder is reloaded.
+      std::error_code ec;
+      const std::string key = ref.path.empty() ? "embedded:" + std::to_string(uintptr_t(ref.image.get()))
+                                               : ref.path + "|" + std::to_string(std::filesystem::last_write_time(ref.path, ec)
+                                                                                     .time_since_epoch()
+                                                                                     .count());
       auto t = textures_.find(key);
       if (t == textures_.end()) {
         GpuTexture gt;

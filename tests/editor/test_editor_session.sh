@@ -207,6 +207,20 @@ n=$(ls "$T"/tt_*.png 2>/dev/null | wc -l)
 ls "$T"/tt*.manifest.json >/dev/null 2>&1 && grep -q '"complete"' "$T"/tt*.manifest.json && ok || bad "export manifest"
 ls -a "$T" | grep -q '\.tmp' && bad "export left temporary files" || ok
 
+# ---- 4b'. the Bake button: a small Virtual Light Stage bake in the background lands in the
+# cache, the scene picks its maps up (bake.use) and the UI kept drawing frames meanwhile.
+cat > "$T/bake.txt" <<SCRIPT
+set bake.size 32
+set bake.samples 2
+bake M_Face
+wait-bake
+expect-message baked 1 part
+quit
+SCRIPT
+out=$(EYETOOTH_CACHE_DIR="$T/bakecache" edit "$START" --no-config --script "$T/bake.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "bake session exited $rc: $out"
+[[ -n $(find "$T/bakecache/bakes" -name bake.json 2>/dev/null) ]] && ok || bad "the editor's bake wrote no bake.json"
+
 # ---- 4c. a mesh: its parts, a shading model reassigned, picking, a mesh that cannot load -------
 # A two-material OBJ (M_Face, M_Teeth; 24 units tall, so centimetres are guessed) the test writes.
 python3 - "$T/two.obj" <<'PY'

@@ -205,9 +205,17 @@ TEST_F(SmallParts, EveryNewParameterMovesItsPixels) {
   };
   std::map<std::string, Frame> base;
   for (const ParamCase& c : cases) {
-    if (!base.count(c.view)) base[c.view] = render(framed(c.view));
-    const Frame& ref = base[c.view];
-    Look look = framed(c.view);
+    // The scattering blends shade only parts without baked maps (the shipped bake replaces them).
+    const bool unbaked = std::string(c.set).find("scatter_blend") != std::string::npos;
+    auto start = [&]() {
+      Look l = framed(c.view);
+      if (unbaked) l.setI(P::bake_use, 0);
+      return l;
+    };
+    const std::string key = std::string(c.view) + (unbaked ? "|unbaked" : "");
+    if (!base.count(key)) base[key] = render(start());
+    const Frame& ref = base[key];
+    Look look = start();
     ASSERT_EQ(applyOverride(c.set, look), "") << c.set;
     const Frame f = render(look);
     // Lash pixels may move (density, thickness, spread): compare where either frame has the material.

@@ -1,0 +1,160 @@
+#include "app/editor/bake_job.h"
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "render/core/baked_maps.h"
+#include "render/core/scene_parts.h"
+#include "render/offline/bake_output.h"
+#include "render/offline/light_stage.h"
+#include "render/offline/ray_scene.h"
+
+namespace eyetooth::editor {
+
+namespace {
+
+struct Worker {
+  std::thread thread;
+  std::atomic<bool> cancel{false}, done{false};
+  std::atomic<double> fraction{0.0}, raysPerSecond{0.0}, etaS{-1.0};
+  std::mutex mutex;  // guards the strings below
+  std::string currentPart, result, outputDir;
+  bool error = false;
+};
+
+std::unique_ptr<Worker> g_worker;
+
+// Resolves `wanted` (names or model names) against the scene, as the CLI does.
+std::vector<int> chooseParts(const SceneParts& scene, const std::vector<std::string>& wanted, std::string& error) {
+  std::vector<int> out;
+  std::set<int> seen;
+  for (const std::string& w : wanted) {
+    bool any = false;
+    for (size_t i = 0; i < scene.parts.size(); ++i)
+      if (scene.parts[i].name == w || (findShadingModel(w) && scene.parts[i].model == *findShadingModel(w) &&
+                                       scene.parts[i].visible)) {
+        any = true;
+        if (seen.insert(int(i)).second) out.push_back(int(i));
+      }
+    if (!any) {
+      error = "bake: the scene has no part or model '" + w + "'";
+      return {};
+    }
+  }
+  return out;
+}
+
+void run(Worker& w, Look look, std::vector<std::string> wanted) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto finish = [&](const std::string& msg, bool err) {
+    std::lock_guard<std::mutex> lock(w.mutex);
+    w.result = msg;
+    w.error = err;
+  };
+  try {
+    SceneBuilder builder;
+    const SceneParts& scene = builder.build(look);
+    std::string err;
+    const std::vector<int> chosen = chooseParts(scene, wanted, err);
+    if (chosen.empty()) throw std::runtime_error(err.empty() ? "bake: nothing to bake" : err);
+    const std::string out = bakeCachePath(look);
+    if (out.empty()) throw std::runtime_error("bake: no cache folder (HOME or EYETOOTH_CACHE_DIR)");
+    if (auto e = prepareBakeFolder(out); !e.empty()) throw std::runtime_error("bake: " + e);
+    RayScene rays(scene);
+    const LightStageSettings settings = LightStageSettings::fromLook(look);
+    std::vector<LightStageMaps> maps;
+    uint64_t totalRays = 0;
+    for (size_t n = 0; n < chosen.size(); ++n) {
+      {
+        std::lock_guard<std::mutex> lock(w.mutex);
+        w.currentPart = scene.parts[size_t(chosen[n])].name;
+      }
+      const auto tp = std::chrono::steady_clock::now();
+      maps.push_back(bakePart(scene, rays, chosen[n], look, settings, [&](double f, uint64_t r) {
+        const double all = (double(n) + f) / double(chosen.size());
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double elPart = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
+        w.fraction = all;
+        w.raysPerSecond = elPart > 0 ? double(r) / elPart : 0.0;
+        w.etaS = all > 0.01 ? el / all - el : -1.0;
+      }, &w.cancel));
+      totalRays += maps.back().rays;
+    }
+    BakeRunInfo info;
+    info.meshIdentity = bakeMeshIdentity(look);
+    info.key = bakeKey(look);
+    info.source = scene.source;
+    info.settings = settings;
+    info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    info.rays = totalRays;
+    info.threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    writeBake(out, maps, info);
+    {
+      std::lock_guard<std::mutex> lock(w.mutex);
+      w.outputDir = out;
+    }
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "baked %zu part(s) in %.1f s (%.2f Mrays/s); bake.use shows them", maps.size(),
+                  info.seconds, info.seconds > 0 ? double(totalRays) / info.seconds * 1e-6 : 0.0);
+    finish(buf, false);
+  } catch (const BakeCancelled&) {
+    finish("bake cancelled; nothing was written", false);
+  } catch (const std::exception& e) {
+    finish(e.what(), true);
+  }
+  w.done = true;
+}
+
+}  // namespace
+
+bool stepBakeJob(BakeJob& job, const Look& look) {
+  if (job.start && !g_worker) {
+    job.start = false;
+    job.cancel = false;
+    job.running = true;
+    job.status = "baking...";
+    job.statusIsError = false;
+    job.fraction = 0.0;
+    g_worker = std::make_unique<Worker>();
+    Worker* w = g_worker.get();
+    w->thread = std::thread([w, look, parts = job.parts]() { run(*w, look, parts); });
+  }
+  job.start = false;
+  if (!g_worker) {
+    job.running = false;
+    return false;
+  }
+  if (job.cancel) g_worker->cancel = true;
+  job.fraction = g_worker->fraction;
+  job.raysPerSecond = g_worker->raysPerSecond;
+  job.etaS = g_worker->etaS;
+  {
+    std::lock_guard<std::mutex> lock(g_worker->mutex);
+    job.currentPart = g_worker->currentPart;
+  }
+  if (g_worker->done) {
+    g_worker->thread.join();
+    std::lock_guard<std::mutex> lock(g_worker->mutex);
+    job.status = g_worker->result;
+    job.statusIsError = g_worker->error;
+    job.outputDir = g_worker->outputDir;
+    job.running = false;
+    job.cancel = false;
+    g_worker.reset();
+    return true;
+  }
+  return false;
+}
+
+void stopBakeJob() {
+  if (!g_worker) return;
+  g_worker->cancel = true;
+  if (g_worker->thread.joinable()) g_worker->thread.join();
+  g_worker.reset();
+}
+
+}  // namespace eyetooth::editor
