@@ -193,6 +193,12 @@ void dropFiles(EditorState& s, const std::vector<std::string>& paths) {
       }
       ParamValue v = s.doc.look()[P(target)];
       v.path = p;
+      // The same check as preset validation and the loader: a PNG never becomes env.path.
+      if (auto e = validateParamValue(P(target), v); !e.empty()) {
+        showMessage(s, "dropped " + fs::path(p).filename().string() + ": " + paramTable()[target].name + ": " + e +
+                           " (drop a texture onto a part's texture slot)", true);
+        continue;
+      }
       s.doc.applyEdit(P(target), v);
       showMessage(s, paramTable()[target].name + " = " + p);
       continue;

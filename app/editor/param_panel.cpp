@@ -12,6 +12,7 @@
 #include "app/editor/editor_actions.h"
 #include "app/editor/scene_actions.h"
 #include "render/core/camera.h"
+#include "render/core/environment.h"
 
 namespace eyetooth::editor {
 
@@ -144,7 +145,8 @@ void paramWidget(EditorState& s, P id) {
       ImGui::SameLine(0, 4);
       if (ImGui::Button("...")) {
         openFileBrowser(s.browser, BrowseFor::ParamPath, "Choose " + d.name, s.settings.lastDir,
-                        id == P::scene_mesh ? meshExtensions() : kImageExts, v.path);
+                        id == P::scene_mesh ? meshExtensions() : id == P::env_path ? environmentExtensions() : kImageExts,
+                        v.path);
         s.browser.param = int(id);
       }
       if (ImGui::IsItemHovered()) s.hoveredPathParam = int(id);

@@ -85,10 +85,20 @@ DominantLight dominantLight(const EnvironmentMap& map) {
   return d;
 }
 
-EnvironmentMap loadEnvironmentMap(const std::string& path) {
+const std::vector<std::string>& environmentExtensions() {
+  static const std::vector<std::string> exts = {".exr", ".hdr"};
+  return exts;
+}
+
+std::string environmentPathError(const std::string& path) {
   const ImageFileKind kind = imageFileKindFor(path);
-  if (kind != ImageFileKind::Exr && kind != ImageFileKind::Hdr)
-    throw std::runtime_error("'" + path + "': environment maps must be .exr or .hdr");
+  if (path.empty() || kind == ImageFileKind::Exr || kind == ImageFileKind::Hdr) return "";
+  return "environment maps must be .exr or .hdr";
+}
+
+EnvironmentMap loadEnvironmentMap(const std::string& path) {
+  if (auto e = environmentPathError(path); !e.empty() || path.empty())
+    throw std::runtime_error("'" + path + "': " + (path.empty() ? std::string("no file given") : e));
   // Only the two HDR formats reach OIIO, each through its own reader (never OIIO's fallback
   // through every format), only for regular files (a FIFO or /dev/zero named .exr would block
   // or never end), and the size is checked from the header before any pixel is read.

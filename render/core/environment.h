@@ -8,6 +8,7 @@
 #pragma once
 #include <glm/glm.hpp>
 #include <string>
+#include <vector>
 
 #include "render/core/image.h"
 
@@ -26,6 +27,12 @@ struct EnvironmentMap {
   size_t nonFiniteTexels = 0;   // NaN/Inf texels replaced by 0 when loading
   size_t negativeValues = 0;    // negative channel values (lossy compression) clamped to 0
 };
+
+// The extensions env.path accepts (".exr", ".hdr"), and why `path` is not one of them ("" when
+// it is). Preset validation, --set, the editor's file dialog and drop, and the loader all
+// use these, so they accept exactly the same files.
+const std::vector<std::string>& environmentExtensions();
+std::string environmentPathError(const std::string& path);
 
 // Reads an equirectangular .exr or .hdr (2:1 expected, any size 1x1..kMaxEnvWidth x
 // kMaxEnvHeight). NaN/Inf texels become 0, negative values 0; both are counted.

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "render/core/environment.h"
 #include "shaders/common_constants.h"
 
 namespace eyetooth {
@@ -240,6 +241,7 @@ std::string validateParamValue(P id, const ParamValue& v) {
       return "";
     case ParamType::Path:
       if (v.path.size() > 4096) return "path is longer than 4096 characters";
+      if (id == P::env_path) return environmentPathError(v.path);  // what the loader accepts
       return "";
   }
   return "";

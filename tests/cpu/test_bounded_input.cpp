@@ -149,3 +149,24 @@ TEST(BoundedInput, EnvironmentMapsUseTheReaderTheirExtensionNames) {
   EXPECT_NE(thrown([&] { loadEnvironmentMap(fifo); }).find("'" + fifo + "': is not a regular file"), std::string::npos);
   EXPECT_NE(thrown([&] { readImage(z); }).find("not a regular file"), std::string::npos);
 }
+
+TEST(BoundedInput, EnvironmentPathsAreAcceptedAlikeEverywhere) {
+  // A PNG dropped on the editor used to pass preset validation and then fail in `render`.
+  // Validation (preset and --set) and the loader now agree on every name.
+  for (const char* name : {"sky.png", "sky.jpg", "sky.tif", "sky.exr", "sky.HDR", "sky"}) {
+    const std::string path = std::string("/nonexistent/") + name;
+    Look look;
+    const bool presetOk = parsePreset(std::string("{\"env\": {\"path\": \"") + path + "\"}}", look).empty();
+    const bool setOk = applyOverride("env.path=" + path, look).empty();
+    const std::string loadError = thrown([&] { loadEnvironmentMap(path); });
+    const bool loaderTakesName = loadError.find("must be .exr or .hdr") == std::string::npos;
+    EXPECT_EQ(presetOk, loaderTakesName) << name << ": " << loadError;
+    EXPECT_EQ(setOk, loaderTakesName) << name;
+    const bool envExt = fs::path(name).extension() == ".exr" || fs::path(name).extension() == ".HDR";
+    EXPECT_EQ(presetOk, envExt) << name;
+  }
+  Look look;
+  const auto problems = parsePreset("{\"env\": {\"path\": \"photo.png\"}}", look);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].str("p.json"), "p.json: env.path: environment maps must be .exr or .hdr");
+}

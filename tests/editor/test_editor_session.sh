@@ -110,14 +110,16 @@ out=$(edit "$START" --no-config --script "$T/prompt.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "prompt session exited $rc: $out"
 "$ET" preset show "$T/prompt.json" 2>/dev/null | grep -q '"exposure": 2.0' && ok || bad "saved before closing"
 
-# ---- 1c. an image dropped on the window sets the environment map, if the table has one ---
-if "$ET" preset params 2>/dev/null | grep -q '^env\.path\b'; then
-  printf 'drop %s\nexpect env.path %s\nexpect-undo 1\nundo\nquit\n' "$T/base.png" "$T/base.png" > "$T/drop.txt"
-else
-  printf 'drop %s\nexpect-undo 0\nquit\n' "$T/base.png" > "$T/drop.txt"
-fi
+# ---- 1c. an HDR image dropped on the window sets the environment map; a PNG does not ------
+# (#15 item 3: the editor accepts exactly what validation and the renderer accept)
+"$ET" env export "$T/drop.exr" --width 16 >/dev/null
+printf 'drop %s\nexpect env.path %s\nexpect-undo 1\nundo\nquit\n' "$T/drop.exr" "$T/drop.exr" > "$T/drop.txt"
 out=$(edit "$START" --no-config --script "$T/drop.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "image drop session exited $rc: $out"
+printf 'drop %s\nexpect-undo 0\nquit\n' "$T/base.png" > "$T/drop.txt"
+out=$(edit "$START" --no-config --script "$T/drop.txt" 2>&1); rc=$?
+[[ $rc -eq 0 && "$out" == *"base.png: env.path: environment maps must be .exr or .hdr"* ]] && ok \
+  || bad "a dropped PNG must be refused as env.path: exit $rc: $out"
 
 # ---- 2. A/B comparison and camera controls ---------------------------------------------
 cat > "$T/ab.txt" <<SCRIPT
