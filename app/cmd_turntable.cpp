@@ -56,14 +56,16 @@ std::string findOnPath(const std::string& exe) {
   return "";
 }
 
-// Runs argv without a shell; returns the exit status (or 128 + signal).
-int runProcess(const std::vector<std::string>& argv) {
+// Runs argv without a shell; returns the exit status (or 128 + signal). `fd3`, when given,
+// is the child's file descriptor 3 (what it writes as /dev/fd/3).
+int runProcess(const std::vector<std::string>& argv, int fd3 = -1) {
   std::vector<char*> a;
   for (auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
   a.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
+    if (fd3 >= 0 && dup2(fd3, 3) < 0) _exit(127);  // dup2 clears close-on-exec on the copy
     execv(a[0], a.data());
     _exit(127);
   }
@@ -329,22 +331,18 @@ int cmdTurntable(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "eyetooth: environment %s: prefilter %.1f ms\n", env.sourceName().c_str(),
                    env.timing().totalMs());
     if (!mp4.empty()) {
-      const fs::path final(mp4);
-      const fs::path tmp = final.parent_path() / ("." + final.filename().string() + ".tmp" + std::to_string(getpid()));
+      // The one atomic-write helper's temporary (O_EXCL | O_NOFOLLOW), handed to ffmpeg as fd 3.
+      AtomicFile file(mp4);
       char fps[32];
       std::snprintf(fps, sizeof fps, "%.6g", s.fps);
       const int code = runProcess({ffmpeg, "-hide_banner", "-loglevel", "error", "-nostdin", "-y", "-framerate", fps,
                                    "-start_number", std::to_string(s.range.first), "-i", ffmpegPattern(*mp4Source),
                                    "-frames:v", std::to_string(s.range.count()), "-vf",
                                    "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf",
-                                   "18", "-f", "mp4", tmp.string()});
-      std::error_code ec;
-      if (code != 0) {
-        fs::remove(tmp, ec);
-        throw std::runtime_error("ffmpeg failed (exit " + std::to_string(code) + ") encoding '" + mp4 + "'");
-      }
-      fs::rename(tmp, final, ec);
-      if (ec) throw std::runtime_error("'" + mp4 + "': cannot rename temporary file: " + ec.message());
+                                   "18", "-f", "mp4", "/dev/fd/3"},
+                                  file.fd());
+      if (code != 0) throw std::runtime_error("ffmpeg failed (exit " + std::to_string(code) + ") encoding '" + mp4 + "'");
+      file.commit();
     }
     if (!quiet) {
       std::printf("wrote %d frames (%d kept) of %s (%dx%d), manifest %s\n", ex.progress().written,

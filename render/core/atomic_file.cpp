@@ -5,44 +5,118 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
 
 namespace eyetooth {
 
-void writeFileAtomically(const std::string& path, const std::string& contents) {
+namespace {
+
+std::runtime_error failure(const std::string& path, const std::string& what, int err) {
+  return std::runtime_error("'" + path + "': " + what + ": " + std::strerror(err));
+}
+
+// 6 characters of [0-9a-z], different for every call of the process (and across processes).
+std::string randomSuffix() {
+  static std::atomic<uint64_t> counter{0};
+  uint64_t x = (uint64_t(::getpid()) << 32) ^ uint64_t(std::chrono::steady_clock::now().time_since_epoch().count()) ^
+               (counter.fetch_add(1) * 0x9E3779B97F4A7C15ull);
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdull;
+  x ^= x >> 33;
+  std::string s(6, '0');
+  for (char& c : s) {
+    c = "0123456789abcdefghijklmnopqrstuvwxyz"[x % 36];
+    x /= 36;
+  }
+  return s;
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("'" + path + "': cannot write: " + std::strerror(errno));
-  size_t done = 0;
-  while (done < contents.size()) {
-    ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string err = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw std::runtime_error("'" + path + "': write failed: " + err);
+  if (target.filename().empty()) throw std::runtime_error("'" + path + "': not a file name");
+  const fs::path dir = target.parent_path();
+  // O_EXCL | O_NOFOLLOW: a file or symlink someone placed at the name is never opened or
+  // followed; another name is tried instead.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "." +
+                                randomSuffix());
+    fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ >= 0) {
+      temp_ = tmp.string();
+      return;
     }
+    if (errno != EEXIST) throw failure(path, "cannot write", errno);
+  }
+  throw std::runtime_error("'" + path + "': cannot create a temporary file beside it");
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+}
+
+void AtomicFile::write(const void* data, size_t size) {
+  const char* p = static_cast<const char*>(data);
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd_, p + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw failure(path_, "write failed", errno);
     done += size_t(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("'" + path + "': flush failed: " + err);
+}
+
+void AtomicFile::commit() {
+  if (::fsync(fd_) != 0) throw failure(path_, "flush failed", errno);
+  const int closed = ::close(fd_);
+  fd_ = -1;
+  if (closed != 0) throw failure(path_, "flush failed", errno);
+  if (::rename(temp_.c_str(), path_.c_str()) != 0) throw failure(path_, "cannot replace", errno);
+  committed_ = true;
+  // The rename itself reaches the disk with the folder's entry.
+  const fs::path dir = fs::path(path_).parent_path();
+  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
   }
-  if (::rename(tmp.c_str(), target.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("'" + path + "': cannot replace: " + err);
+}
+
+void writeFileAtomically(const std::string& path, const void* data, size_t size) {
+  AtomicFile f(path);
+  f.write(data, size);
+  f.commit();
+}
+
+void writeFileAtomically(const std::string& path, const std::string& contents) {
+  writeFileAtomically(path, contents.data(), contents.size());
+}
+
+bool isAtomicTemporaryOf(const std::string& name, const std::set<std::string>& finalNames, long& pid) {
+  // ".<final>.tmp<pid>.<6 random>" (AtomicFile) or ".<final>.tmp<pid>" (older versions).
+  std::string rest = name;
+  if (rest.size() > 7 && rest[rest.size() - 7] == '.') {
+    const std::string suffix = rest.substr(rest.size() - 6);
+    if (std::all_of(suffix.begin(), suffix.end(), [](char c) { return std::isdigit((unsigned char)c) || std::islower((unsigned char)c); }))
+      rest.resize(rest.size() - 7);
   }
+  const size_t tmp = rest.rfind(".tmp");
+  if (rest.size() < 2 || rest[0] != '.' || tmp == std::string::npos || tmp < 2) return false;
+  const std::string digits = rest.substr(tmp + 4);
+  if (digits.empty() || digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return false;
+  if (!finalNames.count(rest.substr(1, tmp - 1))) return false;
+  pid = std::stol(digits);
+  return true;
 }
 
 std::string regularFileError(const std::string& path) {

@@ -1,5 +1,8 @@
 #include "render/core/exr_writer.h"
 
+#include "render/core/atomic_file.h"
+
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <signal.h>
 #include <unistd.h>
@@ -77,22 +80,15 @@ void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers
     base += lc;
   }
 
-  const fs::path final(path);
-  const fs::path tmp = final.parent_path() / ("." + final.filename().string() + ".tmp" + std::to_string(getpid()));
+  // Encoded in memory, then written by the one atomic-write helper (render/core/atomic_file.h).
+  std::vector<unsigned char> bytes;
+  Filesystem::IOVecOutput proxy(bytes);
   auto out = ImageOutput::create("exr");
   if (!out) throw std::runtime_error("'" + path + "': cannot create EXR writer: " + OIIO::geterror());
-  const bool ok = out->open(tmp.string(), spec) && out->write_image(TypeDesc::FLOAT, data.data()) && out->close();
-  std::error_code ec;
-  if (!ok) {
-    const std::string err = out->geterror();
-    fs::remove(tmp, ec);
-    throw std::runtime_error("'" + path + "': write failed: " + err);
-  }
-  fs::rename(tmp, final, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("'" + path + "': cannot rename temporary file: " + ec.message());
-  }
+  if (!out->set_ioproxy(&proxy)) throw std::runtime_error("'" + path + "': the EXR writer cannot write to memory");
+  if (!(out->open(path, spec) && out->write_image(TypeDesc::FLOAT, data.data()) && out->close()))
+    throw std::runtime_error("'" + path + "': write failed: " + out->geterror());
+  writeFileAtomically(path, bytes.data(), bytes.size());
 }
 
 std::string validateImageFile(const std::string& path, int w, int h, const std::vector<std::string>& channels,
@@ -135,12 +131,9 @@ int removeStaleTemporaries(const std::string& dir, const std::set<std::string>& 
   int removed = 0;
   std::error_code ec;
   for (fs::directory_iterator it(dir.empty() ? "." : dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string n = it->path().filename().string();
-    const size_t tmp = n.rfind(".tmp");
-    if (n.size() < 2 || n[0] != '.' || tmp == std::string::npos || !finalNames.count(n.substr(1, tmp - 1))) continue;
-    const std::string pid = n.substr(tmp + 4);
-    if (pid.empty() || pid.size() > 9 || !std::all_of(pid.begin(), pid.end(), ::isdigit)) continue;
-    const pid_t p = pid_t(std::stol(pid));
+    long pid = 0;
+    if (!isAtomicTemporaryOf(it->path().filename().string(), finalNames, pid)) continue;
+    const pid_t p = pid_t(pid);
     if (p == getpid() || ::kill(p, 0) == 0 || errno == EPERM) continue;  // a live writer owns it
     std::error_code rc;
     if (fs::remove(it->path(), rc)) ++removed;

@@ -49,7 +49,8 @@ std::string validateImageFile(const std::string& path, int w, int h, const std::
                               ImageFileInfo* info = nullptr);
 
 // Removes stale temporary files in `dir` that writeImage/writeExrLayers left for one of
-// `finalNames` (".<name>.tmp<pid>") when their process died; a live process's are kept.
+// `finalNames` (AtomicFile: ".<name>.tmp<pid>.<random>", or older ".<name>.tmp<pid>") when their
+// process died; a live process's are kept.
 // Returns how many were removed. One directory scan, whatever the number of names.
 int removeStaleTemporaries(const std::string& dir, const std::set<std::string>& finalNames);
 

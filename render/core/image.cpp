@@ -3,6 +3,7 @@
 #include "render/core/atomic_file.h"
 #include "render/core/image_read.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
@@ -42,9 +43,6 @@ std::string checkWritableImagePath(const std::string& path) {
 void writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options) {
   if (auto e = checkWritableImagePath(path); !e.empty()) throw std::runtime_error(e);
   const ImageFileKind kind = imageFileKindFor(path);
-  const fs::path final(path);
-  const fs::path tmp = final.parent_path() / ("." + final.filename().string() + ".tmp" + std::to_string(getpid()));
-
   auto out = ImageOutput::create(path);  // plugin chosen by the final name's extension
   if (!out) throw std::runtime_error("'" + path + "': cannot create image writer: " + OIIO::geterror());
   const bool display = isDisplayKind(kind);
@@ -70,19 +68,13 @@ void writeImage(const std::string& path, const Image& image, const ImageWriteOpt
       }
     src = data.data();
   }
-  bool ok = out->open(tmp.string(), spec) && out->write_image(TypeDesc::FLOAT, src) && out->close();
-  if (!ok) {
-    std::string err = out->geterror();
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw std::runtime_error("'" + path + "': write failed: " + err);
-  }
-  std::error_code ec;
-  fs::rename(tmp, final, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("'" + path + "': cannot rename temporary file: " + ec.message());
-  }
+  // Encoded in memory, then written by the one atomic-write helper (render/core/atomic_file.h).
+  std::vector<unsigned char> bytes;
+  Filesystem::IOVecOutput proxy(bytes);
+  if (!out->set_ioproxy(&proxy)) throw std::runtime_error("'" + path + "': the image writer cannot write to memory");
+  if (!(out->open(path, spec) && out->write_image(TypeDesc::FLOAT, src) && out->close()))
+    throw std::runtime_error("'" + path + "': write failed: " + out->geterror());
+  writeFileAtomically(path, bytes.data(), bytes.size());
 }
 
 namespace imageio {
