@@ -11,6 +11,7 @@
 #include <Imath/half.h>
 #include <glm/glm.hpp>
 
+#include "render/core/exr_writer.h"
 #include "render/core/noise.h"
 #include "shaders/common_constants.h"
 
@@ -233,9 +234,13 @@ std::string textureCacheDir() {
 
 namespace {
 
+// Stored exactly: 32-bit float RGBA (the generators' own precision), so a cold cache (the
+// generated image) and a warm one (the file read back) give bit-identical textures and so
+// bit-identical frames (docs/TURNTABLE.md). A half-float cache once made 24 of 24 frames of a
+// cold turntable differ from a warm one. The "f32" in the name keeps old half files unused.
 Image cached(const std::string& key, const std::function<Image()>& generate) {
   const std::string dir = textureCacheDir();
-  const std::string path = dir.empty() ? "" : dir + "/" + key + ".exr";
+  const std::string path = dir.empty() ? "" : dir + "/" + key + ".f32.exr";
   std::error_code ec;
   if (!path.empty() && fs::exists(path, ec)) {
     try {
@@ -251,9 +256,9 @@ Image cached(const std::string& key, const std::function<Image()>& generate) {
   if (!path.empty()) {
     try {
       fs::create_directories(dir, ec);
-      ImageWriteOptions o;
-      o.exrCompression = "zip";
-      writeImage(path, img, o);
+      ExrWriteOptions o;
+      o.compression = "zip";  // lossless
+      writeExrLayers(path, {{"", &img, {"R", "G", "B", "A"}, {0, 1, 2, 3}, true}}, o);
     } catch (const std::exception&) {
       // an unwritable cache only costs time
     }

@@ -140,6 +140,17 @@ if [[ ${#MP4[@]} -gt 0 ]]; then
 fi
 no_temps "$T/m"
 
+# 4b. Cold = warm (#15 item 5): the same frames whether the texture cache was empty or full.
+mkdir -p "$T/k1" "$T/k2"
+EYETOOTH_CACHE_DIR="$T/cache" "$ET" turntable "${LOOK[@]}" --range 1-2 --quiet --out "$T/k1/f_####.exr" \
+  --out "$T/k1/f_####.png" >/dev/null && ok || bad "cold-cache turntable"
+[[ -n $(ls "$T/cache/textures") ]] && ok || bad "the cold run filled the cache"
+EYETOOTH_CACHE_DIR="$T/cache" "$ET" turntable "${LOOK[@]}" --range 1-2 --quiet --out "$T/k2/f_####.exr" \
+  --out "$T/k2/f_####.png" >/dev/null && ok || bad "warm-cache turntable"
+for f in 1 2; do
+  for x in exr png; do cmp -s "$T/k1/f_000$f.$x" "$T/k2/f_000$f.$x" && ok || bad "cold and warm cache differ: frame $f .$x"; done
+done
+
 # 5. Bad input: one line, exit 2, before any rendering.
 mkdir -p "$T/e"
 expect_fail 2 "no frame number" -- turntable "${LOOK[@]}" --out "$T/e/still.exr"
