@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -76,13 +77,18 @@ std::vector<ParamDesc> buildTable() {
   return t;
 }
 
+// Optimal string alignment distance: insertions, deletions, substitutions and swaps of two
+// neighbours ("fvo" -> "fov") cost 1 each.
 size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  std::vector<size_t> prev2(b.size() + 1), prev(b.size() + 1), cur(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j)
+    for (size_t j = 1; j <= b.size(); ++j) {
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) cur[j] = std::min(cur[j], prev2[j - 2] + 1);
+    }
+    prev2 = prev;
     std::swap(prev, cur);
   }
   return prev[b.size()];
@@ -95,17 +101,32 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(a, b - a));
 }
 
-bool parseFloat(std::string_view text, float& out) {
-  std::string s = trim(text);
-  if (s.empty()) return false;
-  char* end = nullptr;
-  double d = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size()) return false;
-  out = float(d);
+// A decimal number as typed: [+-]digits[.digits][e[+-]digits]. No hex ("0x10" was read as
+// 16), no "inf"/"nan", no trailing text. The value is a double; callers range-check it
+// before converting to float or int (a conversion out of range is undefined behaviour).
+bool parseDecimal(std::string_view text, double& out) {
+  const std::string s = trim(text);
+  if (s.empty() || s.size() > 64) return false;
+  size_t i = s[0] == '+' || s[0] == '-' ? 1 : 0;
+  bool digits = false;
+  while (i < s.size() && std::isdigit((unsigned char)s[i])) ++i, digits = true;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && std::isdigit((unsigned char)s[i])) ++i, digits = true;
+  }
+  if (!digits) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (i == s.size() || !std::isdigit((unsigned char)s[i])) return false;
+    while (i < s.size() && std::isdigit((unsigned char)s[i])) ++i;
+  }
+  if (i != s.size()) return false;
+  out = std::strtod(s.c_str(), nullptr);  // ±HUGE_VAL for 1e999: refused by the range check
   return true;
 }
 
-std::string fmtFloat(float x) {
+std::string fmtFloat(double x) {
   std::ostringstream o;
   o.precision(9);
   o << x;
@@ -154,24 +175,39 @@ std::optional<P> findParam(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+
+// Close enough to suggest: at most a third of the shorter name's letters differ (at least 1),
+// and not every letter of `typed`. "xyz" is not one edit from "ao"; "fase" is from "face".
+bool closeEnough(size_t dist, size_t typed, size_t candidate) {
+  return dist <= std::max<size_t>(1, std::min(typed, candidate) / 3) && dist < typed;
+}
+
+}  // namespace
+
 std::string suggestParam(std::string_view name) {
   std::string best;
-  size_t bestD = std::max<size_t>(3, name.size() / 3) + 1;
+  size_t bestD = SIZE_MAX;
   for (const auto& d : paramTable()) {
-    size_t dist = editDistance(name, d.name);
-    // also match on the field alone, for keys typed without their group
-    size_t distField = editDistance(name, d.field) + 1;
-    dist = std::min(dist, distField);
-    if (dist < bestD) { bestD = dist; best = d.name; }
+    const size_t whole = editDistance(name, d.name);
+    // Within the right group only the field is judged: "camera.xyz" is not close to "camera.fov".
+    const bool sameGroup = name.size() > d.group.size() && name.substr(0, d.group.size() + 1) == d.group + ".";
+    const size_t typedLen = sameGroup ? name.size() - d.group.size() - 1 : name.size();
+    const size_t candLen = sameGroup ? d.field.size() : d.name.size();
+    if (closeEnough(whole, typedLen, candLen) && whole < bestD) bestD = whole, best = d.name;
+    // also match on the field alone, for keys typed without their group (ranked one edit worse)
+    const std::string_view last = name.substr(name.rfind('.') == std::string_view::npos ? 0 : name.rfind('.') + 1);
+    const size_t field = editDistance(last, d.field);
+    if (closeEnough(field, last.size(), d.field.size()) && field + 1 < bestD) bestD = field + 1, best = d.name;
   }
   return best;
 }
 
 std::string suggestName(std::string_view name, const std::vector<std::string>& candidates) {
   std::string best;
-  size_t bestD = std::max<size_t>(3, name.size() / 3) + 1;
+  size_t bestD = SIZE_MAX;
   for (const auto& c : candidates)
-    if (size_t d = editDistance(name, c); d < bestD) { bestD = d; best = c; }
+    if (size_t d = editDistance(name, c); closeEnough(d, name.size(), c.size()) && d < bestD) bestD = d, best = c;
   return best;
 }
 
@@ -247,18 +283,37 @@ std::string validateParamValue(P id, const ParamValue& v) {
   return "";
 }
 
+// Whether x (as typed: `typed`, shown in the message) may be a value of the Float/Int/Vec3/Colour
+// parameter id: in [min, max] and, when `integer`, whole; checked before any conversion.
+static std::string checkParamNumber(P id, double x, const std::string& typed, bool integer) {
+  const ParamDesc& d = paramDesc(id);
+  if (integer && x != std::floor(x)) return "expected an integer, got " + typed;
+  // Compared as doubles, before any conversion: the user's own text is in the message.
+  if (!(x >= double(d.min) && x <= double(d.max)))
+    return "value " + typed + " is out of range [" + fmtFloat(d.min) + ", " + fmtFloat(d.max) + "]";
+  return "";
+}
+
 std::string parseParamValue(P id, std::string_view text, ParamValue& out) {
   const ParamDesc& d = paramDesc(id);
   ParamValue v = d.def;
   const std::string s = trim(text);
+  // A number component: decimal only, range-checked as typed, then converted.
+  auto number = [&](const std::string& t, float& into, bool integer) -> std::string {
+    double x = 0.0;
+    if (!parseDecimal(t, x)) return std::string(integer ? "expected an integer" : "expected a number") + ", got '" + t + "'";
+    if (auto e = checkParamNumber(id, x, t, integer); !e.empty()) return e;
+    into = float(x);
+    return "";
+  };
   switch (d.type) {
     case ParamType::Float:
-      if (!parseFloat(s, v.v.x)) return "expected a number, got '" + s + "'";
+      if (auto e = number(s, v.v.x, false); !e.empty()) return e;
       break;
     case ParamType::Int: {
-      float x;
-      if (!parseFloat(s, x) || x != std::floor(x)) return "expected an integer, got '" + s + "'";
-      v.i = int(x);
+      float x = 0.0f;
+      if (auto e = number(s, x, true); !e.empty()) return e;
+      v.i = int(x);  // within [min, max], which are ints
       break;
     }
     case ParamType::Bool:
@@ -281,10 +336,14 @@ std::string parseParamValue(P id, std::string_view text, ParamValue& out) {
       std::string t = s;
       std::replace(t.begin(), t.end(), ',', ' ');
       std::istringstream in(t);
-      std::string a, b, c, extra;
-      if (!(in >> a >> b >> c) || (in >> extra) || !parseFloat(a, v.v.x) || !parseFloat(b, v.v.y) ||
-          !parseFloat(c, v.v.z))
-        return "expected three numbers 'x,y,z', got '" + s + "'";
+      std::string a[3], extra;
+      if (!(in >> a[0] >> a[1] >> a[2]) || (in >> extra)) return "expected three numbers 'x,y,z', got '" + s + "'";
+      for (int k = 0; k < 3; ++k) {
+        double x = 0.0;
+        if (!parseDecimal(a[k], x)) return "expected three numbers 'x,y,z', got '" + s + "'";
+        if (auto e = checkParamNumber(id, x, a[k], false); !e.empty()) return "component " + std::to_string(k) + ": " + e;
+        v.v[k] = float(x);
+      }
       break;
     }
     case ParamType::Curve: {
@@ -296,10 +355,12 @@ std::string parseParamValue(P id, std::string_view text, ParamValue& out) {
         std::replace(q.begin(), q.end(), ',', ' ');
         std::istringstream p(q);
         std::string xs, ys, extra;
-        glm::vec2 c;
-        if (!(p >> xs >> ys) || (p >> extra) || !parseFloat(xs, c.x) || !parseFloat(ys, c.y))
+        double cx = 0.0, cy = 0.0;
+        if (!(p >> xs >> ys) || (p >> extra) || !parseDecimal(xs, cx) || !parseDecimal(ys, cy))
           return "expected control points 'x y; x y; ...', got '" + s + "'";
-        v.curve.push_back(c);
+        if (!(cx >= 0.0 && cx <= 1.0 && cy >= 0.0 && cy <= 1.0))
+          return "control point " + std::to_string(v.curve.size()) + " (" + xs + " " + ys + ") is outside [0,1]";
+        v.curve.push_back(glm::vec2(float(cx), float(cy)));
       }
       break;
     }

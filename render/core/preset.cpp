@@ -1,6 +1,9 @@
 #include "render/core/preset.h"
 
 #include <charconv>
+#include <cctype>
+#include <cstdio>
+#include <map>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -37,6 +40,76 @@ int nestingDepth(const std::string& text) {
   return maxDepth;
 }
 
+}  // namespace
+
+std::string presetKeyText(const std::string& key) {
+  bool plain = !key.empty();
+  for (unsigned char c : key) plain &= std::isalnum(c) || c == '_' || c == '-' || c >= 0x80;
+  if (plain) return key;
+  // JSON-escaped and quoted: control characters (NUL, newline) never reach a message raw,
+  // where they cut a line or the whole report short.
+  return json(key).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::string presetChildPath(const std::string& parent, const std::string& key) {
+  return (parent.empty() ? std::string() : parent + ".") + presetKeyText(key);
+}
+
+namespace {
+
+// Keys given twice in one object (nlohmann silently keeps the last). A scan of the text so
+// that both places can be named by line; keys are compared decoded ("a" == "\u0061").
+std::vector<PresetProblem> duplicateKeys(const std::string& text) {
+  struct Level {
+    bool object;
+    std::string path;
+    std::map<std::string, int> keys;  // decoded key -> line of its first use
+    int index = 0;
+  };
+  std::vector<Level> stack;
+  std::vector<PresetProblem> problems;
+  std::string lastKey;
+  int line = 1;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (c == '"') {
+      const size_t start = i;
+      for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+      if (stack.empty() || !stack.back().object) continue;
+      size_t j = i + 1;
+      while (j < text.size() && std::isspace((unsigned char)text[j])) ++j;
+      if (j >= text.size() || text[j] != ':') continue;  // a value, not a key
+      std::string key;
+      try {
+        key = json::parse(text.substr(start, i - start + 1)).get<std::string>();
+      } catch (const json::exception&) {
+        continue;  // the parser reports it
+      }
+      Level& l = stack.back();
+      if (auto it = l.keys.find(key); it != l.keys.end())
+        problems.push_back({presetChildPath(l.path, key), "duplicate key: given on line " + std::to_string(it->second) +
+                                                              " and again on line " + std::to_string(line) +
+                                                              " (a preset names each key once)"});
+      else
+        l.keys[key] = line;
+      lastKey = key;
+    } else if (c == '{' || c == '[') {
+      std::string path;
+      if (!stack.empty())
+        path = stack.back().object ? presetChildPath(stack.back().path, lastKey)
+                                   : stack.back().path + "[" + std::to_string(stack.back().index) + "]";
+      stack.push_back({c == '{', path, {}, 0});
+    } else if (c == '}' || c == ']') {
+      if (!stack.empty()) stack.pop_back();
+    } else if (c == ',' && !stack.empty() && !stack.back().object) {
+      ++stack.back().index;
+    }
+  }
+  return problems;
+}
+
 // The float as the shortest decimal that reads back as the same float, as a double.
 double shortestDouble(float x) {
   char buf[64];
@@ -56,10 +129,26 @@ const char* jsonTypeName(const json& j) {
   }
 }
 
-bool readNumber(const json& j, float& out, std::string& err) {
+// A limit of the table (a float) as its shortest decimal: 0.05, not 0.0500000007.
+std::string shortestText(double x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, float(x));
+  return std::string(buf, r.ptr);
+}
+
+// A JSON number as the user wrote it (integers exactly, others in shortest form), for messages.
+std::string typedNumber(const json& j) { return j.dump(); }
+
+// A number within [lo, hi], compared as a double before the float conversion (one out of
+// float's range is undefined behaviour); the message shows the value as given.
+bool readNumber(const json& j, float& out, std::string& err, double lo = -3.0e38, double hi = 3.0e38) {
   if (!j.is_number()) { err = std::string("expected a number, got ") + jsonTypeName(j); return false; }
   const double d = j.get<double>();
-  if (!std::isfinite(d) || std::abs(d) > 3.0e38) { err = "is not a finite number"; return false; }
+  if (!std::isfinite(d)) { err = "value is too large to be a number"; return false; }  // 1e999
+  if (!(d >= lo && d <= hi)) {
+    err = "value " + typedNumber(j) + " is out of range [" + shortestText(lo) + ", " + shortestText(hi) + "]";
+    return false;
+  }
   out = float(d);
   return true;
 }
@@ -69,13 +158,14 @@ std::string readValue(P id, const json& j, ParamValue& v) {
   std::string err;
   switch (d.type) {
     case ParamType::Float:
-      if (!readNumber(j, v.v.x, err)) return err;
+      if (!readNumber(j, v.v.x, err, d.min, d.max)) return err;
       break;
     case ParamType::Int: {
+      if (j.is_number_float() && j.get<double>() != std::floor(j.get<double>()))
+        return "expected an integer, got " + typedNumber(j);
       float x;
-      if (!readNumber(j, x, err)) return err;
-      if (x != std::floor(x)) return "expected an integer";
-      v.i = int(x);
+      if (!readNumber(j, x, err, d.min, d.max)) return err;
+      v.i = int(x);  // within [min, max], which are ints
       break;
     }
     case ParamType::Bool:
@@ -90,7 +180,7 @@ std::string readValue(P id, const json& j, ParamValue& v) {
     case ParamType::Vec3:
       if (!j.is_array() || j.size() != 3) return "expected an array of 3 numbers";
       for (int k = 0; k < 3; ++k)
-        if (!readNumber(j[k], v.v[k], err)) return "[" + std::to_string(k) + "] " + err;
+        if (!readNumber(j[k], v.v[k], err, d.min, d.max)) return "[" + std::to_string(k) + "] " + err;
       break;
     case ParamType::Curve:
       if (!j.is_array()) return std::string("expected an array of [x, y] points, got ") + jsonTypeName(j);
@@ -100,7 +190,8 @@ std::string readValue(P id, const json& j, ParamValue& v) {
         const json& p = j[k];
         glm::vec2 c;
         if (!p.is_array() || p.size() != 2) return "[" + std::to_string(k) + "] expected [x, y]";
-        if (!readNumber(p[0], c.x, err) || !readNumber(p[1], c.y, err)) return "[" + std::to_string(k) + "] " + err;
+        if (!readNumber(p[0], c.x, err, 0.0, 1.0) || !readNumber(p[1], c.y, err, 0.0, 1.0))
+          return "[" + std::to_string(k) + "] " + err;
         v.curve.push_back(c);
       }
       break;
@@ -148,13 +239,12 @@ void readBlendshapes(const json& j, Look& look, std::vector<PresetProblem>& prob
     return;
   }
   for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string path = "blendshapes." + it.key();
+    const std::string path = presetChildPath("blendshapes", it.key());
     if (it.key().empty()) { problems.push_back({path, "empty blendshape name"}); continue; }
     float w;
     std::string err;
-    if (!readNumber(it.value(), w, err)) { problems.push_back({path, err}); continue; }
-    if (w < kMinBlendshapeWeight || w > kMaxBlendshapeWeight) {
-      problems.push_back({path, "weight " + std::to_string(w) + " is out of range [-1, 2]"});
+    if (!readNumber(it.value(), w, err, kMinBlendshapeWeight, kMaxBlendshapeWeight)) {
+      problems.push_back({path, err});
       continue;
     }
     look.blendshapes[it.key()] = w;
@@ -192,7 +282,7 @@ void readParts(const json& j, Look& look, std::vector<PresetProblem>& problems) 
     return;
   }
   for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string base = "parts." + it.key();
+    const std::string base = presetChildPath("parts", it.key());
     if (it.key().empty()) { problems.push_back({base, "empty part name"}); continue; }
     if (!it.value().is_object()) {
       problems.push_back({base, std::string("expected an object, got ") + jsonTypeName(it.value())});
@@ -201,7 +291,7 @@ void readParts(const json& j, Look& look, std::vector<PresetProblem>& problems) 
     PartOverride o;
     bool ok = true;
     for (auto f = it.value().begin(); f != it.value().end(); ++f) {
-      const std::string path = base + "." + f.key();
+      const std::string path = presetChildPath(base, f.key());
       if (f.key() == "model") {
         if (!f.value().is_string()) { problems.push_back({path, "expected a string"}); ok = false; continue; }
         o.model = f.value().get<std::string>();
@@ -212,7 +302,7 @@ void readParts(const json& j, Look& look, std::vector<PresetProblem>& problems) 
       } else if (f.key() == "textures") {
         if (!f.value().is_object()) { problems.push_back({path, "expected an object of slot: file"}); ok = false; continue; }
         for (auto t = f.value().begin(); t != f.value().end(); ++t) {
-          const std::string tp = path + "." + t.key();
+          const std::string tp = presetChildPath(path, t.key());
           if (auto e = checkSlotName(t.key()); !e.empty()) { problems.push_back({tp, e}); ok = false; continue; }
           if (!t.value().is_string()) { problems.push_back({tp, "expected a file name"}); ok = false; continue; }
           o.textures[t.key()] = t.value().get<std::string>();
@@ -274,8 +364,10 @@ std::string applyMeshOverride(const std::string& name, const std::string& value,
 
 std::vector<PresetProblem> parsePreset(const std::string& text, Look& out) {
   std::vector<PresetProblem> problems;
-  if (text.size() > kMaxPresetBytes) return {{"<root>", "preset is larger than 4 MiB"}};
+  if (text.size() > kMaxPresetBytes)
+    return {{"<root>", "preset is " + std::to_string(text.size()) + " bytes, over the limit of 4 MiB"}};
   if (nestingDepth(text) > kMaxDepth) return {{"<root>", "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels"}};
+  problems = duplicateKeys(text);
   json root;
   try {
     root = json::parse(text);
@@ -291,12 +383,13 @@ std::vector<PresetProblem> parsePreset(const std::string& text, Look& out) {
     problems.push_back({"format", std::string("expected \"") + kPresetFormat + "\""});
   if (root.contains("version")) {
     const json& v = root["version"];
-    if (!v.is_number_integer()) problems.push_back({"version", "expected an integer"});
-    else if (v.get<long long>() > kPresetVersion)
-      return {{"version", "preset version " + std::to_string(v.get<long long>()) +
-                              " is newer than this eyetooth supports (" + std::to_string(kPresetVersion) +
-                              "): upgrade eyetooth"}};
-    else if (v.get<long long>() < 1) problems.push_back({"version", "expected a version >= 1"});
+    // Compared without a cast to long long: 2^64-1 arrives as unsigned and once wrapped to -1.
+    if (!v.is_number_integer()) problems.push_back({"version", "expected an integer, got " + (v.is_number() ? typedNumber(v) : std::string(jsonTypeName(v)))});
+    else if (v.is_number_unsigned() ? v.get<unsigned long long>() > (unsigned long long)kPresetVersion
+                                    : v.get<long long>() > kPresetVersion)
+      return {{"version", "preset version " + typedNumber(v) + " is newer than this eyetooth supports (" +
+                              std::to_string(kPresetVersion) + "): upgrade eyetooth"}};
+    else if (v.get<long long>() < 1) problems.push_back({"version", "expected a version >= 1, got " + typedNumber(v)});
   }
 
   Look look;
@@ -316,26 +409,27 @@ std::vector<PresetProblem> parsePreset(const std::string& text, Look& out) {
       groups.push_back("blendshapes");
       groups.push_back("parts");
       groups.push_back("description");
-      std::string msg = "unknown key";
+      std::string msg = g.empty() ? "empty key" : "unknown key";
       if (auto s = suggestName(g, groups); !s.empty()) msg += " (did you mean '" + s + "'?)";
-      problems.push_back({g, msg});
+      problems.push_back({presetKeyText(g), msg});
       continue;
     }
     if (!it.value().is_object()) {
-      problems.push_back({g, std::string("expected an object, got ") + jsonTypeName(it.value())});
+      problems.push_back({presetKeyText(g), std::string("expected an object, got ") + jsonTypeName(it.value())});
       continue;
     }
     for (auto f = it.value().begin(); f != it.value().end(); ++f) {
       const std::string name = g + "." + f.key();
+      const std::string shown = presetChildPath(g, f.key());
       auto id = findParam(name);
       if (!id) {
-        std::string msg = "unknown key";
+        std::string msg = f.key().empty() ? "empty key" : "unknown key";
         if (auto s = suggestParam(name); !s.empty()) msg += " (did you mean '" + s + "'?)";
-        problems.push_back({name, msg});
+        problems.push_back({shown, msg});
         continue;
       }
       ParamValue v = paramDesc(*id).def;
-      if (auto e = readValue(*id, f.value(), v); !e.empty()) problems.push_back({name, e});
+      if (auto e = readValue(*id, f.value(), v); !e.empty()) problems.push_back({shown, e});
       else look[*id] = v;
     }
   }
@@ -374,7 +468,17 @@ std::string serializePreset(const Look& look) {
 }
 
 void loadPresetFile(const std::string& path, Look& out) {
-  const std::string text = readFile(path, kMaxPresetBytes);
+  std::string text;
+  try {
+    text = readFile(path, kMaxPresetBytes);
+  } catch (const std::exception& e) {  // "'file': why" -> "file: <root>: why", like every problem
+    std::string why = e.what();
+    const std::string quoted = "'" + path + "'";
+    if (why.rfind(quoted, 0) == 0) why = why.substr(quoted.size());
+    if (why.rfind(": ", 0) == 0) why = why.substr(2);
+    else if (why.rfind(" ", 0) == 0) why = why.substr(1);
+    throw std::runtime_error(PresetProblem{"<root>", why}.str(path));
+  }
   Look parsed = out;
   std::error_code ec;
   const std::filesystem::path abs = std::filesystem::absolute(path, ec);

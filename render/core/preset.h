@@ -36,6 +36,11 @@ std::string serializePreset(const Look& look);
 void loadPresetFile(const std::string& path, Look& out);
 void savePresetFile(const std::string& path, const Look& look);  // atomic
 
+// A key as messages print it: plain keys as they are, others (empty, with dots, spaces, NUL,
+// newlines) JSON-quoted and escaped. presetChildPath joins a JSON path and a key.
+std::string presetKeyText(const std::string& key);
+std::string presetChildPath(const std::string& parent, const std::string& key);
+
 // Applies "group.field=value" overrides (CLI --set); returns error or "".
 std::string applyOverride(const std::string& assignment, Look& look);
 

@@ -36,10 +36,10 @@ expect_fail 2 "render of 16384x16384 needs about .* GiB.*limit of 1.0 GiB" -- re
 EYETOOTH_MEMORY_LIMIT=2G expect_fail 2 "4096x4096 with supersample 4.*limit of 2.0 GiB" -- turntable --out "$T/f_####.png" --size 4096x4096 --supersample 4 --frames 2
 expect_fail 2 "memory limit 'lots'" -- render --out "$T/x.png" --memory-limit lots
 # Bounded input (#15 item 2): devices and FIFOs are refused at once, naming the file.
-expect_fail 2 "'/dev/zero' is not a regular file" -- render --out "$T/x.png" --preset /dev/zero
+expect_fail 2 "/dev/zero: <root>: is not a regular file" -- render --out "$T/x.png" --preset /dev/zero
 mkfifo "$T/fifo.json"
 timeout 20 "$ET" render --out "$T/x.png" --preset "$T/fifo.json" 2>"$T/fifo.err"; rc=$?
-[[ $rc -eq 2 ]] && grep -q "fifo.json' is not a regular file" "$T/fifo.err" && ok || bad "FIFO preset: exit $rc (124: blocked), $(cat "$T/fifo.err")"
+[[ $rc -eq 2 ]] && grep -q "fifo.json: <root>: is not a regular file" "$T/fifo.err" && ok || bad "FIFO preset: exit $rc (124: blocked), $(cat "$T/fifo.err")"
 rm -f "$T/fifo.json" "$T/fifo.err"
 ln -s /dev/zero "$T/z.exr"
 expect_fail 1 "z.exr': is not a regular file" -- render --out "$T/x.png" --size 32x32 --set env.path="$T/z.exr"
