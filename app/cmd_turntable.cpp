@@ -338,8 +338,13 @@ int cmdTurntable(const std::vector<std::string>& argv) {
       const int code = runProcess({ffmpeg, "-hide_banner", "-loglevel", "error", "-nostdin", "-y", "-framerate", fps,
                                    "-start_number", std::to_string(s.range.first), "-i", ffmpegPattern(*mp4Source),
                                    "-frames:v", std::to_string(s.range.count()), "-vf",
-                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf",
-                                   "18", "-f", "mp4", "/dev/fd/3"},
+                                   // Rec.709 matrix and limited range for the RGB -> YUV step (swscale's
+                                   // default is BT.601), and the stream tagged to match, so players and
+                                   // editors decode the colours the frames hold.
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2,scale=out_color_matrix=bt709:out_range=tv",
+                                   "-c:v", "libx264", "-pix_fmt", "yuv420p", "-colorspace", "bt709",
+                                   "-color_primaries", "bt709", "-color_trc", "bt709", "-color_range", "tv",
+                                   "-crf", "18", "-f", "mp4", "/dev/fd/3"},
                                   file.fd());
       if (code != 0) throw std::runtime_error("ffmpeg failed (exit " + std::to_string(code) + ") encoding '" + mp4 + "'");
       file.commit();

@@ -137,6 +137,12 @@ if command -v ffmpeg >/dev/null; then MP4=(--mp4 "$T/m/t.mp4"); else MP4=(); fi
 PY3 png 64 48 6 "$T/m/f_01.png" "$T/m/f_02.png" && ok || bad "transparent png is RGBA 64x48"
 if [[ ${#MP4[@]} -gt 0 ]]; then
   [[ -s "$T/m/t.mp4" ]] && head -c 12 "$T/m/t.mp4" | grep -q ftyp && ok || bad "mp4 written"
+  if command -v ffprobe >/dev/null; then  # #15 item 12: tagged Rec.709 throughout
+    tags=$(ffprobe -v error -select_streams v:0 -show_entries stream=color_space,color_transfer,color_primaries,color_range \
+      -of default=noprint_wrappers=1 "$T/m/t.mp4" | sort | tr '\n' ' ')
+    [[ "$tags" == "color_primaries=bt709 color_range=tv color_space=bt709 color_transfer=bt709 " ]] && ok \
+      || bad "mp4 colour tags: $tags"
+  fi
 fi
 no_temps "$T/m"
 
