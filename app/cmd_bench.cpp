@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_args.h"
@@ -25,9 +26,12 @@
 #include "render/core/interaction.h"
 #include "render/core/mesh_import.h"
 #include "render/core/preset.h"
+#include "render/core/scene_parts.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/pass_timer.h"
 #include "render/gl/shader_program.h"
+#include "render/offline/light_stage.h"
+#include "render/offline/ray_scene.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
@@ -131,6 +135,10 @@ void printTable(const json& j, const std::vector<SizeResult>& sizes) {
   std::printf("texture generation (%d px): iris %.0f ms, sclera %.0f ms\n", tex["size"].get<int>(),
               tex["iris"].get<double>(), tex["sclera"].get<double>());
   std::printf("mesh load (ICT head ready on the GPU, warm): %.0f ms\n", j["mesh"]["ict_head_ready_on_gpu_ms"].get<double>());
+  const json& bk = j["bake"];
+  std::printf("Virtual Light Stage bake (M_Face, %d texels, %d paths): %.2f s, %.2f Mrays/s on %d threads\n",
+              bk["size"].get<int>(), bk["samples"].get<int>(), bk["seconds"].get<double>(),
+              bk["rays_per_second"].get<double>() * 1e-6, bk["threads"].get<int>());
   std::printf("total %.1f s\n", j["total_s"].get<double>());
 }
 
@@ -374,6 +382,24 @@ int cmdBench(const std::vector<std::string>& argv) {
     j["environment_prefilter_ms"] = envJ;
     j["texture_generation_ms"] = texJ;
     j["mesh"] = mesh;
+    {
+      // The offline renderer's speed (docs/VIRTUAL_LIGHT_STAGE.md): the default head's face baked
+      // small, nothing written. Rays per second is the figure to compare between machines.
+      Look bl;
+      LightStageSettings st = LightStageSettings::fromLook(bl);
+      st.size = 128;
+      st.samples = 16;
+      SceneBuilder sb;
+      const SceneParts& sp = sb.build(bl);
+      RayScene rays(sp);
+      int face = 0;
+      for (size_t i = 0; i < sp.parts.size(); ++i)
+        if (sp.parts[i].name == "M_Face") face = int(i);
+      const LightStageMaps m = bakePart(sp, rays, face, bl, st);
+      j["bake"] = {{"part", m.part}, {"size", st.size}, {"samples", st.samples}, {"rays", m.rays},
+                   {"seconds", m.seconds}, {"rays_per_second", m.seconds > 0 ? double(m.rays) / m.seconds : 0.0},
+                   {"threads", int(std::max(1u, std::thread::hardware_concurrency()))}};
+    }
     j["total_s"] = msSince(tStart) / 1000.0;
     if (args.has("json")) std::printf("%s\n", j.dump(2).c_str());
     else printTable(j, results);

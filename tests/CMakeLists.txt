@@ -33,6 +33,9 @@ set_tests_properties(cli.turntable PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.mesh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mesh.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.mesh PROPERTIES LABELS cli)
+add_test(NAME cli.bench
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bench.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME cli.bake
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bake.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bake PROPERTIES LABELS cli TIMEOUT 300)

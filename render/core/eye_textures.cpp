@@ -250,9 +250,6 @@ Image cached(const std::string& key, const std::function<Image()>& generate) {
     }
   }
   Image img = generate();
-  // The cache stores half floats (and the GPU texture is RGBA16F): round here exactly as
-  // the file does, so a freshly generated texture and a cached one are the same bits.
-  for (float& v : img.pixels) v = float(Imath::half(v));
   if (!path.empty()) {
     try {
       fs::create_directories(dir, ec);

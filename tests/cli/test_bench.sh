@@ -23,6 +23,7 @@ for s in sizes:
     assert s["still_total_ms"] > 0 and s["full_ms"] > 0 and s["baseline_ms"] > 0
 for k in ["environment_prefilter_ms", "texture_generation_ms", "mesh"]:
     assert k in j, k
+assert j["bake"]["rays"] > 0 and j["bake"]["rays_per_second"] > 0, j["bake"]  # the offline renderer's speed
 PY
 "$ET" bench --sizes 64x36 --frames 1 >"$tmp/table.txt" 2>&1 && grep -q "full / baseline" "$tmp/table.txt" && ok || bad "bench table: $(cat "$tmp/table.txt")"
 expect_fail 2 "sizes" -- bench --sizes 64x
