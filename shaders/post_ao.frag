@@ -6,12 +6,16 @@
 // attenuated by 1 − (d/R)². occlusion = mean over directions of
 // max(0, sin h − ao.bias) / (1 − ao.bias); AO = max(0, 1 − intensity · occlusion).
 // A flat open surface gives AO = 1; a crease gives less, and less as it narrows.
+// At ao.resolution = half each output texel stands for the 2x2 block of full-size
+// pixels whose top-left pixel it shades (post_ao_blur.frag upsamples it); the march
+// still steps through the full-size depth buffer.
 in vec2 vUv;
 layout(binding = ET_TEX_DEPTH) uniform sampler2D u_depth;
 layout(binding = ET_TEX_NORMAL_MATERIAL) uniform sampler2D u_normalMaterial;
 uniform mat4 u_projection;
 uniform mat4 u_invProjection;
 uniform mat4 u_view;
+uniform int u_aoScale;  // full-size pixels per output texel along each axis (1 or 2)
 layout(location = 0) out vec4 outAo;
 
 vec3 viewPosition(ivec2 px) {
@@ -26,8 +30,8 @@ vec3 viewPosition(ivec2 px) {
 float ign(vec2 p) { return fract(52.9829189 * fract(dot(p, vec2(0.06711056, 0.00583715)))); }
 
 void main() {
-  ivec2 px = ivec2(gl_FragCoord.xy);
   ivec2 size = textureSize(u_depth, 0);
+  ivec2 px = min(ivec2(gl_FragCoord.xy) * u_aoScale, size - 1);
   vec4 nm = texelFetch(u_normalMaterial, px, 0);
   float depth = texelFetch(u_depth, px, 0).r;
   if (depth >= 1.0 || nm.w < 0.5) { outAo = vec4(1.0); return; }

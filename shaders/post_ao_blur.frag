@@ -1,10 +1,16 @@
-// Edge-aware 5x5 blur of the raw AO: neighbours count by depth (relative view
-// depth difference) and normal similarity, and only within the same material.
+// Edge-aware blur of the raw AO, and at ao.resolution = half its upsample to full size
+// (a joint bilateral upsample, Kopf et al. 2007): each output pixel averages the AO
+// texels around it, weighted by the relative view-depth difference and the normal
+// similarity between the pixel and the full-size pixel each texel was computed for
+// (post_ao.frag), only within the same material, with a Gaussian in screen distance.
+// Full size: the 5x5 neighbourhood. Half size: the 3x3 texels around the pixel's own (a
+// 6x6 pixel footprint). Without ao.blur the best-matching texel is taken, unblended.
 in vec2 vUv;
 layout(binding = ET_TEX_SOURCE) uniform sampler2D u_source;
 layout(binding = ET_TEX_DEPTH) uniform sampler2D u_depth;
 layout(binding = ET_TEX_NORMAL_MATERIAL) uniform sampler2D u_normalMaterial;
 uniform mat4 u_invProjection;
+uniform int u_aoScale;  // full-size pixels per AO texel along each axis (1 or 2)
 layout(location = 0) out vec4 outAo;
 
 float viewDepth(ivec2 px) {
@@ -15,21 +21,30 @@ float viewDepth(ivec2 px) {
 
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
-  ivec2 size = textureSize(u_source, 0);
-  float centre = texelFetch(u_source, px, 0).r;
-  if (!ao.blur) { outAo = vec4(centre); return; }
+  ivec2 size = textureSize(u_depth, 0);
+  ivec2 aoSize = textureSize(u_source, 0);
+  ivec2 own = min(px / u_aoScale, aoSize - 1);
+  if (u_aoScale == 1 && !ao.blur) { outAo = vec4(texelFetch(u_source, own, 0).r); return; }
   vec4 nm = texelFetch(u_normalMaterial, px, 0);
   float z = viewDepth(px);
-  float sum = 0.0, weight = 0.0;
-  for (int dy = -2; dy <= 2; ++dy)
-    for (int dx = -2; dx <= 2; ++dx) {
-      ivec2 q = clamp(px + ivec2(dx, dy), ivec2(0), size - 1);
-      vec4 qnm = texelFetch(u_normalMaterial, q, 0);
+  int reach = u_aoScale == 1 ? 2 : 1;
+  float sum = 0.0, weight = 0.0, bestWeight = 0.0, best = 1.0;
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx) {
+      ivec2 q = clamp(own + ivec2(dx, dy), ivec2(0), aoSize - 1);
+      ivec2 qpx = min(q * u_aoScale, size - 1);  // the full-size pixel texel q was computed for
+      vec4 qnm = texelFetch(u_normalMaterial, qpx, 0);
       if (abs(qnm.w - nm.w) > 0.5) continue;
-      float dz = abs(viewDepth(q) - z) / max(z, 1e-6);
-      float w = exp(-dz * 200.0) * max(0.0, dot(qnm.xyz, nm.xyz)) * exp(-0.2 * float(dx * dx + dy * dy));
-      sum += texelFetch(u_source, q, 0).r * w;
+      vec2 d = vec2(qpx - px);
+      float dz = abs(viewDepth(qpx) - z) / max(z, 1e-6);
+      float w = exp(-dz * 200.0) * max(0.0, dot(qnm.xyz, nm.xyz)) * exp(-0.2 * dot(d, d));
+      float a = texelFetch(u_source, q, 0).r;
+      sum += a * w;
       weight += w;
+      if (w > bestWeight) { bestWeight = w; best = a; }
     }
+  // No texel of this pixel's material nearby (a feature thinner than one AO texel): unoccluded.
+  float centre = u_aoScale == 1 ? texelFetch(u_source, own, 0).r : 1.0;
+  if (!ao.blur) { outAo = vec4(bestWeight > 0.0 ? best : centre); return; }
   outAo = vec4(weight > 0.0 ? sum / weight : centre);
 }

@@ -152,7 +152,8 @@ ET_FLOAT(ao, intensity, 1.5, 0.0, 4.0, "", "Strength: AO term = max(0, 1 - inten
 ET_INT  (ao, directions, 8, 2, 16, "", "Screen-space directions per pixel")
 ET_INT  (ao, steps, 6, 1, 16, "", "Samples along each direction")
 ET_FLOAT(ao, bias, 0.05, 0.0, 0.5, "", "Angle bias (sine) ignoring tessellation and tangent-plane samples")
-ET_BOOL (ao, blur, true, "Edge-aware (depth and normal) 5x5 blur of the AO term")
+ET_BOOL (ao, blur, true, "Edge-aware (depth and normal) blur of the AO term, joined with the upsample at half resolution")
+ET_ENUM (ao, resolution, 1, "full|half", "Where the AO estimate runs: every pixel, or one in four (2x2) with a depth- and normal-aware upsample (docs/PERFORMANCE.md)")
 
 // ---- shading -----------------------------------------------------------------------
 ET_ENUM (shading, debug_view, 0, "beauty|diffuse|specular|normals|iris_hit|ao|mask|shadows", "What the viewport shows: the full shading, only D, only S, the shading normal (0.5 + 0.5 n), the refracted iris-plane hit (x, y in mm; z = 1 on the cornea), the ambient occlusion term, the AO mask (white: AO applied; material colours), or the shadow visibilities (red and green: the lights' product, blue: the environment's; white lit, black in both shadows)")

@@ -2,7 +2,7 @@
 // every pass are named here:
 //   surface pass    -> linear, diffuse, specular, normalMaterial, depth
 //   background pass -> linear (where depth = 1)
-//   AO pass         -> aoRaw -> ao (edge-aware blur)    inputs: depth, normalMaterial
+//   AO pass         -> aoRaw (full or half size) -> ao (edge-aware blur + upsample)  inputs: depth, normalMaterial
 //   composite pass  -> composited = linear × AO (masked) inputs: linear, ao, normalMaterial
 //   tone-map pass   -> display                          input: composited
 #pragma once
@@ -17,15 +17,19 @@ struct FrameTargets {
   Texture2D specular;        // RGBA16F: the S terms (AOV)
   Texture2D normalMaterial;  // RGBA16F: world normal, material id (ET_MATERIAL_*, 0 = background)
   Texture2D depth;           // DEPTH32F_STENCIL8; stencil 1 where an eyeball part is the nearest surface
-  Texture2D aoRaw, ao;       // R16F ambient occlusion factor, 1 = unoccluded
+  Texture2D aoRaw;           // R16F ambient occlusion estimate, 1 = unoccluded; aoScale times smaller
+  Texture2D ao;              // R16F ambient occlusion factor at full size (blurred, upsampled)
+  int aoScale = 1;           // full-size pixels per aoRaw texel along each axis (1 or 2)
   Texture2D composited;      // RGBA16F: linear with AO applied
   Texture2D display;         // RGBA8, exposure + tone map + sRGB encoding
   Framebuffer surfaceFbo;    // linear, diffuse, specular, normalMaterial + depth
   Framebuffer backgroundFbo; // linear + depth
   Framebuffer aoRawFbo, aoFbo, compositeFbo, displayFbo;
 
-  // (Re)allocates when the size changed.
+  // (Re)allocates when the size changed (aoRaw: ceil(w / aoScale) × ceil(h / aoScale)).
   void ensure(int w, int h);
+  // (Re)allocates aoRaw when its scale (1 or 2) changed.
+  void ensureAoScale(int scale);
 };
 
 }  // namespace eyetooth

@@ -10,6 +10,10 @@
 
 namespace eyetooth {
 
+namespace {
+constexpr int kAoResolutionHalf = 1;  // ao.resolution's options "full|half" (look_params.inc)
+}  // namespace
+
 void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projection, const glm::mat4& view,
                FrameTargets& t, PassTimer* timer) {
   if (timer) timer->begin("ao");
@@ -19,14 +23,17 @@ void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projec
     return;
   }
   const glm::mat4 invProj = glm::inverse(projection);
+  const int scale = look.i(P::ao_resolution) == kAoResolutionHalf ? 2 : 1;
+  t.ensureAoScale(scale);
   {
-    t.aoRawFbo.bind(t.width, t.height);
+    t.aoRawFbo.bind(t.aoRaw.width(), t.aoRaw.height());
     ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "post_ao.frag", {}});
     glUseProgram(prog.id());
     prog.uploadLook(look);
     glUniformMatrix4fv(prog.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
     glUniformMatrix4fv(prog.uniform("u_invProjection"), 1, GL_FALSE, glm::value_ptr(invProj));
     glUniformMatrix4fv(prog.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniform1i(prog.uniform("u_aoScale"), scale);
     glBindTextureUnit(ET_TEX_DEPTH, t.depth.id());
     glBindTextureUnit(ET_TEX_NORMAL_MATERIAL, t.normalMaterial.id());
     drawFullscreenTriangle();
@@ -38,6 +45,7 @@ void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projec
     glUseProgram(prog.id());
     prog.uploadLook(look);
     glUniformMatrix4fv(prog.uniform("u_invProjection"), 1, GL_FALSE, glm::value_ptr(invProj));
+    glUniform1i(prog.uniform("u_aoScale"), scale);
     glBindTextureUnit(ET_TEX_SOURCE, t.aoRaw.id());
     glBindTextureUnit(ET_TEX_DEPTH, t.depth.id());
     glBindTextureUnit(ET_TEX_NORMAL_MATERIAL, t.normalMaterial.id());

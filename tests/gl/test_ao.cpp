@@ -127,3 +127,23 @@ TEST_F(AoGl, CompositeLeavesSkinBitIdentical) {
   glGetTextureImage(s.t.composited.id(), 0, GL_RGBA, GL_HALF_FLOAT, GLsizei(after.size() * 2), after.data());
   EXPECT_NE(before, after);
 }
+
+TEST_F(AoGl, HalfResolutionMatchesFullResolution) {
+  // The half-resolution estimate with its depth-aware upsample (ao.resolution = half, the
+  // default) against every pixel's own estimate: the same crease darkness within 0.05 (the
+  // noise pattern differs, the blur averages it), and an open plane stays unoccluded.
+  Look full, half;
+  full.setI(P::ao_resolution, 0);
+  half.setI(P::ao_resolution, 1);
+  for (Look* l : {&full, &half}) l->setF(P::ao_radius, 6.0f);
+  Synthetic s;
+  s.fill([](float x, float& z, float& slope) { z = -60.0f + 0.5f * std::abs(x); slope = x >= 0 ? 0.5f : -0.5f; },
+         ET_MATERIAL_TEETH);
+  const float aFull = centreColumnMean(s.ao(shaders(), full));
+  const float aHalf = centreColumnMean(s.ao(shaders(), half));
+  EXPECT_LT(aFull, 0.9f);
+  EXPECT_NEAR(aHalf, aFull, 0.05f);
+  Synthetic open;
+  open.fill([](float, float& z, float& slope) { z = -60.0f; slope = 0.0f; }, ET_MATERIAL_TEETH);
+  for (float a : open.ao(shaders(), half)) ASSERT_NEAR(a, 1.0f, 0.01f);
+}
