@@ -8,7 +8,6 @@
 #include <thread>
 #include <vector>
 
-#include <Imath/half.h>
 #include <glm/glm.hpp>
 
 #include "render/core/exr_writer.h"
