@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 #include <nlohmann/json.hpp>
@@ -306,7 +307,14 @@ int cmdBench(const std::vector<std::string>& argv) {
     {
       const EnvironmentMap studio = makeStudioEnvironment();
       EnvironmentGpu fresh;
-      fresh.upload(shaders, studio);
+      {  // an empty cache folder, so this one is computed
+        const char* old = std::getenv("EYETOOTH_CACHE_DIR");
+        const std::string saved = old ? old : "";
+        setenv("EYETOOTH_CACHE_DIR", (fs::path(dir) / "empty-cache").c_str(), 1);
+        fresh.upload(shaders, studio);
+        if (old) setenv("EYETOOTH_CACHE_DIR", saved.c_str(), 1);
+        else unsetenv("EYETOOTH_CACHE_DIR");
+      }
       envJ["uncached"] = fresh.timing().totalMs();
       envJ["uncached_steps"] = {{"upload", fresh.timing().uploadMs}, {"cube", fresh.timing().cubeMs},
                                 {"diffuse", fresh.timing().diffuseMs}, {"specular", fresh.timing().specularMs}};

@@ -198,7 +198,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   const double pupilBefore = r.a.pupilDiameterMm();
   r.a.updatePupil(s.doc.look(), dt);
   const bool pupilMoving = std::abs(r.a.pupilDiameterMm() - pupilBefore) > 1e-3;
-  if (!r.validA || r.aw != w || r.ah != h || r.lastA != s.doc.look() || pupilMoving) {
+  // A texture made in the background is done: render again to show it.
+  const bool texturesArrived = r.a.texturesReady();
+  if (!r.validA || r.aw != w || r.ah != h || r.lastA != s.doc.look() || pupilMoving || texturesArrived) {
     r.validA = false;
     r.a.render(s.doc.look(), w, h);
     r.lastA = s.doc.look();
@@ -213,7 +215,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     }
     return r.a.displayTexture();
   }
-  if (!r.validB || r.bw != w || r.bh != h || r.lastB != s.compare.b) {
+  if (!r.validB || r.bw != w || r.bh != h || r.lastB != s.compare.b || r.b.texturesReady()) {
     r.validB = false;
     r.b.updatePupil(s.compare.b, -1.0);
     r.b.render(s.compare.b, w, h);
@@ -320,6 +322,10 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   float y = origin.y + size.y - ImGui::GetTextLineHeight() - 8.0f;
   if (!r.renderError.empty()) {
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 120, 110, 255), r.renderError.c_str());
+    y -= ImGui::GetTextLineHeight() + 6.0f;
+  }
+  if (r.a.texturesPending()) {  // the last image stays up meanwhile
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "generating eye textures...");
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (!r.shaders.lastError().empty()) {

@@ -11,7 +11,12 @@
 namespace eyetooth::editor {
 
 struct ViewportRenderers {
-  explicit ViewportRenderers(ShaderLibrary& shaders) : shaders(shaders), a(shaders), b(shaders) {}
+  explicit ViewportRenderers(ShaderLibrary& shaders) : shaders(shaders), a(shaders), b(shaders) {
+    RenderOptions o;
+    o.backgroundTextures = true;  // new iris/sclera textures are made off the UI thread
+    a.setOptions(o);
+    b.setOptions(o);
+  }
   ShaderLibrary& shaders;
   Renderer a, b;
   ComparePass compare;

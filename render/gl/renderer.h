@@ -40,6 +40,9 @@ struct RenderOptions {
   // background, AO or overlays.
   bool baseline = false;
   PassTimer* timer = nullptr;  // when set, each pass runs inside a GL timer query of its name
+  // Generated textures of new parameters made off this thread, the old ones shown meanwhile
+  // (SceneAssets::setBackgroundTextures; the editor).
+  bool backgroundTextures = false;
 };
 
 class Renderer {
@@ -49,7 +52,10 @@ public:
 
   // Renders one frame of `look` at w×h (1..kMaxImageDim) with the current pupil state.
   void render(const Look& look, int width, int height);
-  void setOptions(const RenderOptions& options) { options_ = options; }
+  void setOptions(const RenderOptions& options) {
+    options_ = options;
+    assets_.setBackgroundTextures(options.backgroundTextures);
+  }
   const RenderOptions& options() const { return options_; }
   // The shadow maps are redrawn only when what they show changes (render/gl/pass_shadow.h);
   // this forces the next frame to redraw them (the bench measures their cost).
@@ -84,6 +90,10 @@ public:
   const SceneParts& sceneParts(const Look& look);
   // Warnings of the last frame's scene: unknown blendshape and part names, missing textures.
   std::vector<std::string> sceneWarnings() const;
+  // A generated texture is being made off the thread (backgroundTextures), or is done and
+  // waits for the next render() to show it.
+  bool texturesPending() const { return assets_.texturesPending(); }
+  bool texturesReady() const { return assets_.texturesReady(); }
   // Whether the last frame's scene has eyes (the pupil adapts only then).
   bool sceneHasEyes() const { return assets_.hasParts() && !assets_.parts().eyes.empty(); }
 

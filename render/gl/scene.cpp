@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 
 #include "render/core/eye_textures.h"
 #include "render/core/params.h"
@@ -73,15 +74,24 @@ Scene SceneAssets::build(const Look& look) {
   if (anyEye) {
     const int size = look.i(P::eye_texture_size);
     IrisTextureParams ip{IrisColor(look.i(P::iris_color)), uint32_t(look.i(P::iris_seed)), size};
-    if (ip.key() != irisKey_) {
-      iris_ = uploadTexture(cachedIrisTexture(ip), GL_REPEAT);
-      irisKey_ = ip.key();
-    }
     ScleraTextureParams scp{uint32_t(look.i(P::sclera_seed)), look.f(P::sclera_vascularity), size};
-    if (scp.key() != scleraKey_) {
-      sclera_ = uploadTexture(cachedScleraTexture(scp), GL_CLAMP_TO_EDGE);
-      scleraKey_ = scp.key();
-    }
+    // Inline, or through the background job while the previous texture stays up.
+    auto update = [&](const std::string& key, std::string& current, Texture2D& tex, BackgroundImageJob& job,
+                      std::function<Image()> make, GLenum wrap) {
+      if (key == current) return;
+      if (!backgroundTextures_ || !tex.id()) {
+        tex = uploadTexture(make(), wrap);
+        current = key;
+        return;
+      }
+      job.request(key, std::move(make));
+      if (std::optional<Image> img = job.take()) {  // the latest request's: always `key`
+        tex = uploadTexture(*img, wrap);
+        current = key;
+      }
+    };
+    update(ip.key(), irisKey_, iris_, irisJob_, [ip] { return cachedIrisTexture(ip); }, GL_REPEAT);
+    update(scp.key(), scleraKey_, sclera_, scleraJob_, [scp] { return cachedScleraTexture(scp); }, GL_CLAMP_TO_EDGE);
   }
 
   for (auto& [key, m] : meshes_) m.used = false;

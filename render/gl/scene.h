@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render/core/background_job.h"
 #include "render/core/part_geometry.h"
 #include "render/core/scene_parts.h"
 #include "render/gl/gl_objects.h"
@@ -63,6 +64,13 @@ public:
   Scene build(const Look& look);
   const SceneParts& parts() const { return *parts_; }  // after a successful build()
   bool hasParts() const { return parts_ != nullptr; }
+  // Generated eye textures made off the calling thread (the editor, issue 14): while the
+  // iris or sclera of new parameters is made, the previous texture stays bound, and a
+  // later build() picks the new one up. Off (default): made inline (CLI, tests, exports).
+  // The first texture of a scene is always made inline (there is nothing to show before).
+  void setBackgroundTextures(bool on) { backgroundTextures_ = on; }
+  bool texturesPending() const { return irisJob_.pending() || scleraJob_.pending(); }
+  bool texturesReady() const { return irisJob_.ready() || scleraJob_.ready(); }
   // Warnings of loading textures (missing files: a checker was used), one line each.
   const std::vector<std::string>& textureWarnings() const { return textureWarnings_; }
 
@@ -82,6 +90,8 @@ private:
   std::vector<std::string> textureWarnings_;
   std::string irisKey_, scleraKey_;
   Texture2D iris_, sclera_;
+  bool backgroundTextures_ = false;
+  BackgroundImageJob irisJob_, scleraJob_;
 };
 
 }  // namespace eyetooth

@@ -1,8 +1,8 @@
 // What the performance work (issue 14, docs/PERFORMANCE.md) must not change: a prefiltered
 // environment and generated textures read from the disk cache render bit for bit like
 // freshly made ones; the editor's refined frame after interaction frames is the full
-// render; shadow maps are reused only while what they show is unchanged. No timings are
-// asserted.
+// render; shadow maps are reused only while what they show is unchanged; a background
+// texture job superseded by a newer edit never shows its result. No timings are asserted.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -137,4 +137,32 @@ TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {
   light.setI(P::shadow_resolution, 512);  // and so does their resolution
   render(r, light, 64, 48);
   EXPECT_EQ(r.shadowRedraws(), first + 3);
+}
+
+TEST_F(PerformanceGl, SupersededBackgroundTextureNeverShows) {
+  TempCacheDir cache;  // nothing cached: every iris is generated
+  Look brown = eyesLook(), blue = brown, green = brown;
+  blue.setI(P::iris_color, 1);
+  green.setI(P::iris_color, 2);
+  Renderer reference(shaders());
+  const Image blueImage = render(reference, blue, 64, 48);
+  const Image greenImage = render(reference, green, 64, 48);
+  ASSERT_FALSE(samePixels(blueImage, greenImage));
+
+  Renderer editor(shaders());
+  RenderOptions o;
+  o.backgroundTextures = true;
+  editor.setOptions(o);
+  const Image brownImage = render(editor, brown, 64, 48);  // the first texture is made inline
+  render(editor, blue, 64, 48);    // starts blue in the background; brown stays up
+  render(editor, green, 64, 48);   // supersedes blue before it can show
+  int frames = 0;
+  while (editor.texturesPending() || editor.texturesReady()) {
+    const Image now = render(editor, green, 64, 48);
+    EXPECT_FALSE(samePixels(now, blueImage)) << "the superseded (blue) texture was shown";
+    ASSERT_LT(++frames, 100000);
+  }
+  const Image done = render(editor, green, 64, 48);
+  EXPECT_TRUE(samePixels(done, greenImage));
+  EXPECT_FALSE(samePixels(done, brownImage));
 }
