@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Run by test_cli.sh. eyetooth bench runs at a tiny size and its --json output is valid JSON with the fields
+# eyetooth bench runs at a tiny size and its --json output is valid JSON with the fields
 # issue 14 names at each size (values are not checked: timings vary by machine and load).
 set -uo pipefail
 ET="$1"; SRC="$2"

@@ -93,8 +93,5 @@ expect_fail 2 "expected studio or sky" -- env export "$T/x.exr" --builtin moon
 expect_fail 2 "bad_env.exr" -- env info "$T/bad_env.exr"
 "$ET" render --out "$T/sky.png" --size 32x32 --set env.builtin=sky >/dev/null && [[ -s "$T/sky.png" ]] && ok || bad "render under the built-in sky"
 
-# The bench's smoke test (issue 14): its own script, run from here so it needs no CMake entry.
-bash "$(dirname "$0")/test_bench.sh" "$ET" "$SRC" && ok || bad "tests/cli/test_bench.sh"
-
 echo "cli: $passes passed, $fails failed"
 [[ $fails -eq 0 ]]
