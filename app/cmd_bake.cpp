@@ -134,42 +134,12 @@ int cmdBake(const std::vector<std::string>& args) {
       return kExitOk;
     }
     // Which parts: names first, then model names; default every skin part.
-    std::vector<int> chosen;
-    std::set<int> seen;
     std::vector<std::string> wanted = a.all("part");
     if (wanted.empty()) wanted.push_back("skin");
-    for (const std::string& w : wanted) {
-      bool any = false;
-      for (size_t i = 0; i < scene.parts.size(); ++i)
-        if (scene.parts[i].name == w) {
-          any = true;
-          if (seen.insert(int(i)).second) chosen.push_back(int(i));
-        }
-      if (!any)
-        if (auto m = findShadingModel(w))
-          for (size_t i = 0; i < scene.parts.size(); ++i)
-            if (scene.parts[i].model == *m && scene.parts[i].visible) {
-              any = true;
-              if (seen.insert(int(i)).second) chosen.push_back(int(i));
-            }
-      if (!any) {
-        std::vector<std::string> names;
-        for (const ScenePart& p : scene.parts) names.push_back(p.name);
-        for (const std::string& n : shadingModelNames()) names.push_back(n);
-        std::string msg = "bake: --part '" + w + "': the scene has no such part or model";
-        if (auto s = suggestName(w, names); !s.empty()) msg += " (did you mean '" + s + "'?)";
-        printError(msg);
-        return kExitUsage;
-      }
-    }
-    for (int i : chosen) {
-      const ScenePart& p = scene.parts[size_t(i)];
-      if (p.eye >= 0) continue;  // eyes bake the iris in its own polar layout
-      const std::string why = p.mesh ? uvLayoutProblem(*p.mesh) : "it has no mesh";
-      if (!why.empty()) {
-        printError("bake: part " + p.name + " cannot be baked in texture space: " + why);
-        return kExitUsage;
-      }
+    std::vector<int> chosen;
+    if (auto e = chooseBakeParts(scene, wanted, chosen); !e.empty()) {
+      printError("bake: " + e);
+      return kExitUsage;
     }
     const bool bench = a.has("bench");
     const std::string out = a.has("out") ? a.get("out") : bench ? "" : bakeCachePath(look);
@@ -223,7 +193,7 @@ int cmdBake(const std::vector<std::string>& args) {
       // Machine-readable speed (docs/VIRTUAL_LIGHT_STAGE.md, Speed): nothing is written.
       std::printf("{\n  \"size\": %d, \"samples\": %d, \"threads\": %d, \"triangles\": %zu,\n  \"parts\": [",
                   settings.size, settings.samples,
-                  threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency())), rays.triangleCount());
+                  settings.threadCount(), rays.triangleCount());
       double secs = 0.0;
       for (size_t i = 0; i < maps.size(); ++i) {
         const LightStageMaps& m = maps[i];
@@ -236,16 +206,10 @@ int cmdBake(const std::vector<std::string>& args) {
                   static_cast<unsigned long long>(totalRays), secs, secs > 0 ? double(totalRays) / secs : 0.0);
       return kExitOk;
     }
-    BakeRunInfo info;
-    info.meshIdentity = bakeMeshIdentity(look);
-    info.key = bakeKey(look);
-    info.source = scene.source;
-    info.settings = settings;
-    info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    info.rays = totalRays;
+    BakeRunInfo info = bakeRunInfo(look, scene, settings,
+                                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), totalRays);
     info.normalFormat = format;
     info.writeUniform = !a.has("no-uniform");
-    info.threads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
     writeBake(out, maps, info);
     std::printf("baked %zu part(s) into %s in %.1f s (%.2f Mrays/s)\n", maps.size(), out.c_str(), info.seconds,
                 info.seconds > 0 ? double(totalRays) / info.seconds * 1e-6 : 0.0);

@@ -406,7 +406,7 @@ int cmdBench(const std::vector<std::string>& argv) {
       const LightStageMaps m = bakePart(sp, rays, face, bl, st);
       j["bake"] = {{"part", m.part}, {"size", st.size}, {"samples", st.samples}, {"rays", m.rays},
                    {"seconds", m.seconds}, {"rays_per_second", m.seconds > 0 ? double(m.rays) / m.seconds : 0.0},
-                   {"threads", int(std::max(1u, std::thread::hardware_concurrency()))}};
+                   {"threads", st.threadCount()}};
     }
     j["total_s"] = msSince(tStart) / 1000.0;
     if (args.has("json")) std::printf("%s\n", j.dump(2).c_str());

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <thread>
 
 #include "render/core/baked_maps.h"
@@ -28,26 +27,6 @@ struct Worker {
 
 std::unique_ptr<Worker> g_worker;
 
-// Resolves `wanted` (names or model names) against the scene, as the CLI does.
-std::vector<int> chooseParts(const SceneParts& scene, const std::vector<std::string>& wanted, std::string& error) {
-  std::vector<int> out;
-  std::set<int> seen;
-  for (const std::string& w : wanted) {
-    bool any = false;
-    for (size_t i = 0; i < scene.parts.size(); ++i)
-      if (scene.parts[i].name == w || (findShadingModel(w) && scene.parts[i].model == *findShadingModel(w) &&
-                                       scene.parts[i].visible)) {
-        any = true;
-        if (seen.insert(int(i)).second) out.push_back(int(i));
-      }
-    if (!any) {
-      error = "bake: the scene has no part or model '" + w + "'";
-      return {};
-    }
-  }
-  return out;
-}
-
 void run(Worker& w, Look look, std::vector<std::string> wanted) {
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](const std::string& msg, bool err) {
@@ -58,9 +37,8 @@ void run(Worker& w, Look look, std::vector<std::string> wanted) {
   try {
     SceneBuilder builder;
     const SceneParts& scene = builder.build(look);
-    std::string err;
-    const std::vector<int> chosen = chooseParts(scene, wanted, err);
-    if (chosen.empty()) throw std::runtime_error(err.empty() ? "bake: nothing to bake" : err);
+    std::vector<int> chosen;
+    if (auto e = chooseBakeParts(scene, wanted, chosen); !e.empty()) throw std::runtime_error("bake: " + e);
     const std::string out = bakeCachePath(look);
     if (out.empty()) throw std::runtime_error("bake: no cache folder (HOME or EYETOOTH_CACHE_DIR)");
     if (auto e = prepareBakeFolder(out); !e.empty()) throw std::runtime_error("bake: " + e);
@@ -84,14 +62,8 @@ void run(Worker& w, Look look, std::vector<std::string> wanted) {
       }, &w.cancel));
       totalRays += maps.back().rays;
     }
-    BakeRunInfo info;
-    info.meshIdentity = bakeMeshIdentity(look);
-    info.key = bakeKey(look);
-    info.source = scene.source;
-    info.settings = settings;
-    info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    info.rays = totalRays;
-    info.threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    const BakeRunInfo info = bakeRunInfo(
+        look, scene, settings, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), totalRays);
     writeBake(out, maps, info);
     {
       std::lock_guard<std::mutex> lock(w.mutex);

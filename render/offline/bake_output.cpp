@@ -6,11 +6,15 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "render/core/atomic_file.h"
 #include "render/core/baked_maps.h"
 #include "render/core/image.h"
+#include "render/core/params.h"
+#include "render/core/scene_parts.h"
+#include "render/offline/uv_raster.h"
 
 namespace eyetooth {
 
@@ -28,6 +32,51 @@ std::string prepareBakeFolder(const std::string& dir) {
   ::close(fd);
   ::unlink(probe.c_str());
   return "";
+}
+
+std::string chooseBakeParts(const SceneParts& scene, const std::vector<std::string>& wanted, std::vector<int>& out) {
+  out.clear();
+  std::set<int> seen;
+  auto take = [&](size_t i) {
+    if (seen.insert(int(i)).second) out.push_back(int(i));
+  };
+  for (const std::string& w : wanted) {
+    bool any = false;
+    for (size_t i = 0; i < scene.parts.size(); ++i)
+      if (scene.parts[i].name == w) any = true, take(i);
+    if (!any)
+      if (auto m = findShadingModel(w))
+        for (size_t i = 0; i < scene.parts.size(); ++i)
+          if (scene.parts[i].model == *m && scene.parts[i].visible) any = true, take(i);
+    if (!any) {
+      std::vector<std::string> names;
+      for (const ScenePart& p : scene.parts) names.push_back(p.name);
+      for (const std::string& n : shadingModelNames()) names.push_back(n);
+      std::string msg = "'" + w + "': the scene has no such part or model";
+      if (auto s = suggestName(w, names); !s.empty()) msg += " (did you mean '" + s + "'?)";
+      return msg;
+    }
+  }
+  for (int i : out) {
+    const ScenePart& p = scene.parts[size_t(i)];
+    if (p.eye >= 0) continue;  // eyes bake the iris in its own polar layout
+    const std::string why = p.mesh ? uvLayoutProblem(*p.mesh) : "it has no mesh";
+    if (!why.empty()) return "part " + p.name + " cannot be baked in texture space: " + why;
+  }
+  return "";
+}
+
+BakeRunInfo bakeRunInfo(const Look& look, const SceneParts& scene, const LightStageSettings& settings, double seconds,
+                        uint64_t rays) {
+  BakeRunInfo info;
+  info.meshIdentity = bakeMeshIdentity(look);
+  info.key = bakeKey(look);
+  info.source = scene.source;
+  info.settings = settings;
+  info.seconds = seconds;
+  info.rays = rays;
+  info.threads = settings.threadCount();
+  return info;
 }
 
 std::string bakeMapFileName(const std::string& part, const std::string& slot, const std::string& ext) {

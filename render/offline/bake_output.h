@@ -21,6 +21,16 @@ struct BakeRunInfo {
   bool writeUniform = true;          // the uniform-light image (linear EXR); not a texture slot
 };
 
+// The parts `wanted` names, in order and each once: a part's name, else every visible part of the
+// shading model of that name (skin, teeth, ...). Parts baked in UV space must have usable UVs (eye
+// parts bake the iris in its own layout). Returns "" or the first problem, one line naming the
+// part ("'fase': the scene has no such part or model (did you mean 'face'?)").
+std::string chooseBakeParts(const SceneParts& scene, const std::vector<std::string>& wanted, std::vector<int>& out);
+
+// What bake.json records about a finished run of `look`'s scene.
+BakeRunInfo bakeRunInfo(const Look& look, const SceneParts& scene, const LightStageSettings& settings, double seconds,
+                        uint64_t rays);
+
 // "" when `dir` exists (created, with its parents, if needed) and a file can be created in it;
 // else a one-line reason naming the folder.
 std::string prepareBakeFolder(const std::string& dir);

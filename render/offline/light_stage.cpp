@@ -106,6 +106,10 @@ float valueNoise2(float x, float y, uint32_t seed) { return noise::value3(x, y, 
 
 }  // namespace
 
+int LightStageSettings::threadCount() const {
+  return threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 LightStageSettings LightStageSettings::fromLook(const Look& look) {
   LightStageSettings s;
   s.size = look.i(P::bake_size);
@@ -227,7 +231,7 @@ LightStageMaps bakeIris(const SceneParts& scene, const RayScene& rays, int partI
   out.uniform = Image(N, N, 3);
   std::atomic<uint64_t> rayCount{0};
   auto last = std::chrono::steady_clock::now();
-  const int threads = settings.threads > 0 ? settings.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = settings.threadCount();
   parallelRows(
       N, threads, cancel,
       [&](int y) {
@@ -370,7 +374,7 @@ LightStageMaps bakePart(const SceneParts& scene, const RayScene& rays, int partI
       progress(0.9 * double(done) / N, rayCount.load());
     }
   };
-  const int threads = settings.threads > 0 ? settings.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = settings.threadCount();
   parallelRows(
       N, threads, cancel,
       [&](int y) {

@@ -44,6 +44,7 @@ struct LightStageSettings {
   double detailStrength = 1.0;   // slope of the detail (0: none)
   int gutter = 8;                // texels of dilation around every UV island
   int threads = 0;               // 0: all cores
+  int threadCount() const;       // threads, or the machine's cores
   static LightStageSettings fromLook(const Look& look);
 };
 

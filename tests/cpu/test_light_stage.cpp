@@ -177,8 +177,10 @@ TEST(LightStage, GuttersCarryTheIslandsValuesOutward) {
   LightStageSettings st = quick(64, 8);
   st.gutter = 4;
   const LightStageMaps m = bakePart(s, rays, 0, Look(), st);
-  EXPECT_FLOAT_EQ(m.uniform.at(33, 20)[0], m.uniform.at(33, 20)[0]);
-  EXPECT_GT(m.uniform.at(34, 20)[0], 0.0f);   // 2 texels out: dilated
+  // The island covers texels 0..31; 31 is baked, 33 (2 out) carries its neighbours' value.
+  const float inside = m.uniform.at(31, 20)[0];
+  EXPECT_GT(inside, 0.0f);
+  EXPECT_NEAR(m.uniform.at(33, 20)[0], inside, 0.1f * inside);
   EXPECT_EQ(m.uniform.at(50, 20)[0], 0.0f);   // far out: untouched
   const float* far = m.normalDiffuse[0].at(50, 20);
   EXPECT_EQ(far[2], 1.0f);

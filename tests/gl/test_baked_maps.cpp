@@ -75,7 +75,8 @@ TEST_F(BakedMaps, TheMapsChangeSkinTeethAndIrisesAndNothingElse) {
   look.setI(P::bake_use, 0);
   const Frame off = renderHead(r, look, 320, 180);
   int n = 0;
-  // Skin: the baked diffuse normals soften the shading everywhere (mean change over 1 %).
+  // Skin: the baked diffuse normals soften the shading everywhere. Mean |change| over skin pixels,
+  // linear radiance: 0.003 is about 1 % of a lit skin pixel (~0.3), far above llvmpipe's noise (0).
   const double skin = meanDifference(on, off, ET_MATERIAL_SKIN, &n);
   EXPECT_GT(n, 10000);
   EXPECT_GT(skin, 0.003) << "skin";
