@@ -14,6 +14,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/timing.h"
 #include "app/look_args.h"
 #include "render/core/baked_maps.h"
 #include "render/core/params.h"
@@ -69,13 +70,6 @@ std::vector<cli::OptionSpec> specs() {
   return s;
 }
 
-std::string fmtTime(double s) {
-  if (!(s >= 0) || s > 1e6) return "--:--";
-  const int t = int(std::lround(s));
-  char b[32];
-  std::snprintf(b, sizeof b, "%d:%02d", t / 60, t % 60);
-  return b;
-}
 
 }  // namespace
 
@@ -175,7 +169,7 @@ int cmdBake(const std::vector<std::string>& args) {
         bar += std::string(size_t(width - fill), ' ');
         std::fprintf(stderr, "\r[%zu/%zu] %-14s [%s] %3d%%  %.2f Mrays/s  ETA %s ", n + 1, chosen.size(), p.name.c_str(),
                      bar.c_str(), int(f * 100), el > 0 ? double(r) / el * 1e-6 : 0.0,
-                     fmtTime(f > 0.01 ? el / f - el : -1).c_str());
+                     formatEta(f > 0.01 ? el / f - el : -1).c_str());
         std::fflush(stderr);
       };
       LightStageMaps m = bakePart(scene, rays, chosen[n], look, settings, progress, &g_bakeCancel);

@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "app/export/frame_encoder.h"
 #include "app/look_args.h"
+#include "app/render_path.h"
 #include "app/timing.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_debug.h"
@@ -27,6 +28,7 @@ int cmdRender(const std::vector<std::string>& argv) {
       {"memory-limit", "SIZE", "Refuse sizes whose estimate exceeds SIZE (e.g. 8G, 50%; default 3/4 of RAM, env EYETOOTH_MEMORY_LIMIT)"},
       {"help", "", "Show this help"},
   };
+  for (auto& s : pathRenderOptionSpecs()) specs.push_back(s);
   for (auto& s : lookOptionSpecs()) specs.push_back(s);
   cli::ParsedArgs args;
   if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) {
@@ -34,7 +36,7 @@ int cmdRender(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args.has("help")) {
-    std::printf("usage: eyetooth render [--out FILE] [--size WxH] [--supersample S] [--preset FILE] [--mesh FILE] [--view NAME] [--set NAME=VALUE]...\n\n"
+    std::printf("usage: eyetooth render [--out FILE] [--size WxH] [--supersample S] [--engine raster|path [--spp N] [--brdf physical|spec]] [--preset FILE] [--mesh FILE] [--view NAME] [--set NAME=VALUE]...\n\n"
                 "Renders one image of the look headless and writes it atomically.\n\noptions:\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
@@ -84,6 +86,23 @@ int cmdRender(const std::vector<std::string>& argv) {
     printError(e);
     return kExitUsage;
   }
+  const std::string engine = args.get("engine", "raster");
+  if (engine != "raster" && engine != "path") {
+    printError("render: --engine '" + engine + "': expected raster or path");
+    return kExitUsage;
+  }
+  if (engine == "path") {
+    if (ss > 1) {
+      printError("render: --supersample is for the raster engine; the path engine antialiases with its samples (--spp)");
+      return kExitUsage;
+    }
+    return renderWithPathTracer(args, look, w, h, out);
+  }
+  for (const char* pathOnly : {"spp", "brdf", "seed", "threads"})
+    if (args.has(pathOnly)) {
+      printError(std::string("render: --") + pathOnly + " needs --engine path");
+      return kExitUsage;
+    }
   const bool verbose = args.has("verbose");
   try {
     const auto t0 = SteadyClock::now();

@@ -1,8 +1,5 @@
 #include "render/offline/light_stage.h"
 
-#include <pmmintrin.h>
-#include <xmmintrin.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +11,7 @@
 #include "render/core/noise.h"
 #include "render/core/params.h"
 #include "render/core/shading_models.h"
+#include "render/offline/sampling.h"
 
 namespace eyetooth {
 
@@ -21,85 +19,15 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
-// A small PCG32 per texel: the stream is fixed by (seed, part, texel), never by the thread.
-struct Rng {
-  uint64_t state;
-  explicit Rng(uint64_t s) : state(s * 6364136223846793005ULL + 1442695040888963407ULL) { next(); }
-  uint32_t next() {
-    const uint64_t old = state;
-    state = old * 6364136223846793005ULL + 1442695040888963407ULL;
-    const uint32_t x = uint32_t(((old >> 18u) ^ old) >> 27u), rot = uint32_t(old >> 59u);
-    return (x >> rot) | (x << ((32u - rot) & 31u));
-  }
-  float uniform() { return float(next() >> 8) * (1.0f / 16777216.0f); }
-};
+using sampling::cosineDirection;
+using sampling::mix64;
+using sampling::Rng;
 
-uint64_t mix64(uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
-}
-
-// Cosine-weighted direction around unit n (Malley: concentric disk lifted to the hemisphere).
-glm::vec3 cosineDirection(const glm::vec3& n, float u1, float u2) {
-  const float a = 2.0f * u1 - 1.0f, b = 2.0f * u2 - 1.0f;
-  float r, phi;
-  if (a == 0.0f && b == 0.0f) {
-    r = 0.0f;
-    phi = 0.0f;
-  } else if (std::abs(a) > std::abs(b)) {
-    r = a;
-    phi = (kPi / 4.0f) * (b / a);
-  } else {
-    r = b;
-    phi = kPi / 2.0f - (kPi / 4.0f) * (a / b);
-  }
-  const float x = r * std::cos(phi), y = r * std::sin(phi), z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
-  const glm::vec3 t = std::abs(n.x) < 0.9f ? glm::normalize(glm::cross(n, glm::vec3(1, 0, 0)))
-                                           : glm::normalize(glm::cross(n, glm::vec3(0, 1, 0)));
-  const glm::vec3 bt = glm::cross(n, t);
-  return glm::normalize(t * x + bt * y + n * z);
-}
-
-// Runs fn(row) for rows [0, rows) on `threads` threads (the caller is one of them), reporting
-// progress from the caller between its rows. Each row's results depend only on the row.
+// The shared row loop; a raised cancel flag ends the bake.
 template <class Fn>
 void parallelRows(int rows, int threads, const std::atomic<bool>* cancel, const Fn& fn,
                   const std::function<void(int done)>& report) {
-  std::atomic<int> nextRow{0}, done{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex errorMutex;
-  auto work = [&](bool caller) {
-    // Denormals flushed (Embree's advice; also keeps tails of the profile fast).
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-    for (;;) {
-      if (failed.load() || (cancel && cancel->load())) return;
-      const int r = nextRow.fetch_add(1);
-      if (r >= rows) return;
-      try {
-        fn(r);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(errorMutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-        return;
-      }
-      const int d = done.fetch_add(1) + 1;
-      if (caller && report) report(d);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work, false);
-  work(true);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  if (cancel && cancel->load()) throw BakeCancelled{};
-  if (report) report(done.load());
+  if (!sampling::parallelRows(rows, threads, cancel, fn, report)) throw BakeCancelled{};
 }
 
 float valueNoise2(float x, float y, uint32_t seed) { return noise::value3(x, y, 0.5f, seed); }

@@ -38,7 +38,10 @@ void embreeError(void*, RTCError code, const char* str) {
 
 }  // namespace
 
-RayScene::RayScene(const SceneParts& scene) : impl_(std::make_unique<Impl>()) {
+RayScene::RayScene(const SceneParts& scene) : RayScene(scene, occludesInOfflineRender) {}
+
+RayScene::RayScene(const SceneParts& scene, const std::function<bool(const ScenePart&)>& include)
+    : impl_(std::make_unique<Impl>()) {
   impl_->device = rtcNewDevice("verbose=0");
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device (" + std::to_string(rtcGetDeviceError(nullptr)) + ")");
   rtcSetDeviceErrorFunction(impl_->device, embreeError, nullptr);
@@ -54,7 +57,7 @@ RayScene::RayScene(const SceneParts& scene) : impl_(std::make_unique<Impl>()) {
     const ScenePart& sp = scene.parts[i];
     PartGeometry& g = parts_[i];
     g.eye = sp.eye;
-    if (!occludesInOfflineRender(sp)) continue;
+    if (!sp.visible || !sp.mesh || sp.mesh->indices.empty() || !include(sp)) continue;
     const MeshData& m = *sp.mesh;
     const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(sp.transform)));
     g.positions.resize(m.positions.size());
@@ -135,6 +138,32 @@ RayHit RayScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tne
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
     const int part = int(rh.hit.geomID);
     if (skipEye >= 0 && parts_[size_t(part)].eye == skipEye) {
+      tnear = rh.ray.tfar * (1.0f + 1e-6f) + extent_ * 1e-7f;
+      continue;
+    }
+    out.part = part;
+    out.prim = int(rh.hit.primID);
+    out.t = rh.ray.tfar;
+    out.bary = {rh.hit.u, rh.hit.v};
+    return out;
+  }
+  return out;
+}
+
+RayHit RayScene::intersectPart(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int part) const {
+  RayHit out;
+  if (!includes(part)) return out;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  // Other parts in the way are passed through by restarting just beyond them.
+  for (int pass = 0; pass < 16; ++pass) {
+    RTCRayHit rh;
+    setRay(rh.ray, org, dir, tnear, tfar);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
+    if (int(rh.hit.geomID) != part) {
       tnear = rh.ray.tfar * (1.0f + 1e-6f) + extent_ * 1e-7f;
       continue;
     }

@@ -4,6 +4,7 @@
 // GL-free; thread-safe for queries once built. Units: the scene's (millimetres for heads).
 #pragma once
 #include <glm/glm.hpp>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -27,6 +28,9 @@ public:
   // Takes the world geometry of `scene`'s parts (transform applied) that
   // occludesInOfflineRender() accepts.
   explicit RayScene(const SceneParts& scene);
+  // Takes the parts `include` accepts (the path tracer: its own choice of parts, the eyeballs
+  // being analytic there).
+  RayScene(const SceneParts& scene, const std::function<bool(const ScenePart&)>& include);
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
@@ -34,6 +38,8 @@ public:
   // Closest hit along org + t dir, t in (tnear, tfar). `skipEye` >= 0 passes through the parts of
   // that eye (SceneParts::eyes index).
   RayHit intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int skipEye = -1) const;
+  // Closest hit on part `part` only (subsurface probes), t in (tnear, tfar).
+  RayHit intersectPart(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int part) const;
   // True when anything blocks the segment (tnear, tfar).
   bool occluded(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int skipEye = -1) const;
 

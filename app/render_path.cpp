@@ -1,0 +1,159 @@
+#include "app/render_path.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <stdexcept>
+
+#include "app/commands.h"
+#include "app/look_args.h"
+#include "app/timing.h"
+#include "render/core/exr_writer.h"
+#include "render/core/framing.h"
+#include "render/core/image.h"
+#include "render/core/mesh_import.h"
+#include "render/core/params.h"
+#include "render/core/scene_parts.h"
+#include "render/offline/path_tracer.h"
+
+namespace eyetooth {
+
+namespace {
+
+std::atomic<bool> g_cancel{false};
+void onSignal(int) { g_cancel = true; }
+
+bool parseCount(const std::string& s, long lo, long hi, long& v) {
+  char* end = nullptr;
+  v = std::strtol(s.c_str(), &end, 10);
+  return !s.empty() && end && !*end && v >= lo && v <= hi;
+}
+
+}  // namespace
+
+std::vector<cli::OptionSpec> pathRenderOptionSpecs() {
+  return {
+      {"engine", "raster|path", "raster (default): the real-time look; path: the path-traced reference (CPU, Embree)"},
+      {"spp", "N", "path: samples per pixel (default 64; noise falls as 1/sqrt(N))"},
+      {"brdf", "physical|spec", "path: physical (default: scattering, refraction, area lights) or spec (the real-time BRDFs, full visibility)"},
+      {"seed", "S", "path: random seed (default 1); the same seed gives the same image bit for bit"},
+      {"threads", "N", "path: worker threads (default: all cores)"},
+      {"quiet", "", "path: no progress output"},
+  };
+}
+
+int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, const std::string& out) {
+  PathSettings settings;
+  long v = 0;
+  int spp = 64;
+  if (args.has("spp")) {
+    if (!parseCount(args.get("spp"), 1, 1 << 20, v)) {
+      printError("render: --spp '" + args.get("spp") + "': expected 1..1048576");
+      return kExitUsage;
+    }
+    spp = int(v);
+  }
+  if (args.has("seed")) {
+    if (!parseCount(args.get("seed"), 0, 4294967295L, v)) {
+      printError("render: --seed '" + args.get("seed") + "': expected 0..4294967295");
+      return kExitUsage;
+    }
+    settings.seed = uint32_t(v);
+  }
+  if (args.has("threads")) {
+    if (!parseCount(args.get("threads"), 1, 256, v)) {
+      printError("render: --threads '" + args.get("threads") + "': expected 1..256");
+      return kExitUsage;
+    }
+    settings.threads = int(v);
+  }
+  const std::string brdf = args.get("brdf", "physical");
+  if (brdf != "physical" && brdf != "spec") {
+    printError("render: --brdf '" + brdf + "': expected physical or spec");
+    return kExitUsage;
+  }
+  settings.brdf = brdf == "spec" ? PathSettings::Brdf::Spec : PathSettings::Brdf::Physical;
+  const bool quiet = args.has("quiet"), tty = isatty(2) != 0;
+  try {
+    const auto t0 = SteadyClock::now();
+    SceneBuilder builder;
+    const SceneParts& scene = builder.build(look);
+    if (const std::string view = viewFromArgs(args); !view.empty())
+      if (auto e = applyView(scene, view, float(w) / float(h), look); !e.empty()) {
+        printError("render: --view: " + e);
+        return kExitUsage;
+      }
+    for (const std::string& warning : scene.warnings) std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());
+    PathTracer tracer(scene, look, w, h, settings);
+    if (!quiet)
+      std::fprintf(stderr, "eyetooth: path: %dx%d, %d spp, %s BRDFs, %d threads, pupil %.2f mm (setup %.1f s)\n", w, h, spp,
+                   brdf.c_str(), settings.threadCount(), tracer.pupilDiameterMm(), msSince(t0) / 1000.0);
+    signal(SIGINT, onSignal);
+    signal(SIGTERM, onSignal);
+    const auto tr = SteadyClock::now();
+    // Progressive passes (1, 1, 2, 4, ... at most 16 samples): the bar moves early on.
+    int pass = 1;
+    while (tracer.samplesDone() < spp) {
+      const int n = std::min(pass, spp - tracer.samplesDone());
+      const int before = tracer.samplesDone();
+      auto progress = [&](double f) {
+        if (quiet || !tty) return;
+        const double el = msSince(tr) / 1000.0, doneF = (before + f * n) / spp;
+        const int width = 30, fill = int(doneF * width);
+        std::string bar(size_t(fill), '=');
+        bar += std::string(size_t(width - fill), ' ');
+        std::fprintf(stderr, "\r[%s] %d/%d spp  %.2f Mrays/s  ETA %s ", bar.c_str(), before, spp,
+                     el > 0 ? double(tracer.rays()) / el * 1e-6 : 0.0,
+                     formatEta(doneF > 0.01 ? el / doneF - el : -1).c_str());
+        std::fflush(stderr);
+      };
+      if (!tracer.addSamples(n, progress, &g_cancel)) {
+        if (tty && !quiet) std::fprintf(stderr, "\r\033[K");
+        printError("render: interrupted after " + std::to_string(tracer.samplesDone()) + " of " + std::to_string(spp) +
+                   " samples; nothing written");
+        return 130;
+      }
+      pass = std::min(pass * 2, 16);
+    }
+    const double secs = msSince(tr) / 1000.0;
+    if (!quiet) {
+      if (tty) std::fprintf(stderr, "\r\033[K");
+      std::fprintf(stderr, "eyetooth: path: %d spp in %.1f s (%.2f Mrays/s)\n", spp, secs,
+                   secs > 0 ? double(tracer.rays()) / secs * 1e-6 : 0.0);
+    }
+    const Image beauty = tracer.beauty();
+    const ImageFileKind kind = imageFileKindFor(out);
+    if (kind == ImageFileKind::Exr) {
+      const Image normal = tracer.normalAov(), depth = tracer.depthAov(), material = tracer.materialAov();
+      std::vector<ExrLayer> layers = {
+          {"", &beauty, {"R", "G", "B", "A"}, {0, 1, 2, 3}, false},
+          {"normal", &normal, {"X", "Y", "Z"}, {0, 1, 2}, true},
+          {"depth", &depth, {"Z"}, {0}, true},
+          {"material", &material, {"R"}, {0}, true},
+      };
+      ExrWriteOptions eo;
+      eo.attributes = {{"eyetooth:engine", "path"},
+                       {"eyetooth:brdf", brdf},
+                       {"eyetooth:spp", std::to_string(spp)},
+                       {"eyetooth:seed", std::to_string(settings.seed)}};
+      writeExrLayers(out, layers, eo);
+    } else if (isDisplayKind(kind)) {
+      writeImage(out, displayFromLinear(beauty, look));
+    } else {
+      writeImage(out, beauty);
+    }
+    std::printf("wrote %s (%dx%d, path traced, %d spp)\n", out.c_str(), w, h, spp);
+  } catch (const MeshImportError& e) {
+    printError(std::string("render: ") + e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    printError(std::string("render: ") + e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace eyetooth

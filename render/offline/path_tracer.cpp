@@ -1,0 +1,1085 @@
+#include "render/offline/path_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "render/core/camera.h"
+#include "render/core/cpu_reference.h"
+#include "render/core/eye_textures.h"
+#include "render/core/material_constants.h"
+#include "render/core/mesh_import.h"
+#include "render/core/params.h"
+#include "render/core/pupil.h"
+#include "render/core/shading.h"
+#include "render/offline/environment_light.h"
+#include "render/offline/media.h"
+#include "render/offline/path_optics.h"
+#include "render/offline/ray_scene.h"
+#include "render/offline/sampling.h"
+
+namespace eyetooth {
+
+using glm::dvec2;
+using glm::dvec3;
+using sampling::Rng;
+
+namespace {
+
+constexpr double kPi = sampling::kPi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double luminance(const dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+double maxOf(const dvec3& c) { return std::max({c.r, c.g, c.b}); }
+double powerHeuristic(double a, double b) { return a * a / std::max(a * a + b * b, 1e-300); }
+
+// ---- lights ------------------------------------------------------------------------------------
+
+// A look light as the tracer sees it: a cone of directions (directional) or a sphere (point) of
+// the light's angular size; delta when lightN.softness is 0.
+struct TracerLight {
+  bool directional = true;
+  dvec3 dir{0, 0, 1};      // directional: unit, towards the light
+  dvec3 pos{0.0};          // point
+  dvec3 E{0.0};            // colour x intensity, eyetooth units (irradiance / pi, or intensity / pi)
+  double cosHalf = 1.0;    // directional: cos of the cone's half angle (1: delta)
+  double radius = 0.0;     // point: sphere radius (0: delta)
+  dvec3 Le{0.0};           // radiance of the cone or sphere (physical units: pi E spread over it)
+  bool delta() const { return directional ? cosHalf >= 1.0 - 1e-12 : radius <= 0.0; }
+};
+
+std::vector<TracerLight> tracerLights(const Look& look, const dvec3& subjectCentre) {
+  std::vector<TracerLight> out;
+  for (const LightParams& L : kLightParams) {
+    if (!look.b(L.enabled)) continue;
+    TracerLight t;
+    t.directional = look.i(L.type) == 0;
+    t.E = dvec3(look.v3(L.color)) * double(look.f(L.intensity));
+    const double half = 0.5 * double(look.f(L.softness)) * kPi / 180.0;
+    if (t.directional) {
+      t.dir = glm::normalize(dvec3(look.v3(L.position)));
+      if (half > 1e-6) {
+        t.cosHalf = std::cos(half);
+        // The cone's irradiance at normal incidence: Le pi sin^2(half) = pi E.
+        t.Le = t.E / std::pow(std::sin(half), 2.0);
+      }
+    } else {
+      t.pos = dvec3(look.v3(L.position));
+      if (half > 1e-6) {
+        t.radius = glm::length(t.pos - subjectCentre) * std::tan(half);
+        // A sphere of radius r and radiance Le has intensity Le pi r^2 = pi E.
+        if (t.radius > 0.0) t.Le = t.E / (t.radius * t.radius);
+      }
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+// A direction towards light `L` from p: unit l, distance, radiance (physical) and solid-angle pdf
+// (0 for a delta light, whose "radiance" is then the irradiance pi E at p).
+struct LightSample {
+  dvec3 l{0.0};
+  double dist = kInf, pdf = 0.0;
+  dvec3 value{0.0};
+  bool valid = false;
+};
+
+dvec3 sampleCone(const dvec3& axis, double cosMax, double u1, double u2) {
+  const double c = 1.0 - u1 * (1.0 - cosMax), s = std::sqrt(std::max(0.0, 1.0 - c * c)), phi = 2.0 * kPi * u2;
+  dvec3 t, b;
+  sampling::frame(axis, t, b);
+  return glm::normalize(t * (s * std::cos(phi)) + b * (s * std::sin(phi)) + axis * c);
+}
+
+LightSample sampleLight(const TracerLight& L, const dvec3& p, double u1, double u2) {
+  LightSample s;
+  if (L.directional) {
+    if (L.delta()) {
+      s.l = L.dir;
+      s.value = kPi * L.E;
+    } else {
+      s.l = sampleCone(L.dir, L.cosHalf, u1, u2);
+      s.pdf = 1.0 / (2.0 * kPi * (1.0 - L.cosHalf));
+      s.value = L.Le;
+    }
+    s.valid = true;
+    return s;
+  }
+  const dvec3 d = L.pos - p;
+  const double d2 = glm::dot(d, d), dist = std::sqrt(d2);
+  if (L.delta()) {
+    s.l = d / dist;
+    s.dist = dist;
+    s.value = kPi * L.E / std::max(d2, 1e-12);
+    s.valid = true;
+    return s;
+  }
+  if (dist <= L.radius * 1.0001) return s;  // inside the light: no direct light here
+  const double sinMax = L.radius / dist, cosMax = std::sqrt(std::max(0.0, 1.0 - sinMax * sinMax));
+  s.l = sampleCone(d / dist, cosMax, u1, u2);
+  // Distance to the sphere's near surface along l.
+  const double b = glm::dot(s.l, d), c = d2 - L.radius * L.radius, disc = std::max(0.0, b * b - c);
+  s.dist = b - std::sqrt(disc);
+  s.pdf = 1.0 / (2.0 * kPi * (1.0 - cosMax));
+  s.value = L.Le;
+  s.valid = true;
+  return s;
+}
+
+// Radiance of lights met by the ray (o, d) before tMax (kInf: the ray escaped), with the pdf
+// sampleLight would have given that direction (for MIS). Delta lights are never met.
+dvec3 lightsAlong(const std::vector<TracerLight>& lights, const dvec3& o, const dvec3& d, double tMax, double& pdfSum) {
+  dvec3 out(0.0);
+  pdfSum = 0.0;
+  for (const TracerLight& L : lights) {
+    if (L.delta()) continue;
+    if (L.directional) {
+      if (std::isinf(tMax) && glm::dot(d, L.dir) >= L.cosHalf) {
+        out += L.Le;
+        pdfSum += 1.0 / (2.0 * kPi * (1.0 - L.cosHalf));
+      }
+      continue;
+    }
+    const dvec3 oc = L.pos - o;
+    const double b = glm::dot(oc, d), c = glm::dot(oc, oc) - L.radius * L.radius;
+    if (c <= 0.0) continue;  // inside
+    const double disc = b * b - c;
+    if (disc < 0.0 || b <= 0.0) continue;
+    const double t = b - std::sqrt(disc);
+    if (t > 0.0 && t < tMax) {
+      out += L.Le;
+      const double dist = std::sqrt(glm::dot(oc, oc)), sinMax = L.radius / dist;
+      pdfSum += 1.0 / (2.0 * kPi * (1.0 - std::sqrt(std::max(0.0, 1.0 - sinMax * sinMax))));
+    }
+  }
+  return out;
+}
+
+// ---- textures ----------------------------------------------------------------------------------
+
+// Bilinear lookup at GL texture coordinates (t = 0 the image's bottom row, as uploadTexture flips
+// it); wraps in u when `wrapU`, else clamps.
+dvec3 sampleImage(const Image& img, double u, double v, bool wrapU) {
+  if (img.width <= 0 || img.height <= 0) return dvec3(1.0);
+  const double x = u * img.width - 0.5, y = (1.0 - v) * img.height - 0.5;
+  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  auto at = [&](int xi, int yi) {
+    xi = wrapU ? ((xi % img.width) + img.width) % img.width : std::clamp(xi, 0, img.width - 1);
+    yi = std::clamp(yi, 0, img.height - 1);
+    const float* p = img.at(xi, yi);
+    return dvec3(p[0], p[1], p[2]);
+  };
+  return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), fx), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), fx), fy);
+}
+
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+dvec2 scleraUv(const dvec3& dir) {
+  const double theta = std::acos(std::clamp(dir.z, -1.0, 1.0)), r = theta / kPi;
+  const double l = std::sqrt(dir.x * dir.x + dir.y * dir.y);
+  const dvec2 a = l > 1e-9 ? dvec2(dir.x, dir.y) / l : dvec2(1.0, 0.0);
+  return dvec2(0.5) + 0.5 * r * a;
+}
+
+double smoothstep(double a, double b, double x) {
+  const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+// ---- materials ---------------------------------------------------------------------------------
+
+// What a surface point is made of.
+struct Material {
+  enum class Kind { Surface, Dielectric, ThinCoat } kind = Kind::Surface;
+  int materialId = ET_MATERIAL_GENERIC;
+  dvec3 albedo{0.5};
+  double specAlbedo = 0.0, k1 = 50.0, k2 = 50.0, mix = 0.0, ior = 1.4;
+  bool scatters = false;
+  int profile = -1;          // index into Impl::profiles
+  int part = -1;             // mesh part (subsurface probes stay on it); -1 analytic
+  int eye = -1;              // analytic eyes: which
+  bool insideEye = false;    // the iris plane: lit only through the cornea
+};
+
+struct PartMaterial {
+  Material base;
+  std::optional<Image> albedoMap;  // linear (decoded from sRGB)
+  bool skinRegions = false;
+};
+
+}  // namespace
+
+// ---- the tracer ----------------------------------------------------------------------------------
+
+struct PathTracer::Impl {
+  const SceneParts* scene = nullptr;  // parts and eyes (copied below where kept)
+  Look look;
+  PathSettings settings;
+  int w = 0, h = 0;
+  Camera camera;
+  dvec3 camForward{0, 0, -1};
+  double exposure = 1.0, eps = 1e-3;
+  std::unique_ptr<RayScene> rays;
+  std::unique_ptr<EnvironmentLight> env;
+  bool envOn = false, backgroundEnv = false;
+  dvec3 backgroundColor{0.0};
+  std::vector<TracerLight> lights;
+  std::vector<PartMaterial> parts;
+  std::vector<SceneEye> eyes;
+  std::vector<DiffusionProfile3> profiles;  // per medium in use
+  int scleraProfile = -1;
+  Image irisTex, scleraTex;
+  dvec3 irisTint{1.0}, scleraTint{1.0};
+  double limbalRing = 0.0, pupilMm = 4.0;
+  dvec3 scleraAlbedoConst{0.75};
+  std::vector<double> sum;            // w*h*4: RGB radiance sums, coverage
+  std::vector<float> normal, depth, material;  // w*h*3, w*h, w*h
+  std::vector<unsigned char> covered;  // centre ray hit
+  int done = 0;
+  mutable std::atomic<uint64_t> rayCount{0};
+
+  // ---- scene queries ----
+  struct Hit {
+    enum class Kind { None, Mesh, Sclera, Cornea, IrisPlane } kind = Kind::None;
+    double t = kInf;
+    dvec3 p{0.0}, n{0, 0, 1}, ng{0, 0, 1};
+    dvec2 uv{0.0};
+    int part = -1, eye = -1;
+    dvec3 local{0.0};  // eye-local point (analytic eyes)
+  };
+
+  Hit intersect(const dvec3& o, const dvec3& d, double tMax, bool insideEyeOf, int eyeIndex) const;
+  bool occluded(const dvec3& o, const dvec3& d, double dist) const;
+  Material materialAt(const Hit& hit) const;
+  dvec3 shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* materialOut, dvec3* normalOut, double* depthOut) const;
+  dvec3 directLight(const Material& m, const dvec3& p, const dvec3& n, const dvec3& ng, const dvec3& wo, bool diffuseOnly,
+                    Rng& rng) const;
+  dvec3 irisDirect(const Hit& hit, const Material& m, Rng& rng) const;
+  dvec3 specDirect(const Material& m, const dvec3& p, const dvec3& n, const dvec3& ng, const dvec3& wo) const;
+  // no: the exit's geometric normal (ray offsets), ns: its shading normal (interpolated).
+  bool subsurfaceExit(const Hit& hit, const Material& m, Rng& rng, dvec3& po, dvec3& no, dvec3& ns, dvec3& weight) const;
+  dvec3 background(const dvec3& d) const;
+};
+
+namespace {
+
+dvec3 eyeLocalPoint(const SceneEye& e, const dvec3& p) { return dvec3(e.worldToEye * glm::vec4(glm::vec3(p), 1.0f)); }
+dvec3 eyeToWorldPoint(const SceneEye& e, const dvec3& q) { return dvec3(e.eyeToWorld * glm::vec4(glm::vec3(q), 1.0f)); }
+dvec3 eyeToWorldDir(const SceneEye& e, const dvec3& d) { return glm::normalize(dvec3(glm::mat3(e.eyeToWorld) * glm::vec3(d))); }
+dvec3 worldToEyeDir(const SceneEye& e, const dvec3& d) { return glm::normalize(dvec3(glm::mat3(e.worldToEye) * glm::vec3(d))); }
+
+}  // namespace
+
+PathTracer::Impl::Hit PathTracer::Impl::intersect(const dvec3& o, const dvec3& d, double tMax, bool inside,
+                                                   int eyeIndex) const {
+  Hit best;
+  best.t = tMax;
+  if (inside) {
+    // In the anterior chamber of eye `eyeIndex`: the cornea from inside, or the iris plane.
+    const SceneEye& e = eyes[size_t(eyeIndex)];
+    const dvec3 oL = eyeLocalPoint(e, o), dL = worldToEyeDir(e, d);
+    const double scale = glm::length(dvec3(glm::mat3(e.worldToEye) * glm::vec3(d)));
+    double tc = kInf, ti = kInf;
+    if (auto c = corneaIntersect(e.model, oL, dL, 1e-6, true)) tc = *c;
+    if (dL.z < 0.0) ti = (e.model.irisZ() - oL.z) / dL.z;
+    const double tl = std::min(tc, ti);
+    if (!std::isfinite(tl) || tl <= 0.0) return Hit{};
+    Hit h;
+    h.eye = eyeIndex;
+    h.local = oL + dL * tl;
+    h.p = eyeToWorldPoint(e, h.local);
+    h.t = tl / scale;
+    if (tc < ti) {
+      h.kind = Hit::Kind::Cornea;
+      h.n = h.ng = eyeToWorldDir(e, e.model.corneaNormal(h.local));
+    } else {
+      h.kind = Hit::Kind::IrisPlane;
+      h.n = h.ng = eyeToWorldDir(e, dvec3(0, 0, 1));
+    }
+    return h;
+  }
+  if (rays) {
+    const RayHit rh = rays->intersect(glm::vec3(o), glm::vec3(d), float(eps), float(std::min(tMax, 1e30)));
+    rayCount.fetch_add(1, std::memory_order_relaxed);
+    if (rh.hit() && rh.t < best.t) {
+      const RayScene::Surface sf = rays->surface(rh, glm::vec3(o), glm::vec3(d));
+      best.kind = Hit::Kind::Mesh;
+      best.t = rh.t;
+      best.part = rh.part;
+      best.p = o + d * double(rh.t);
+      best.ng = dvec3(sf.geometricNormal);
+      best.n = dvec3(sf.normal);
+      best.uv = dvec2(sf.uv);
+    }
+  }
+  for (size_t i = 0; i < eyes.size(); ++i) {
+    const SceneEye& e = eyes[i];
+    const dvec3 oL = eyeLocalPoint(e, o);
+    const dvec3 dRaw = dvec3(glm::mat3(e.worldToEye) * glm::vec3(d));
+    const double scale = glm::length(dRaw);
+    const dvec3 dL = dRaw / scale;
+    const EyeHit eh = eyeballIntersect(e.model, oL, dL, eps * scale);
+    if (!eh.hit) continue;
+    const double t = eh.t / scale;
+    if (t >= best.t) continue;
+    best.kind = eh.cornea ? Hit::Kind::Cornea : Hit::Kind::Sclera;
+    best.t = t;
+    best.eye = int(i);
+    best.part = -1;
+    best.local = oL + dL * eh.t;
+    best.p = eyeToWorldPoint(e, best.local);
+    best.n = best.ng = eyeToWorldDir(e, eh.normal);
+  }
+  return best.kind == Hit::Kind::None ? Hit{} : best;
+}
+
+bool PathTracer::Impl::occluded(const dvec3& o, const dvec3& d, double dist) const {
+  const double tMax = std::isinf(dist) ? 1e30 : dist * (1.0 - 1e-4);
+  if (rays) {
+    rayCount.fetch_add(1, std::memory_order_relaxed);
+    if (rays->occluded(glm::vec3(o), glm::vec3(d), float(eps), float(tMax))) return true;
+  }
+  for (const SceneEye& e : eyes) {
+    const dvec3 oL = eyeLocalPoint(e, o);
+    const dvec3 dRaw = dvec3(glm::mat3(e.worldToEye) * glm::vec3(d));
+    const double scale = glm::length(dRaw);
+    const EyeHit eh = eyeballIntersect(e.model, oL, dRaw / scale, eps * scale);
+    // The eyeball (cornea included: light reaches inside only through PathTracer's iris term).
+    if (eh.hit && eh.t / scale < tMax) return true;
+  }
+  return false;
+}
+
+dvec3 PathTracer::Impl::background(const dvec3& d) const {
+  if (envOn && backgroundEnv) return env->radiance(d);
+  return backgroundColor;
+}
+
+Material PathTracer::Impl::materialAt(const Hit& hit) const {
+  Material m;
+  if (hit.kind == Hit::Kind::Mesh) {
+    const PartMaterial& pm = parts[size_t(hit.part)];
+    m = pm.base;
+    if (pm.skinRegions) m.albedo *= skinRegionTintAt(look, hit.uv);
+    if (pm.albedoMap) m.albedo *= sampleImage(*pm.albedoMap, hit.uv.x, hit.uv.y, true);
+    return m;
+  }
+  const SceneEye& e = eyes[size_t(hit.eye)];
+  m.eye = hit.eye;
+  if (hit.kind == Hit::Kind::Cornea) {
+    m.kind = Material::Kind::Dielectric;
+    m.materialId = ET_MATERIAL_CORNEA;
+    m.ior = look.f(P::cornea_ior);
+    return m;
+  }
+  if (hit.kind == Hit::Kind::Sclera) {
+    m.materialId = ET_MATERIAL_SCLERA;
+    m.albedo = (scleraTex.width ? sampleImage(scleraTex, scleraUv(glm::normalize(hit.local)).x,
+                                              scleraUv(glm::normalize(hit.local)).y, false)
+                                : scleraAlbedoConst) *
+               scleraTint;
+    m.specAlbedo = look.f(P::sclera_specular_albedo);
+    m.k1 = m.k2 = look.f(P::sclera_specular_exponent);
+    m.ior = look.f(P::sclera_ior);
+    m.scatters = settings.brdf == PathSettings::Brdf::Physical && scleraProfile >= 0;
+    m.profile = scleraProfile;
+    return m;
+  }
+  // The iris plane seen from the anterior chamber: iris, pupil, or the chamber's wall beyond.
+  m.insideEye = true;
+  m.materialId = ET_MATERIAL_IRIS;
+  const double irisR = e.model.limbusRadius, pupilR = std::min(0.5 * pupilMm, irisR * 0.95);
+  const double rho = std::sqrt(hit.local.x * hit.local.x + hit.local.y * hit.local.y);
+  if (rho <= pupilR) {
+    m.albedo = dvec3(0.004);  // the pupil: as eye.frag, light that enters rarely returns
+  } else if (rho <= irisR) {
+    const double t = std::clamp((rho - pupilR) / (irisR - pupilR), 0.0, 1.0);
+    const double u = std::atan2(hit.local.y, hit.local.x) / (2.0 * kPi) + 0.5;
+    dvec3 a = irisTex.width ? sampleImage(irisTex, u, t, true) : dvec3(0.25, 0.15, 0.08);
+    a *= irisTint * (1.0 - limbalRing * smoothstep(0.82, 1.0, t));  // pigment, not the darkening curve
+    m.albedo = a;
+  } else {
+    const dvec3 dir = glm::normalize(hit.local);
+    m.albedo = (scleraTex.width ? sampleImage(scleraTex, scleraUv(dir).x, scleraUv(dir).y, false) : scleraAlbedoConst) *
+               scleraTint * 0.35;
+    m.materialId = ET_MATERIAL_CORNEA;
+  }
+  return m;
+}
+
+namespace {
+
+// The surface's BRDF: Lambert albedo / pi plus the spec's lobes (Blinn-Phong normalized,
+// two exponents mixed), Fresnel on h.v (physical) — times cos(n.l). `diffuseOnly`: the
+// exit point of a subsurface path (albedo already applied: f = 1 / pi).
+struct Lobes {
+  double pSpec = 0.0;  // probability of sampling the specular lobes
+};
+
+double specularF(const Material& m, const dvec3& n, const dvec3& wo, const dvec3& wi) {
+  const dvec3 hv = glm::normalize(wo + wi);
+  const double nh = std::max(0.0, glm::dot(n, hv));
+  const double lobe = (1.0 - m.mix) * shading::blinnPhongNormalization(m.k1) * std::pow(nh, m.k1) +
+                      m.mix * shading::blinnPhongNormalization(m.k2) * std::pow(nh, m.k2);
+  return m.specAlbedo * lobe * shading::fresnel(m.ior, glm::dot(hv, wo));
+}
+
+// pdf of the Blinn-Phong half-vector sampling of direction wi (solid angle).
+double specularPdf(const Material& m, const dvec3& n, const dvec3& wo, const dvec3& wi) {
+  const dvec3 hv = glm::normalize(wo + wi);
+  const double nh = std::max(0.0, glm::dot(n, hv)), vh = std::max(1e-9, glm::dot(wo, hv));
+  auto ph = [&](double k) { return (k + 1.0) / (2.0 * kPi) * std::pow(nh, k); };
+  return ((1.0 - m.mix) * ph(m.k1) + m.mix * ph(m.k2)) / (4.0 * vh);
+}
+
+dvec3 sampleSpecular(const Material& m, const dvec3& n, const dvec3& wo, double u0, double u1, double u2) {
+  const double k = u0 < m.mix ? m.k2 : m.k1;
+  const double cosH = std::pow(u1, 1.0 / (k + 1.0)), sinH = std::sqrt(std::max(0.0, 1.0 - cosH * cosH));
+  const double phi = 2.0 * kPi * u2;
+  dvec3 t, b;
+  sampling::frame(n, t, b);
+  const dvec3 hv = glm::normalize(t * (sinH * std::cos(phi)) + b * (sinH * std::sin(phi)) + n * cosH);
+  return glm::reflect(-wo, hv);
+}
+
+double specularWeight(const Material& m, const dvec3& n, const dvec3& wo) {
+  return m.specAlbedo * shading::fresnel(m.ior, glm::dot(n, wo));
+}
+
+double chooseSpecular(const Material& m, const dvec3& n, const dvec3& wo, bool diffuseLobe) {
+  if (m.specAlbedo <= 0.0) return 0.0;
+  if (!diffuseLobe) return 1.0;
+  const double s = specularWeight(m, n, wo), d = luminance(m.albedo);
+  return std::clamp(s / std::max(s + d, 1e-9), 0.1, 0.9);
+}
+
+}  // namespace
+
+// Direct light at a surface point, for the physical BRDF (MIS with the BSDF's sampling).
+// `diffuseOnly`: a subsurface exit (f = 1/pi); `specOnly` via m.albedo == 0 (a subsurface entry).
+dvec3 PathTracer::Impl::directLight(const Material& m, const dvec3& p, const dvec3& n, const dvec3& ng, const dvec3& wo,
+                                    bool diffuseOnly, Rng& rng) const {
+  dvec3 out(0.0);
+  const bool diffuseLobe = diffuseOnly || maxOf(m.albedo) > 0.0;
+  const double pSpec = diffuseOnly ? 0.0 : chooseSpecular(m, n, wo, diffuseLobe);
+  const dvec3 origin = p + ng * eps;
+  auto bsdf = [&](const dvec3& wi, double& pdf) {
+    const double cosI = glm::dot(n, wi);
+    pdf = 0.0;
+    if (cosI <= 0.0 || glm::dot(ng, wi) <= 0.0) return dvec3(0.0);
+    dvec3 f(0.0);
+    if (diffuseOnly) f = dvec3(1.0 / kPi);
+    else if (diffuseLobe) f = m.albedo / kPi;
+    if (pSpec > 0.0) f += dvec3(specularF(m, n, wo, wi));
+    pdf = (1.0 - pSpec) * cosI / kPi + (pSpec > 0.0 ? pSpec * specularPdf(m, n, wo, wi) : 0.0);
+    return f * cosI;
+  };
+  for (const TracerLight& L : lights) {
+    const LightSample s = sampleLight(L, p, rng.uniform(), rng.uniform());
+    if (!s.valid) continue;
+    double pdfB;
+    const dvec3 fc = bsdf(s.l, pdfB);
+    if (maxOf(fc) <= 0.0 || occluded(origin, s.l, s.dist)) continue;
+    if (s.pdf <= 0.0) out += fc * s.value;
+    else out += fc * s.value / s.pdf * powerHeuristic(s.pdf, pdfB);
+  }
+  if (envOn) {
+    dvec3 l;
+    double pdfL;
+    const dvec3 Le = env->sample(rng.uniform(), rng.uniform(), l, pdfL);
+    double pdfB;
+    const dvec3 fc = bsdf(l, pdfB);
+    if (pdfL > 0.0 && maxOf(fc) > 0.0 && maxOf(Le) > 0.0 && !occluded(origin, l, kInf))
+      out += fc * Le / pdfL * powerHeuristic(pdfL, pdfB);
+  }
+  return out;
+}
+
+// The spec BRDF mode's direct light: the raster's formulas, delta lights, shadow rays.
+dvec3 PathTracer::Impl::specDirect(const Material& m, const dvec3& p, const dvec3& n, const dvec3& ng,
+                                   const dvec3& wo) const {
+  const bool lambertModel = look.i(P::shading_diffuse_model) == 1;
+  dvec3 out(0.0);
+  for (const TracerLight& L : lights) {
+    dvec3 l, e = L.E;
+    double dist = kInf;
+    if (L.directional) {
+      l = L.dir;
+    } else {
+      const dvec3 d = L.pos - p;
+      const double d2 = std::max(glm::dot(d, d), 1e-12);
+      dist = std::sqrt(d2);
+      l = d / dist;
+      e /= d2;
+    }
+    const double nl = glm::dot(n, l);
+    dvec3 c = m.albedo * (lambertModel ? shading::lambert(nl) : shading::softTerminator(nl));
+    c += dvec3(m.specAlbedo * ((1.0 - m.mix) * shading::specular(n, ng, l, wo, m.k1, m.ior) +
+                               m.mix * shading::specular(n, ng, l, wo, m.k2, m.ior)));
+    if (maxOf(c) <= 0.0) continue;
+    // Light at grazing angles still reaches the soft terminator: shadow rays from just off the surface.
+    if (occluded(p + ng * eps, l, dist)) continue;
+    out += e * c;
+  }
+  return out;
+}
+
+// Light reaching a point of the iris plane through the cornea from each light (a caustic: the
+// one refracted path is found by Newton's method, render/offline/path_optics.h), as the
+// Lambertian radiance albedo / pi x E_iris.
+dvec3 PathTracer::Impl::irisDirect(const Hit& hit, const Material& m, Rng& rng) const {
+  const SceneEye& e = eyes[size_t(hit.eye)];
+  dvec3 out(0.0);
+  for (const TracerLight& L : lights) {
+    // The light's direction from the eye (a point light is far compared with the eye), sampled
+    // over its cone or sphere.
+    dvec3 axis = L.dir, value = kPi * L.E;
+    double cosMax = L.cosHalf, dist = kInf;
+    if (!L.directional) {
+      const dvec3 d = L.pos - dvec3(e.centre);
+      const double d2 = std::max(glm::dot(d, d), 1e-12);
+      dist = std::sqrt(d2);
+      axis = d / dist;
+      value = kPi * L.E / d2;
+      if (!L.delta()) {
+        const double sinMax = std::min(L.radius / dist, 0.999);
+        cosMax = std::sqrt(1.0 - sinMax * sinMax);
+      } else {
+        cosMax = 1.0;
+      }
+    }
+    dvec3 l = axis;
+    if (cosMax < 1.0 - 1e-12) {
+      l = sampleCone(axis, cosMax, rng.uniform(), rng.uniform());
+      value = L.Le * (2.0 * kPi * (1.0 - cosMax));  // Le / pdf
+    }
+    const dvec3 lL = worldToEyeDir(e, l);
+    const CausticPath cp = refractedLightPath(e.model, look.f(P::cornea_ior), hit.local, lL);
+    if (!cp.found) continue;
+    const dvec3 entryW = eyeToWorldPoint(e, cp.corneaPoint);
+    const dvec3 nW = eyeToWorldDir(e, e.model.corneaNormal(cp.corneaPoint));
+    if (occluded(entryW + nW * eps, l, dist)) continue;
+    out += m.albedo / kPi * value * cp.transmission * cp.irradianceGain;
+  }
+  // The environment the same way: one importance-sampled direction, refracted to x. (Paths that
+  // leave the eye after an iris vertex and escape add no environment light: it is counted here.)
+  // Several directions: the caustic's gain varies fast near the limbus (high variance).
+  constexpr int kEnvSamples = 4;
+  for (int k = 0; envOn && k < kEnvSamples; ++k) {
+    dvec3 l;
+    double pdf;
+    const dvec3 Le = env->sample(rng.uniform(), rng.uniform(), l, pdf);
+    if (pdf <= 0.0 || maxOf(Le) <= 0.0) continue;
+    const CausticPath cp = refractedLightPath(e.model, look.f(P::cornea_ior), hit.local, worldToEyeDir(e, l));
+    if (!cp.found) continue;
+    const dvec3 entryW = eyeToWorldPoint(e, cp.corneaPoint);
+    const dvec3 nW = eyeToWorldDir(e, e.model.corneaNormal(cp.corneaPoint));
+    if (!occluded(entryW + nW * eps, l, kInf))
+      out += m.albedo / kPi * Le / (pdf * kEnvSamples) * cp.transmission * cp.irradianceGain;
+  }
+  return out;
+}
+
+// A subsurface path's exit point: Christensen-Burley radius sampled for one channel (MIS over the
+// three), a probe along -n through the disk's point onto the same part (or the analytic sclera).
+// `weight` carries albedo x profile / pdf. False: no exit found (the entry point is used).
+bool PathTracer::Impl::subsurfaceExit(const Hit& hit, const Material& m, Rng& rng, dvec3& po, dvec3& no, dvec3& ns,
+                                      dvec3& weight) const {
+  const DiffusionProfile3& prof = profiles[size_t(m.profile)];
+  const int ch = std::min(2, int(rng.uniform() * 3.0f));
+  const double r = prof.sampleRadius(ch, rng.uniform());
+  const double phi = 2.0 * kPi * rng.uniform();
+  dvec3 t, b;
+  sampling::frame(hit.ng, t, b);
+  const dvec3 offset = (t * std::cos(phi) + b * std::sin(phi)) * r;
+  dvec3 q, nq, shadingN(0.0);
+  if (hit.kind == Hit::Kind::Sclera) {
+    const SceneEye& e = eyes[size_t(hit.eye)];
+    const dvec3 qL = glm::normalize(hit.local + dvec3(glm::mat3(e.worldToEye) * glm::vec3(offset))) * e.model.scleraRadius;
+    if (qL.z >= e.model.limbusZ()) return false;
+    q = eyeToWorldPoint(e, qL);
+    nq = eyeToWorldDir(e, glm::normalize(qL));
+  } else {
+    const double hgt = prof.maxRadius;
+    const dvec3 start = hit.p + offset + hit.ng * hgt;
+    const RayHit rh = rays->intersectPart(glm::vec3(start), glm::vec3(-hit.ng), 0.0f, float(2.0 * hgt), hit.part);
+    rayCount.fetch_add(1, std::memory_order_relaxed);
+    if (!rh.hit()) return false;
+    const RayScene::Surface sf = rays->surface(rh, glm::vec3(start), glm::vec3(-hit.ng));
+    q = start - hit.ng * double(rh.t);
+    nq = dvec3(sf.geometricNormal);
+    shadingN = dvec3(sf.normal);
+    if (glm::dot(nq, hit.ng) < 0.0) nq = -nq;
+    if (glm::dot(shadingN, nq) < 0.0) shadingN = -shadingN;
+  }
+  const double dist = glm::length(q - hit.p);
+  const double cosN = std::abs(glm::dot(nq, hit.ng));
+  if (cosN < 1e-3) return false;
+  // pdf per unit area of the exit: the channels' radial densities on the disk, / |n.n_o|.
+  const double rDisk = r;
+  double pdf = 0.0;
+  for (int c = 0; c < 3; ++c) pdf += prof.channel[c].eval(rDisk) / 3.0;
+  pdf /= cosN;
+  if (pdf <= 0.0) return false;
+  for (int c = 0; c < 3; ++c) weight[c] = m.albedo[c] * prof.channel[c].eval(dist) / pdf;
+  po = q;
+  no = nq;
+  ns = glm::dot(shadingN, shadingN) > 0.0 ? shadingN : nq;
+  return true;
+}
+
+dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* materialOut, dvec3* normalOut,
+                                 double* depthOut) const {
+  const bool spec = settings.brdf == PathSettings::Brdf::Spec;
+  dvec3 L(0.0), T(1.0);
+  // MIS state of the last scattering vertex: its BSDF pdf for the direction taken, whether it
+  // sampled the lights and the environment directly (then hits are weighted), whether the path
+  // came out of an eye (lights were sampled there through the cornea: never count them again).
+  double lastPdf = 0.0;
+  bool lastNee = false, lightsDone = false;
+  bool inside = false;
+  int insideEye = -1;
+  bool first = camera;
+  for (int bounce = 0; bounce <= settings.maxBounces + 8; ++bounce) {
+    const Hit hit = intersect(o, d, kInf, inside, insideEye);
+    if (first && materialOut) {
+      if (hit.kind == Hit::Kind::None) {
+        *materialOut = 0;
+      } else {
+        const Material m0 = materialAt(hit);
+        *materialOut = m0.materialId;
+        if (hit.kind == Hit::Kind::Cornea) {
+          // As eye.frag: iris where the refracted view reaches the iris disc.
+          const SceneEye& e = eyes[size_t(hit.eye)];
+          const dvec3 dL = worldToEyeDir(e, d);
+          if (auto ih = traceToIris(e.model, look.f(P::cornea_ior), hit.local - dL * 1e-3, dL);
+              ih && std::hypot(ih->irisPoint.x, ih->irisPoint.y) <= e.model.limbusRadius)
+            *materialOut = ET_MATERIAL_IRIS;
+        }
+        if (normalOut) *normalOut = hit.n;
+        if (depthOut) *depthOut = glm::dot(hit.p - dvec3(camera ? dvec3(this->camera.position) : o), camForward);
+      }
+    }
+    if (!inside && !first) {  // lights are not seen directly by the camera (as the raster's)
+      double pdfLights = 0.0;
+      const dvec3 Ll = lightsAlong(lights, o, d, hit.kind == Hit::Kind::None ? kInf : hit.t, pdfLights);
+      if (maxOf(Ll) > 0.0 && !spec && !lightsDone)
+        L += T * Ll * (lastNee ? powerHeuristic(lastPdf, pdfLights) : 1.0);
+    }
+    if (hit.kind == Hit::Kind::None) {
+      if (first) {
+        L += T * background(d);
+      } else if (envOn && !(lightsDone && !spec)) {  // after an iris vertex the environment came by irisDirect
+        const dvec3 Le = env->radiance(d);
+        L += T * Le * (lastNee && !spec ? powerHeuristic(lastPdf, env->pdf(d)) : 1.0);
+      }
+      break;
+    }
+    first = false;
+    const Material m = materialAt(hit);
+    dvec3 ng = hit.ng, n = hit.n;
+    const dvec3 wo = -d;
+    if (m.kind == Material::Kind::Dielectric) {
+      // The cornea (or a clear mesh part): Fresnel reflection or Snell refraction, chosen by F.
+      // Analytic corneas know from the path whether it is inside the eye; meshes from the side
+      // of their outward geometric normal.
+      const bool meshDielectric = hit.kind == Hit::Kind::Mesh;
+      const bool entering = meshDielectric ? glm::dot(wo, hit.ng) > 0.0 : !inside;
+      const dvec3 nOut = entering ? hit.ng : -hit.ng;  // facing the incoming ray
+      const double eta = entering ? 1.0 / m.ior : m.ior;
+      const double cosI = std::clamp(glm::dot(wo, nOut), 0.0, 1.0);
+      const double F = dielectricFresnel(cosI, eta);
+      const auto refr = refractRay(d, nOut, eta);
+      if (!refr || rng.uniform() < F) {
+        d = glm::reflect(d, nOut);
+        o = hit.p + nOut * eps;
+      } else {
+        d = *refr;
+        o = hit.p - nOut * eps;
+        if (!meshDielectric) {
+          inside = entering;
+          insideEye = entering ? hit.eye : -1;
+        }
+      }
+      continue;  // a delta event keeps the MIS state of the last scattering vertex
+    }
+    if (hit.kind == Hit::Kind::Mesh && m.kind == Material::Kind::ThinCoat) {
+      const double cosI = std::abs(glm::dot(wo, n));
+      if (rng.uniform() < dielectricFresnel(cosI, 1.0 / m.ior)) {
+        const dvec3 nf = glm::dot(wo, n) > 0.0 ? n : -n;
+        d = glm::reflect(d, nf);
+        o = hit.p + nf * eps;
+      } else {
+        o = hit.p + d * eps;  // thin: through, undeviated
+      }
+      continue;
+    }
+    if (glm::dot(ng, wo) < 0.0) ng = -ng;  // two-sided
+    if (glm::dot(n, ng) < 0.0) n = -n;
+    if (bounce > settings.maxBounces) break;
+
+    if (spec) {
+      // The real-time BRDFs, environment through their lobes with full visibility.
+      L += T * specDirect(m, hit.p, n, ng, wo);
+      const double pSpec = chooseSpecular(m, n, wo, maxOf(m.albedo) > 0.0);
+      if (rng.uniform() < pSpec) {
+        const dvec3 r = glm::reflect(-wo, n);
+        const double k = (rng.uniform() < m.mix ? m.k2 : m.k1) / 4.0;  // E_k's lobe (r.w)^(k/4)
+        const double c = std::pow(double(rng.uniform()), 1.0 / (k + 1.0));
+        const double sn = std::sqrt(std::max(0.0, 1.0 - c * c)), ph = 2.0 * kPi * rng.uniform();
+        dvec3 t, b;
+        sampling::frame(r, t, b);
+        const dvec3 wi = glm::normalize(t * (sn * std::cos(ph)) + b * (sn * std::sin(ph)) + r * c);
+        T *= specularWeight(m, n, wo) / pSpec;
+        d = wi;
+      } else {
+        d = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
+        T *= m.albedo / (1.0 - pSpec);
+      }
+      o = hit.p + (glm::dot(d, ng) > 0.0 ? ng : -ng) * eps;
+      if (!envOn && lights.empty()) break;
+      // Only the environment is met by these rays (lights are delta here).
+      lastNee = false;
+    } else {
+      dvec3 p = hit.p;
+      const bool sss = m.scatters && m.profile >= 0;
+      const double pSpec = chooseSpecular(m, n, wo, true);
+      if (m.insideEye) {
+        // The iris plane: lights only through the cornea's caustic; the environment by the paths.
+        L += T * irisDirect(hit, m, rng);
+        lightsDone = true;
+        d = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
+        T *= m.albedo;
+        o = p + ng * eps;
+        lastNee = false;
+      } else if (sss) {
+        // Entry: the specular lobes here; the diffuse light leaves at the subsurface exit.
+        Material specOnly = m;
+        specOnly.albedo = dvec3(0.0);
+        if (m.specAlbedo > 0.0) L += T * directLight(specOnly, p, n, ng, wo, false, rng);
+        if (rng.uniform() < pSpec) {
+          const dvec3 wi = sampleSpecular(m, n, wo, rng.uniform(), rng.uniform(), rng.uniform());
+          const double cosI = glm::dot(n, wi);
+          if (cosI <= 0.0 || glm::dot(ng, wi) <= 0.0) break;
+          const double pdf = specularPdf(m, n, wo, wi);
+          T *= specularF(m, n, wo, wi) * cosI / (pdf * pSpec);
+          d = wi;
+          o = p + ng * eps;
+          lastPdf = pSpec * pdf;  // the entry's NEE used only the specular lobes with this pSpec
+          lastNee = true;
+        } else {
+          dvec3 po = p, no = ng, ns = n, wgt = m.albedo;
+          subsurfaceExit(hit, m, rng, po, no, ns, wgt);
+          T *= wgt / (1.0 - pSpec);
+          L += T * directLight(m, po, ns, no, ns, true, rng);
+          d = sampling::cosineDirection(ns, double(rng.uniform()), double(rng.uniform()));
+          if (glm::dot(d, no) <= 0.0) break;
+          o = po + no * eps;
+          lastPdf = glm::dot(ns, d) / kPi;
+          lastNee = true;
+        }
+      } else {
+        L += T * directLight(m, p, n, ng, wo, false, rng);
+        dvec3 wi;
+        if (rng.uniform() < pSpec) wi = sampleSpecular(m, n, wo, rng.uniform(), rng.uniform(), rng.uniform());
+        else wi = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
+        const double cosI = glm::dot(n, wi);
+        if (cosI <= 0.0 || glm::dot(ng, wi) <= 0.0) break;
+        const double pdf = (1.0 - pSpec) * cosI / kPi + (pSpec > 0.0 ? pSpec * specularPdf(m, n, wo, wi) : 0.0);
+        const dvec3 f = m.albedo / kPi + dvec3(pSpec > 0.0 ? specularF(m, n, wo, wi) : 0.0);
+        T *= f * cosI / pdf;
+        d = wi;
+        o = p + ng * eps;
+        lastPdf = pdf;
+        lastNee = true;
+      }
+      lightsDone = lightsDone && m.insideEye;
+    }
+    if (bounce >= 3) {  // Russian roulette
+      const double q = std::min(0.95, maxOf(T));
+      if (rng.uniform() >= q) break;
+      T /= q;
+    }
+    if (maxOf(T) <= 0.0 || !std::isfinite(T.x + T.y + T.z)) break;
+  }
+  return L;
+}
+
+// ---- construction ---------------------------------------------------------------------------------
+
+int PathSettings::threadCount() const {
+  return threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+namespace {
+
+// The parts the tracer intersects as meshes: opaque visible parts except the eyeballs (analytic
+// here) and the lash cards; the tear film as a thin coat.
+bool tracedAsMesh(const ScenePart& p) {
+  if (p.eye >= 0) return false;
+  if (p.model == ShadingModel::TearFilm || p.model == ShadingModel::Cornea) return p.visible && p.mesh;
+  return occludesInOfflineRender(p);
+}
+
+}  // namespace
+
+PathTracer::PathTracer(const SceneParts& scene, const Look& look, int width, int height, const PathSettings& settings,
+                       const EnvironmentMap* environment)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  if (width <= 0 || height <= 0) throw std::runtime_error("path tracer: image size must be positive");
+  I.scene = &scene;
+  I.look = look;
+  I.settings = settings;
+  I.w = width;
+  I.h = height;
+  I.camera = Camera::fromLook(look);
+  I.camForward = glm::normalize(dvec3(I.camera.target - I.camera.position));
+  I.exposure = std::exp2(double(look.f(P::post_exposure)));
+  const bool anyMesh = std::any_of(scene.parts.begin(), scene.parts.end(), tracedAsMesh);
+  if (anyMesh) I.rays = std::make_unique<RayScene>(scene, tracedAsMesh);
+  const dvec3 lo(scene.extentMin), hi(scene.extentMax);
+  const double extent = std::max(glm::length(hi - lo), 1e-3);
+  I.eps = extent * 2e-6;
+  I.eyes = scene.eyes;
+  I.lights = tracerLights(look, 0.5 * (lo + hi));
+
+  I.envOn = look.b(P::env_enabled);
+  I.backgroundEnv = look.i(P::background_mode) != 2;
+  I.backgroundColor = dvec3(look.v3(P::background_color));
+  EnvironmentMap own;
+  const Image* equirect = nullptr;
+  if (I.envOn) {
+    if (!environment) own = loadLookEnvironment(look);
+    equirect = environment ? &environment->equirect : &own.equirect;
+    I.env = std::make_unique<EnvironmentLight>(*equirect, look.f(P::env_rotation), std::exp2(double(look.f(P::env_intensity))));
+  }
+
+  // Media of the scattering tissues (the baker's, render/offline/media.h), one profile each.
+  const double scatterScale = look.f(P::bake_scattering);
+  auto profileFor = [&](ShadingModel model) -> int {
+    const Medium med = mediumFor(model, look);
+    if (!med.scatters || scatterScale <= 0.0) return -1;
+    I.profiles.push_back(DiffusionProfile3::fromMedium(med, scatterScale));
+    return int(I.profiles.size()) - 1;
+  };
+  std::map<ShadingModel, int> profileOf;
+  for (ShadingModel mdl : {ShadingModel::Skin, ShadingModel::Teeth, ShadingModel::Gums, ShadingModel::Tongue,
+                           ShadingModel::Sclera})
+    profileOf[mdl] = profileFor(mdl);
+  I.scleraProfile = profileOf[ShadingModel::Sclera];
+
+  I.parts.resize(scene.parts.size());
+  for (size_t i = 0; i < scene.parts.size(); ++i) {
+    const ScenePart& sp = scene.parts[i];
+    PartMaterial& pm = I.parts[i];
+    Material& m = pm.base;
+    m.part = int(i);
+    m.materialId = shadingModelInfo(sp.model).materialId;
+    const ShadingModelInfo& info = shadingModelInfo(sp.model);
+    const MaterialConstants c = materialConstants(look, info.group);
+    m.albedo = dvec3(bakeAlbedoForPath(sp.model, look));
+    m.specAlbedo = c.specularAlbedo;
+    m.k1 = c.specularExponent;
+    m.k2 = c.specularExponent2;
+    m.mix = c.specularMix;
+    m.ior = c.ior;
+    if (sp.model == ShadingModel::Teeth) {
+      m.specAlbedo = look.f(P::teeth_specular_albedo);
+      m.k1 = m.k2 = look.f(P::teeth_specular_exponent);
+      m.ior = look.f(P::teeth_ior);
+    } else if (sp.model == ShadingModel::Gums) {
+      m.specAlbedo = look.f(P::gums_specular_albedo);
+      m.k1 = m.k2 = look.f(P::gums_specular_exponent);
+      m.ior = look.f(P::gums_ior);
+    } else if (sp.model == ShadingModel::TearFilm) {
+      m.kind = Material::Kind::ThinCoat;
+      m.ior = look.f(P::tear_film_ior);
+    } else if (sp.model == ShadingModel::Cornea) {  // a clear part outside any eye: a dielectric mesh
+      m.kind = Material::Kind::Dielectric;
+      m.ior = look.f(P::cornea_ior);
+    }
+    pm.skinRegions = sp.model == ShadingModel::Skin && c.regionStrength > 0.0f;
+    if (settings.brdf == PathSettings::Brdf::Physical) {
+      auto it = profileOf.find(sp.model);
+      if (it != profileOf.end() && it->second >= 0) {
+        m.scatters = true;
+        m.profile = it->second;
+      }
+    }
+    // An albedo map (sRGB) multiplies the constant, as the shaders do.
+    if (auto t = sp.textures.find("albedo"); t != sp.textures.end() && t->second.present()) {
+      std::string warning;
+      Image img = loadTextureOrChecker(t->second, warning);
+      for (float& v : img.pixels) v = float(srgbToLinear(v));
+      pm.albedoMap = std::move(img);
+      if (c.albedoFromModel) m.albedo = dvec3(1.0);  // the map replaces the colour model
+    }
+  }
+
+  if (!scene.eyes.empty()) {
+    const int size = std::min(look.i(P::eye_texture_size), 1024);
+    I.irisTex = cachedIrisTexture(IrisTextureParams{IrisColor(look.i(P::iris_color)), uint32_t(look.i(P::iris_seed)), size});
+    I.scleraTex = cachedScleraTexture(ScleraTextureParams{uint32_t(look.i(P::sclera_seed)), look.f(P::sclera_vascularity), size});
+    I.irisTint = dvec3(look.v3(P::iris_tint));
+    I.scleraTint = dvec3(look.v3(P::sclera_tint));
+    I.limbalRing = look.f(P::iris_limbal_ring);
+    I.pupilMm = settings.pupilDiameterMm > 0.0
+                    ? settings.pupilDiameterMm
+                    : pupilTargetMm(look, adaptingRadianceCpu(scene, look, equirect));
+  }
+
+  const size_t n = size_t(width) * height;
+  I.sum.assign(n * 4, 0.0);
+  I.normal.assign(n * 3, 0.0f);
+  I.depth.assign(n, 0.0f);
+  I.material.assign(n, 0.0f);
+  I.covered.assign(n, 0);
+}
+
+PathTracer::~PathTracer() = default;
+
+bool PathTracer::addSamples(int count, const PathProgressFn& progress, const std::atomic<bool>* cancel) {
+  Impl& I = *impl_;
+  if (count <= 0) return true;
+  std::vector<double> pass(I.sum.size(), 0.0);
+  const bool firstPass = I.done == 0;
+  const int first = I.done;
+  const bool ok = sampling::parallelRows(
+      I.h, I.settings.threadCount(), cancel,
+      [&](int y) {
+        for (int x = 0; x < I.w; ++x) {
+          const size_t px = size_t(y) * I.w + x;
+          if (firstPass) {  // the AOVs: the pixel centre's first hit
+            glm::dvec3 o, d;
+            I.camera.primaryRay(x + 0.5, y + 0.5, I.w, I.h, o, d);
+            Rng rng(sampling::mix64(uint64_t(I.settings.seed) ^ 0xa0fULL ^ (uint64_t(px) << 20)));
+            int mat = 0;
+            dvec3 nrm(0.0);
+            double depth = 0.0;
+            I.shadeRay(o, d, rng, true, &mat, &nrm, &depth);
+            I.material[px] = float(mat);
+            I.covered[px] = mat != 0;
+            I.depth[px] = mat != 0 ? float(depth) : 0.0f;
+            for (int c = 0; c < 3; ++c) I.normal[px * 3 + c] = float(nrm[c]);
+          }
+          for (int s = first; s < first + count; ++s) {
+            Rng rng(sampling::mix64(uint64_t(I.settings.seed) * 0x100000001b3ULL ^
+                                    sampling::mix64((uint64_t(px) << 24) ^ uint64_t(s))));
+            glm::dvec3 o, d;
+            I.camera.primaryRay(x + rng.uniform(), y + rng.uniform(), I.w, I.h, o, d);
+            int mat = 0;
+            dvec3 L = I.shadeRay(o, d, rng, true, &mat, nullptr, nullptr);
+            if (!std::isfinite(L.x + L.y + L.z)) L = dvec3(0.0);
+            for (int c = 0; c < 3; ++c) pass[px * 4 + c] += L[c];
+            pass[px * 4 + 3] += mat != 0 ? 1.0 : 0.0;
+          }
+        }
+      },
+      [&](int rowsDone) {
+        if (progress) progress(double(rowsDone) / I.h);
+      });
+  if (!ok) return false;
+  for (size_t i = 0; i < pass.size(); ++i) I.sum[i] += pass[i];
+  I.done += count;
+  return true;
+}
+
+int PathTracer::samplesDone() const { return impl_->done; }
+int PathTracer::width() const { return impl_->w; }
+int PathTracer::height() const { return impl_->h; }
+uint64_t PathTracer::rays() const { return impl_->rayCount.load(); }
+double PathTracer::pupilDiameterMm() const { return impl_->pupilMm; }
+
+Image PathTracer::beauty() const {
+  const Impl& I = *impl_;
+  Image img(I.w, I.h, 4);
+  if (I.done == 0) return img;
+  const double inv = 1.0 / I.done;
+  for (size_t i = 0; i < size_t(I.w) * I.h; ++i) {
+    for (int c = 0; c < 3; ++c) img.pixels[i * 4 + c] = float(I.sum[i * 4 + c] * inv * I.exposure);
+    img.pixels[i * 4 + 3] = float(I.sum[i * 4 + 3] * inv);
+  }
+  return img;
+}
+
+Image PathTracer::normalAov() const {
+  const Impl& I = *impl_;
+  Image img(I.w, I.h, 4);
+  for (size_t i = 0; i < size_t(I.w) * I.h; ++i) {
+    for (int c = 0; c < 3; ++c) img.pixels[i * 4 + c] = I.normal[i * 3 + c];
+    img.pixels[i * 4 + 3] = I.covered[i] ? 1.0f : 0.0f;
+  }
+  return img;
+}
+
+Image PathTracer::depthAov() const {
+  const Impl& I = *impl_;
+  Image img(I.w, I.h, 4);
+  for (size_t i = 0; i < size_t(I.w) * I.h; ++i) {
+    img.pixels[i * 4] = I.depth[i];
+    img.pixels[i * 4 + 3] = I.covered[i] ? 1.0f : 0.0f;
+  }
+  return img;
+}
+
+Image PathTracer::materialAov() const {
+  const Impl& I = *impl_;
+  Image img(I.w, I.h, 4);
+  for (size_t i = 0; i < size_t(I.w) * I.h; ++i) {
+    img.pixels[i * 4] = I.material[i];
+    img.pixels[i * 4 + 3] = I.covered[i] ? 1.0f : 0.0f;
+  }
+  return img;
+}
+
+Image displayFromLinear(const Image& src, const Look& look) {
+  Image out = src;
+  const bool filmic = look.i(P::post_tonemap) == 1;
+  for (size_t i = 0; i < size_t(src.width) * src.height; ++i)
+    for (int c = 0; c < std::min(3, src.channels); ++c) {
+      double v = src.pixels[i * src.channels + c];
+      if (!std::isfinite(v)) v = 0.0;
+      if (filmic) v = shading::filmic(v);
+      out.pixels[i * src.channels + c] = float(shading::srgbEncode(v));
+    }
+  if (src.channels == 4)  // opaque, as Renderer::readDisplay: the background is part of the picture
+    for (size_t i = 0; i < size_t(src.width) * src.height; ++i) out.pixels[i * 4 + 3] = 1.0f;
+  return out;
+}
+
+double adaptingRadianceCpu(const SceneParts& scene, const Look& look, const Image* equirect) {
+  if (scene.eyes.empty()) return 0.0;
+  double sum = 0.0;
+  const glm::vec3 ff = scene.faceFront;
+  for (const SceneEye& e : scene.eyes)
+    for (const LightParams& L : kLightParams) {
+      if (!look.b(L.enabled)) continue;
+      const glm::vec3 rgb = look.v3(L.color) * look.f(L.intensity);
+      double lum = 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b;
+      glm::vec3 l = look.v3(L.position);
+      if (look.i(L.type) == 1) {
+        const glm::vec3 d = l - e.apex;
+        lum /= std::max(double(glm::dot(d, d)), 1e-12);
+        l = d;
+      }
+      sum += lum * std::max(0.0f, glm::dot(glm::normalize(l), ff));
+    }
+  sum /= double(scene.eyes.size()) * kPi;
+  if (look.b(P::env_enabled) && equirect && equirect->width > 0) {
+    EnvironmentReference ref(*equirect);
+    const double scale = std::exp2(double(look.f(P::env_intensity)));
+    const dvec3 ed = ref.diffuse(worldToEnvironment(dvec3(ff), look.f(P::env_rotation))) * scale;
+    sum += luminance(ed);
+  }
+  return sum;
+}
+
+}  // namespace eyetooth
