@@ -219,7 +219,6 @@ struct PartMaterial {
 // ---- the tracer ----------------------------------------------------------------------------------
 
 struct PathTracer::Impl {
-  const SceneParts* scene = nullptr;  // parts and eyes (copied below where kept)
   Look look;
   PathSettings settings;
   int w = 0, h = 0;
@@ -835,7 +834,6 @@ PathTracer::PathTracer(const SceneParts& scene, const Look& look, int width, int
     : impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
   if (width <= 0 || height <= 0) throw std::runtime_error("path tracer: image size must be positive");
-  I.scene = &scene;
   I.look = look;
   I.settings = settings;
   I.w = width;

@@ -56,7 +56,8 @@ using PathProgressFn = std::function<void(double fraction)>;
 
 class PathTracer {
 public:
-  // Builds the ray-tracing scene of `scene` for `look` (the look is copied). `environment`:
+  // Builds the ray-tracing scene of `scene` for `look` (both are copied: the tracer keeps no
+  // reference to them, so another thread may own it). `environment`:
   // the map to light with (null: loadLookEnvironment(look) when env.enabled). Throws
   // std::runtime_error with a one-line reason (Embree, an unreadable environment).
   PathTracer(const SceneParts& scene, const Look& look, int width, int height, const PathSettings& settings,
