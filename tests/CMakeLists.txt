@@ -20,7 +20,7 @@ gtest_discover_tests(eyetooth_tests_cpu PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 
 # GL tests: need a headless GL 4.5 context (Mesa llvmpipe in CI). Label: gl.
 file(GLOB GL_TESTS CONFIGURE_DEPENDS gl/*.cpp)
 add_executable(eyetooth_tests_gl gl_main.cpp ${GL_TESTS})
-target_link_libraries(eyetooth_tests_gl PRIVATE eyetooth_testlib)
+target_link_libraries(eyetooth_tests_gl PRIVATE eyetooth_testlib eyetooth_offline)
 gtest_discover_tests(eyetooth_tests_gl PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
 # CLI tests: the eyetooth executable as a user runs it. Label: cli.

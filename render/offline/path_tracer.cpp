@@ -459,6 +459,53 @@ double chooseSpecular(const Material& m, const dvec3& n, const dvec3& wo, bool d
   return std::clamp(s / std::max(s + d, 1e-9), 0.1, 0.9);
 }
 
+// The spec mode's environment lobes at a point (the raster's D = alpha_d E_d(n) and
+// S = alpha_s E_k(r) F(n.v), spec 1.2.1 and 1.3.1) as a sampling distribution: value x cos and pdf.
+struct SpecLobes {
+  dvec3 n, r, albedo;
+  double pSpec = 0.0, specWeight = 0.0, k1 = 1.0, k2 = 1.0, mix = 0.0;  // k: E_k's Phong exponents k/4
+  static double phong(double k, double c) { return c > 0.0 ? (k + 1.0) / (2.0 * kPi) * std::pow(c, k) : 0.0; }
+  double specPdf(const dvec3& wi) const {
+    const double c = glm::dot(r, wi);
+    return (1.0 - mix) * phong(k1, c) + mix * phong(k2, c);
+  }
+  dvec3 eval(const dvec3& wi, double& pdf) const {
+    const double cosN = std::max(0.0, glm::dot(n, wi));
+    pdf = (1.0 - pSpec) * cosN / kPi + pSpec * specPdf(wi);
+    return albedo * (cosN / kPi) + dvec3(specWeight * specPdf(wi));
+  }
+  bool sample(Rng& rng, dvec3& wi, dvec3& weight, double& pdf) const {
+    if (rng.uniform() < pSpec) {
+      const double k = rng.uniform() < mix ? k2 : k1;
+      const double c = std::pow(double(rng.uniform()), 1.0 / (k + 1.0));
+      const double sn = std::sqrt(std::max(0.0, 1.0 - c * c)), ph = 2.0 * kPi * rng.uniform();
+      dvec3 t, b;
+      sampling::frame(r, t, b);
+      wi = glm::normalize(t * (sn * std::cos(ph)) + b * (sn * std::sin(ph)) + r * c);
+    } else {
+      wi = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
+    }
+    const dvec3 f = eval(wi, pdf);
+    if (pdf <= 0.0) return false;
+    weight = f / pdf;
+    return maxOf(weight) > 0.0;
+  }
+};
+
+SpecLobes specLobes(const Material& m, const dvec3& n, const dvec3& wo) {
+  SpecLobes s;
+  s.n = n;
+  s.r = glm::reflect(-wo, n);
+  s.albedo = m.albedo;
+  s.specWeight = m.specAlbedo * shading::fresnel(m.ior, glm::dot(n, wo));
+  s.k1 = m.k1 / 4.0;
+  s.k2 = m.k2 / 4.0;
+  s.mix = m.mix;
+  const double d = luminance(m.albedo);
+  s.pSpec = s.specWeight <= 0.0 ? 0.0 : d <= 0.0 ? 1.0 : std::clamp(s.specWeight / (s.specWeight + d), 0.1, 0.9);
+  return s;
+}
+
 }  // namespace
 
 // Direct light at a surface point, for the physical BRDF (MIS with the BSDF's sampling).
@@ -677,7 +724,7 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
         L += T * background(d);
       } else if (envOn && !(lightsDone && !spec)) {  // after an iris vertex the environment came by irisDirect
         const dvec3 Le = env->radiance(d);
-        L += T * Le * (lastNee && !spec ? powerHeuristic(lastPdf, env->pdf(d)) : 1.0);
+        L += T * Le * (lastNee ? powerHeuristic(lastPdf, env->pdf(d)) : 1.0);
       }
       break;
     }
@@ -725,27 +772,27 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
     if (bounce > settings.maxBounces) break;
 
     if (spec) {
-      // The real-time BRDFs, environment through their lobes with full visibility.
+      // The real-time BRDFs; the environment through their lobes (E_d: cosine about n; E_k: the
+      // normalized Phong lobe (r.w)^(k/4) about the mirror direction, over the whole sphere) with
+      // full visibility, sampled by the lobes and by the environment's importance, MIS-weighted.
       L += T * specDirect(m, hit.p, n, ng, wo);
-      const double pSpec = chooseSpecular(m, n, wo, maxOf(m.albedo) > 0.0);
-      if (rng.uniform() < pSpec) {
-        const dvec3 r = glm::reflect(-wo, n);
-        const double k = (rng.uniform() < m.mix ? m.k2 : m.k1) / 4.0;  // E_k's lobe (r.w)^(k/4)
-        const double c = std::pow(double(rng.uniform()), 1.0 / (k + 1.0));
-        const double sn = std::sqrt(std::max(0.0, 1.0 - c * c)), ph = 2.0 * kPi * rng.uniform();
-        dvec3 t, b;
-        sampling::frame(r, t, b);
-        const dvec3 wi = glm::normalize(t * (sn * std::cos(ph)) + b * (sn * std::sin(ph)) + r * c);
-        T *= specularWeight(m, n, wo) / pSpec;
-        d = wi;
-      } else {
-        d = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
-        T *= m.albedo / (1.0 - pSpec);
+      const SpecLobes lobes = specLobes(m, n, wo);
+      if (envOn) {
+        dvec3 l;
+        double pdfL;
+        const dvec3 Le = env->sample(rng.uniform(), rng.uniform(), l, pdfL);
+        double pdfB;
+        const dvec3 fc = lobes.eval(l, pdfB);
+        if (pdfL > 0.0 && maxOf(fc) > 0.0 && !occluded(hit.p + (glm::dot(l, ng) > 0.0 ? ng : -ng) * eps, l, kInf))
+          L += T * fc * Le / pdfL * powerHeuristic(pdfL, pdfB);
       }
+      dvec3 weight;
+      double pdf;
+      if (!lobes.sample(rng, d, weight, pdf)) break;
+      T *= weight;
       o = hit.p + (glm::dot(d, ng) > 0.0 ? ng : -ng) * eps;
-      if (!envOn && lights.empty()) break;
-      // Only the environment is met by these rays (lights are delta here).
-      lastNee = false;
+      lastPdf = pdf;
+      lastNee = true;
     } else {
       dvec3 p = hit.p;
       const bool sss = m.scatters && m.profile >= 0;
