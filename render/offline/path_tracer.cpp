@@ -11,6 +11,8 @@
 
 #include "render/core/camera.h"
 #include "render/core/cpu_reference.h"
+#include "render/core/lash_strands.h"
+#include "render/core/part_geometry.h"
 #include "render/core/eye_textures.h"
 #include "render/core/material_constants.h"
 #include "render/core/mesh_import.h"
@@ -226,6 +228,15 @@ struct PathTracer::Impl {
   dvec3 camForward{0, 0, -1};
   double exposure = 1.0, eps = 1e-3;
   std::unique_ptr<RayScene> rays;
+  // The lash cards, apart: a hit counts only on a strand (render/core/lash_strands.h).
+  std::unique_ptr<RayScene> lashRays;
+  struct LashCards {
+    std::shared_ptr<const MeshData> mesh;
+    std::vector<glm::vec4> coords;  // per vertex: strand coordinates
+  };
+  std::map<int, LashCards> lashCards;  // by part
+  LashStrandParams lashParams;
+  RayHit lashHit(const dvec3& o, const dvec3& d, double tMax) const;
   std::unique_ptr<EnvironmentLight> env;
   bool envOn = false, backgroundEnv = false;
   dvec3 backgroundColor{0.0};
@@ -318,6 +329,19 @@ PathTracer::Impl::Hit PathTracer::Impl::intersect(const dvec3& o, const dvec3& d
       best.uv = dvec2(sf.uv);
     }
   }
+  if (lashRays) {
+    const RayHit lh = lashHit(o, d, best.t);
+    if (lh.hit()) {
+      const RayScene::Surface sf = lashRays->surface(lh, glm::vec3(o), glm::vec3(d));
+      best.kind = Hit::Kind::Mesh;
+      best.t = lh.t;
+      best.part = lh.part;
+      best.p = o + d * double(lh.t);
+      best.ng = dvec3(sf.geometricNormal);
+      best.n = dvec3(sf.normal);
+      best.uv = dvec2(sf.uv);
+    }
+  }
   for (size_t i = 0; i < eyes.size(); ++i) {
     const SceneEye& e = eyes[i];
     const dvec3 oL = eyeLocalPoint(e, o);
@@ -339,12 +363,31 @@ PathTracer::Impl::Hit PathTracer::Impl::intersect(const dvec3& o, const dvec3& d
   return best.kind == Hit::Kind::None ? Hit{} : best;
 }
 
+RayHit PathTracer::Impl::lashHit(const dvec3& o, const dvec3& d, double tMax) const {
+  // Cards are mostly gaps: step through them until a strand covers the hit point. The footprint
+  // is tiny: a ray is a point, so coverage is 1 on a strand and 0 beside it.
+  float tNear = float(eps);
+  for (int k = 0; k < 16; ++k) {
+    const RayHit h = lashRays->intersect(glm::vec3(o), glm::vec3(d), tNear, float(std::min(tMax, 1e30)));
+    rayCount.fetch_add(1, std::memory_order_relaxed);
+    if (!h.hit()) return RayHit{};
+    const LashCards& cards = lashCards.at(h.part);
+    const uint32_t* tri = &cards.mesh->indices[3 * size_t(h.prim)];
+    const float b1 = h.bary.x, b2 = h.bary.y, b0 = 1.0f - b1 - b2;
+    const glm::vec4 c = b0 * cards.coords[tri[0]] + b1 * cards.coords[tri[1]] + b2 * cards.coords[tri[2]];
+    if (lashCoverage(c, glm::vec2(1e-3f), lashParams) >= 0.5f) return h;
+    tNear = h.t * (1.0f + 1e-6f) + float(eps);
+  }
+  return RayHit{};
+}
+
 bool PathTracer::Impl::occluded(const dvec3& o, const dvec3& d, double dist) const {
   const double tMax = std::isinf(dist) ? 1e30 : dist * (1.0 - 1e-4);
   if (rays) {
     rayCount.fetch_add(1, std::memory_order_relaxed);
     if (rays->occluded(glm::vec3(o), glm::vec3(d), float(eps), float(tMax))) return true;
   }
+  if (lashRays && lashHit(o, d, tMax).hit()) return true;
   for (const SceneEye& e : eyes) {
     const dvec3 oL = eyeLocalPoint(e, o);
     const dvec3 dRaw = dvec3(glm::mat3(e.worldToEye) * glm::vec3(d));
@@ -890,6 +933,20 @@ PathTracer::PathTracer(const SceneParts& scene, const Look& look, int width, int
   I.exposure = std::exp2(double(look.f(P::post_exposure)));
   const bool anyMesh = std::any_of(scene.parts.begin(), scene.parts.end(), tracedAsMesh);
   if (anyMesh) I.rays = std::make_unique<RayScene>(scene, tracedAsMesh);
+  auto isLashCard = [](const ScenePart& p) {
+    return p.model == ShadingModel::Eyelashes && p.visible && p.mesh && !p.mesh->indices.empty();
+  };
+  if (std::any_of(scene.parts.begin(), scene.parts.end(), isLashCard)) {
+    I.lashRays = std::make_unique<RayScene>(scene, isLashCard);
+    I.lashParams = LashStrandParams::fromLook(look);
+    for (size_t i = 0; i < scene.parts.size(); ++i) {
+      const ScenePart& p = scene.parts[i];
+      if (!isLashCard(p)) continue;
+      // As render/gl/scene.cpp's partData: the face front in the part's object space.
+      const glm::vec3 front = glm::normalize(glm::mat3(glm::inverse(p.transform)) * scene.faceFront);
+      I.lashCards[int(i)] = {p.mesh, lashStrandCoordinates(*p.mesh, front)};
+    }
+  }
   const dvec3 lo(scene.extentMin), hi(scene.extentMax);
   const double extent = std::max(glm::length(hi - lo), 1e-3);
   I.eps = extent * 2e-6;
