@@ -39,6 +39,9 @@ set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME cli.bake
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bake.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bake PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.path
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_path.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.path PROPERTIES LABELS cli TIMEOUT 300)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt AND EYETOOTH_BUILD_EDITOR)
   add_subdirectory(editor)
