@@ -10,6 +10,7 @@
 
 #include "render/core/camera.h"
 #include "render/core/environment.h"
+#include "render/core/lash_strands.h"
 #include "render/core/mesh_data.h"
 #include "render/core/mesh_import.h"
 #include "render/core/params.h"
@@ -295,6 +296,32 @@ TEST(EnvironmentLightTest, PdfIntegratesToOneAndSamplesTheBrightTexel) {
   }
   EXPECT_NEAR(inSun / 1000.0, share, 0.01);
   EXPECT_GT(share, 0.7);
+}
+
+TEST(LashStrands, CoverageIsDensityTimesWidthNearTheRoot) {
+  // Straight strands (no spread) of width 0.1 mm every 1/2 mm: near the root (y = 0.05, the taper
+  // 0.8 t^1.5 still small) a point along the lid lies on a strand about density x width = 20% of
+  // the time; a tiny footprint makes coverage binary; the lower lid's cards are sparser (40%).
+  LashStrandParams p;
+  p.density = 2.0f;
+  p.spread = 0.0f;
+  p.thickness = 0.1f;
+  int on = 0, onLower = 0, partial = 0;
+  const int N = 20000;
+  for (int i = 0; i < N; ++i) {
+    const float x = 2.0f + 6.0f * float(i) / N;  // mm along a 10 mm card, away from its ends
+    const float c = lashCoverage(glm::vec4(x, 0.05f, x / 10.0f, 1.0f), glm::vec2(1e-3f), p);
+    const float cl = lashCoverage(glm::vec4(x, 0.05f, x / 10.0f, -1.0f), glm::vec2(1e-3f), p);
+    on += c >= 0.5f;
+    onLower += cl >= 0.5f;
+    partial += c > 0.01f && c < 0.99f;
+  }
+  // Width at y = 0.05: 0.1 (1 - 0.8 (0.05 / len)^1.5), len 0.6..1: 0.097..0.099 mm.
+  EXPECT_NEAR(double(on) / N, 2.0 * 0.098, 0.02);
+  EXPECT_NEAR(double(onLower) / N, 2.0 * 0.4 * 0.8 * 0.098, 0.015);
+  EXPECT_LT(partial, N / 100);
+  // Beyond every strand's tip (y > 1), nothing.
+  EXPECT_EQ(lashCoverage(glm::vec4(5.0f, 1.2f, 0.5f, 1.0f), glm::vec2(1e-3f), p), 0.0f);
 }
 
 TEST(PathTracerDeterminism, SameSeedSameImageAnyThreads) {
