@@ -228,15 +228,13 @@ struct PathTracer::Impl {
   dvec3 camForward{0, 0, -1};
   double exposure = 1.0, eps = 1e-3;
   std::unique_ptr<RayScene> rays;
-  // The lash cards, apart: a hit counts only on a strand (render/core/lash_strands.h).
-  std::unique_ptr<RayScene> lashRays;
+  // The lash cards: a hit counts only on a strand (render/core/lash_strands.h; RayScene's filter).
   struct LashCards {
     std::shared_ptr<const MeshData> mesh;
     std::vector<glm::vec4> coords;  // per vertex: strand coordinates
   };
   std::map<int, LashCards> lashCards;  // by part
   LashStrandParams lashParams;
-  RayHit lashHit(const dvec3& o, const dvec3& d, double tMax) const;
   std::unique_ptr<EnvironmentLight> env;
   bool envOn = false, backgroundEnv = false;
   dvec3 backgroundColor{0.0};
@@ -253,7 +251,7 @@ struct PathTracer::Impl {
   std::vector<float> normal, depth, material;  // w*h*3, w*h, w*h
   std::vector<unsigned char> covered;  // centre ray hit
   int done = 0;
-  mutable std::atomic<uint64_t> rayCount{0};
+  mutable std::atomic<uint64_t> rayCount{0};  // flushed from each thread's tally once per row
 
   // ---- scene queries ----
   struct Hit {
@@ -279,6 +277,10 @@ struct PathTracer::Impl {
 };
 
 namespace {
+
+// Rays traced by this thread since its last flush into Impl::rayCount (a shared atomic per ray
+// would bounce its cache line between the cores).
+thread_local uint64_t t_rays = 0;
 
 dvec3 eyeLocalPoint(const SceneEye& e, const dvec3& p) { return dvec3(e.worldToEye * glm::vec4(glm::vec3(p), 1.0f)); }
 dvec3 eyeToWorldPoint(const SceneEye& e, const dvec3& q) { return dvec3(e.eyeToWorld * glm::vec4(glm::vec3(q), 1.0f)); }
@@ -317,26 +319,13 @@ PathTracer::Impl::Hit PathTracer::Impl::intersect(const dvec3& o, const dvec3& d
   }
   if (rays) {
     const RayHit rh = rays->intersect(glm::vec3(o), glm::vec3(d), float(eps), float(std::min(tMax, 1e30)));
-    rayCount.fetch_add(1, std::memory_order_relaxed);
+    ++t_rays;
     if (rh.hit() && rh.t < best.t) {
       const RayScene::Surface sf = rays->surface(rh, glm::vec3(o), glm::vec3(d));
       best.kind = Hit::Kind::Mesh;
       best.t = rh.t;
       best.part = rh.part;
       best.p = o + d * double(rh.t);
-      best.ng = dvec3(sf.geometricNormal);
-      best.n = dvec3(sf.normal);
-      best.uv = dvec2(sf.uv);
-    }
-  }
-  if (lashRays) {
-    const RayHit lh = lashHit(o, d, best.t);
-    if (lh.hit()) {
-      const RayScene::Surface sf = lashRays->surface(lh, glm::vec3(o), glm::vec3(d));
-      best.kind = Hit::Kind::Mesh;
-      best.t = lh.t;
-      best.part = lh.part;
-      best.p = o + d * double(lh.t);
       best.ng = dvec3(sf.geometricNormal);
       best.n = dvec3(sf.normal);
       best.uv = dvec2(sf.uv);
@@ -363,31 +352,12 @@ PathTracer::Impl::Hit PathTracer::Impl::intersect(const dvec3& o, const dvec3& d
   return best.kind == Hit::Kind::None ? Hit{} : best;
 }
 
-RayHit PathTracer::Impl::lashHit(const dvec3& o, const dvec3& d, double tMax) const {
-  // Cards are mostly gaps: step through them until a strand covers the hit point. The footprint
-  // is tiny: a ray is a point, so coverage is 1 on a strand and 0 beside it.
-  float tNear = float(eps);
-  for (int k = 0; k < 16; ++k) {
-    const RayHit h = lashRays->intersect(glm::vec3(o), glm::vec3(d), tNear, float(std::min(tMax, 1e30)));
-    rayCount.fetch_add(1, std::memory_order_relaxed);
-    if (!h.hit()) return RayHit{};
-    const LashCards& cards = lashCards.at(h.part);
-    const uint32_t* tri = &cards.mesh->indices[3 * size_t(h.prim)];
-    const float b1 = h.bary.x, b2 = h.bary.y, b0 = 1.0f - b1 - b2;
-    const glm::vec4 c = b0 * cards.coords[tri[0]] + b1 * cards.coords[tri[1]] + b2 * cards.coords[tri[2]];
-    if (lashCoverage(c, glm::vec2(1e-3f), lashParams) >= 0.5f) return h;
-    tNear = h.t * (1.0f + 1e-6f) + float(eps);
-  }
-  return RayHit{};
-}
-
 bool PathTracer::Impl::occluded(const dvec3& o, const dvec3& d, double dist) const {
   const double tMax = std::isinf(dist) ? 1e30 : dist * (1.0 - 1e-4);
   if (rays) {
-    rayCount.fetch_add(1, std::memory_order_relaxed);
+    ++t_rays;
     if (rays->occluded(glm::vec3(o), glm::vec3(d), float(eps), float(tMax))) return true;
   }
-  if (lashRays && lashHit(o, d, tMax).hit()) return true;
   for (const SceneEye& e : eyes) {
     const dvec3 oL = eyeLocalPoint(e, o);
     const dvec3 dRaw = dvec3(glm::mat3(e.worldToEye) * glm::vec3(d));
@@ -699,7 +669,7 @@ bool PathTracer::Impl::subsurfaceExit(const Hit& hit, const Material& m, Rng& rn
     const double hgt = prof.maxRadius;
     const dvec3 start = hit.p + offset + hit.ng * hgt;
     const RayHit rh = rays->intersectPart(glm::vec3(start), glm::vec3(-hit.ng), 0.0f, float(2.0 * hgt), hit.part);
-    rayCount.fetch_add(1, std::memory_order_relaxed);
+    ++t_rays;
     if (!rh.hit()) return false;
     const RayScene::Surface sf = rays->surface(rh, glm::vec3(start), glm::vec3(-hit.ng));
     q = start - hit.ng * double(rh.t);
@@ -931,22 +901,30 @@ PathTracer::PathTracer(const SceneParts& scene, const Look& look, int width, int
   I.camera = Camera::fromLook(look);
   I.camForward = glm::normalize(dvec3(I.camera.target - I.camera.position));
   I.exposure = std::exp2(double(look.f(P::post_exposure)));
-  const bool anyMesh = std::any_of(scene.parts.begin(), scene.parts.end(), tracedAsMesh);
-  if (anyMesh) I.rays = std::make_unique<RayScene>(scene, tracedAsMesh);
   auto isLashCard = [](const ScenePart& p) {
-    return p.model == ShadingModel::Eyelashes && p.visible && p.mesh && !p.mesh->indices.empty();
+    return p.model == ShadingModel::Eyelashes && p.eye < 0 && p.visible && p.mesh && !p.mesh->indices.empty();
   };
-  if (std::any_of(scene.parts.begin(), scene.parts.end(), isLashCard)) {
-    I.lashRays = std::make_unique<RayScene>(scene, isLashCard);
-    I.lashParams = LashStrandParams::fromLook(look);
-    for (size_t i = 0; i < scene.parts.size(); ++i) {
-      const ScenePart& p = scene.parts[i];
-      if (!isLashCard(p)) continue;
-      // As render/gl/scene.cpp's partData: the face front in the part's object space.
-      const glm::vec3 front = glm::normalize(glm::mat3(glm::inverse(p.transform)) * scene.faceFront);
-      I.lashCards[int(i)] = {p.mesh, lashStrandCoordinates(*p.mesh, front)};
-    }
+  I.lashParams = LashStrandParams::fromLook(look);
+  for (size_t i = 0; i < scene.parts.size(); ++i) {
+    const ScenePart& p = scene.parts[i];
+    if (!isLashCard(p)) continue;
+    // As render/gl/scene.cpp's partData: the face front in the part's object space.
+    const glm::vec3 front = glm::normalize(glm::mat3(glm::inverse(p.transform)) * scene.faceFront);
+    I.lashCards[int(i)] = {p.mesh, lashStrandCoordinates(*p.mesh, front)};
   }
+  // Lash cards count only where a strand is: a ray is a point, so with a tiny footprint the
+  // coverage is 1 on a strand and 0 beside it.
+  Impl* impl = impl_.get();
+  RayScene::HitFilter onStrand = [impl](int part, int prim, const glm::vec2& bary) {
+    const Impl::LashCards& cards = impl->lashCards.at(part);
+    const uint32_t* tri = &cards.mesh->indices[3 * size_t(prim)];
+    const float b0 = 1.0f - bary.x - bary.y;
+    const glm::vec4 c = b0 * cards.coords[tri[0]] + bary.x * cards.coords[tri[1]] + bary.y * cards.coords[tri[2]];
+    return lashCoverage(c, glm::vec2(1e-3f), impl->lashParams) >= 0.5f;
+  };
+  auto traced = [&](const ScenePart& p) { return tracedAsMesh(p) || isLashCard(p); };
+  if (std::any_of(scene.parts.begin(), scene.parts.end(), traced))
+    I.rays = std::make_unique<RayScene>(scene, traced, isLashCard, onStrand);
   const dvec3 lo(scene.extentMin), hi(scene.extentMax);
   const double extent = std::max(glm::length(hi - lo), 1e-3);
   I.eps = extent * 2e-6;
@@ -1084,6 +1062,8 @@ bool PathTracer::addSamples(int count, const PathProgressFn& progress, const std
             pass[px * 4 + 3] += mat != 0 ? 1.0 : 0.0;
           }
         }
+        I.rayCount.fetch_add(t_rays, std::memory_order_relaxed);
+        t_rays = 0;
       },
       [&](int rowsDone) {
         if (progress) progress(double(rowsDone) / I.h);

@@ -38,10 +38,22 @@ void embreeError(void*, RTCError code, const char* str) {
 
 }  // namespace
 
+void RayScene::filterHit(const ::RTCFilterFunctionNArguments* args) {
+  const auto* ctx = static_cast<const FilterContext*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const int prim = int(RTCHitN_primID(args->hit, args->N, i));
+    const glm::vec2 bary(RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i));
+    if (!ctx->scene->accept_(ctx->part, prim, bary)) args->valid[i] = 0;  // not a hit: traversal goes on
+  }
+}
+
 RayScene::RayScene(const SceneParts& scene) : RayScene(scene, occludesInOfflineRender) {}
 
-RayScene::RayScene(const SceneParts& scene, const std::function<bool(const ScenePart&)>& include)
-    : impl_(std::make_unique<Impl>()) {
+RayScene::RayScene(const SceneParts& scene, const std::function<bool(const ScenePart&)>& include,
+                   const std::function<bool(const ScenePart&)>& filtered, HitFilter accept)
+    : accept_(std::move(accept)), impl_(std::make_unique<Impl>()) {
+  filterContexts_.resize(scene.parts.size());
   impl_->device = rtcNewDevice("verbose=0");
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device (" + std::to_string(rtcGetDeviceError(nullptr)) + ")");
   rtcSetDeviceErrorFunction(impl_->device, embreeError, nullptr);
@@ -91,6 +103,12 @@ RayScene::RayScene(const SceneParts& scene, const std::function<bool(const Scene
       vb[3 * v + 2] = g.positions[v].z;
     }
     std::copy(g.indices.begin(), g.indices.end(), ib);
+    if (filtered && accept_ && filtered(sp)) {
+      filterContexts_[i] = {this, int(i)};
+      rtcSetGeometryUserData(geom, &filterContexts_[i]);
+      rtcSetGeometryIntersectFilterFunction(geom, filterHit);
+      rtcSetGeometryOccludedFilterFunction(geom, filterHit);
+    }
     rtcCommitGeometry(geom);
     rtcAttachGeometryByID(impl_->scene, geom, unsigned(i));
     rtcReleaseGeometry(geom);

@@ -10,6 +10,8 @@
 
 #include "render/core/scene_parts.h"
 
+struct RTCFilterFunctionNArguments;  // Embree 3 (rtcore_common.h)
+
 namespace eyetooth {
 
 struct RayHit {
@@ -29,8 +31,12 @@ public:
   // occludesInOfflineRender() accepts.
   explicit RayScene(const SceneParts& scene);
   // Takes the parts `include` accepts (the path tracer: its own choice of parts, the eyeballs
-  // being analytic there).
-  RayScene(const SceneParts& scene, const std::function<bool(const ScenePart&)>& include);
+  // being analytic there). Hits on the parts `filtered` accepts count only where
+  // `accept(part, prim, bary)` returns true (alpha-tested cards: the lashes' strands); the filter
+  // runs inside Embree's traversal, for closest hits and occlusion alike, on any thread.
+  using HitFilter = std::function<bool(int part, int prim, const glm::vec2& bary)>;
+  RayScene(const SceneParts& scene, const std::function<bool(const ScenePart&)>& include,
+           const std::function<bool(const ScenePart&)>& filtered = {}, HitFilter accept = {});
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
@@ -64,10 +70,17 @@ private:
     std::vector<uint32_t> indices;
   };
   std::vector<PartGeometry> parts_;
+  HitFilter accept_;
+  struct FilterContext {
+    const RayScene* scene;
+    int part;
+  };
+  std::vector<FilterContext> filterContexts_;  // one per part (stable addresses: sized once)
   size_t triangles_ = 0;
   float extent_ = 1.0f;
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  static void filterHit(const ::RTCFilterFunctionNArguments* args);
 };
 
 // The default part filter: visible, drawn opaque, not cornea, not eyelashes.
