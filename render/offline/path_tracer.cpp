@@ -16,6 +16,7 @@
 #include "render/core/eye_textures.h"
 #include "render/core/material_constants.h"
 #include "render/core/mesh_import.h"
+#include "render/core/mouth_albedo.h"
 #include "render/core/params.h"
 #include "render/core/pupil.h"
 #include "render/core/shading.h"
@@ -214,6 +215,11 @@ struct PartMaterial {
   Material base;
   std::optional<Image> albedoMap;  // linear (decoded from sRGB)
   bool skinRegions = false;
+  // Teeth (1) and gums or tongue (2): teeth.frag's procedural colours (render/core/mouth_albedo.h).
+  int mouth = 0;
+  SceneDentition dentition;
+  glm::mat4 worldToObject{1.0f};
+  std::shared_ptr<const MeshData> mesh;  // for the loaded teeth's crown layout (layoutUvs)
 };
 
 }  // namespace
@@ -260,6 +266,8 @@ struct PathTracer::Impl {
     dvec3 p{0.0}, n{0, 0, 1}, ng{0, 0, 1};
     dvec2 uv{0.0};
     int part = -1, eye = -1;
+    int prim = -1;            // mesh: triangle and Embree's barycentrics (per-vertex data)
+    glm::vec2 bary{0.0f};
     dvec3 local{0.0};  // eye-local point (analytic eyes)
   };
 
@@ -329,6 +337,8 @@ PathTracer::Impl::Hit PathTracer::Impl::intersect(const dvec3& o, const dvec3& d
       best.ng = dvec3(sf.geometricNormal);
       best.n = dvec3(sf.normal);
       best.uv = dvec2(sf.uv);
+      best.prim = rh.prim;
+      best.bary = rh.bary;
     }
   }
   for (size_t i = 0; i < eyes.size(); ++i) {
@@ -381,6 +391,23 @@ Material PathTracer::Impl::materialAt(const Hit& hit) const {
     m = pm.base;
     if (pm.skinRegions) m.albedo *= skinRegionTintAt(look, hit.uv);
     if (pm.albedoMap) m.albedo *= sampleImage(*pm.albedoMap, hit.uv.x, hit.uv.y, true);
+    if (pm.mouth) {
+      const glm::vec3 pObj(pm.worldToObject * glm::vec4(glm::vec3(hit.p), 1.0f));
+      if (pm.mouth == 1) {
+        glm::vec2 crown(hit.uv);
+        const MeshData& mesh = *pm.mesh;
+        if (pm.dentition.teethUv && !mesh.layoutUvs.empty() && hit.prim >= 0) {
+          const uint32_t* tri = &mesh.indices[3 * size_t(hit.prim)];
+          crown = (1.0f - hit.bary.x - hit.bary.y) * mesh.layoutUvs[tri[0]] + hit.bary.x * mesh.layoutUvs[tri[1]] +
+                  hit.bary.y * mesh.layoutUvs[tri[2]];
+        }
+        float h, id;
+        toothCrownAt(pm.dentition, crown, pObj, true, h, id);
+        m.albedo = dvec3(toothAlbedoAt(look, pObj, h, id));
+      } else {
+        m.albedo = dvec3(mouthTissueAlbedoAt(glm::vec3(m.albedo), pObj));
+      }
+    }
     return m;
   }
   const SceneEye& e = eyes[size_t(hit.eye)];
@@ -987,6 +1014,16 @@ PathTracer::PathTracer(const SceneParts& scene, const Look& look, int width, int
       m.ior = look.f(P::cornea_ior);
     }
     pm.skinRegions = sp.model == ShadingModel::Skin && c.regionStrength > 0.0f;
+    if ((sp.model == ShadingModel::Teeth || sp.model == ShadingModel::Gums || sp.model == ShadingModel::Tongue) &&
+        sp.dentition >= 0 && size_t(sp.dentition) < scene.dentitions.size()) {
+      pm.mouth = sp.model == ShadingModel::Teeth ? 1 : 2;
+      pm.dentition = scene.dentitions[size_t(sp.dentition)];
+      pm.worldToObject = glm::inverse(sp.transform);
+      pm.mesh = sp.mesh;
+    } else if (sp.model == ShadingModel::Tongue) {
+      pm.mouth = 2;  // no dentition: the mottling only
+      pm.worldToObject = glm::inverse(sp.transform);
+    }
     if (settings.brdf == PathSettings::Brdf::Physical) {
       auto it = profileOf.find(sp.model);
       if (it != profileOf.end() && it->second >= 0) {
