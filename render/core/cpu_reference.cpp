@@ -33,7 +33,10 @@ bool lightAt(const Look& look, const LightParams& L, const glm::dvec3& p, glm::d
 }  // namespace
 
 glm::dvec3 skinRegionTintAt(const Look& look, const glm::dvec2& uv) {
-  const MaterialConstants c = materialConstants(look, "skin");
+  return skinRegionTint(materialConstants(look, "skin"), uv);
+}
+
+glm::dvec3 skinRegionTint(const MaterialConstants& c, const glm::dvec2& uv) {
   glm::dvec3 t(1.0);
   if (c.regionStrength <= 0.0f || c.regionTints.size() != skinRegions().size()) return t;
   const glm::dvec2 q(uv.x, 1.0 - uv.y);

@@ -69,5 +69,9 @@ struct SkinPoint {
 glm::dvec3 shadeSkinPoint(const Look& look, const SkinPoint& s, const ReferenceOptions& options);
 // The face-region albedo multiplier of skin.frag's regionTint() at uv (1 without regions).
 glm::dvec3 skinRegionTintAt(const Look& look, const glm::dvec2& uv);
+// The same from skin's constants, materialConstants(look, "skin") (computed once by callers
+// that shade many points: the colour model is costly).
+struct MaterialConstants;
+glm::dvec3 skinRegionTint(const MaterialConstants& skin, const glm::dvec2& uv);
 
 }  // namespace eyetooth

@@ -241,6 +241,7 @@ struct PathTracer::Impl {
   };
   std::map<int, LashCards> lashCards;  // by part
   LashStrandParams lashParams;
+  MaterialConstants skinConstants;  // materialConstants(look, "skin"), once
   std::unique_ptr<EnvironmentLight> env;
   bool envOn = false, backgroundEnv = false;
   dvec3 backgroundColor{0.0};
@@ -389,7 +390,7 @@ Material PathTracer::Impl::materialAt(const Hit& hit) const {
   if (hit.kind == Hit::Kind::Mesh) {
     const PartMaterial& pm = parts[size_t(hit.part)];
     m = pm.base;
-    if (pm.skinRegions) m.albedo *= skinRegionTintAt(look, hit.uv);
+    if (pm.skinRegions) m.albedo *= skinRegionTint(skinConstants, hit.uv);
     if (pm.albedoMap) m.albedo *= sampleImage(*pm.albedoMap, hit.uv.x, hit.uv.y, true);
     if (pm.mouth) {
       const glm::vec3 pObj(pm.worldToObject * glm::vec4(glm::vec3(hit.p), 1.0f));
@@ -932,6 +933,7 @@ PathTracer::PathTracer(const SceneParts& scene, const Look& look, int width, int
     return p.model == ShadingModel::Eyelashes && p.eye < 0 && p.visible && p.mesh && !p.mesh->indices.empty();
   };
   I.lashParams = LashStrandParams::fromLook(look);
+  I.skinConstants = materialConstants(look, "skin");
   for (size_t i = 0; i < scene.parts.size(); ++i) {
     const ScenePart& p = scene.parts[i];
     if (!isLashCard(p)) continue;
