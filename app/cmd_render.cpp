@@ -1,4 +1,5 @@
 // eyetooth render: one image of a look, headless.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_debug.h"
 #include "render/core/framing.h"
+#include "render/core/exr_writer.h"
 #include "render/core/image.h"
 #include "render/core/memory_budget.h"
 #include "render/core/mesh_import.h"
@@ -25,6 +27,7 @@ int cmdRender(const std::vector<std::string>& argv) {
       {"out", "FILE", "Output image: .png/.jpg (tone-mapped sRGB) or .exr (linear half float); default eyetooth.png"},
       {"size", "WxH", "Image size in pixels (default 1280x720)"},
       {"supersample", "S", "1 (default), 2, 3 or 4: render S*S samples a pixel and filter down (as turntable)"},
+      {"aovs", "LIST", "EXR only: the AOV layers beside the beauty, comma-separated (diffuse,specular,ao,normal,depth,material), all (default, as turntables) or none"},
       {"memory-limit", "SIZE", "Refuse sizes whose estimate exceeds SIZE (e.g. 8G, 50%; default 3/4 of RAM, env EYETOOTH_MEMORY_LIMIT)"},
       {"help", "", "Show this help"},
   };
@@ -150,14 +153,56 @@ int cmdRender(const std::vector<std::string>& argv) {
                    t.cacheMs);
     }
     const ImageFileKind kind = imageFileKindFor(out);
+    std::vector<Aov> aovChoice;
+    if (kind == ImageFileKind::Exr) {
+      const std::vector<Aov> available = renderer.availableAovs();
+      const std::string list = args.get("aovs", "all");
+      if (list == "all") {
+        aovChoice = available;
+      } else if (list != "none") {
+        size_t start = 0;
+        while (start <= list.size()) {
+          const size_t comma = list.find(',', start);
+          const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+          auto it = std::find_if(available.begin(), available.end(), [&](Aov a) { return name == aovName(a); });
+          if (it == available.end()) {
+            std::string names;
+            for (Aov a : available) names += std::string(names.empty() ? "" : ", ") + aovName(a);
+            printError("render: --aovs: '" + name + "' is not an AOV of this frame (" + names + ", or all, none)");
+            return kExitUsage;
+          }
+          if (std::find(aovChoice.begin(), aovChoice.end(), *it) == aovChoice.end()) aovChoice.push_back(*it);
+          if (comma == std::string::npos) break;
+          start = comma + 1;
+        }
+      }
+    }
     tPhase = SteadyClock::now();
     Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
     if (ss > 1) img = isDisplayKind(kind) ? downsampleDisplay(img, w, h) : downsampleColour(img, w, h);
     for (const std::string& warning : renderer.sceneWarnings())
       std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());
+    // EXR: the beauty plus the AOV layers, as a turntable frame's (app/export/frame_encoder.h).
+    std::vector<std::pair<Aov, Image>> aovs;
+    if (kind == ImageFileKind::Exr)
+      for (Aov a : aovChoice) {
+        Image aov = renderer.readAov(a, look);
+        aovs.emplace_back(a, aovLayout(a).isData ? downsampleData(aov, ss) : downsampleColour(aov, w, h));
+      }
     const double readMs = msSince(tPhase);
     tPhase = SteadyClock::now();
-    writeImage(out, img);
+    if (kind == ImageFileKind::Exr) {
+      std::vector<ExrLayer> layers = {{"", &img, {"R", "G", "B", "A"}, {0, 1, 2, 3}, false}};
+      for (auto& [a, aov] : aovs) {
+        const AovLayout l = aovLayout(a);
+        layers.push_back({aovName(a), &aov, l.channels, l.source, l.isFloat});
+      }
+      ExrWriteOptions eo;
+      eo.attributes = {{"eyetooth:engine", "raster"}};
+      writeExrLayers(out, layers, eo);
+    } else {
+      writeImage(out, img);
+    }
     const double writeMs = msSince(tPhase);
     const double ms = msSince(t0);
     std::printf("wrote %s (%dx%d)\n", out.c_str(), w, h);

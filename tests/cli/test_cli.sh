@@ -20,6 +20,13 @@ w, h = struct.unpack('>II', d[16:24])
 assert (w, h) == (320, 240), (w, h)
 PY
 "$ET" render --out "$T/a.exr" --size 64x48 --preset "$SRC/presets/reference-sphere.json" >/dev/null && [[ -s "$T/a.exr" ]] && ok || bad "render exr"
+# An EXR still holds the turntable's AOV layers; --aovs picks them.
+chans=$(iinfo -v "$T/a.exr" | grep -i "channel list")
+for c in depth.Z material.R normal.X diffuse.R specular.R; do grep -q "$c" <<<"$chans" && ok || bad "render exr lacks $c: $chans"; done
+"$ET" render --out "$T/b.exr" --size 32x24 --aovs material --preset "$SRC/presets/reference-sphere.json" >/dev/null
+chans=$(iinfo -v "$T/b.exr" | grep -i "channel list")
+grep -q "material.R" <<<"$chans" && ! grep -q "depth.Z" <<<"$chans" && ok || bad "--aovs material: $chans"
+expect_fail 2 "'bogus' is not an AOV" -- render --out "$T/c.exr" --size 32x24 --aovs bogus --preset "$SRC/presets/reference-sphere.json"
 
 expect_fail 2 "unknown option '--bogus'" -- render --bogus
 expect_fail 2 "needs a value" -- render --out
