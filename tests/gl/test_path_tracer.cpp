@@ -127,3 +127,18 @@ TEST_F(PathTracerGl, SpecBrdfMatchesRasterOnReferenceSphereInTheEnvironment) {
   const auto res = compareImages(tracedBlocks, rasterBlocks, opt, "path_spec_sphere_environment", &blockMask);
   EXPECT_TRUE(res.pass) << res.summary();
 }
+
+TEST_F(PathTracerGl, PupilAdaptsToTheSameLightAsTheRaster) {
+  // The tracer computes the adapting radiance on the CPU (lights at the corneal apices, the
+  // environment's E_d towards the face front from the map); the raster from its prefiltered
+  // E_d: the same within the prefilter's accuracy (docs/ENVIRONMENT.md: ~1%).
+  Look look;  // the default head
+  Renderer r(shaders());
+  const double gpu = r.adaptingRadiance(look);
+  SceneBuilder builder;
+  const SceneParts& scene = builder.build(look);
+  const EnvironmentMap env = loadLookEnvironment(look);
+  const double cpu = adaptingRadianceCpu(scene, look, &env.equirect);
+  EXPECT_GT(gpu, 0.0);
+  EXPECT_NEAR(cpu / gpu, 1.0, 0.02) << "cpu " << cpu << ", gpu " << gpu;
+}
