@@ -75,6 +75,11 @@ int cmdRender(const std::vector<std::string>& argv) {
     printError("render: " + e);
     return kExitUsage;
   }
+  if (imageFileKindFor(out) != ImageFileKind::Unknown && imageFileKindFor(out) != ImageFileKind::Hdr)
+    if (auto e = makeOutputFolder(out); !e.empty()) {
+      printError("render: " + e);
+      return kExitFailure;
+    }
   if (auto e = checkWritableImagePath(out); !e.empty()) {
     printError("render: " + e);
     return kExitUsage;

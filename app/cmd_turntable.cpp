@@ -2,6 +2,7 @@
 // TurntableExporter (app/export/); this file is options, progress, signals and ffmpeg.
 #include <signal.h>
 #include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -65,7 +66,13 @@ int runProcess(const std::vector<std::string>& argv, int fd3 = -1) {
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
-    if (fd3 >= 0 && dup2(fd3, 3) < 0) _exit(127);  // dup2 clears close-on-exec on the copy
+    // dup2 clears close-on-exec on the copy, but is a no-op when the file already is fd 3 (a
+    // process with few open files): then clear the flag itself, or exec would close it.
+    if (fd3 == 3) {
+      if (fcntl(3, F_SETFD, 0) < 0) _exit(127);
+    } else if (fd3 >= 0 && dup2(fd3, 3) < 0) {
+      _exit(127);
+    }
     execv(a[0], a.data());
     _exit(127);
   }

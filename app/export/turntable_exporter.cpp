@@ -93,6 +93,7 @@ std::string checkOutputsInto(const TurntableSettings& s, OutputCheck& out) {
     const ImageFileKind kind = imageFileKindFor(first);
     if (kind != ImageFileKind::Exr && kind != ImageFileKind::Png && kind != ImageFileKind::Jpeg)
       return "output pattern '" + o + "': unknown image extension (use .exr, .png or .jpg)";
+    if (auto e = makeOutputFolder(first); !e.empty()) return e;  // as Blender: missing folders are made
     if (auto e = checkWritableImagePath(first); !e.empty()) return e;
     if (!firstNames.insert(first).second) return "output pattern '" + o + "' is given twice";
     (kind == ImageFileKind::Exr ? out.hasExr : out.hasDisplay) = true;

@@ -40,6 +40,19 @@ std::string checkWritableImagePath(const std::string& path) {
   return "";
 }
 
+std::string makeOutputFolder(const std::string& filePath) {
+  const fs::path dir = fs::path(filePath).parent_path();
+  if (dir.empty()) return "";
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) return "";
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    const std::string why = ec ? ec.message() : "a file of that name is in the way";
+    return "cannot create the output folder '" + dir.string() + "': " + why;
+  }
+  return "";
+}
+
 void writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options) {
   if (auto e = checkWritableImagePath(path); !e.empty()) throw std::runtime_error(e);
   const ImageFileKind kind = imageFileKindFor(path);

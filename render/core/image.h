@@ -37,6 +37,10 @@ void writeImage(const std::string& path, const Image& image, const ImageWriteOpt
 // directory) without creating it; returns an error message or "".
 std::string checkWritableImagePath(const std::string& path);
 
+// Creates the folders above `filePath` that do not exist yet (as Blender does for its render
+// output); "" when they exist or were made, else "cannot create the output folder 'D': why".
+std::string makeOutputFolder(const std::string& filePath);
+
 // Reads any image OIIO can read into float RGBA (missing channels filled:
 // grey to RGB, alpha 1). Refuses images wider or taller than maxDim.
 // Throws std::runtime_error naming the file.

@@ -30,7 +30,11 @@ expect_fail 2 "'bogus' is not an AOV" -- render --out "$T/c.exr" --size 32x24 --
 
 expect_fail 2 "unknown option '--bogus'" -- render --bogus
 expect_fail 2 "needs a value" -- render --out
-expect_fail 2 "does not exist" -- render --out "$T/missing/x.png"
+# Missing output folders are made (as Blender does); one that cannot be made is an error.
+"$ET" render --out "$T/missing/deeper/x.png" --size 16x16 --preset "$SRC/presets/reference-sphere.json" >/dev/null &&
+  [[ -s $T/missing/deeper/x.png ]] && ok || bad "render into a new folder"
+touch "$T/afile"
+expect_fail 1 "cannot create the output folder" -- render --out "$T/afile/x.png" --size 16x16
 expect_fail 2 "unknown image extension" -- render --out "$T/x.bmp"
 expect_fail 2 "must be 1" -- render --out "$T/x.png" --size 0x0
 expect_fail 2 "expected WIDTHxHEIGHT" -- render --out "$T/x.png" --size -5x10
