@@ -32,6 +32,8 @@ if(EYETOOTH_BUILD_EDITOR)
     editor/look_history.cpp
     editor/param_panel.cpp
     editor/parts_panel.cpp
+    editor/reference_job.cpp
+    editor/reference_view.cpp
     editor/scene_actions.cpp
     editor/script.cpp
     editor/viewport.cpp)

@@ -140,6 +140,7 @@ void requestScreenshot(EditorState& s, const std::string& path) {
 
 void snapshotB(EditorState& s) {
   s.compare.hasB = true;
+  s.compare.bSource = BSource::Look;
   s.compare.b = s.doc.look();
   s.compare.bLabel = "snapshot";
   if (s.compare.mode == ViewMode::A) s.compare.mode = ViewMode::Split;
@@ -155,6 +156,7 @@ bool loadB(EditorState& s, const std::string& path) {
     return false;
   }
   s.compare.hasB = true;
+  s.compare.bSource = BSource::Look;
   s.compare.b = b;
   s.compare.bLabel = fs::path(path).filename().string();
   if (s.compare.mode == ViewMode::A) s.compare.mode = ViewMode::Split;

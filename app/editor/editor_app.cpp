@@ -7,6 +7,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -32,8 +33,12 @@ using Clock = std::chrono::steady_clock;
 constexpr double kReloadInterval = 0.25;  // s between shader file checks
 constexpr double kIdleWait = 0.25;        // s to sleep waiting for events when nothing moves
 constexpr double kBusyAfterEvent = 0.5;   // s of full-rate frames after input (ImGui settles)
+constexpr double kJobPoll = 0.05;         // s between frames while a script waits for a background job
 
 std::vector<std::string> gDropped;  // filled by the GLFW drop callback, read each frame
+// Set by the reference's worker with the empty event that wakes the loop for its new image: such
+// a wake-up is not input, so it does not start the full-rate frames that follow input.
+std::atomic<bool> gReferenceWoke{false};
 
 void onDrop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) gDropped.emplace_back(paths[i]);
@@ -164,7 +169,10 @@ int runEditor(const EditorOptions& opt) {
     ImGui_ImplOpenGL3_Init("#version 450 core");
     {
       ShaderLibrary shaders(ShaderSources::fromEnvironment());
-      ViewportRenderers renderers(shaders);
+      ViewportRenderers renderers(shaders, [] {
+        gReferenceWoke = true;
+        glfwPostEmptyEvent();  // thread-safe in GLFW
+      });
       FrameInfo info;
       info.glRenderer = queryGlInfo().renderer;
       if (opt.verbose) std::fprintf(stderr, "eyetooth: edit: GL %s\n", info.glRenderer.c_str());
@@ -179,12 +187,18 @@ int runEditor(const EditorOptions& opt) {
         const bool scripting = scriptPos < opt.script.size() || s.input.busy();
         const bool busy = scripting || ImGui::IsAnyItemActive() || s.bakeJob.running ||
                           std::chrono::duration<double>(Clock::now() - lastEvent).count() < kBusyAfterEvent;
-        if (busy) {
+        // A script waiting for the reference leaves the CPU to it, as an idle window does.
+        const bool jobWait = s.scriptWaitsForJob;
+        s.scriptWaitsForJob = false;
+        if (busy && !jobWait) {
           glfwPollEvents();
         } else {
           const auto t0 = Clock::now();
-          glfwWaitEventsTimeout(kIdleWait);
-          if (std::chrono::duration<double>(Clock::now() - t0).count() < kIdleWait * 0.9) lastEvent = Clock::now();
+          const double timeout = jobWait ? kJobPoll : kIdleWait;
+          glfwWaitEventsTimeout(timeout);
+          const bool woke = gReferenceWoke.exchange(false);
+          if (std::chrono::duration<double>(Clock::now() - t0).count() < timeout * 0.9 && !woke)
+            lastEvent = Clock::now();
         }
         const auto frameStart = Clock::now();  // frame time excludes waiting for events
         if (!gDropped.empty()) {

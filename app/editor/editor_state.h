@@ -22,10 +22,35 @@ namespace eyetooth::editor {
 
 enum class ViewMode { A, Split, Difference };
 
+// What B is: a look rendered by the second raster renderer, or the path-traced reference of A's
+// look (app/editor/reference_view.h).
+enum class BSource { Look, Reference };
+
+// The Reference view's settings, and its job's progress as of this frame (for the toolbar, the
+// split's label and scripts).
+struct ReferenceView {
+  int brdf = 0;              // PathSettings::Brdf: 0 physical, 1 spec
+  int targetSpp = 256;       // samples per pixel to stop at
+  float scale = 0.5f;        // traced size / the viewport's pixel size (longer side at most 1024)
+  bool restarting = false;   // the look changed: the shown image is an older look's
+  bool done = false;
+  bool paused = false;       // the viewport shows A only: no samples are added meanwhile
+  int samples = 0;           // of the current look (0 while restarting)
+  int shownSamples = 0;      // of the image on screen
+  int width = 0, height = 0;
+  int runs = 0;              // traces started (each restart adds one)
+  double raysPerSecond = 0.0, passFraction = 0.0;
+  std::string error;
+  bool savedHasB = false;    // B before the reference replaced it (back when it is turned off)
+  std::string savedLabel;
+};
+
 struct CompareState {
   bool hasB = false;
-  Look b;
-  std::string bLabel;        // "snapshot" or the preset's file name
+  BSource bSource = BSource::Look;
+  Look b;                    // B when bSource is Look
+  std::string bLabel;        // "snapshot", the preset's file name, or "reference"
+  ReferenceView reference;
   ViewMode mode = ViewMode::A;
   float split = 0.5f;        // divider position, fraction of the viewport width
   float diffGain = 4.0f;     // difference view amplification
@@ -112,6 +137,7 @@ struct EditorState {
   std::string paramFilter;               // the panel's filter box
   double wheelGestureEnd = 0.0;          // ImGui time until which wheel zooming is one gesture
   double scriptResumeTime = 0.0;         // ImGui time before which the script waits (`sleep`)
+  bool scriptWaitsForJob = false;        // this frame's action waits for a background job (`wait-reference`)
   std::string shaderError;               // ShaderLibrary::lastError() as of this frame
   InputInjector input;
   bool showCurveSandbox = false;

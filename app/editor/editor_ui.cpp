@@ -11,6 +11,7 @@
 #include "app/editor/editor_actions.h"
 #include "app/editor/param_panel.h"
 #include "app/editor/parts_panel.h"
+#include "app/editor/reference_view.h"
 #include "app/editor/scene_actions.h"
 #include "render/core/framing.h"
 #include "render/gl/shader_program.h"
@@ -83,6 +84,8 @@ void menuBar(EditorState& s) {
     if (ImGui::MenuItem("Load B from preset..."))
       openFileBrowser(s.browser, BrowseFor::LoadB, "Load B from preset",
                       s.sourceDir.empty() ? "." : s.sourceDir + "/presets", {".json"});
+    bool reference = referenceIsB(c);
+    if (ImGui::MenuItem("Reference as B (path traced)", nullptr, &reference)) setReferenceB(s, reference);
     ImGui::Separator();
     if (ImGui::BeginMenu("Camera", s.scene.built)) {
       for (const std::string& v : viewNames())

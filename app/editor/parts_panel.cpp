@@ -286,6 +286,7 @@ void bakeSection(EditorState& s) {
     s.compare.b = look;
     s.compare.b.setI(P::bake_use, look.b(P::bake_use) ? 0 : 1);
     s.compare.hasB = true;
+    s.compare.bSource = BSource::Look;
     s.compare.bLabel = look.b(P::bake_use) ? "unbaked" : "baked";
     s.compare.mode = ViewMode::Split;
   }

@@ -2,11 +2,13 @@
 
 #include <imgui.h>
 
+#include <cmath>
 #include <map>
 #include <sstream>
 
 #include "app/editor/camera_controls.h"
 #include "app/editor/editor_actions.h"
+#include "app/editor/reference_view.h"
 #include "app/editor/scene_actions.h"
 #include "render/core/camera.h"
 #include "render/core/preset.h"
@@ -37,6 +39,8 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"select", {1, 1}},      {"expect-selected", {1, 1}}, {"pick-mode", {1, 1}},
       {"blendshape", {2, 2}},  {"reset-blendshapes", {0, 0}}, {"blendshape-filter", {0, -1}}, {"frame", {1, 1}},
       {"expect-part", {2, 3}}, {"expect-message", {1, -1}}, {"expect-scene", {1, -1}},
+      {"reference", {1, 1}},   {"reference-brdf", {1, 1}}, {"reference-spp", {1, 1}}, {"reference-scale", {1, 1}},
+      {"wait-reference", {1, 1}}, {"expect-reference-below", {1, 1}}, {"expect-reference-runs", {1, 1}},
   };
   return v;
 }
@@ -336,6 +340,40 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
   } else if (v == "expect-scene") {
     if (!s.scene.built || s.scene.parts.source.find(a.rest) == std::string::npos)
       return fail("expected the scene '" + a.rest + "', have '" + (s.scene.built ? s.scene.parts.source : "") + "'");
+  } else if (v == "reference") {  // the toolbar's Reference B checkbox
+    if (a.args[0] != "on" && a.args[0] != "off") return fail("reference: expected on or off");
+    setReferenceB(s, a.args[0] == "on");
+  } else if (v == "reference-brdf") {
+    if (a.args[0] != "physical" && a.args[0] != "spec") return fail("reference-brdf: expected physical or spec");
+    s.compare.reference.brdf = a.args[0] == "spec" ? 1 : 0;
+  } else if (v == "reference-spp") {
+    float n;
+    if (!toFloat(a.args[0], n) || n < 1 || n > float(1 << 20) || n != std::floor(n))
+      return fail("reference-spp: expected a whole number of samples, 1..1048576");
+    s.compare.reference.targetSpp = int(n);
+  } else if (v == "reference-scale") {
+    float f;
+    if (!toFloat(a.args[0], f) || f <= 0.0f || f > 1.0f) return fail("reference-scale: expected a fraction in (0, 1]");
+    s.compare.reference.scale = f;
+  } else if (v == "wait-reference" || v == "expect-reference-below" || v == "expect-reference-runs") {
+    const ReferenceView& ref = s.compare.reference;
+    float n;
+    if (!toFloat(a.args[0], n) || n < 0) return fail(v + ": expected a number");
+    if (!referenceIsB(s.compare)) return fail(v + ": the reference is off (reference on first)");
+    if (v == "expect-reference-below") {
+      if (ref.samples >= int(n))
+        return fail("expected fewer than " + a.args[0] + " samples of the current look, have " + std::to_string(ref.samples));
+    } else if (v == "expect-reference-runs") {
+      if (ref.runs != int(n)) return fail("expected " + a.args[0] + " traces started, have " + std::to_string(ref.runs));
+    } else {  // waits for N samples per pixel of the current look (or the target, when lower)
+      if (!ref.error.empty()) return fail(ref.error);
+      if (ref.samples < std::min(int(n), ref.targetSpp) || ref.restarting) {
+        if (ref.paused) return fail("wait-reference: the reference is paused (the view shows A only)");
+        s.scriptWaitsForJob = true;
+        return ScriptStep::Again;
+      }
+      showMessage(s, "reference: " + referenceStatusText(ref));
+    }
   } else if (v == "quit") {
     return ScriptStep::Quit;
   }

@@ -24,6 +24,12 @@ namespace {
 
 bool comparing(const EditorState& s) { return s.compare.hasB && s.compare.mode != ViewMode::A; }
 
+// B's name over the viewport; the reference's with its progress.
+std::string bLabel(const EditorState& s) {
+  if (!referenceIsB(s.compare)) return s.compare.bLabel;
+  return "reference (path traced)  " + referenceStatusText(s.compare.reference);
+}
+
 ImTextureID texId(const Texture2D& t) { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(t.id())); }
 
 void toolbar(EditorState& s) {
@@ -46,7 +52,13 @@ void toolbar(EditorState& s) {
     openFileBrowser(s.browser, BrowseFor::LoadB, "Load B from preset",
                     s.sourceDir.empty() ? "." : s.sourceDir + "/presets", {".json"});
   }
-  if (c.hasB) {
+  ImGui::SameLine();
+  bool reference = referenceIsB(c);
+  if (ImGui::Checkbox("Reference B", &reference)) setReferenceB(s, reference);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("B = the path-traced reference of the current look (CPU, in the background;\n"
+                      "it refines as samples arrive and restarts when the look changes)");
+  if (c.hasB && !referenceIsB(c)) {
     ImGui::SameLine();
     ImGui::TextDisabled("B: %s", c.bLabel.c_str());
   }
@@ -215,6 +227,16 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     }
     return r.a.displayTexture();
   }
+  const CompareMode mode = s.compare.mode == ViewMode::Difference ? CompareMode::Difference : CompareMode::Split;
+  if (referenceIsB(s.compare)) {  // B is traced in the background (stepReference)
+    r.compare.run(r.shaders, r.a.displayTexture(), referenceTexture(r.reference), mode, s.compare.split,
+                  s.compare.diffGain);
+    if (rendered) {
+      glFinish();
+      r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    }
+    return r.compare.output();
+  }
   if (!r.validB || r.bw != w || r.bh != h || r.lastB != s.compare.b || r.b.texturesReady()) {
     r.validB = false;
     r.b.updatePupil(s.compare.b, -1.0);
@@ -224,7 +246,6 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     r.bh = h;
     r.validB = rendered = true;
   }
-  const CompareMode mode = s.compare.mode == ViewMode::Difference ? CompareMode::Difference : CompareMode::Split;
   r.compare.run(r.shaders, r.a.displayTexture(), r.b.displayTexture(), mode, s.compare.split, s.compare.diffGain);
   if (rendered) {
     glFinish();
@@ -254,6 +275,7 @@ void syncScene(EditorState& s, ViewportRenderers& r) {
 
 void drawViewport(EditorState& s, ViewportRenderers& r) {
   toolbar(s);
+  if (referenceIsB(s.compare)) drawReferenceToolbar(s);
   sceneToolbar(s);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -263,6 +285,7 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   // refines to its full pixel size on the next frame.
   int w = std::clamp(int(avail.x * scale.x), 1, kMaxImageDim);
   int h = std::clamp(int(avail.y * scale.y), 1, kMaxImageDim);
+  stepReference(s, r.reference, w, h);  // the viewport's full size, also during a drag
   if (s.doc.inGesture() && s.screenshotPath.empty()) {
     const InteractionFrame f = interactionFrame(s.doc.look(), w, h);
     w = f.width;
@@ -299,12 +322,12 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
                                                                         : IM_COL32(255, 255, 255, 200), 2.0f);
     dl->AddCircleFilled(ImVec2(x, origin.y + size.y * 0.5f), 6.0f, IM_COL32(255, 255, 255, 220));
     overlayText(dl, ImVec2(origin.x + 10, origin.y + 8), IM_COL32(255, 255, 255, 255), "A  current");
-    const std::string bText = "B  " + s.compare.bLabel;
+    const std::string bText = "B  " + bLabel(s);
     const float bw = ImGui::CalcTextSize(bText.c_str()).x;
     overlayText(dl, ImVec2(origin.x + size.x - bw - 10, origin.y + 8), IM_COL32(255, 255, 255, 255), bText.c_str());
   } else if (comparing(s)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "|A - B| x%.0f   (B: %s)", s.compare.diffGain, s.compare.bLabel.c_str());
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "|A - B| x%.0f   (B: %s)", s.compare.diffGain, bLabel(s).c_str());
     overlayText(dl, ImVec2(origin.x + 10, origin.y + 8), IM_COL32(255, 255, 255, 255), buf);
   }
 

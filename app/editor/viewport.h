@@ -2,16 +2,20 @@
 // `eyetooth render`) at the viewport's pixel size, mouse navigation, and the
 // A/B split / difference view with a second Renderer sharing the shaders.
 #pragma once
+#include <functional>
 #include <string>
 
 #include "app/editor/compare_pass.h"
 #include "app/editor/editor_state.h"
+#include "app/editor/reference_view.h"
 #include "render/gl/renderer.h"
 
 namespace eyetooth::editor {
 
 struct ViewportRenderers {
-  explicit ViewportRenderers(ShaderLibrary& shaders) : shaders(shaders), a(shaders), b(shaders) {
+  // `wake`: called from the reference's worker thread when it has a new image (wakes the event loop).
+  explicit ViewportRenderers(ShaderLibrary& shaders, std::function<void()> wake = {})
+      : shaders(shaders), a(shaders), b(shaders), reference(std::move(wake)) {
     RenderOptions o;
     o.backgroundTextures = true;  // new iris/sclera textures are made off the UI thread
     a.setOptions(o);
@@ -20,6 +24,7 @@ struct ViewportRenderers {
   ShaderLibrary& shaders;
   Renderer a, b;
   ComparePass compare;
+  ReferenceDisplay reference;  // B when it is the path-traced reference
   // What a and b last rendered, so an unchanged look is not rendered again.
   Look lastA, lastB;
   int aw = 0, ah = 0, bw = 0, bh = 0;

@@ -10,3 +10,8 @@ gtest_discover_tests(eyetooth_tests_editor_cpu PROPERTIES LABELS cpu DISCOVERY_T
 add_test(NAME editor.xvfb_session
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_session.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(editor.xvfb_session PROPERTIES LABELS editor SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The Reference view: the path-traced B traced in the background (a few seconds of tracing).
+add_test(NAME editor.reference
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_reference.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(editor.reference PROPERTIES LABELS editor SKIP_RETURN_CODE 77 TIMEOUT 400)
