@@ -66,17 +66,12 @@ void referenceSize(int w, int h, float scale, int& rw, int& rh) {
 
 std::string referenceStatusText(const ReferenceView& v) {
   if (!v.error.empty()) return v.error;
+  if (v.paused) return "paused (the view shows A only)";
+  if (v.restarting) return v.shownSamples == 0 ? "tracing the first samples..." : "restarting...";
   char buf[160];
-  if (v.restarting) {
-    if (v.shownSamples == 0) return "tracing the first samples...";
-    return "restarting...";
-  }
   const int n = std::snprintf(buf, sizeof buf, "%d/%d spp", v.samples, v.targetSpp);
   std::string text(buf, size_t(std::max(0, n)));
-  if (v.paused)
-    text += " (paused: A only)";
-  else if (!v.done && v.passFraction > 0.0)
-    text += " (next pass " + std::to_string(int(v.passFraction * 100.0)) + "%)";
+  if (!v.done && v.passFraction > 0.0) text += " (next pass " + std::to_string(int(v.passFraction * 100.0)) + "%)";
   std::snprintf(buf, sizeof buf, "  %.2f Mrays/s  %dx%d", v.raysPerSecond * 1e-6, v.width, v.height);
   return text + buf;
 }

@@ -1,8 +1,8 @@
 // The editor's path-traced reference job (app/editor/reference_job.h) without a window: the pass
 // schedule, what restarts the trace and what does not (exposure, tone map, a change taken back
-// within the debounce), the debounce on an injected clock, turning it off, and that the UI-side
-// calls return at once while a pass runs. The scene is the generated reference sphere at a few
-// dozen pixels, so each trace takes a fraction of a second.
+// within the debounce), the debounce on an injected clock, turning it off, that the UI-side
+// calls return at once while a pass runs, and the script verbs and B switching around it. The scene is the generated
+// reference sphere at a few dozen pixels, so each trace takes a fraction of a second.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -10,7 +10,10 @@
 #include <memory>
 #include <thread>
 
+#include "app/editor/editor_state.h"
 #include "app/editor/reference_job.h"
+#include "app/editor/reference_view.h"
+#include "app/editor/script.h"
 #include "render/core/preset.h"
 
 using namespace eyetooth;
@@ -206,4 +209,52 @@ TEST(ReferenceJob, ABadSceneIsReportedNotThrown) {
   ASSERT_TRUE(waitFor([&] { return !job.progress().error.empty(); }));
   EXPECT_NE(job.progress().error.find("reference:"), std::string::npos) << job.progress().error;
   EXPECT_FALSE(job.progress().restarting);
+}
+
+namespace {
+std::string runScript(EditorState& s, const std::string& text) {
+  std::vector<ScriptAction> actions;
+  if (auto e = parseScript(text, "t.txt", actions); !e.empty()) return e;
+  for (const auto& a : actions) {
+    int wait = 0;
+    std::string err;
+    if (runScriptAction(s, a, wait, err) == ScriptStep::Failed) return std::to_string(a.line) + ": " + err;
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ReferenceB, TurningItOffGivesBackTheBItReplaced) {
+  EditorState s;
+  EXPECT_EQ(runScript(s,
+                      "snapshot-b\nview diff\nreference on\nreference-spp 32\nreference-brdf spec\n"
+                      "reference-scale 0.25\n"),
+            "");
+  EXPECT_TRUE(referenceIsB(s.compare));
+  EXPECT_EQ(s.compare.mode, ViewMode::Difference);
+  EXPECT_EQ(s.compare.reference.targetSpp, 32);
+  EXPECT_EQ(s.compare.reference.brdf, 1);
+  EXPECT_FLOAT_EQ(s.compare.reference.scale, 0.25f);
+  EXPECT_EQ(runScript(s, "reference off\n"), "");
+  EXPECT_FALSE(referenceIsB(s.compare));
+  EXPECT_TRUE(s.compare.hasB);
+  EXPECT_EQ(s.compare.bLabel, "snapshot");
+
+  EditorState fresh;  // no B before: off leaves none, and the view goes back to A
+  EXPECT_EQ(runScript(fresh, "reference on\n"), "");
+  EXPECT_EQ(fresh.compare.mode, ViewMode::Split);
+  EXPECT_EQ(runScript(fresh, "reference off\n"), "");
+  EXPECT_FALSE(fresh.compare.hasB);
+  EXPECT_EQ(fresh.compare.mode, ViewMode::A);
+}
+
+TEST(ReferenceB, ScriptVerbsCheckTheirArguments) {
+  EditorState s;
+  EXPECT_EQ(runScript(s, "reference maybe\n"), "1: reference: expected on or off");
+  EXPECT_EQ(runScript(s, "reference-spp 0\n"), "1: reference-spp: expected a whole number of samples, 1..1048576");
+  EXPECT_EQ(runScript(s, "reference-scale 2\n"), "1: reference-scale: expected a fraction in (0, 1]");
+  EXPECT_EQ(runScript(s, "wait-reference 4\n"), "1: wait-reference: the reference is off (reference on first)");
+  s.compare.reference.samples = 3;
+  EXPECT_EQ(runScript(s, "reference on\nexpect-reference-below 4\nexpect-reference-below 3\n"),
+            "3: expected fewer than 3 samples of the current look, have 3");
 }
