@@ -71,7 +71,7 @@ std::string referenceStatusText(const ReferenceView& v) {
   char buf[160];
   const int n = std::snprintf(buf, sizeof buf, "%d/%d spp", v.samples, v.targetSpp);
   std::string text(buf, size_t(std::max(0, n)));
-  if (!v.done && v.passFraction > 0.0) text += " (next pass " + std::to_string(int(v.passFraction * 100.0)) + "%)";
+  if (!v.done && v.passFraction >= 0.01) text += " (next pass " + std::to_string(int(v.passFraction * 100.0)) + "%)";
   std::snprintf(buf, sizeof buf, "  %.2f Mrays/s  %dx%d", v.raysPerSecond * 1e-6, v.width, v.height);
   return text + buf;
 }

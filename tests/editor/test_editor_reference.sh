@@ -2,7 +2,7 @@
 # The editor's Reference view (docs/EDITOR.md) as a user runs it, under Xvfb: B = the path-traced
 # reference of the default head, traced in the background at a quarter of the viewport's pixels;
 # the split shows raster | reference, exposure does not restart the trace, a light change does
-# (its samples drop, then rise again), and turning it off gives B back. The pictures are then
+# (its samples drop, then rise again), an orbit drag restarts it once, and it can be turned off. The pictures are then
 # checked with oiiotool/idiff. A few seconds of tracing in all.
 set -u
 ET=$(realpath "$1"); SRC=$(realpath "$2")
@@ -72,6 +72,10 @@ expect-reference-below 1
 wait-reference 4
 expect-reference-runs 2
 screenshot $T/reference_lit.png
+# An orbit drag changes the camera on every frame of the drag: one restart, after it.
+drag viewport 80 -20
+wait-reference 1
+expect-reference-runs 3
 reference off
 view a
 quit
