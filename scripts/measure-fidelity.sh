@@ -3,7 +3,8 @@
 # for each view, the raster's full look, the raster's Lambert + Blinn-Phong baseline (the spec's
 # approximations off), and the path tracer's physical reference; then `eyetooth compare` of each
 # against the reference over the reference's materials, summed into eyes (sclera, iris, cornea)
-# and mouth (teeth, gums, tongue). Writes OUT/fidelity.json and prints a table.
+# and mouth (teeth, gums, tongue), over the regions of the real-time image's material layer.
+# Writes OUT/fidelity.json and prints a table.
 # usage: scripts/measure-fidelity.sh [OUT_DIR] [SPP]     (default out/fidelity, 256)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,8 +25,8 @@ for v in $VIEWS; do
   "$ET" render --size "$SIZE" --view "$v" --out "$OUT/raster_$v.exr" > /dev/null
   "$ET" render --size "$SIZE" --view "$v" "${BASELINE[@]}" --out "$OUT/baseline_$v.exr" > /dev/null
   for kind in raster baseline; do
-    "$ET" compare "$OUT/${kind}_$v.exr" "$OUT/ref_$v.exr" --mask-from b --json > "$OUT/${kind}_$v.json"
-    "$ET" compare "$OUT/${kind}_$v.exr" "$OUT/ref_$v.exr" --mask-from b --diff "$OUT/diff_${kind}_$v.png" > /dev/null
+    "$ET" compare "$OUT/${kind}_$v.exr" "$OUT/ref_$v.exr" --json > "$OUT/${kind}_$v.json"
+    "$ET" compare "$OUT/${kind}_$v.exr" "$OUT/ref_$v.exr" --diff "$OUT/diff_${kind}_$v.png" > /dev/null
   done
 done
 python3 - "$OUT" $VIEWS <<'PY'

@@ -275,7 +275,10 @@ struct PathTracer::Impl {
   Hit intersect(const dvec3& o, const dvec3& d, double tMax, bool insideEyeOf, int eyeIndex) const;
   bool occluded(const dvec3& o, const dvec3& d, double dist) const;
   Material materialAt(const Hit& hit) const;
-  dvec3 shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* materialOut, dvec3* normalOut, double* depthOut) const;
+  // Radiance along a ray; *materialOut (camera rays): 1 when it meets the scene (coverage).
+  dvec3 shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* materialOut) const;
+  // The AOVs of the first surface along a camera ray (overlays passed through).
+  void firstHitAovs(dvec3 o, const dvec3& d, int& material, dvec3& normal, double& depth) const;
   dvec3 directLight(const Material& m, const dvec3& p, const dvec3& n, const dvec3& ng, const dvec3& wo, bool diffuseOnly,
                     Rng& rng) const;
   dvec3 irisDirect(const Hit& hit, const Material& m, Rng& rng) const;
@@ -722,8 +725,33 @@ bool PathTracer::Impl::subsurfaceExit(const Hit& hit, const Material& m, Rng& rn
   return true;
 }
 
-dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* materialOut, dvec3* normalOut,
-                                 double* depthOut) const {
+void PathTracer::Impl::firstHitAovs(dvec3 o, const dvec3& d, int& material, dvec3& normal, double& depth) const {
+  material = 0;
+  const dvec3 eye(camera.position);
+  for (int k = 0; k < 8; ++k) {
+    const Hit hit = intersect(o, d, kInf, false, -1);
+    if (hit.kind == Hit::Kind::None) return;
+    const Material m = materialAt(hit);
+    if (hit.kind == Hit::Kind::Mesh && m.kind == Material::Kind::ThinCoat) {
+      o = hit.p + d * eps;  // overlays keep the surface below in the AOVs, as the raster's
+      continue;
+    }
+    material = m.materialId;
+    if (hit.kind == Hit::Kind::Cornea) {
+      // As eye.frag: iris where the refracted view reaches the iris disc.
+      const SceneEye& e = eyes[size_t(hit.eye)];
+      const dvec3 dL = worldToEyeDir(e, d);
+      if (auto ih = traceToIris(e.model, look.f(P::cornea_ior), hit.local - dL * 1e-3, dL);
+          ih && std::hypot(ih->irisPoint.x, ih->irisPoint.y) <= e.model.limbusRadius)
+        material = ET_MATERIAL_IRIS;
+    }
+    normal = glm::dot(hit.n, d) > 0.0 ? -hit.n : hit.n;
+    depth = glm::dot(hit.p - eye, camForward);
+    return;
+  }
+}
+
+dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* materialOut) const {
   const bool spec = settings.brdf == PathSettings::Brdf::Spec;
   dvec3 L(0.0), T(1.0);
   // MIS state of the last scattering vertex: its BSDF pdf for the direction taken, whether it
@@ -736,24 +764,7 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
   bool first = camera;
   for (int bounce = 0; bounce <= settings.maxBounces + 8; ++bounce) {
     const Hit hit = intersect(o, d, kInf, inside, insideEye);
-    if (first && materialOut) {
-      if (hit.kind == Hit::Kind::None) {
-        *materialOut = 0;
-      } else {
-        const Material m0 = materialAt(hit);
-        *materialOut = m0.materialId;
-        if (hit.kind == Hit::Kind::Cornea) {
-          // As eye.frag: iris where the refracted view reaches the iris disc.
-          const SceneEye& e = eyes[size_t(hit.eye)];
-          const dvec3 dL = worldToEyeDir(e, d);
-          if (auto ih = traceToIris(e.model, look.f(P::cornea_ior), hit.local - dL * 1e-3, dL);
-              ih && std::hypot(ih->irisPoint.x, ih->irisPoint.y) <= e.model.limbusRadius)
-            *materialOut = ET_MATERIAL_IRIS;
-        }
-        if (normalOut) *normalOut = hit.n;
-        if (depthOut) *depthOut = glm::dot(hit.p - dvec3(camera ? dvec3(this->camera.position) : o), camForward);
-      }
-    }
+    if (first && materialOut) *materialOut = hit.kind == Hit::Kind::None ? 0 : 1;  // coverage
     if (!inside && !first) {  // lights are not seen directly by the camera (as the raster's)
       double pdfLights = 0.0;
       const dvec3 Ll = lightsAlong(lights, o, d, hit.kind == Hit::Kind::None ? kInf : hit.t, pdfLights);
@@ -1079,11 +1090,10 @@ bool PathTracer::addSamples(int count, const PathProgressFn& progress, const std
           if (firstPass) {  // the AOVs: the pixel centre's first hit
             glm::dvec3 o, d;
             I.camera.primaryRay(x + 0.5, y + 0.5, I.w, I.h, o, d);
-            Rng rng(sampling::mix64(uint64_t(I.settings.seed) ^ 0xa0fULL ^ (uint64_t(px) << 20)));
             int mat = 0;
             dvec3 nrm(0.0);
             double depth = 0.0;
-            I.shadeRay(o, d, rng, true, &mat, &nrm, &depth);
+            I.firstHitAovs(o, d, mat, nrm, depth);
             I.material[px] = float(mat);
             I.covered[px] = mat != 0;
             I.depth[px] = mat != 0 ? float(depth) : 0.0f;
@@ -1095,7 +1105,7 @@ bool PathTracer::addSamples(int count, const PathProgressFn& progress, const std
             glm::dvec3 o, d;
             I.camera.primaryRay(x + rng.uniform(), y + rng.uniform(), I.w, I.h, o, d);
             int mat = 0;
-            dvec3 L = I.shadeRay(o, d, rng, true, &mat, nullptr, nullptr);
+            dvec3 L = I.shadeRay(o, d, rng, true, &mat);
             if (!std::isfinite(L.x + L.y + L.z)) L = dvec3(0.0);
             for (int c = 0; c < 3; ++c) pass[px * 4 + c] += L[c];
             pass[px * 4 + 3] += mat != 0 ? 1.0 : 0.0;
