@@ -284,7 +284,10 @@ struct PathTracer::Impl {
   dvec3 irisDirect(const Hit& hit, const Material& m, Rng& rng) const;
   dvec3 specDirect(const Material& m, const dvec3& p, const dvec3& n, const dvec3& ng, const dvec3& wo) const;
   // no: the exit's geometric normal (ray offsets), ns: its shading normal (interpolated).
-  bool subsurfaceExit(const Hit& hit, const Material& m, Rng& rng, dvec3& po, dvec3& no, dvec3& ns, dvec3& weight) const;
+  // channel >= 0: the radius from that channel's profile, weight in that channel only (the
+  // others 0); -1: one of the three at random, MIS-weighted over all.
+  bool subsurfaceExit(const Hit& hit, const Material& m, Rng& rng, int channel, dvec3& po, dvec3& no, dvec3& ns,
+                      dvec3& weight) const;
   dvec3 background(const dvec3& d) const;
 };
 
@@ -680,10 +683,10 @@ dvec3 PathTracer::Impl::irisDirect(const Hit& hit, const Material& m, Rng& rng) 
 // A subsurface path's exit point: Christensen-Burley radius sampled for one channel (MIS over the
 // three), a probe along -n through the disk's point onto the same part (or the analytic sclera).
 // `weight` carries albedo x profile / pdf. False: no exit found (the entry point is used).
-bool PathTracer::Impl::subsurfaceExit(const Hit& hit, const Material& m, Rng& rng, dvec3& po, dvec3& no, dvec3& ns,
-                                      dvec3& weight) const {
+bool PathTracer::Impl::subsurfaceExit(const Hit& hit, const Material& m, Rng& rng, int channel, dvec3& po, dvec3& no,
+                                      dvec3& ns, dvec3& weight) const {
   const DiffusionProfile3& prof = profiles[size_t(m.profile)];
-  const int ch = std::min(2, int(rng.uniform() * 3.0f));
+  const int ch = channel >= 0 ? channel : std::min(2, int(rng.uniform() * 3.0f));
   const double r = prof.sampleRadius(ch, rng.uniform());
   const double phi = 2.0 * kPi * rng.uniform();
   dvec3 t, b;
@@ -712,13 +715,18 @@ bool PathTracer::Impl::subsurfaceExit(const Hit& hit, const Material& m, Rng& rn
   const double dist = glm::length(q - hit.p);
   const double cosN = std::abs(glm::dot(nq, hit.ng));
   if (cosN < 1e-3) return false;
-  // pdf per unit area of the exit: the channels' radial densities on the disk, / |n.n_o|.
-  const double rDisk = r;
+  // pdf per unit area of the exit: the sampled channel's radial density on the disk (or the
+  // three channels' mean, MIS), / |n.n_o|.
   double pdf = 0.0;
-  for (int c = 0; c < 3; ++c) pdf += prof.channel[c].eval(rDisk) / 3.0;
+  if (channel >= 0) {
+    pdf = prof.channel[channel].eval(r);
+  } else {
+    for (int c = 0; c < 3; ++c) pdf += prof.channel[c].eval(r) / 3.0;
+  }
   pdf /= cosN;
   if (pdf <= 0.0) return false;
-  for (int c = 0; c < 3; ++c) weight[c] = m.albedo[c] * prof.channel[c].eval(dist) / pdf;
+  for (int c = 0; c < 3; ++c)
+    weight[c] = channel >= 0 && c != channel ? 0.0 : m.albedo[c] * prof.channel[c].eval(dist) / pdf;
   po = q;
   no = nq;
   ns = glm::dot(shadingN, shadingN) > 0.0 ? shadingN : nq;
@@ -873,10 +881,26 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
           lastPdf = pSpec * pdf;  // the entry's NEE used only the specular lobes with this pSpec
           lastNee = true;
         } else {
-          dvec3 po = p, no = ng, ns = n, wgt = m.albedo;
-          subsurfaceExit(hit, m, rng, po, no, ns, wgt);
-          T *= wgt / (1.0 - pSpec);
-          L += T * directLight(m, po, ns, no, ns, true, rng);
+          // One exit per colour channel, each from its own profile, for the direct light (a
+          // channel's weight is then about its albedo: no colour noise from the profiles'
+          // different widths); the path goes on from one of them.
+          const int cont = std::min(2, int(rng.uniform() * 3.0f));
+          dvec3 poC = p, noC = ng, nsC = n, wC(0.0);
+          for (int c = 0; c < 3; ++c) {
+            dvec3 po = p, no = ng, ns = n, wgt(0.0);
+            wgt[c] = m.albedo[c];
+            subsurfaceExit(hit, m, rng, c, po, no, ns, wgt);
+            const dvec3 direct = directLight(m, po, ns, no, ns, true, rng);
+            L[c] += T[c] * wgt[c] / (1.0 - pSpec) * direct[c];
+            if (c == cont) {
+              poC = po;
+              noC = no;
+              nsC = ns;
+              wC = wgt * 3.0;
+            }
+          }
+          T *= wC / (1.0 - pSpec);
+          const dvec3 po = poC, no = noC, ns = nsC;
           d = sampling::cosineDirection(ns, double(rng.uniform()), double(rng.uniform()));
           if (glm::dot(d, no) <= 0.0) break;
           o = po + no * eps;
