@@ -21,11 +21,16 @@ float fresnelSpec(float ior, float nDotV) {
   return ((ior - 1.0) * (ior - 1.0) + 4.0 * ior * c5) / ((ior + 1.0) * (ior + 1.0));
 }
 
-// S / α_s; zero below the geometric horizon (the spec's S has no cosine).
+// S / α_s; zero below the geometric horizon (the spec's S has no cosine; shading.light_specular
+// = physical adds pi (n.l)).
 float specularLobe(vec3 ns, vec3 ng, vec3 l, vec3 v, float k, float ior) {
   if (dot(ng, l) <= 0.0) return 0.0;
   vec3 h = normalize(l + v);
   // pow(0, k) is undefined in GLSL for some inputs: clamp the base away from 0.
   float nh = max(dot(ns, h), 0.0);
-  return blinnPhongNormalization(k) * (nh > 0.0 ? pow(nh, k) : 0.0) * fresnelSpec(ior, dot(ns, v));
+  float s = blinnPhongNormalization(k) * (nh > 0.0 ? pow(nh, k) : 0.0) * fresnelSpec(ior, dot(ns, v));
+  // shading.light_specular = physical: the lobe as a BRDF under a light of irradiance pi E
+  // (the units of the diffuse term), i.e. times pi (n.l).
+  if (shading.light_specular == SHADING_LIGHT_SPECULAR_PHYSICAL) s *= ET_PI * max(dot(ns, l), 0.0);
+  return s;
 }

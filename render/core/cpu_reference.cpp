@@ -54,6 +54,7 @@ glm::dvec3 shadeSkinPoint(const Look& look, const SkinPoint& s, const ReferenceO
   const glm::dvec3 albedo = glm::dvec3(c.albedo) * skinRegionTintAt(look, s.uv);
   const double w = c.specularMix, ior = c.ior, k1 = c.specularExponent, k2 = c.specularExponent2;
   const bool lambertModel = look.i(P::shading_diffuse_model) == 1;
+  const bool physicalSpec = look.i(P::shading_light_specular) == 1;
   auto term = [&](double nl) { return lambertModel ? shading::lambert(nl) : shading::softTerminator(nl); };
   glm::dvec3 out(0.0);
   for (const LightParams& L : kLightParams) {
@@ -63,7 +64,8 @@ glm::dvec3 shadeSkinPoint(const Look& look, const SkinPoint& s, const ReferenceO
       out += e * albedo * glm::dvec3(term(glm::dot(s.nd[0], l)), term(glm::dot(s.nd[1], l)), term(glm::dot(s.nd[2], l)));
     if (options.specular)
       out += e * double(c.specularAlbedo) *
-             ((1.0 - w) * shading::specular(s.ns, s.ng, l, s.v, k1, ior) + w * shading::specular(s.ns, s.ng, l, s.v, k2, ior));
+             ((1.0 - w) * shading::specular(s.ns, s.ng, l, s.v, k1, ior, physicalSpec) +
+              w * shading::specular(s.ns, s.ng, l, s.v, k2, ior, physicalSpec));
   }
   if (look.b(P::env_enabled) && options.environment) {
     const double rot = look.f(P::env_rotation), scale = std::exp2(double(look.f(P::env_intensity)));
@@ -164,6 +166,7 @@ glm::dvec3 shadeReferencePoint(const Look& look, const glm::dvec3& p, const glm:
   const double k = look.f(P::surface_specular_exponent);
   const double ior = look.f(P::surface_ior);
   const bool lambertModel = look.i(P::shading_diffuse_model) == 1;
+  const bool physicalSpec = look.i(P::shading_light_specular) == 1;
   glm::dvec3 c(0.0);
   for (const LightParams& L : kLightParams) {
     glm::dvec3 l, e;
@@ -171,7 +174,7 @@ glm::dvec3 shadeReferencePoint(const Look& look, const glm::dvec3& p, const glm:
     const double nl = glm::dot(ng, l);
     glm::dvec3 contrib(0.0);
     if (options.diffuse) contrib += albedo * (lambertModel ? shading::lambert(nl) : shading::softTerminator(nl));
-    if (options.specular) contrib += glm::dvec3(specAlbedo * shading::specular(ng, ng, l, v, k, ior));
+    if (options.specular) contrib += glm::dvec3(specAlbedo * shading::specular(ng, ng, l, v, k, ior, physicalSpec));
     c += e * contrib;
   }
   if (look.b(P::env_enabled) && options.environment) {

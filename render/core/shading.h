@@ -35,12 +35,15 @@ inline double fresnel(double ior, double nDotV) {
 // Specular lobe value S/α_s for unit vectors (spec 1.3.1). The spec's S has no
 // cosine factor; it is zero where the light is below the geometric horizon
 // (n_g·l <= 0) so back faces never catch highlights.
+// physical (shading.light_specular = physical): the lobe as a BRDF under a light of irradiance
+// pi E, the diffuse term's units: times pi max(0, n_s.l).
 inline double specular(const glm::dvec3& ns, const glm::dvec3& ng, const glm::dvec3& l,
-                       const glm::dvec3& v, double k, double ior) {
+                       const glm::dvec3& v, double k, double ior, bool physical = false) {
   if (glm::dot(ng, l) <= 0.0) return 0.0;
   const glm::dvec3 h = glm::normalize(l + v);
-  return blinnPhongNormalization(k) * std::pow(std::max(0.0, glm::dot(ns, h)), k) *
-         fresnel(ior, glm::dot(ns, v));
+  const double s = blinnPhongNormalization(k) * std::pow(std::max(0.0, glm::dot(ns, h)), k) *
+                   fresnel(ior, glm::dot(ns, v));
+  return physical ? s * kPi * std::max(0.0, glm::dot(ns, l)) : s;
 }
 
 // Subsurface-scattering diffuse normals (spec 1.2.4); GLSL: shaders/eye.frag, teeth.frag.

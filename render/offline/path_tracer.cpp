@@ -614,8 +614,9 @@ dvec3 PathTracer::Impl::specDirect(const Material& m, const dvec3& p, const dvec
     }
     const double nl = glm::dot(n, l);
     dvec3 c = m.albedo * (lambertModel ? shading::lambert(nl) : shading::softTerminator(nl));
-    c += dvec3(m.specAlbedo * ((1.0 - m.mix) * shading::specular(n, ng, l, wo, m.k1, m.ior) +
-                               m.mix * shading::specular(n, ng, l, wo, m.k2, m.ior)));
+    const bool physicalSpec = look.i(P::shading_light_specular) == 1;
+    c += dvec3(m.specAlbedo * ((1.0 - m.mix) * shading::specular(n, ng, l, wo, m.k1, m.ior, physicalSpec) +
+                               m.mix * shading::specular(n, ng, l, wo, m.k2, m.ior, physicalSpec)));
     if (maxOf(c) <= 0.0) continue;
     // Light at grazing angles still reaches the soft terminator: shadow rays from just off the surface.
     if (occluded(p + ng * eps, l, dist)) continue;

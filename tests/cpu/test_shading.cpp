@@ -51,6 +51,28 @@ TEST(Shading, SpecularIsZeroBelowTheGeometricHorizon) {
   EXPECT_NEAR(specular(n, n, l, v2, 50, 1.4), blinnPhongNormalization(50) * fresnel(1.4, std::sqrt(0.5)), 1e-12);
 }
 
+TEST(Shading, PhysicalLightSpecularIsTheLobeAsABrdf) {
+  // shading.light_specular = physical: S x pi (n.l). In the mirror configuration at 45 degrees,
+  // pi cos 45 = 2.22 times the spec's; a normalized BRDF integrates to at most 1 over the
+  // hemisphere with the cosine: the physical S / (pi E) is that BRDF.
+  const glm::dvec3 n(0, 0, 1), l = glm::normalize(glm::dvec3(1, 0, 1)), v = glm::normalize(glm::dvec3(-1, 0, 1));
+  EXPECT_NEAR(specular(n, n, l, v, 50, 1.4, true), specular(n, n, l, v, 50, 1.4) * kPi * std::sqrt(0.5), 1e-12);
+  EXPECT_EQ(specular(n, n, glm::normalize(glm::dvec3(1, 0, -0.01)), v, 50, 1.4, true), 0.0);
+  // Albedo of the physical lobe (F = 1 via ior -> large is not available; use the lobe alone):
+  // integral of N(k) (n.h)^k cos over the hemisphere for v = n is close to 1 (the normalization's point).
+  double sum = 0.0;
+  const int N = 400;
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i) {
+      const double th = (j + 0.5) / N * kPi / 2, ph = (i + 0.5) / N * 2 * kPi;
+      const glm::dvec3 w(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      const glm::dvec3 h = glm::normalize(w + n);
+      sum += blinnPhongNormalization(50) * std::pow(glm::dot(n, h), 50) * std::cos(th) * std::sin(th) * (kPi / 2 / N) *
+             (2 * kPi / N);
+    }
+  EXPECT_NEAR(sum, 1.0, 0.05);
+}
+
 TEST(Shading, DisplayTransforms) {
   EXPECT_DOUBLE_EQ(srgbEncode(0.0), 0.0);
   EXPECT_NEAR(srgbEncode(1.0), 1.0, 1e-12);

@@ -66,7 +66,8 @@ INSTANTIATE_TEST_SUITE_P(
                                         "surface.specular_exponent=100"}},
         SphereCase{"two_lights_exposure", {"light1.enabled=true", "light1.position=-2,0,2", "light1.intensity=5",
                                            "post.exposure=1"}},
-        SphereCase{"backlit_terminator", {"light0.position=0,0.3,-1"}}),
+        SphereCase{"backlit_terminator", {"light0.position=0,0.3,-1"}},
+        SphereCase{"physical_light_specular", {"shading.light_specular=physical", "surface.specular_exponent=100"}}),
     [](const ::testing::TestParamInfo<SphereCase>& i) { return std::string(i.param.name); });
 
 using RendererGl = test::GlTest;
