@@ -77,6 +77,10 @@ int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, 
   }
   settings.brdf = brdf == "spec" ? PathSettings::Brdf::Spec : PathSettings::Brdf::Physical;
   const bool quiet = args.has("quiet"), tty = isatty(2) != 0;
+  // From the start: an interrupt during the scene's setup cancels too (and a SIGINT that was
+  // ignored by the parent, as for a shell's background job, is caught again).
+  signal(SIGINT, onSignal);
+  signal(SIGTERM, onSignal);
   try {
     const auto t0 = SteadyClock::now();
     SceneBuilder builder;
@@ -91,12 +95,10 @@ int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, 
     if (!quiet)
       std::fprintf(stderr, "eyetooth: path: %dx%d, %d spp, %s BRDFs, %d threads, pupil %.2f mm (setup %.1f s)\n", w, h, spp,
                    brdf.c_str(), settings.threadCount(), tracer.pupilDiameterMm(), msSince(t0) / 1000.0);
-    signal(SIGINT, onSignal);
-    signal(SIGTERM, onSignal);
     const auto tr = SteadyClock::now();
     // Progressive passes (1, 1, 2, 4, ... at most 16 samples): the bar moves early on.
     int pass = 1;
-    while (tracer.samplesDone() < spp) {
+    while (tracer.samplesDone() < spp || g_cancel) {
       const int n = std::min(pass, spp - tracer.samplesDone());
       const int before = tracer.samplesDone();
       auto progress = [&](double f) {
@@ -110,7 +112,7 @@ int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, 
                      formatEta(doneF > 0.01 ? el / doneF - el : -1).c_str());
         std::fflush(stderr);
       };
-      if (!tracer.addSamples(n, progress, &g_cancel)) {
+      if (g_cancel || !tracer.addSamples(n, progress, &g_cancel)) {
         if (tty && !quiet) std::fprintf(stderr, "\r\033[K");
         printError("render: interrupted after " + std::to_string(tracer.samplesDone()) + " of " + std::to_string(spp) +
                    " samples; nothing written");

@@ -65,7 +65,11 @@ expect_fail 2 "bake.size" -- bake --size 3
 
 # Cancel: SIGINT during a long bake exits 130 and writes nothing under a final name.
 "$ET" bake --part skin --size 1024 --samples 256 --out "$tmp/cancel" --quiet > /dev/null 2>&1 &
-pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?
+# (A background job starts with SIGINT ignored until the program installs its handler, after the
+# scene's setup, which takes longer on a loaded machine: send it until the process is gone.)
+pid=$!; sleep 3
+for _ in $(seq 60); do kill -INT $pid 2>/dev/null || break; sleep 1; done
+wait $pid; rc=$?
 if [[ $rc -eq 130 && -z $(find "$tmp/cancel" -type f) ]]; then ok
 else bad "cancelled bake: exit $rc, files: $(find "$tmp/cancel" -type f | head -3)"; fi
 

@@ -34,7 +34,11 @@ expect_fail 2 "supersample is for the raster" -- render --engine path --supersam
 
 # SIGINT during a long render exits 130 and writes nothing.
 "$ET" render --engine path --size 320x180 --spp 4096 --quiet --out "$tmp/long.exr" > /dev/null 2>&1 &
-pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?
+# (A background job starts with SIGINT ignored until the program installs its handler: send it
+# until the process is gone.)
+pid=$!; sleep 2
+for _ in $(seq 30); do kill -INT $pid 2>/dev/null || break; sleep 1; done
+wait $pid; rc=$?
 if [[ $rc -eq 130 && ! -e $tmp/long.exr ]]; then ok; else bad "interrupted path render: exit $rc"; fi
 
 echo "path: $passes passed, $fails failed"
