@@ -181,17 +181,49 @@ std::string readRgba(ImageInput& in, size_t maxBytes, bool alphaFromLast, Image&
   return "";
 }
 
+int findChannel(const ImageSpec& spec, const std::string& name) {
+  for (int i = 0; i < spec.nchannels; ++i)
+    if (spec.channelnames[size_t(i)] == name) return i;
+  return -1;
+}
+
+std::string readChannel(ImageInput& in, int channel, size_t maxBytes, Image& out) {
+  const ImageSpec& spec = in.spec();
+  if (spec.width <= 0 || spec.height <= 0 || channel < 0 || channel >= spec.nchannels) return "no such channel";
+  const size_t bytes = size_t(spec.width) * size_t(spec.height) * sizeof(float);
+  if (bytes > maxBytes)
+    return "image claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " (" +
+           std::to_string(bytes >> 20) + " MiB as float), over the limit of " + std::to_string(maxBytes >> 20) + " MiB";
+  try {
+    out = Image(spec.width, spec.height, 1);
+    if (!in.read_image(0, 0, channel, channel + 1, TypeDesc::FLOAT, out.pixels.data())) {
+      const std::string e = in.geterror();
+      return "truncated or corrupt image" + (e.empty() ? std::string() : ": " + e.substr(0, 200));
+    }
+  } catch (const std::bad_alloc&) {
+    return "out of memory for " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " pixels";
+  }
+  return "";
+}
+
 }  // namespace imageio
 
 Image readImage(const std::string& path, int maxDim) { return readImage(path, maxDim, maxDim); }
 
-Image readImage(const std::string& path, int maxWidth, int maxHeight) {
-  auto fail = [&](const std::string& why) { return std::runtime_error("'" + path + "': cannot read image: " + why); };
-  if (auto e = regularFileError(path); !e.empty()) throw fail(e);
+namespace {
+
+std::runtime_error readError(const std::string& path, const std::string& why) {
+  return std::runtime_error("'" + path + "': cannot read image: " + why);
+}
+
+// Opens `path` with the one reader its extension names and checks the header's size against
+// the limits, before any pixel is read. Throws naming the file.
+std::unique_ptr<ImageInput> openChecked(const std::string& path, int maxWidth, int maxHeight) {
+  if (auto e = regularFileError(path); !e.empty()) throw readError(path, e);
   const char* format = imageio::readerFor(imageFileKindFor(path));
-  if (!format) throw fail("unknown image extension (use .exr, .hdr, .png or .jpg)");
+  if (!format) throw readError(path, "unknown image extension (use .exr, .hdr, .png or .jpg)");
   std::unique_ptr<ImageInput> in;
-  if (auto e = imageio::open(format, path, nullptr, in); !e.empty()) throw fail(e);
+  if (auto e = imageio::open(format, path, nullptr, in); !e.empty()) throw readError(path, e);
   const ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw std::runtime_error("'" + path + "': image has no pixels");
@@ -199,10 +231,27 @@ Image readImage(const std::string& path, int maxWidth, int maxHeight) {
     throw std::runtime_error("'" + path + "': image is " + std::to_string(spec.width) + "x" +
                              std::to_string(spec.height) + ", larger than the limit " + std::to_string(maxWidth) +
                              "x" + std::to_string(maxHeight));
+  return in;
+}
+
+}  // namespace
+
+Image readImage(const std::string& path, int maxWidth, int maxHeight) {
+  std::unique_ptr<ImageInput> in = openChecked(path, maxWidth, maxHeight);
   // At most the float RGBA image the caller accepts.
   const size_t maxBytes = size_t(maxWidth) * size_t(maxHeight) * 4 * sizeof(float);
   Image img;
   if (auto e = imageio::readRgba(*in, maxBytes, false, img); !e.empty()) throw std::runtime_error("'" + path + "': " + e);
+  return img;
+}
+
+std::optional<Image> readImageChannel(const std::string& path, const std::string& channel, int maxDim) {
+  std::unique_ptr<ImageInput> in = openChecked(path, maxDim, maxDim);
+  const int c = imageio::findChannel(in->spec(), channel);
+  if (c < 0) return std::nullopt;
+  Image img;
+  if (auto e = imageio::readChannel(*in, c, size_t(maxDim) * size_t(maxDim) * sizeof(float), img); !e.empty())
+    throw std::runtime_error("'" + path + "': channel " + channel + ": " + e);
   return img;
 }
 

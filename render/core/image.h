@@ -2,6 +2,7 @@
 // Linear images hold scene-referred radiance; display images hold sRGB-encoded
 // values in [0,1] (what an 8-bit file stores).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,5 +48,10 @@ std::string makeOutputFolder(const std::string& filePath);
 Image readImage(const std::string& path, int maxDim = 16384);
 // Same with separate limits; also refuses 0-size images. Checked before reading pixels.
 Image readImage(const std::string& path, int maxWidth, int maxHeight);
+
+// Reads the one channel named `channel` (e.g. "material.R", the material AOV of an EXR frame:
+// app/export/frame_encoder.h) as a one-channel float image, with readImage()'s checks and
+// limits; std::nullopt when the file has no channel of that name.
+std::optional<Image> readImageChannel(const std::string& path, const std::string& channel, int maxDim = 16384);
 
 }  // namespace eyetooth

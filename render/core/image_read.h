@@ -30,4 +30,11 @@ size_t readBytes(const OIIO::ImageSpec& spec);
 // allocating when readBytes(spec) exceeds maxBytes. "" or why not.
 std::string readRgba(OIIO::ImageInput& in, size_t maxBytes, bool alphaFromLast, Image& out);
 
+// The index of the channel named `name` ("material.R") in `spec`, or -1.
+int findChannel(const OIIO::ImageSpec& spec, const std::string& name);
+
+// Reads channel `channel` of the opened image as a one-channel float Image. Refuses before
+// allocating when its floats exceed maxBytes. "" or why not.
+std::string readChannel(OIIO::ImageInput& in, int channel, size_t maxBytes, Image& out);
+
 }  // namespace eyetooth::imageio

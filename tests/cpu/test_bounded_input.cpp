@@ -117,6 +117,13 @@ TEST(BoundedInput, ExrClaimingHugeChannelsIsRefusedBeforeAllocating) {
   const std::string e = imageio::readRgba(*in, size_t(64) << 20, false, img);
   EXPECT_EQ(e, "image claims 8192x4096 x 4 channels (512 MiB as float), over the limit of 64 MiB");
   EXPECT_TRUE(img.pixels.empty());
+  // One named channel (compare's material layer): its claim is checked the same way.
+  const int m05 = imageio::findChannel(in->spec(), "M05");
+  ASSERT_GE(m05, 0);
+  EXPECT_EQ(imageio::findChannel(in->spec(), "material.R"), -1);
+  EXPECT_EQ(imageio::readChannel(*in, m05, size_t(64) << 20, img),
+            "image claims 8192x4096 (128 MiB as float), over the limit of 64 MiB");
+  EXPECT_TRUE(img.pixels.empty());
   // Through readImage with a smaller size limit: refused from the header, naming the file.
   const std::string e2 = thrown([&] { readImage(p, 4096); });
   EXPECT_NE(e2.find("'" + p + "': image is 8192x4096, larger than the limit 4096x4096"), std::string::npos) << e2;
