@@ -25,6 +25,7 @@ int cmdBench(const std::vector<std::string>& args);      // app/cmd_bench.cpp
 int cmdMesh(const std::vector<std::string>& args);       // app/cmd_mesh.cpp
 int cmdEnv(const std::vector<std::string>& args);        // app/cmd_env.cpp
 int cmdBake(const std::vector<std::string>& args);       // app/cmd_bake.cpp
+int cmdCompare(const std::vector<std::string>& args);    // app/cmd_compare.cpp
 
 // Prints "eyetooth: <msg>" to stderr.
 void printError(const std::string& msg);

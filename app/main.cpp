@@ -26,6 +26,7 @@ const Command kCommands[] = {
     {"mesh", "Convert mesh files to glb, or show their parts, units and blendshapes", cmdMesh},
     {"env", "Export the built-in environments, or show a map's dominant light", cmdEnv},
     {"bake", "Bake hybrid normal maps with the Virtual Light Stage (Embree, CPU)", cmdBake},
+    {"compare", "Compare two images: MAE, RMSE and SSIM over the image and per material", cmdCompare},
 };
 
 void printUsage(FILE* f) {

@@ -42,6 +42,9 @@ set_tests_properties(cli.bake PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.path
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_path.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.path PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.compare
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_compare.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.compare PROPERTIES LABELS cli TIMEOUT 120)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt AND EYETOOTH_BUILD_EDITOR)
   add_subdirectory(editor)
