@@ -168,7 +168,10 @@ void printTable(const CompareArgs& c, const Image& a, const std::vector<RegionMe
   std::printf("%s, SSIM on %s display luma", sizeOf(a).c_str(),
               c.options.display == DisplayTransform::Filmic ? "filmic" : "sRGB");
   if (c.options.display == DisplayTransform::Filmic) std::printf(" (exposure %g)", c.options.exposure);
-  std::printf(", materials: %s\n\n", materialsFrom.empty() ? "none (no material.R layer)" : materialsFrom.c_str());
+  if (materialsFrom.empty())
+    std::printf(", no material layer\n\n");
+  else
+    std::printf(", materials from %s (%s)\n\n", materialsFrom.c_str(), kMaterialChannel);
   std::printf("%-14s %9s %11s %11s %11s %8s\n", "region", "pixels", "MAE", "RMSE", "max|A-B|", "SSIM");
   size_t nonFinite = 0;
   for (const RegionMetrics& r : regions) {
