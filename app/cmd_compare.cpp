@@ -29,10 +29,11 @@ const char* kUsage =
     "usage: eyetooth compare A B [--mask material=NAME]... [--mask-from a|b] [--exposure STOPS]\n"
     "                            [--json] [--diff OUT.exr|OUT.png]\n\n"
     "Compares image A with image B (the reference) over the whole image, the foreground and each\n"
-    "material of the material layer (material.R, as turntable EXRs hold it): pixels, mean absolute\n"
-    "error and RMSE over R, G, B of the linear values, the largest |A-B|, and SSIM (Wang et al. 2004)\n"
-    "on the display luma (x 2^exposure, ACES filmic, sRGB). EXR and HDR are linear; PNG and JPEG are\n"
-    "display images, decoded from sRGB to linear for the errors, their SSIM on the file's own values.\n"
+    "material of the material layer (material.R, as turntable and render --engine path EXRs hold\n"
+    "it): pixels, mean absolute error and RMSE over R, G, B of the linear values, the largest |A-B|,\n"
+    "and SSIM (Wang et al. 2004) on the display luma (x 2^exposure, ACES filmic, sRGB). EXR and HDR\n"
+    "are linear; PNG and JPEG are display images, decoded from sRGB to linear for the errors, their\n"
+    "SSIM on the file's own values.\n"
     "A and B must be the same size and of one kind (both linear or both display).\n"
     "Exit status: 0 compared, 1 the diff image could not be written, 2 bad usage or input.\n\n";
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # `eyetooth compare` as a user runs it: known images (made with oiiotool: a flat grey beauty with
 # a material layer, sclera left and iris right, and a copy whose right half is brighter) give
-# known numbers in the table and the JSON; masks, --mask-from, --diff, PNG inputs, a render of
-# the reference sphere; and bad input (exit 2, one line): sizes, unknown mask names, a file with
-# no material layer, an unreadable file, mixed linear and display files.
+# known numbers in the table and the JSON; masks, --mask-from, --diff, PNG inputs, renders of the
+# reference sphere (raster and path traced); and bad input (exit 2, one line): sizes, unknown
+# mask names, a file with no material layer, an unreadable file, mixed linear and display files.
 # usage: test_compare.sh EYETOOTH SOURCE_DIR
 ET="$1"; SRC="$2"
 source "$SRC/tests/cli/lib.sh"
@@ -72,6 +72,17 @@ r = j["regions"]
 assert list(r) == ["all"] and r["all"]["pixels"] == 64 * 64, r
 assert r["all"]["mae"] > 0 and r["all"]["ssim"] < 1, r
 '; then ok; else bad "compare two renders: $(cat "$tmp/s.json" 2>/dev/null)"; fi
+
+# The use it exists for: the real-time render against the path-traced reference, whose EXR
+# carries material.R (--mask-from b). The reference sphere is one "generic" part.
+if "$ET" render --engine path --preset "$SRC/presets/reference-sphere.json" --size 32x32 --spp 4 --quiet --out "$tmp/p.exr" > /dev/null 2>&1 &&
+   "$ET" render --preset "$SRC/presets/reference-sphere.json" --size 32x32 --out "$tmp/g.exr" > /dev/null 2>&1 &&
+   "$ET" compare "$tmp/g.exr" "$tmp/p.exr" --mask-from b --json > "$tmp/gp.json" && json_ok "$tmp/gp.json" '
+r = j["regions"]
+assert list(r) == ["all", "foreground", "generic"] and j["materials_from"].endswith("p.exr"), r
+assert r["all"]["pixels"] == 32 * 32 and 0 < r["generic"]["pixels"] == r["foreground"]["pixels"] < 32 * 32, r
+assert r["generic"]["mae"] > 0 and r["generic"]["ssim"] < 1, r
+'; then ok; else bad "compare raster vs path: $(cat "$tmp/gp.json" 2>/dev/null)"; fi
 
 expect_fail 2 "sizes differ: '$tmp/a.exr' is 16x8, '$tmp/small.exr' is 8x8" -- compare "$tmp/a.exr" "$tmp/small.exr"
 expect_fail 2 "unknown material (did you mean 'sclera'?); one of generic, sclera, teeth" -- compare "$tmp/a.exr" "$tmp/b.exr" --mask material=scelra
