@@ -64,13 +64,17 @@ if "$ET" compare "$tmp/b.png" "$tmp/b.png" --json > "$tmp/png.json" &&
    json_ok "$tmp/png.json" 'r = j["regions"]["all"]; assert j["display"] == "srgb" and r["mae"] == 0 and r["ssim"] == 1, j'
 then ok; else bad "compare png png: $(cat "$tmp/png.json")"; fi
 
-# A render of the reference sphere (beauty only, no material layer) against one a stop brighter.
+# Renders of the reference sphere: s0 with render's AOVs (material.R among them), s1 a stop
+# brighter and beauty only (--aovs none). From s1 only "all"; from s0 its one "generic" part.
 if "$ET" render --preset "$SRC/presets/reference-sphere.json" --size 64x64 --out "$tmp/s0.exr" > /dev/null 2>&1 &&
-   "$ET" render --preset "$SRC/presets/reference-sphere.json" --size 64x64 --set post.exposure=1 --out "$tmp/s1.exr" > /dev/null 2>&1 &&
+   "$ET" render --preset "$SRC/presets/reference-sphere.json" --size 64x64 --set post.exposure=1 --aovs none --out "$tmp/s1.exr" > /dev/null 2>&1 &&
    "$ET" compare "$tmp/s1.exr" "$tmp/s0.exr" --json > "$tmp/s.json" && json_ok "$tmp/s.json" '
 r = j["regions"]
-assert list(r) == ["all"] and r["all"]["pixels"] == 64 * 64, r
+assert list(r) == ["all"] and r["all"]["pixels"] == 64 * 64 and j["materials_from"] is None, r
 assert r["all"]["mae"] > 0 and r["all"]["ssim"] < 1, r
+' && "$ET" compare "$tmp/s1.exr" "$tmp/s0.exr" --mask-from b --json > "$tmp/s.json" && json_ok "$tmp/s.json" '
+r = j["regions"]
+assert list(r) == ["all", "foreground", "generic"] and 0 < r["generic"]["pixels"] < 64 * 64, r
 '; then ok; else bad "compare two renders: $(cat "$tmp/s.json" 2>/dev/null)"; fi
 
 # The use it exists for: the real-time render against the path-traced reference, whose EXR
