@@ -41,7 +41,7 @@ glm::dvec3 EyeGeometry::corneaNormal(const glm::dvec3& q) const {
   return glm::normalize(glm::dvec3(q.x, q.y, corneaApexRadius - p() * za));
 }
 
-std::optional<CorneaHit> intersectCornea(const EyeGeometry& g, const glm::dvec3& o, const glm::dvec3& d) {
+std::optional<double> corneaRayT(const EyeGeometry& g, const glm::dvec3& o, const glm::dvec3& d, double tMin) {
   // Substitute o + t d into p z_a² − 2 R z_a + x² + y² = 0 with z_a = apexZ − z.
   const double p = g.p(), R = g.corneaApexRadius, A = g.apexZ() - o.z;
   const double a = p * d.z * d.z + d.x * d.x + d.y * d.y;
@@ -53,13 +53,21 @@ std::optional<CorneaHit> intersectCornea(const EyeGeometry& g, const glm::dvec3&
   const double roots[2] = {(-b - s) / (2.0 * a), (-b + s) / (2.0 * a)};
   const double h = g.capHeight();
   for (double t : roots) {
-    if (t <= 0.0) continue;
-    const glm::dvec3 q = o + t * d;
-    const double za = g.apexZ() - q.z;
-    if (za < 0.0 || za > h) continue;  // the ellipsoid beyond the cap is not cornea
-    return CorneaHit{q, g.corneaNormal(q)};
+    if (t <= tMin) continue;
+    const double za = g.apexZ() - (o.z + t * d.z);
+    // The ellipsoid beyond the cap is not cornea; the tolerance keeps the apex itself (z_a = 0
+    // rounds to either sign).
+    if (za < -1e-9 || za > h + 1e-9) continue;
+    return t;
   }
   return std::nullopt;
+}
+
+std::optional<CorneaHit> intersectCornea(const EyeGeometry& g, const glm::dvec3& o, const glm::dvec3& d) {
+  const auto t = corneaRayT(g, o, d, 0.0);
+  if (!t) return std::nullopt;
+  const glm::dvec3 q = o + *t * d;
+  return CorneaHit{q, g.corneaNormal(q)};
 }
 
 std::optional<glm::dvec3> refractRay(const glm::dvec3& d, const glm::dvec3& n, double eta) {

@@ -52,6 +52,8 @@ struct CorneaHit {
 
 // First intersection of the ray (eye-local) with the corneal cap, if any.
 std::optional<CorneaHit> intersectCornea(const EyeGeometry& g, const glm::dvec3& origin, const glm::dvec3& dir);
+// The ray parameter of the nearest cap intersection beyond tMin (from outside or inside the eye).
+std::optional<double> corneaRayT(const EyeGeometry& g, const glm::dvec3& origin, const glm::dvec3& dir, double tMin);
 
 // Snell refraction of unit `dir` at unit normal `n` (facing against dir),
 // eta = n_outside / n_inside. nullopt on total internal reflection.

@@ -18,29 +18,6 @@ double dielectricFresnel(double cosI, double eta) {
   return 0.5 * (rs * rs + rp * rp);
 }
 
-std::optional<double> corneaIntersect(const EyeGeometry& g, const glm::dvec3& o, const glm::dvec3& d, double tMin,
-                                      bool /*fromInside*/) {
-  // p z_a^2 - 2 R z_a + x^2 + y^2 = 0 with z_a = apexZ - z (eye_model.cpp's intersectCornea).
-  const double p = g.p(), R = g.corneaApexRadius, A = g.apexZ() - o.z;
-  const double a = p * d.z * d.z + d.x * d.x + d.y * d.y;
-  const double b = -2.0 * p * A * d.z + 2.0 * R * d.z + 2.0 * (o.x * d.x + o.y * d.y);
-  const double c = p * A * A - 2.0 * R * A + o.x * o.x + o.y * o.y;
-  const double disc = b * b - 4.0 * a * c;
-  if (disc < 0.0 || a <= 0.0) return std::nullopt;
-  const double s = std::sqrt(disc);
-  const double q = b < 0.0 ? -0.5 * (b - s) : -0.5 * (b + s);  // stable roots
-  double r0 = q / a, r1 = q != 0.0 ? c / q : r0;
-  if (r0 > r1) std::swap(r0, r1);
-  const double h = g.capHeight();
-  for (double t : {r0, r1}) {
-    if (t <= tMin) continue;
-    const double za = g.apexZ() - (o.z + t * d.z);
-    if (za < 0.0 || za > h) continue;
-    return t;
-  }
-  return std::nullopt;
-}
-
 EyeHit eyeballIntersect(const EyeGeometry& g, const glm::dvec3& o, const glm::dvec3& d, double tMin) {
   EyeHit best;
   double tBest = 1e300;
@@ -58,7 +35,7 @@ EyeHit eyeballIntersect(const EyeGeometry& g, const glm::dvec3& o, const glm::dv
       break;
     }
   }
-  if (auto tc = corneaIntersect(g, o, d, tMin); tc && *tc < tBest) {
+  if (auto tc = corneaRayT(g, o, d, tMin); tc && *tc < tBest) {
     const glm::dvec3 q = o + *tc * d;
     best = {true, true, *tc, g.corneaNormal(q)};
   }

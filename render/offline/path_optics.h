@@ -19,9 +19,7 @@ class Look;
 // 1 under total internal reflection.
 double dielectricFresnel(double cosI, double eta);
 
-// Nearest t > tMin where the ray (eye-local, unit dir) meets the corneal cap (z >= limbus).
-std::optional<double> corneaIntersect(const EyeGeometry& g, const glm::dvec3& o, const glm::dvec3& d, double tMin,
-                                      bool fromInside = false);
+// (Where a ray meets the corneal cap alone: corneaRayT in render/core/eye_model.h.)
 
 // The eyeball from outside: the sclera sphere behind the limbus plane, the corneal cap in front.
 struct EyeHit {

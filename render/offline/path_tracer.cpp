@@ -314,7 +314,7 @@ PathTracer::Impl::Hit PathTracer::Impl::intersect(const dvec3& o, const dvec3& d
     const dvec3 oL = eyeLocalPoint(e, o), dL = worldToEyeDir(e, d);
     const double scale = glm::length(dvec3(glm::mat3(e.worldToEye) * glm::vec3(d)));
     double tc = kInf, ti = kInf;
-    if (auto c = corneaIntersect(e.model, oL, dL, 1e-6, true)) tc = *c;
+    if (auto c = corneaRayT(e.model, oL, dL, 1e-6)) tc = *c;
     if (dL.z < 0.0) ti = (e.model.irisZ() - oL.z) / dL.z;
     const double tl = std::min(tc, ti);
     if (!std::isfinite(tl) || tl <= 0.0) return Hit{};

@@ -141,13 +141,14 @@ inline void setRay(RTCRay& r, const glm::vec3& o, const glm::vec3& d, float tnea
 
 }  // namespace
 
-RayHit RayScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int skipEye) const {
+RayHit RayScene::closestAccepted(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int maxPasses,
+                                 const std::function<bool(int part)>& accept) const {
   RayHit out;
   if (triangles_ == 0) return out;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  // Parts of a skipped eye are passed through by restarting just beyond them (a few at most).
-  for (int pass = 0; pass < 8; ++pass) {
+  // Parts not accepted are passed through by restarting just beyond them (a few at most).
+  for (int pass = 0; pass < maxPasses; ++pass) {
     RTCRayHit rh;
     setRay(rh.ray, org, dir, tnear, tfar);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -155,7 +156,7 @@ RayHit RayScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tne
     rtcIntersect1(impl_->scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
     const int part = int(rh.hit.geomID);
-    if (skipEye >= 0 && parts_[size_t(part)].eye == skipEye) {
+    if (!accept(part)) {
       tnear = rh.ray.tfar * (1.0f + 1e-6f) + extent_ * 1e-7f;
       continue;
     }
@@ -168,30 +169,14 @@ RayHit RayScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tne
   return out;
 }
 
+RayHit RayScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int skipEye) const {
+  return closestAccepted(org, dir, tnear, tfar, 8,
+                         [&](int part) { return skipEye < 0 || parts_[size_t(part)].eye != skipEye; });
+}
+
 RayHit RayScene::intersectPart(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int part) const {
-  RayHit out;
-  if (!includes(part)) return out;
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  // Other parts in the way are passed through by restarting just beyond them.
-  for (int pass = 0; pass < 16; ++pass) {
-    RTCRayHit rh;
-    setRay(rh.ray, org, dir, tnear, tfar);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->scene, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
-    if (int(rh.hit.geomID) != part) {
-      tnear = rh.ray.tfar * (1.0f + 1e-6f) + extent_ * 1e-7f;
-      continue;
-    }
-    out.part = part;
-    out.prim = int(rh.hit.primID);
-    out.t = rh.ray.tfar;
-    out.bary = {rh.hit.u, rh.hit.v};
-    return out;
-  }
-  return out;
+  if (!includes(part)) return RayHit{};
+  return closestAccepted(org, dir, tnear, tfar, 16, [part](int p) { return p == part; });
 }
 
 bool RayScene::occluded(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int skipEye) const {

@@ -81,6 +81,9 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   static void filterHit(const ::RTCFilterFunctionNArguments* args);
+  // The closest hit whose part `accept` takes, restarting past the others (at most maxPasses).
+  RayHit closestAccepted(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int maxPasses,
+                         const std::function<bool(int part)>& accept) const;
 };
 
 // The default part filter: visible, drawn opaque, not cornea, not eyelashes.
