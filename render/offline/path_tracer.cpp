@@ -21,6 +21,8 @@
 #include "render/core/pupil.h"
 #include "render/core/shading.h"
 #include "render/offline/environment_light.h"
+#include "render/offline/path_bsdf.h"
+#include "render/offline/path_lights.h"
 #include "render/offline/media.h"
 #include "render/offline/path_optics.h"
 #include "render/offline/ray_scene.h"
@@ -31,138 +33,9 @@ namespace eyetooth {
 using glm::dvec2;
 using glm::dvec3;
 using sampling::Rng;
+using namespace pathtrace;
 
 namespace {
-
-constexpr double kPi = sampling::kPi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double luminance(const dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
-double maxOf(const dvec3& c) { return std::max({c.r, c.g, c.b}); }
-double powerHeuristic(double a, double b) { return a * a / std::max(a * a + b * b, 1e-300); }
-
-// ---- lights ------------------------------------------------------------------------------------
-
-// A look light as the tracer sees it: a cone of directions (directional) or a sphere (point) of
-// the light's angular size; delta when lightN.softness is 0.
-struct TracerLight {
-  bool directional = true;
-  dvec3 dir{0, 0, 1};      // directional: unit, towards the light
-  dvec3 pos{0.0};          // point
-  dvec3 E{0.0};            // colour x intensity, eyetooth units (irradiance / pi, or intensity / pi)
-  double cosHalf = 1.0;    // directional: cos of the cone's half angle (1: delta)
-  double radius = 0.0;     // point: sphere radius (0: delta)
-  dvec3 Le{0.0};           // radiance of the cone or sphere (physical units: pi E spread over it)
-  bool delta() const { return directional ? cosHalf >= 1.0 - 1e-12 : radius <= 0.0; }
-};
-
-std::vector<TracerLight> tracerLights(const Look& look, const dvec3& subjectCentre) {
-  std::vector<TracerLight> out;
-  for (const LightParams& L : kLightParams) {
-    if (!look.b(L.enabled)) continue;
-    TracerLight t;
-    t.directional = look.i(L.type) == 0;
-    t.E = dvec3(look.v3(L.color)) * double(look.f(L.intensity));
-    const double half = 0.5 * double(look.f(L.softness)) * kPi / 180.0;
-    if (t.directional) {
-      t.dir = glm::normalize(dvec3(look.v3(L.position)));
-      if (half > 1e-6) {
-        t.cosHalf = std::cos(half);
-        // The cone's irradiance at normal incidence: Le pi sin^2(half) = pi E.
-        t.Le = t.E / std::pow(std::sin(half), 2.0);
-      }
-    } else {
-      t.pos = dvec3(look.v3(L.position));
-      if (half > 1e-6) {
-        t.radius = glm::length(t.pos - subjectCentre) * std::tan(half);
-        // A sphere of radius r and radiance Le has intensity Le pi r^2 = pi E.
-        if (t.radius > 0.0) t.Le = t.E / (t.radius * t.radius);
-      }
-    }
-    out.push_back(t);
-  }
-  return out;
-}
-
-// A direction towards light `L` from p: unit l, distance, radiance (physical) and solid-angle pdf
-// (0 for a delta light, whose "radiance" is then the irradiance pi E at p).
-struct LightSample {
-  dvec3 l{0.0};
-  double dist = kInf, pdf = 0.0;
-  dvec3 value{0.0};
-  bool valid = false;
-};
-
-dvec3 sampleCone(const dvec3& axis, double cosMax, double u1, double u2) {
-  const double c = 1.0 - u1 * (1.0 - cosMax), s = std::sqrt(std::max(0.0, 1.0 - c * c)), phi = 2.0 * kPi * u2;
-  dvec3 t, b;
-  sampling::frame(axis, t, b);
-  return glm::normalize(t * (s * std::cos(phi)) + b * (s * std::sin(phi)) + axis * c);
-}
-
-LightSample sampleLight(const TracerLight& L, const dvec3& p, double u1, double u2) {
-  LightSample s;
-  if (L.directional) {
-    if (L.delta()) {
-      s.l = L.dir;
-      s.value = kPi * L.E;
-    } else {
-      s.l = sampleCone(L.dir, L.cosHalf, u1, u2);
-      s.pdf = 1.0 / (2.0 * kPi * (1.0 - L.cosHalf));
-      s.value = L.Le;
-    }
-    s.valid = true;
-    return s;
-  }
-  const dvec3 d = L.pos - p;
-  const double d2 = glm::dot(d, d), dist = std::sqrt(d2);
-  if (L.delta()) {
-    s.l = d / dist;
-    s.dist = dist;
-    s.value = kPi * L.E / std::max(d2, 1e-12);
-    s.valid = true;
-    return s;
-  }
-  if (dist <= L.radius * 1.0001) return s;  // inside the light: no direct light here
-  const double sinMax = L.radius / dist, cosMax = std::sqrt(std::max(0.0, 1.0 - sinMax * sinMax));
-  s.l = sampleCone(d / dist, cosMax, u1, u2);
-  // Distance to the sphere's near surface along l.
-  const double b = glm::dot(s.l, d), c = d2 - L.radius * L.radius, disc = std::max(0.0, b * b - c);
-  s.dist = b - std::sqrt(disc);
-  s.pdf = 1.0 / (2.0 * kPi * (1.0 - cosMax));
-  s.value = L.Le;
-  s.valid = true;
-  return s;
-}
-
-// Radiance of lights met by the ray (o, d) before tMax (kInf: the ray escaped), with the pdf
-// sampleLight would have given that direction (for MIS). Delta lights are never met.
-dvec3 lightsAlong(const std::vector<TracerLight>& lights, const dvec3& o, const dvec3& d, double tMax, double& pdfSum) {
-  dvec3 out(0.0);
-  pdfSum = 0.0;
-  for (const TracerLight& L : lights) {
-    if (L.delta()) continue;
-    if (L.directional) {
-      if (std::isinf(tMax) && glm::dot(d, L.dir) >= L.cosHalf) {
-        out += L.Le;
-        pdfSum += 1.0 / (2.0 * kPi * (1.0 - L.cosHalf));
-      }
-      continue;
-    }
-    const dvec3 oc = L.pos - o;
-    const double b = glm::dot(oc, d), c = glm::dot(oc, oc) - L.radius * L.radius;
-    if (c <= 0.0) continue;  // inside
-    const double disc = b * b - c;
-    if (disc < 0.0 || b <= 0.0) continue;
-    const double t = b - std::sqrt(disc);
-    if (t > 0.0 && t < tMax) {
-      out += L.Le;
-      const double dist = std::sqrt(glm::dot(oc, oc)), sinMax = L.radius / dist;
-      pdfSum += 1.0 / (2.0 * kPi * (1.0 - std::sqrt(std::max(0.0, 1.0 - sinMax * sinMax))));
-    }
-  }
-  return out;
-}
 
 // ---- textures ----------------------------------------------------------------------------------
 
@@ -197,19 +70,6 @@ double smoothstep(double a, double b, double x) {
 }
 
 // ---- materials ---------------------------------------------------------------------------------
-
-// What a surface point is made of.
-struct Material {
-  enum class Kind { Surface, Dielectric, ThinCoat } kind = Kind::Surface;
-  int materialId = ET_MATERIAL_GENERIC;
-  dvec3 albedo{0.5};
-  double specAlbedo = 0.0, k1 = 50.0, k2 = 50.0, mix = 0.0, ior = 1.4;
-  bool scatters = false;
-  int profile = -1;          // index into Impl::profiles
-  int part = -1;             // mesh part (subsurface probes stay on it); -1 analytic
-  int eye = -1;              // analytic eyes: which
-  bool insideEye = false;    // the iris plane: lit only through the cornea
-};
 
 struct PartMaterial {
   Material base;
@@ -459,101 +319,6 @@ Material PathTracer::Impl::materialAt(const Hit& hit) const {
   }
   return m;
 }
-
-namespace {
-
-// The surface's BRDF: Lambert albedo / pi plus the spec's lobes (Blinn-Phong normalized,
-// two exponents mixed), Fresnel on h.v (physical) — times cos(n.l). `diffuseOnly`: the
-// exit point of a subsurface path (albedo already applied: f = 1 / pi).
-struct Lobes {
-  double pSpec = 0.0;  // probability of sampling the specular lobes
-};
-
-double specularF(const Material& m, const dvec3& n, const dvec3& wo, const dvec3& wi) {
-  const dvec3 hv = glm::normalize(wo + wi);
-  const double nh = std::max(0.0, glm::dot(n, hv));
-  const double lobe = (1.0 - m.mix) * shading::blinnPhongNormalization(m.k1) * std::pow(nh, m.k1) +
-                      m.mix * shading::blinnPhongNormalization(m.k2) * std::pow(nh, m.k2);
-  return m.specAlbedo * lobe * shading::fresnel(m.ior, glm::dot(hv, wo));
-}
-
-// pdf of the Blinn-Phong half-vector sampling of direction wi (solid angle).
-double specularPdf(const Material& m, const dvec3& n, const dvec3& wo, const dvec3& wi) {
-  const dvec3 hv = glm::normalize(wo + wi);
-  const double nh = std::max(0.0, glm::dot(n, hv)), vh = std::max(1e-9, glm::dot(wo, hv));
-  auto ph = [&](double k) { return (k + 1.0) / (2.0 * kPi) * std::pow(nh, k); };
-  return ((1.0 - m.mix) * ph(m.k1) + m.mix * ph(m.k2)) / (4.0 * vh);
-}
-
-dvec3 sampleSpecular(const Material& m, const dvec3& n, const dvec3& wo, double u0, double u1, double u2) {
-  const double k = u0 < m.mix ? m.k2 : m.k1;
-  const double cosH = std::pow(u1, 1.0 / (k + 1.0)), sinH = std::sqrt(std::max(0.0, 1.0 - cosH * cosH));
-  const double phi = 2.0 * kPi * u2;
-  dvec3 t, b;
-  sampling::frame(n, t, b);
-  const dvec3 hv = glm::normalize(t * (sinH * std::cos(phi)) + b * (sinH * std::sin(phi)) + n * cosH);
-  return glm::reflect(-wo, hv);
-}
-
-double specularWeight(const Material& m, const dvec3& n, const dvec3& wo) {
-  return m.specAlbedo * shading::fresnel(m.ior, glm::dot(n, wo));
-}
-
-double chooseSpecular(const Material& m, const dvec3& n, const dvec3& wo, bool diffuseLobe) {
-  if (m.specAlbedo <= 0.0) return 0.0;
-  if (!diffuseLobe) return 1.0;
-  const double s = specularWeight(m, n, wo), d = luminance(m.albedo);
-  return std::clamp(s / std::max(s + d, 1e-9), 0.1, 0.9);
-}
-
-// The spec mode's environment lobes at a point (the raster's D = alpha_d E_d(n) and
-// S = alpha_s E_k(r) F(n.v), spec 1.2.1 and 1.3.1) as a sampling distribution: value x cos and pdf.
-struct SpecLobes {
-  dvec3 n, r, albedo;
-  double pSpec = 0.0, specWeight = 0.0, k1 = 1.0, k2 = 1.0, mix = 0.0;  // k: E_k's Phong exponents k/4
-  static double phong(double k, double c) { return c > 0.0 ? (k + 1.0) / (2.0 * kPi) * std::pow(c, k) : 0.0; }
-  double specPdf(const dvec3& wi) const {
-    const double c = glm::dot(r, wi);
-    return (1.0 - mix) * phong(k1, c) + mix * phong(k2, c);
-  }
-  dvec3 eval(const dvec3& wi, double& pdf) const {
-    const double cosN = std::max(0.0, glm::dot(n, wi));
-    pdf = (1.0 - pSpec) * cosN / kPi + pSpec * specPdf(wi);
-    return albedo * (cosN / kPi) + dvec3(specWeight * specPdf(wi));
-  }
-  bool sample(Rng& rng, dvec3& wi, dvec3& weight, double& pdf) const {
-    if (rng.uniform() < pSpec) {
-      const double k = rng.uniform() < mix ? k2 : k1;
-      const double c = std::pow(double(rng.uniform()), 1.0 / (k + 1.0));
-      const double sn = std::sqrt(std::max(0.0, 1.0 - c * c)), ph = 2.0 * kPi * rng.uniform();
-      dvec3 t, b;
-      sampling::frame(r, t, b);
-      wi = glm::normalize(t * (sn * std::cos(ph)) + b * (sn * std::sin(ph)) + r * c);
-    } else {
-      wi = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
-    }
-    const dvec3 f = eval(wi, pdf);
-    if (pdf <= 0.0) return false;
-    weight = f / pdf;
-    return maxOf(weight) > 0.0;
-  }
-};
-
-SpecLobes specLobes(const Material& m, const dvec3& n, const dvec3& wo) {
-  SpecLobes s;
-  s.n = n;
-  s.r = glm::reflect(-wo, n);
-  s.albedo = m.albedo;
-  s.specWeight = m.specAlbedo * shading::fresnel(m.ior, glm::dot(n, wo));
-  s.k1 = m.k1 / 4.0;
-  s.k2 = m.k2 / 4.0;
-  s.mix = m.mix;
-  const double d = luminance(m.albedo);
-  s.pSpec = s.specWeight <= 0.0 ? 0.0 : d <= 0.0 ? 1.0 : std::clamp(s.specWeight / (s.specWeight + d), 0.1, 0.9);
-  return s;
-}
-
-}  // namespace
 
 // Direct light at a surface point, for the physical BRDF (MIS with the BSDF's sampling).
 // `diffuseOnly`: a subsurface exit (f = 1/pi); `specOnly` via m.albedo == 0 (a subsurface entry).
@@ -1166,34 +931,36 @@ Image PathTracer::beauty() const {
   return img;
 }
 
-Image PathTracer::normalAov() const {
-  const Impl& I = *impl_;
-  Image img(I.w, I.h, 4);
-  for (size_t i = 0; i < size_t(I.w) * I.h; ++i) {
-    for (int c = 0; c < 3; ++c) img.pixels[i * 4 + c] = I.normal[i * 3 + c];
-    img.pixels[i * 4 + 3] = I.covered[i] ? 1.0f : 0.0f;
+namespace {
+
+// A 4-channel AOV image: `fill(pixel, rgb)` writes the first channels, alpha is coverage.
+template <class Fill>
+Image aovImage(int w, int h, const std::vector<unsigned char>& covered, const Fill& fill) {
+  Image img(w, h, 4);
+  for (size_t i = 0; i < size_t(w) * h; ++i) {
+    fill(i, &img.pixels[i * 4]);
+    img.pixels[i * 4 + 3] = covered[i] ? 1.0f : 0.0f;
   }
   return img;
+}
+
+}  // namespace
+
+Image PathTracer::normalAov() const {
+  const Impl& I = *impl_;
+  return aovImage(I.w, I.h, I.covered, [&](size_t i, float* px) {
+    for (int c = 0; c < 3; ++c) px[c] = I.normal[i * 3 + c];
+  });
 }
 
 Image PathTracer::depthAov() const {
   const Impl& I = *impl_;
-  Image img(I.w, I.h, 4);
-  for (size_t i = 0; i < size_t(I.w) * I.h; ++i) {
-    img.pixels[i * 4] = I.depth[i];
-    img.pixels[i * 4 + 3] = I.covered[i] ? 1.0f : 0.0f;
-  }
-  return img;
+  return aovImage(I.w, I.h, I.covered, [&](size_t i, float* px) { px[0] = I.depth[i]; });
 }
 
 Image PathTracer::materialAov() const {
   const Impl& I = *impl_;
-  Image img(I.w, I.h, 4);
-  for (size_t i = 0; i < size_t(I.w) * I.h; ++i) {
-    img.pixels[i * 4] = I.material[i];
-    img.pixels[i * 4 + 3] = I.covered[i] ? 1.0f : 0.0f;
-  }
-  return img;
+  return aovImage(I.w, I.h, I.covered, [&](size_t i, float* px) { px[0] = I.material[i]; });
 }
 
 Image displayFromLinear(const Image& src, const Look& look) {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -21,6 +22,7 @@
 namespace eyetooth::sampling {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // PCG32 (O'Neill 2014), one small generator per texel or pixel sample.
 struct Rng {
