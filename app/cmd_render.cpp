@@ -27,6 +27,7 @@ int cmdRender(const std::vector<std::string>& argv) {
       {"out", "FILE", "Output image: .png/.jpg (tone-mapped sRGB) or .exr (linear half float); default eyetooth.png"},
       {"size", "WxH", "Image size in pixels (default 1280x720)"},
       {"supersample", "S", "1 (default), 2, 3 or 4: render S*S samples a pixel and filter down (as turntable)"},
+      {"transparent", "", "Background black with alpha 0 (alpha = coverage; PNG gets an alpha channel), as turntable"},
       {"aovs", "LIST", "EXR only: the AOV layers beside the beauty, comma-separated (diffuse,specular,ao,normal,depth,material), all (default, as turntables) or none"},
       {"memory-limit", "SIZE", "Refuse sizes whose estimate exceeds SIZE (e.g. 8G, 50%; default 3/4 of RAM, env EYETOOTH_MEMORY_LIMIT)"},
       {"help", "", "Show this help"},
@@ -94,6 +95,15 @@ int cmdRender(const std::vector<std::string>& argv) {
     printError(e);
     return kExitUsage;
   }
+  const bool transparent = args.has("transparent");
+  if (transparent) {  // black behind the scene; the surface pass's alpha is coverage (as turntable)
+    if (imageFileKindFor(out) == ImageFileKind::Jpeg) {
+      printError("render: --transparent: '" + out + "' is a JPEG, which has no alpha; use .png or .exr");
+      return kExitUsage;
+    }
+    look.setI(P::background_mode, 2);
+    look.setV3(P::background_color, glm::vec3(0.0f));
+  }
   const std::string engine = args.get("engine", "raster");
   if (engine != "raster" && engine != "path") {
     printError("render: --engine '" + engine + "': expected raster or path");
@@ -104,7 +114,7 @@ int cmdRender(const std::vector<std::string>& argv) {
       printError("render: --supersample is for the raster engine; the path engine antialiases with its samples (--spp)");
       return kExitUsage;
     }
-    return renderWithPathTracer(args, look, w, h, out);
+    return renderWithPathTracer(args, look, w, h, out, transparent);
   }
   for (const char* pathOnly : {"spp", "brdf", "seed", "threads"})
     if (args.has(pathOnly)) {
@@ -185,6 +195,16 @@ int cmdRender(const std::vector<std::string>& argv) {
     tPhase = SteadyClock::now();
     Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
     if (ss > 1) img = isDisplayKind(kind) ? downsampleDisplay(img, w, h) : downsampleColour(img, w, h);
+    if (transparent && isDisplayKind(kind)) {  // the tone map writes alpha 1: coverage from the linear image
+      Image linear = renderer.readLinear(look);
+      if (ss > 1) linear = downsampleColour(linear, w, h);
+      for (size_t p = 0; p < size_t(w) * h; ++p) img.pixels[p * 4 + 3] = std::clamp(linear.pixels[p * 4 + 3], 0.0f, 1.0f);
+    } else if (isDisplayKind(kind)) {  // opaque 8-bit files: RGB only, as a turntable's
+      Image rgb(w, h, 3);
+      for (size_t p = 0; p < size_t(w) * h; ++p)
+        for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = img.pixels[p * 4 + c];
+      img = std::move(rgb);
+    }
     for (const std::string& warning : renderer.sceneWarnings())
       std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());
     // EXR: the beauty plus the AOV layers, as a turntable frame's (app/export/frame_encoder.h).
@@ -197,14 +217,10 @@ int cmdRender(const std::vector<std::string>& argv) {
     const double readMs = msSince(tPhase);
     tPhase = SteadyClock::now();
     if (kind == ImageFileKind::Exr) {
-      std::vector<ExrLayer> layers = {{"", &img, {"R", "G", "B", "A"}, {0, 1, 2, 3}, false}};
-      for (auto& [a, aov] : aovs) {
-        const AovLayout l = aovLayout(a);
-        layers.push_back({aovName(a), &aov, l.channels, l.source, l.isFloat});
-      }
-      ExrWriteOptions eo;
+      FrameExrOptions eo;
+      eo.transparent = transparent;
       eo.attributes = {{"eyetooth:engine", "raster"}};
-      writeExrLayers(out, layers, eo);
+      writeFrameExr(out, img, aovs, look, eo);
     } else {
       writeImage(out, img);
     }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "app/commands.h"
+#include "app/export/frame_encoder.h"
 #include "app/look_args.h"
 #include "app/timing.h"
 #include "render/core/exr_writer.h"
@@ -45,7 +46,8 @@ std::vector<cli::OptionSpec> pathRenderOptionSpecs() {
   };
 }
 
-int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, const std::string& out) {
+int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, const std::string& out,
+                         bool transparent) {
   PathSettings settings;
   long v = 0;
   int spp = 64;
@@ -129,21 +131,26 @@ int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, 
     const Image beauty = tracer.beauty();
     const ImageFileKind kind = imageFileKindFor(out);
     if (kind == ImageFileKind::Exr) {
-      const Image normal = tracer.normalAov(), depth = tracer.depthAov(), material = tracer.materialAov();
-      std::vector<ExrLayer> layers = {
-          {"", &beauty, {"R", "G", "B", "A"}, {0, 1, 2, 3}, false},
-          {"normal", &normal, {"X", "Y", "Z"}, {0, 1, 2}, true},
-          {"depth", &depth, {"Z"}, {0}, true},
-          {"material", &material, {"R"}, {0}, true},
-      };
-      ExrWriteOptions eo;
+      const std::vector<std::pair<Aov, Image>> aovs = {
+          {Aov::Normal, tracer.normalAov()}, {Aov::Depth, tracer.depthAov()}, {Aov::MaterialId, tracer.materialAov()}};
+      FrameExrOptions eo;
+      eo.transparent = transparent;
       eo.attributes = {{"eyetooth:engine", "path"},
                        {"eyetooth:brdf", brdf},
                        {"eyetooth:spp", std::to_string(spp)},
                        {"eyetooth:seed", std::to_string(settings.seed)}};
-      writeExrLayers(out, layers, eo);
+      writeFrameExr(out, beauty, aovs, look, eo);
     } else if (isDisplayKind(kind)) {
-      writeImage(out, displayFromLinear(beauty, look));
+      Image display = displayFromLinear(beauty, look);
+      if (transparent) {  // alpha = coverage, as the raster's
+        for (size_t p = 0; p < size_t(w) * h; ++p) display.pixels[p * 4 + 3] = beauty.pixels[p * 4 + 3];
+      } else {  // opaque 8-bit files: RGB only
+        Image rgb(w, h, 3);
+        for (size_t p = 0; p < size_t(w) * h; ++p)
+          for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = display.pixels[p * 4 + c];
+        display = std::move(rgb);
+      }
+      writeImage(out, display);
     } else {
       writeImage(out, beauty);
     }

@@ -14,6 +14,7 @@ std::vector<cli::OptionSpec> pathRenderOptionSpecs();
 
 // Renders `look` at w x h with the options in `args` and writes `out` (EXR: beauty plus the
 // normal, depth and material layers; PNG/JPEG: tone-mapped). Returns an exit code.
-int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, const std::string& out);
+int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, const std::string& out,
+                         bool transparent = false);
 
 }  // namespace eyetooth

@@ -7,12 +7,18 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
+#include "render/core/camera.h"
 #include "render/core/exr_writer.h"
 #include "render/core/shading.h"
 
 OIIO_NAMESPACE_USING
+
+#ifndef EYETOOTH_VERSION
+#define EYETOOTH_VERSION "0.0.0"
+#endif
 
 namespace eyetooth {
 
@@ -125,6 +131,44 @@ Image downsampleDisplay(const Image& src, int w, int h) {
   return out;
 }
 
+void writeFrameExr(const std::string& path, const Image& beauty, const std::vector<std::pair<Aov, Image>>& aovs,
+                   const Look& look, const FrameExrOptions& options) {
+  if (beauty.channels != 4) throw std::runtime_error("'" + path + "': the beauty image needs RGBA");
+  // A premultiplied beauty: opaque wherever a background is drawn; transparent: nothing but
+  // the scene's coverage (a glow spilling onto the background would be light without alpha).
+  Image rgba = beauty;
+  for (size_t p = 0; p < size_t(rgba.width) * rgba.height; ++p) {
+    float* px = &rgba.pixels[p * 4];
+    if (!options.transparent) px[3] = 1.0f;
+    else if (!(px[3] > 0.0f)) px[0] = px[1] = px[2] = px[3] = 0.0f;
+  }
+  std::vector<ExrLayer> layers;
+  layers.push_back({"", &rgba, {"R", "G", "B", "A"}, {0, 1, 2, 3}, false});
+  std::vector<Image> depths;  // +inf where nothing was hit (alpha 0), as compositors expect
+  depths.reserve(aovs.size());
+  for (auto& [a, img] : aovs) {
+    const AovLayout l = aovLayout(a);
+    if (img.width != rgba.width || img.height != rgba.height)
+      throw std::runtime_error("'" + path + "': AOV '" + aovName(a) + "' does not match the beauty's size");
+    if (a == Aov::Depth && img.channels == 4) {
+      Image& z = depths.emplace_back(img.width, img.height, 1);
+      for (size_t p = 0; p < z.pixels.size(); ++p)
+        z.pixels[p] = img.pixels[p * 4 + 3] > 0.0f ? img.pixels[p * 4] : std::numeric_limits<float>::infinity();
+      layers.push_back({aovName(a), &z, l.channels, {0}, l.isFloat, true});
+    } else {
+      layers.push_back({aovName(a), &img, l.channels, l.source, l.isFloat});
+    }
+  }
+  ExrWriteOptions o;
+  o.compression = options.compression;
+  o.attributes.push_back({"Software", options.software.empty() ? std::string("eyetooth ") + EYETOOTH_VERSION : options.software});
+  for (auto& kv : options.attributes) o.attributes.push_back(kv);
+  const Camera cam = Camera::fromLook(look);
+  o.worldToCamera = cam.view();
+  o.worldToNDC = cam.projection(float(rgba.width) / float(rgba.height)) * cam.view();
+  writeExrLayers(path, layers, o);
+}
+
 EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
   const auto t0 = std::chrono::steady_clock::now();
   convertRaw(job);
@@ -160,16 +204,12 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
     const std::string path = pattern.expand(job.frame);
     const ImageFileKind kind = imageFileKindFor(path);
     if (kind == ImageFileKind::Exr) {
-      std::vector<ExrLayer> layers;
-      layers.push_back({"", &linear, {"R", "G", "B", "A"}, {0, 1, 2, 3}, false});
-      for (auto& [a, img] : aovs) {
-        const AovLayout l = aovLayout(a);
-        layers.push_back({aovName(a), &img, l.channels, l.source, l.isFloat});
-      }
-      ExrWriteOptions o;
+      FrameExrOptions o;
+      o.transparent = es.transparent;
       o.compression = es.compression;
-      o.attributes = {{"Software", es.software}, {"eyetooth:frame", std::to_string(job.frame)}};
-      writeExrLayers(path, layers, o);
+      o.software = es.software;
+      o.attributes = {{"eyetooth:frame", std::to_string(job.frame)}};
+      writeFrameExr(path, linear, aovs, job.look, o);
     } else {
       writeImage(path, display);
     }

@@ -2,11 +2,12 @@
 // filtering and encoding (EXR layers, PNG/JPEG). Runs on writer threads: no GL here.
 //
 // EXR layout (docs/TURNTABLE.md):
-//   R G B A          beauty, half, linear × 2^post.exposure, premultiplied (alpha = coverage)
+//   R G B A          beauty, half, linear × 2^post.exposure, premultiplied: A = 1 wherever a
+//                    background is drawn; --transparent: A = coverage, RGB = 0 where A = 0
 //   diffuse.R/G/B    half        specular.R/G/B  half
 //   ao.Y             half (occlusion factor 0..1, 1 = open)
 //   normal.X/Y/Z     float, world space, -1..1
-//   depth.Z          float, camera-space distance along the view axis, scene units (0: background)
+//   depth.Z          float, camera-space distance along the view axis, scene units (+inf: background)
 //   material.R       float, ET_MATERIAL_* id (0: background)
 //   any other AOV    aovName(a).R/G/B, half
 #pragma once
@@ -32,6 +33,20 @@ struct AovLayout {
 AovLayout aovLayout(Aov a);
 // Every channel name an EXR frame holds for these AOVs ("R", "G", "B", "A", "depth.Z", ...).
 std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs);
+
+// Header, every file: chromaticities (Rec.709, D65), worldToCamera and worldToNDC of the
+// frame's camera (render/core/exr_writer.h has the conventions), Software, no capDate.
+struct FrameExrOptions {
+  bool transparent = false;
+  std::string compression = "zip";
+  std::vector<std::pair<std::string, std::string>> attributes;  // besides Software
+  std::string software;
+};
+// One frame's EXR (the layout above) from the beauty (RGBA, alpha = coverage) and its AOV
+// images (alpha = coverage), at the size of `beauty`, for the camera of `look`. Used by
+// turntables, `render` and the path tracer alike. Throws std::runtime_error naming the file.
+void writeFrameExr(const std::string& path, const Image& beauty, const std::vector<std::pair<Aov, Image>>& aovs,
+                   const Look& look, const FrameExrOptions& options);
 
 struct EncodeSettings {
   int width = 0, height = 0;  // output size; the job holds supersample × this

@@ -2,6 +2,13 @@
 
 #include "render/core/atomic_file.h"
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <signal.h>
@@ -10,6 +17,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -27,6 +35,46 @@ bool isExrCompression(const std::string& name) {
   return false;
 }
 
+namespace {
+
+// Imf output into memory: the bytes then go through the one atomic-write helper.
+class MemoryStream : public Imf::OStream {
+public:
+  MemoryStream() : Imf::OStream("memory") {}
+  void write(const char c[], int n) override {
+    if (pos_ + uint64_t(n) > bytes.size()) bytes.resize(size_t(pos_) + size_t(n));
+    std::memcpy(bytes.data() + pos_, c, size_t(n));
+    pos_ += uint64_t(n);
+  }
+  uint64_t tellp() override { return pos_; }
+  void seekp(uint64_t pos) override { pos_ = pos; }
+  std::vector<char> bytes;
+
+private:
+  uint64_t pos_ = 0;
+};
+
+Imf::Compression compressionFor(const std::string& base) {
+  static const std::pair<const char*, Imf::Compression> kMap[] = {
+      {"none", Imf::NO_COMPRESSION}, {"rle", Imf::RLE_COMPRESSION},     {"zip", Imf::ZIP_COMPRESSION},
+      {"zips", Imf::ZIPS_COMPRESSION}, {"piz", Imf::PIZ_COMPRESSION},   {"pxr24", Imf::PXR24_COMPRESSION},
+      {"b44", Imf::B44_COMPRESSION},   {"b44a", Imf::B44A_COMPRESSION}, {"dwaa", Imf::DWAA_COMPRESSION},
+      {"dwab", Imf::DWAB_COMPRESSION}};
+  for (auto& [n, c] : kMap)
+    if (base == n) return c;
+  return Imf::ZIP_COMPRESSION;
+}
+
+Imath::M44f toImath(const glm::mat4& m) {
+  // GLM stores column vectors column by column; Imath multiplies row vectors (p * M), so the
+  // same 16 floats in the same order are the same transform.
+  Imath::M44f r;
+  std::memcpy(&r[0][0], &m[0][0], sizeof(float) * 16);
+  return r;
+}
+
+}  // namespace
+
 void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers, const ExrWriteOptions& options) {
   if (layers.empty() || !layers[0].image) throw std::runtime_error("'" + path + "': no layers to write");
   if (auto e = checkWritableImagePath(path); !e.empty()) throw std::runtime_error(e);
@@ -34,10 +82,29 @@ void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers
   if (!isExrCompression(options.compression))
     throw std::runtime_error("'" + path + "': unknown EXR compression '" + options.compression + "'");
   const int w = layers[0].image->width, h = layers[0].image->height;
+  if (w < 1 || h < 1) throw std::runtime_error("'" + path + "': empty image");
+
+  // Written with OpenEXR itself (not OpenImageIO, which stamps capDate with the clock): the
+  // header holds exactly what is asked, so the same frame gives the same bytes.
+  Imf::Header header(w, h);
+  const std::string base = options.compression.substr(0, options.compression.find(':'));
+  header.compression() = compressionFor(base);
+  if (const auto colon = options.compression.find(':'); colon != std::string::npos) {
+    const std::string level = options.compression.substr(colon + 1);
+    char* end = nullptr;
+    const double v = std::strtod(level.c_str(), &end);
+    if (level.empty() || *end != '\0' || !std::isfinite(v) || v < 0 || v > 1e6)
+      throw std::runtime_error("'" + path + "': compression level '" + level + "' is not a number");
+    if (base == "dwaa" || base == "dwab") header.dwaCompressionLevel() = float(v);
+    else if (base == "zip" || base == "zips") header.zipCompressionLevel() = std::clamp(int(v), 0, 9);
+  }
+  // Linear Rec.709 / sRGB primaries, D65 white: the renderer's working space.
+  Imf::addChromaticities(header, Imf::Chromaticities());
+  if (options.worldToCamera) Imf::addWorldToCamera(header, toImath(*options.worldToCamera));
+  if (options.worldToNDC) Imf::addWorldToNDC(header, toImath(*options.worldToNDC));
+  for (auto& [k, v] : options.attributes) header.insert(k, Imf::StringAttribute(v));
 
   std::vector<std::string> names;
-  std::vector<TypeDesc> formats;
-  int alpha = -1, z = -1;
   for (const ExrLayer& l : layers) {
     if (!l.image || l.image->width != w || l.image->height != h || l.channels.size() != l.source.size())
       throw std::runtime_error("'" + path + "': layer '" + l.name + "' does not match the image size or channels");
@@ -45,50 +112,52 @@ void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers
       if (l.source[c] < 0 || l.source[c] >= l.image->channels)
         throw std::runtime_error("'" + path + "': layer '" + l.name + "' reads a missing channel");
       const std::string n = l.name.empty() ? l.channels[c] : l.name + "." + l.channels[c];
-      if (n == "A") alpha = int(names.size());
-      if (n == "Z") z = int(names.size());
+      if (std::find(names.begin(), names.end(), n) != names.end())
+        throw std::runtime_error("'" + path + "': channel '" + n + "' is given twice");
       names.push_back(n);
-      formats.push_back(l.isFloat ? TypeDesc::FLOAT : TypeDesc::HALF);
+      header.channels().insert(n, Imf::Channel(l.isFloat ? Imf::FLOAT : Imf::HALF));
     }
   }
-  const int nc = int(names.size());
-  ImageSpec spec(w, h, nc, TypeDesc::HALF);
-  spec.channelnames = names;
-  spec.channelformats = formats;
-  spec.alpha_channel = alpha;
-  spec.z_channel = z;
-  spec.attribute("compression", options.compression);
-  spec.attribute("oiio:ColorSpace", "Linear");
-  // OpenImageIO stamps the current time unless DateTime is set; "" leaves it out, so the
-  // same frame gives the same bytes (callers may pass a DateTime attribute of their own).
-  spec.attribute("DateTime", "");
-  for (auto& [k, v] : options.attributes) spec.attribute(k, v);
 
-  // Interleave every channel as float; OIIO converts to the per-channel formats.
-  std::vector<float> data(size_t(w) * h * nc);
-  int base = 0;
-  for (const ExrLayer& l : layers) {
-    const int lc = int(l.channels.size());
-    const bool isHalf = !l.isFloat;
-    for (size_t p = 0; p < size_t(w) * h; ++p)
-      for (int c = 0; c < lc; ++c) {
-        float x = l.image->pixels[p * l.image->channels + l.source[c]];
-        if (!std::isfinite(x)) x = 0.0f;  // never write NaN/Inf
-        if (isHalf) x = std::clamp(x, -65504.0f, 65504.0f);
-        data[p * nc + base + c] = x;
+  // One plane per channel in the file's own type (OpenEXR converts pixel types when reading,
+  // not when writing).
+  const size_t n = size_t(w) * h;
+  std::vector<std::vector<float>> floats;
+  std::vector<std::vector<Imath::half>> halves;
+  floats.reserve(names.size());
+  halves.reserve(names.size());
+  Imf::FrameBuffer fb;
+  size_t name = 0;
+  for (const ExrLayer& l : layers)
+    for (size_t c = 0; c < l.channels.size(); ++c, ++name) {
+      const int src = l.source[c], stride = l.image->channels;
+      auto value = [&](size_t p) {
+        float x = l.image->pixels[p * size_t(stride) + size_t(src)];
+        if (std::isnan(x) || (!std::isfinite(x) && !(l.allowInfinity && x > 0))) x = 0.0f;  // never NaN, -inf
+        return l.isFloat ? x : std::clamp(x, -65504.0f, 65504.0f);
+      };
+      if (l.isFloat) {
+        std::vector<float>& plane = floats.emplace_back(n);
+        for (size_t p = 0; p < n; ++p) plane[p] = value(p);
+        fb.insert(names[name], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(plane.data()), sizeof(float),
+                                          sizeof(float) * size_t(w)));
+      } else {
+        std::vector<Imath::half>& plane = halves.emplace_back(n);
+        for (size_t p = 0; p < n; ++p) plane[p] = Imath::half(value(p));
+        fb.insert(names[name], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane.data()), sizeof(Imath::half),
+                                          sizeof(Imath::half) * size_t(w)));
       }
-    base += lc;
-  }
+    }
 
-  // Encoded in memory, then written by the one atomic-write helper (render/core/atomic_file.h).
-  std::vector<unsigned char> bytes;
-  Filesystem::IOVecOutput proxy(bytes);
-  auto out = ImageOutput::create("exr");
-  if (!out) throw std::runtime_error("'" + path + "': cannot create EXR writer: " + OIIO::geterror());
-  if (!out->set_ioproxy(&proxy)) throw std::runtime_error("'" + path + "': the EXR writer cannot write to memory");
-  if (!(out->open(path, spec) && out->write_image(TypeDesc::FLOAT, data.data()) && out->close()))
-    throw std::runtime_error("'" + path + "': write failed: " + out->geterror());
-  writeFileAtomically(path, bytes.data(), bytes.size());
+  MemoryStream stream;
+  try {
+    Imf::OutputFile file(stream, header, /*numThreads*/ 0);
+    file.setFrameBuffer(fb);
+    file.writePixels(h);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("'" + path + "': write failed: " + e.what());
+  }
+  writeFileAtomically(path, stream.bytes.data(), stream.bytes.size());
 }
 
 std::string validateImageFile(const std::string& path, int w, int h, const std::vector<std::string>& channels,

@@ -3,10 +3,13 @@
 // Writes are atomic like writeImage(): a temporary file in the same directory,
 // renamed over the final name only when complete.
 #pragma once
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "render/core/image.h"
 
@@ -19,20 +22,27 @@ struct ExrLayer {
   std::vector<std::string> channels;  // e.g. {"R","G","B"} or {"Z"}; written as name + "." + channel
   std::vector<int> source;            // the Image channel each file channel comes from
   bool isFloat = false;               // 32-bit float (data) instead of half (colour)
+  bool allowInfinity = false;         // keep +inf (depth of the background); otherwise written as 0
 };
 
+// The header always holds `chromaticities` (Rec.709 primaries, D65 white: linear sRGB, the
+// renderer's working space) and never a capture date (`capDate`), so identical frames stay
+// byte-identical.
 struct ExrWriteOptions {
-  std::string compression = "zip";  // none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab ("dwaa:45")
-  // Extra string attributes for the header (e.g. "eyetooth:frame" -> "12"). No DateTime is
-  // written unless given here: identical frames stay byte-identical.
+  std::string compression = "zip";  // none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab ("dwaa:45", "zip:9")
+  // Extra string attributes for the header (e.g. "eyetooth:frame" -> "12").
   std::vector<std::pair<std::string, std::string>> attributes;
+  // The camera, as the standard attributes `worldToCamera` and `worldToNDC` (OpenGL convention:
+  // right-handed camera space looking down -Z, +Y up; NDC is the clip cube -1..1 after the
+  // divide by w). GLM matrices for column vectors; stored as OpenEXR's row-vector M44f.
+  std::optional<glm::mat4> worldToCamera, worldToNDC;
 };
 
 // The compression names OpenEXR accepts (without a ":level" suffix).
 bool isExrCompression(const std::string& name);
 
 // Writes all layers into one scanline EXR, atomically. Non-finite values are written as 0;
-// half channels are clamped to ±65504. Throws std::runtime_error naming the file.
+// +inf stays only in layers that allow it; half channels are clamped to ±65504. Throws std::runtime_error naming the file.
 void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers, const ExrWriteOptions& options = {});
 
 // The file's channel names, as stored (OpenEXR sorts them), plus width and height.

@@ -1,6 +1,7 @@
 #include "render/core/image.h"
 
 #include "render/core/atomic_file.h"
+#include "render/core/exr_writer.h"
 #include "render/core/image_read.h"
 
 #include <OpenImageIO/filesystem.h>
@@ -56,17 +57,27 @@ std::string makeOutputFolder(const std::string& filePath) {
 void writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options) {
   if (auto e = checkWritableImagePath(path); !e.empty()) throw std::runtime_error(e);
   const ImageFileKind kind = imageFileKindFor(path);
+  if (kind == ImageFileKind::Exr) {  // one EXR writer for the project (chromaticities, no capDate)
+    ExrLayer layer;
+    layer.image = &image;
+    static const char* kNames[] = {"R", "G", "B", "A"};
+    for (int c = 0; c < image.channels; ++c) {
+      layer.channels.push_back(image.channels == 1 ? std::string("Y")
+                               : c < 4             ? std::string(kNames[c])
+                                                   : "channel" + std::to_string(c));
+      layer.source.push_back(c);
+    }
+    ExrWriteOptions o;
+    o.compression = options.exrCompression;
+    writeExrLayers(path, {layer}, o);
+    return;
+  }
   auto out = ImageOutput::create(path);  // plugin chosen by the final name's extension
   if (!out) throw std::runtime_error("'" + path + "': cannot create image writer: " + OIIO::geterror());
   const bool display = isDisplayKind(kind);
   const int channels = kind == ImageFileKind::Jpeg ? 3 : image.channels;
   ImageSpec spec(image.width, image.height, channels, display ? TypeDesc::UINT8 : TypeDesc::HALF);
-  if (kind == ImageFileKind::Exr) {
-    spec.attribute("compression", options.exrCompression);
-    spec.attribute("oiio:ColorSpace", "Linear");
-  } else {
-    spec.attribute("oiio:ColorSpace", "sRGB");
-  }
+  spec.attribute("oiio:ColorSpace", display ? "sRGB" : "Linear");
   if (channels == 4) spec.alpha_channel = 3;
 
   std::vector<float> data;

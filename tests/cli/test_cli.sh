@@ -26,6 +26,22 @@ for c in depth.Z material.R normal.X diffuse.R specular.R; do grep -q "$c" <<<"$
 "$ET" render --out "$T/b.exr" --size 32x24 --aovs material --preset "$SRC/presets/reference-sphere.json" >/dev/null
 chans=$(iinfo -v "$T/b.exr" | grep -i "channel list")
 grep -q "material.R" <<<"$chans" && ! grep -q "depth.Z" <<<"$chans" && ok || bad "--aovs material: $chans"
+# A compositor's EXR (docs/TURNTABLE.md "EXR"): opaque beauty where the background is drawn,
+# depth +inf on the background, chromaticities and the camera in the header, no capDate.
+stats() { oiiotool "$1" --ch "$2" --printstats 2>&1; }
+stats "$T/a.exr" A | grep -q "Stats Min: 1.000000" && ok || bad "opaque render: alpha 1 everywhere: $(stats "$T/a.exr" A)"
+stats "$T/a.exr" depth.Z | grep -q "InfCount: [1-9]" && ok || bad "background depth is +inf: $(stats "$T/a.exr" depth.Z)"
+hdr=$(iinfo -v "$T/a.exr")
+grep -q "chromaticities: 0.64, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329" <<<"$hdr" && grep -q "worldToCamera" <<<"$hdr" &&
+  grep -q "worldToNDC" <<<"$hdr" && ! grep -qi "capDate\|DateTime" <<<"$hdr" && ok || bad "render exr header: $hdr"
+"$ET" render --out "$T/t.exr" --size 64x48 --transparent --aovs none --preset "$SRC/presets/reference-sphere.json" >/dev/null
+stats "$T/t.exr" A | grep -q "Stats Min: 0.000000" && stats "$T/t.exr" A | grep -q "Stats Max: 1.000000" && ok ||
+  bad "--transparent exr: alpha is coverage: $(stats "$T/t.exr" A)"
+"$ET" render --out "$T/t.png" --size 64x48 --transparent --preset "$SRC/presets/reference-sphere.json" >/dev/null
+[[ $(iinfo "$T/t.png") == *"4 channel"* ]] && stats "$T/t.png" A | grep -q "Stats Min: 0.000000" && ok ||
+  bad "--transparent png is RGBA with alpha 0 behind the scene: $(iinfo "$T/t.png")"
+[[ $(iinfo "$T/a.png") == *"3 channel"* ]] && ok || bad "an opaque png is RGB: $(iinfo "$T/a.png")"
+expect_fail 2 "JPEG, which has no alpha" -- render --out "$T/t.jpg" --size 16x16 --transparent
 expect_fail 2 "'bogus' is not an AOV" -- render --out "$T/c.exr" --size 32x24 --aovs bogus --preset "$SRC/presets/reference-sphere.json"
 
 expect_fail 2 "unknown option '--bogus'" -- render --bogus

@@ -1,0 +1,214 @@
+// EXR files as a compositor expects them (issue #15 item 11): the header (chromaticities,
+// camera matrices, no capture date), the premultiplied beauty's alpha, depth +inf on the
+// background. Read back with OpenEXR itself, not with the library that wrote them.
+#include <gtest/gtest.h>
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "app/export/frame_encoder.h"
+#include "render/core/atomic_file.h"
+#include "render/core/camera.h"
+#include "render/core/exr_writer.h"
+#include "render/core/image.h"
+#include "render/core/params.h"
+
+namespace fs = std::filesystem;
+
+namespace eyetooth {
+namespace {
+
+std::string tempPath(const std::string& name) {
+  const fs::path dir = fs::path(EYETOOTH_TEST_OUTPUT_DIR) / "frame_exr";
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::vector<float> readChannel(const std::string& path, const std::string& channel, int& w, int& h) {
+  Imf::InputFile file(path.c_str());
+  const Imath::Box2i dw = file.header().dataWindow();
+  w = dw.max.x - dw.min.x + 1;
+  h = dw.max.y - dw.min.y + 1;
+  std::vector<float> v(size_t(w) * h, -1.0f);
+  Imf::FrameBuffer fb;
+  fb.insert(channel, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(v.data()), sizeof(float), sizeof(float) * w));
+  file.setFrameBuffer(fb);
+  file.readPixels(dw.min.y, dw.max.y);
+  return v;
+}
+
+// A 4x2 frame: the left half covered (alpha 1), the right half background with a glow.
+Image beautyImage() {
+  Image img(4, 2, 4);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) {
+      float* p = img.at(x, y);
+      const bool covered = x < 2;
+      p[0] = covered ? 0.5f : 0.25f;  // 0.25: light spilled onto the background (bloom)
+      p[1] = 0.125f;
+      p[2] = std::numeric_limits<float>::quiet_NaN();
+      p[3] = covered ? 1.0f : 0.0f;
+    }
+  return img;
+}
+
+Image depthImage() {
+  Image img(4, 2, 4);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) {
+      img.at(x, y)[0] = x < 2 ? 470.0f + float(x) : 0.0f;
+      img.at(x, y)[3] = x < 2 ? 1.0f : 0.0f;
+    }
+  return img;
+}
+
+TEST(ExrWriter, HeaderHasChromaticitiesAndNoCaptureDate) {
+  Image img(3, 2, 3);
+  for (float& v : img.pixels) v = 0.5f;
+  const std::string path = tempPath("plain.exr");
+  writeExrLayers(path, {{"", &img, {"R", "G", "B"}, {0, 1, 2}, false}});
+  Imf::InputFile file(path.c_str());
+  const Imf::Header& h = file.header();
+  EXPECT_EQ(h.findTypedAttribute<Imf::StringAttribute>("capDate"), nullptr) << "no (empty or clock) capture date";
+  ASSERT_TRUE(Imf::hasChromaticities(h));
+  const Imf::Chromaticities c = Imf::chromaticities(h);
+  EXPECT_NEAR(c.red.x, 0.64f, 1e-6f);
+  EXPECT_NEAR(c.green.y, 0.60f, 1e-6f);
+  EXPECT_NEAR(c.blue.x, 0.15f, 1e-6f);
+  EXPECT_NEAR(c.white.x, 0.3127f, 1e-6f);
+  EXPECT_NEAR(c.white.y, 0.3290f, 1e-6f);
+  EXPECT_FALSE(Imf::hasWorldToCamera(h)) << "no camera was given";
+  EXPECT_EQ(h.channels().findChannel("R")->type, Imf::HALF);
+}
+
+TEST(ExrWriter, SameImageGivesTheSameBytes) {
+  Image img(5, 3, 4);
+  for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = float(i) * 0.1f;
+  const std::string a = tempPath("same_a.exr"), b = tempPath("same_b.exr");
+  writeExrLayers(a, {{"", &img, {"R", "G", "B", "A"}, {0, 1, 2, 3}, false}});
+  writeExrLayers(b, {{"", &img, {"R", "G", "B", "A"}, {0, 1, 2, 3}, false}});
+  EXPECT_EQ(readFile(a), readFile(b));
+}
+
+TEST(ExrWriter, InfinityOnlyWhereALayerAllowsItAndNeverNaN) {
+  Image img(3, 1, 1);
+  img.pixels = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
+                -std::numeric_limits<float>::infinity()};
+  const std::string path = tempPath("inf.exr");
+  writeExrLayers(path, {{"depth", &img, {"Z"}, {0}, true, true}, {"plain", &img, {"Y"}, {0}, true, false}});
+  int w = 0, h = 0;
+  const std::vector<float> z = readChannel(path, "depth.Z", w, h), p = readChannel(path, "plain.Y", w, h);
+  EXPECT_TRUE(std::isinf(z[0]) && z[0] > 0);
+  EXPECT_EQ(z[1], 0.0f);
+  EXPECT_EQ(z[2], 0.0f);
+  for (float v : p) EXPECT_EQ(v, 0.0f);
+}
+
+ExrWriteOptions compression(const std::string& name) {
+  ExrWriteOptions o;
+  o.compression = name;
+  return o;
+}
+
+TEST(ExrWriter, CompressionLevelsAndBadNames) {
+  Image img(2, 2, 1);
+  const std::string path = tempPath("level.exr");
+  EXPECT_NO_THROW(writeExrLayers(path, {{"", &img, {"Y"}, {0}, false}}, compression("dwaa:45")));
+  EXPECT_EQ(Imf::InputFile(path.c_str()).header().compression(), Imf::DWAA_COMPRESSION);
+  EXPECT_NO_THROW(writeExrLayers(path, {{"", &img, {"Y"}, {0}, false}}, compression("zip:9")));
+  EXPECT_THROW(writeExrLayers(path, {{"", &img, {"Y"}, {0}, false}}, compression("zip:x")), std::runtime_error);
+  EXPECT_THROW(writeExrLayers(path, {{"", &img, {"Y"}, {0}, false}}, compression("lzw")), std::runtime_error);
+}
+
+TEST(ExrWriter, WriteImageUsesTheSameWriter) {
+  Image img(2, 2, 4);
+  const std::string path = tempPath("write_image.exr");
+  writeImage(path, img);
+  Imf::InputFile file(path.c_str());
+  EXPECT_EQ(file.header().findTypedAttribute<Imf::StringAttribute>("capDate"), nullptr);
+  EXPECT_TRUE(Imf::hasChromaticities(file.header()));
+  EXPECT_NE(file.header().channels().findChannel("A"), nullptr);
+}
+
+TEST(FrameExr, OpaqueBeautyHasAlphaOneEverywhere) {
+  const Look look;
+  const std::string path = tempPath("opaque.exr");
+  writeFrameExr(path, beautyImage(), {{Aov::Depth, depthImage()}}, look, {});
+  int w = 0, h = 0;
+  const std::vector<float> a = readChannel(path, "A", w, h), r = readChannel(path, "R", w, h);
+  ASSERT_EQ(w, 4);
+  for (float v : a) EXPECT_EQ(v, 1.0f) << "the background is drawn: opaque";
+  EXPECT_EQ(r[0], 0.5f);
+  EXPECT_EQ(r[3], 0.25f) << "the background's own colour stays";
+  EXPECT_EQ(readChannel(path, "B", w, h)[0], 0.0f) << "NaN is never written";
+}
+
+TEST(FrameExr, TransparentBeautyIsPremultipliedWithNothingBehindTheScene) {
+  const Look look;
+  FrameExrOptions o;
+  o.transparent = true;
+  const std::string path = tempPath("transparent.exr");
+  writeFrameExr(path, beautyImage(), {}, look, o);
+  int w = 0, h = 0;
+  const std::vector<float> a = readChannel(path, "A", w, h), r = readChannel(path, "R", w, h),
+                           g = readChannel(path, "G", w, h);
+  for (int i = 0; i < w * h; ++i) {
+    const bool covered = i % 4 < 2;
+    EXPECT_EQ(a[size_t(i)], covered ? 1.0f : 0.0f) << i;
+    EXPECT_EQ(r[size_t(i)], covered ? 0.5f : 0.0f) << i;
+    EXPECT_EQ(g[size_t(i)], covered ? 0.125f : 0.0f) << i;
+  }
+}
+
+TEST(FrameExr, DepthIsInfiniteOnTheBackground) {
+  const Look look;
+  const std::string path = tempPath("depth.exr");
+  writeFrameExr(path, beautyImage(), {{Aov::Depth, depthImage()}}, look, {});
+  int w = 0, h = 0;
+  const std::vector<float> z = readChannel(path, "depth.Z", w, h);
+  EXPECT_EQ(z[0], 470.0f);
+  EXPECT_EQ(z[1], 471.0f);
+  EXPECT_TRUE(std::isinf(z[2]) && z[2] > 0) << z[2];
+  EXPECT_TRUE(std::isinf(z[7]) && z[7] > 0) << z[7];
+  EXPECT_EQ(Imf::InputFile(path.c_str()).header().channels().findChannel("depth.Z")->type, Imf::FLOAT);
+}
+
+TEST(FrameExr, HeaderCarriesTheCamera) {
+  Look look;
+  look.setV3(P::camera_position, glm::vec3(30.0f, 10.0f, 400.0f));
+  look.setV3(P::camera_target, glm::vec3(0.0f, 5.0f, 0.0f));
+  const std::string path = tempPath("camera.exr");
+  writeFrameExr(path, beautyImage(), {}, look, {});
+  Imf::InputFile file(path.c_str());
+  ASSERT_TRUE(Imf::hasWorldToCamera(file.header()));
+  ASSERT_TRUE(Imf::hasWorldToNDC(file.header()));
+  const Imath::M44f v = Imf::worldToCamera(file.header()), ndc = Imf::worldToNDC(file.header());
+  // Imath multiplies row vectors: the camera's position goes to the origin, its target onto
+  // the -Z axis at the distance between them, and into the middle of the NDC square.
+  const Imath::V3f eye(30.0f, 10.0f, 400.0f), target(0.0f, 5.0f, 0.0f);
+  const Imath::V3f e = eye * v, t = target * v;
+  EXPECT_NEAR(e.length(), 0.0f, 1e-3f);
+  EXPECT_NEAR(t.x, 0.0f, 1e-3f);
+  EXPECT_NEAR(t.y, 0.0f, 1e-3f);
+  EXPECT_NEAR(-t.z, (eye - target).length(), 1e-2f);
+  Imath::V3f n;
+  ndc.multVecMatrix(target, n);  // with the divide by w
+  EXPECT_NEAR(n.x, 0.0f, 1e-4f);
+  EXPECT_NEAR(n.y, 0.0f, 1e-4f);
+  EXPECT_GT(n.z, -1.0f);
+  EXPECT_LT(n.z, 1.0f);
+  EXPECT_EQ(file.header().findTypedAttribute<Imf::StringAttribute>("capDate"), nullptr);
+  const auto* sw = file.header().findTypedAttribute<Imf::StringAttribute>("Software");
+  ASSERT_NE(sw, nullptr);
+  EXPECT_EQ(sw->value().rfind("eyetooth ", 0), 0u);
+}
+
+}  // namespace
+}  // namespace eyetooth
