@@ -2,6 +2,8 @@
 add_library(eyetooth_export STATIC
   export/frame_encoder.cpp
   export/frame_pattern.cpp
+  export/mp4_encoder.cpp
+  export/turntable_merge.cpp
   export/turntable_exporter.cpp
   export/turntable_settings.cpp)
 target_include_directories(eyetooth_export PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,10 +1,9 @@
 // eyetooth turntable: a frame sequence of the look turning, headless. The work is done by
 // TurntableExporter (app/export/); this file is options, progress, signals and ffmpeg.
 #include <signal.h>
-#include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -14,7 +13,9 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/export/mp4_encoder.h"
 #include "app/export/turntable_exporter.h"
+#include "app/export/turntable_merge.h"
 #include "app/look_args.h"
 #include "render/core/framing.h"
 #include "render/core/atomic_file.h"
@@ -42,57 +43,6 @@ void onSignal(int sig) {
   g_cancel = true;  // lock-free atomic: safe in a handler
 }
 
-std::string findOnPath(const std::string& exe) {
-  const char* path = std::getenv("PATH");
-  std::string p = path ? path : "";
-  size_t start = 0;
-  while (start <= p.size()) {
-    const size_t end = p.find(':', start);
-    const std::string dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    const std::string cand = (dir.empty() ? std::string(".") : dir) + "/" + exe;
-    if (access(cand.c_str(), X_OK) == 0) return cand;
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return "";
-}
-
-// Runs argv without a shell; returns the exit status (or 128 + signal). `fd3`, when given,
-// is the child's file descriptor 3 (what it writes as /dev/fd/3).
-int runProcess(const std::vector<std::string>& argv, int fd3 = -1) {
-  std::vector<char*> a;
-  for (auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-  a.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    // dup2 clears close-on-exec on the copy, but is a no-op when the file already is fd 3 (a
-    // process with few open files): then clear the flag itself, or exec would close it.
-    if (fd3 == 3) {
-      if (fcntl(3, F_SETFD, 0) < 0) _exit(127);
-    } else if (fd3 >= 0 && dup2(fd3, 3) < 0) {
-      _exit(127);
-    }
-    execv(a[0], a.data());
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-// The pattern as ffmpeg's image2 demuxer reads it: printf %0Nd, literal % doubled.
-std::string ffmpegPattern(const FramePattern& p) {
-  auto esc = [](const std::string& s) {
-    std::string o;
-    for (char c : s) o += c == '%' ? std::string("%%") : std::string(1, c);
-    return o;
-  };
-  return esc(p.prefix()) + (p.padding() > 0 ? "%0" + std::to_string(p.padding()) + "d" : std::string("%d")) +
-         esc(p.suffix());
-}
-
 std::string formatDuration(double s) {
   if (s < 0 || !std::isfinite(s)) return "--:--";
   const long t = long(s + 0.5);
@@ -118,6 +68,60 @@ void printProgress(const ExportProgress& p, bool tty) {
   std::fflush(stderr);
 }
 
+// turntable --merge WHERE [--manifest FILE] [--mp4 FILE [--fps F]] [--overwrite] [--quiet]
+int mergeFragments(const cli::ParsedArgs& args) {
+  auto usage = [](const std::string& e) {
+    printError("turntable: " + e);
+    return kExitUsage;
+  };
+  static const char* kAllowed[] = {"merge", "manifest", "mp4", "fps", "overwrite", "quiet", "verbose"};
+  for (auto& [name, values] : args.values)
+    if (std::find(std::begin(kAllowed), std::end(kAllowed), name) == std::end(kAllowed))
+      return usage("--merge takes only --manifest, --mp4, --fps, --overwrite and --quiet, not --" + name +
+                   ": the tasks' settings come from their fragments");
+  const std::string mp4 = args.get("mp4");
+  std::string ffmpeg;
+  if (!mp4.empty()) {
+    if (fs::path(mp4).extension() != ".mp4") return usage("--mp4 '" + mp4 + "': the file name must end in .mp4");
+    ffmpeg = findFfmpeg();
+    if (ffmpeg.empty()) return usage("--mp4: ffmpeg was not found on PATH; install it (e.g. apt install ffmpeg)");
+    if (fs::exists(mp4) && !args.has("overwrite")) return usage("'" + mp4 + "' already exists: use --overwrite to encode it again");
+    if (auto e = makeOutputFolder(mp4); !e.empty()) return usage("--mp4: " + e);
+  }
+  MergeResult r;
+  if (auto e = mergeTurntableFragments(args.get("merge"), args.get("manifest"), r); !e.empty()) return usage(e);
+  const bool quiet = args.has("quiet");
+  for (const std::string& w : r.warnings) std::fprintf(stderr, "eyetooth: warning: %s\n", w.c_str());
+  if (!mp4.empty()) {
+    double fps = r.fps;
+    if (args.has("fps")) {
+      char* end = nullptr;
+      const std::string v = args.get("fps");
+      fps = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(fps) || fps <= 0 || fps > 1000)
+        return usage("--fps '" + v + "': expected a frame rate above 0 and up to 1000");
+    }
+    const FramePattern* source = nullptr;
+    std::vector<FramePattern> patterns(r.outputs.size());
+    for (size_t i = 0; i < r.outputs.size() && !source; ++i)
+      if (patterns[i].parse(r.outputs[i]).empty() && isDisplayKind(imageFileKindFor(patterns[i].expand(1))))
+        source = &patterns[i];
+    if (!source) return usage("--mp4 needs .png or .jpg frames, and the tasks wrote only " + r.outputs.at(0));
+    try {
+      encodeMp4(ffmpeg, *source, r.range, fps, mp4);
+    } catch (const std::exception& e) {
+      printError(std::string("turntable: ") + e.what());
+      return kExitFailure;
+    }
+  }
+  if (!quiet) {
+    std::printf("merged %zu fragments (frames %d-%d of %d) into %s\n", r.fragments.size(), r.range.first, r.range.last,
+                r.frames, r.manifestPath.c_str());
+    if (!mp4.empty()) std::printf("wrote %s\n", mp4.c_str());
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int cmdTurntable(const std::vector<std::string>& argv) {
@@ -125,7 +129,10 @@ int cmdTurntable(const std::vector<std::string>& argv) {
       {"out", "PATTERN", "Frame files, e.g. out/frame_####.exr or out/f_%04d.png; .exr: beauty + AOV layers, "
                          ".png/.jpg: tone-mapped 8-bit (give several --out for several formats)", true},
       {"frames", "N", "Frames in the turn: frame f shows angle*(f-1)/N (default 120, or LAST of --range)"},
-      {"range", "FIRST-LAST", "Frames to render, 1-based inclusive (default 1-N); LAST may exceed N"},
+      {"range", "FIRST-LAST", "Frames to render, 1-based inclusive (default 1-N); LAST may exceed N. A part of the sequence writes a manifest fragment (render farms: docs/TURNTABLE.md)"},
+      {"task", "K", "Render-farm task K (1-based, e.g. $SLURM_ARRAY_TASK_ID) of --frames-per-task chunks: the range of frames it renders"},
+      {"frames-per-task", "C", "Frames per farm task (with --task and --frames)"},
+      {"merge", "WHERE", "Merge the farm tasks' manifest fragments in folder WHERE (or WHERE = out/NAME.manifest.json) into the whole manifest; checks every frame; with --mp4 also encodes the movie"},
       {"blendshape", "NAME=FROM:TO", "Animate a blendshape's weight from frame 1 to frame N, e.g. mouthSmile_L=0:0.8", true},
       {"turn", "WHAT", "What turns: model (default), environment, light (light0), camera (orbit)"},
       {"angle", "DEG", "Total turn over N frames in degrees (default 360)"},
@@ -158,7 +165,9 @@ int cmdTurntable(const std::vector<std::string>& argv) {
   };
   if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) return usage(e);
   if (args.has("help")) {
-    std::printf("usage: eyetooth turntable --out PATTERN [--frames N | --range A-B] [--turn WHAT] [options]\n\n"
+    std::printf("usage: eyetooth turntable --out PATTERN [--frames N | --range A-B] [--turn WHAT] [options]\n"
+                "       eyetooth turntable --frames N --task K --frames-per-task C --out PATTERN [options]  (a farm task)\n"
+                "       eyetooth turntable --merge DIR [--mp4 FILE]  (after the farm's tasks)\n\n"
                 "Renders the look turning into a frame sequence (EXR layers and/or PNG/JPEG), atomically,\n"
                 "with a manifest beside the frames. Ctrl+C stops after the frames in flight (exit 130);\n"
                 "--resume finishes the set. docs/TURNTABLE.md.\n\noptions:\n%s",
@@ -166,13 +175,24 @@ int cmdTurntable(const std::vector<std::string>& argv) {
     return kExitOk;
   }
 
+  if (args.has("merge")) return mergeFragments(args);
+
   TurntableSettings s;
   s.outputs = args.all("out");
   if (s.outputs.empty()) return usage("no output given: --out PATTERN, e.g. --out out/frame_####.exr");
   bool haveFrames = args.has("frames");
   if (haveFrames)
     if (auto e = parseFrameCount(args.get("frames"), s.frames); !e.empty()) return usage(e);
-  if (args.has("range")) {
+  if (args.has("task") || args.has("frames-per-task")) {
+    if (!args.has("task") || !args.has("frames-per-task") || !haveFrames)
+      return usage("--task and --frames-per-task go together, with --frames N (the whole sequence's length)");
+    if (args.has("range")) return usage("give --range or --task, not both");
+    int task = 0, perTask = 0;
+    if (auto e = parseFrameCount(args.get("task"), task); !e.empty()) return usage("--task: " + e);
+    if (auto e = parseFrameCount(args.get("frames-per-task"), perTask); !e.empty())
+      return usage("--frames-per-task: " + e);
+    if (auto e = taskFrameRange(s.frames, perTask, task, s.range); !e.empty()) return usage(e);
+  } else if (args.has("range")) {
     if (auto e = parseFrameRange(args.get("range"), s.range); !e.empty()) return usage(e);
     if (!haveFrames) s.frames = s.range.last;
   } else {
@@ -257,8 +277,12 @@ int cmdTurntable(const std::vector<std::string>& argv) {
       mp4Source = &patterns[i];
   if (!mp4.empty()) {
     if (fs::path(mp4).extension() != ".mp4") return usage("--mp4 '" + mp4 + "': the file name must end in .mp4");
+    if (isPartialRange(s))
+      return usage("--mp4 with frames " + std::to_string(s.range.first) + "-" + std::to_string(s.range.last) + " of " +
+                   std::to_string(s.frames) + ": a farm task renders part of the sequence; encode the movie when "
+                   "merging (turntable --merge DIR --mp4 FILE)");
     if (!mp4Source) return usage("--mp4 needs a .png or .jpg --out pattern: ffmpeg encodes the tone-mapped frames");
-    ffmpeg = findOnPath("ffmpeg");
+    ffmpeg = findFfmpeg();
     if (ffmpeg.empty())
       return usage("--mp4: ffmpeg was not found on PATH; install it (e.g. apt install ffmpeg) or leave out --mp4");
     if (fs::exists(mp4) && !s.overwrite && !s.resume)
@@ -338,23 +362,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "eyetooth: environment %s: prefilter %.1f ms\n", env.sourceName().c_str(),
                    env.timing().totalMs());
     if (!mp4.empty()) {
-      // The one atomic-write helper's temporary (O_EXCL | O_NOFOLLOW), handed to ffmpeg as fd 3.
-      AtomicFile file(mp4);
-      char fps[32];
-      std::snprintf(fps, sizeof fps, "%.6g", s.fps);
-      const int code = runProcess({ffmpeg, "-hide_banner", "-loglevel", "error", "-nostdin", "-y", "-framerate", fps,
-                                   "-start_number", std::to_string(s.range.first), "-i", ffmpegPattern(*mp4Source),
-                                   "-frames:v", std::to_string(s.range.count()), "-vf",
-                                   // Rec.709 matrix and limited range for the RGB -> YUV step (swscale's
-                                   // default is BT.601), and the stream tagged to match, so players and
-                                   // editors decode the colours the frames hold.
-                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2,scale=out_color_matrix=bt709:out_range=tv",
-                                   "-c:v", "libx264", "-pix_fmt", "yuv420p", "-colorspace", "bt709",
-                                   "-color_primaries", "bt709", "-color_trc", "bt709", "-color_range", "tv",
-                                   "-crf", "18", "-f", "mp4", "/dev/fd/3"},
-                                  file.fd());
-      if (code != 0) throw std::runtime_error("ffmpeg failed (exit " + std::to_string(code) + ") encoding '" + mp4 + "'");
-      file.commit();
+      encodeMp4(ffmpeg, *mp4Source, s.range, s.fps, mp4);
     }
     if (!quiet) {
       std::printf("wrote %d frames (%d kept) of %s (%dx%d), manifest %s\n", ex.progress().written,

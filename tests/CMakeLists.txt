@@ -30,6 +30,9 @@ set_tests_properties(cli.render_and_errors PROPERTIES LABELS cli)
 add_test(NAME cli.turntable
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_turntable.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.turntable PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.turntable_farm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_farm.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.turntable_farm PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.mesh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mesh.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.mesh PROPERTIES LABELS cli)

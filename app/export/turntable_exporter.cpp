@@ -10,6 +10,7 @@
 
 #include "render/core/atomic_file.h"
 #include "render/core/exr_writer.h"
+#include "render/core/json_path.h"
 #include "render/core/preset.h"
 
 #ifndef EYETOOTH_VERSION
@@ -62,7 +63,7 @@ TurntableExporter::~TurntableExporter() {
 
 std::string TurntableExporter::manifestPath() const {
   if (!s_.manifestPath.empty()) return s_.manifestPath;
-  return patterns_.empty() ? std::string() : manifestPathFor(patterns_[0]);
+  return patterns_.empty() ? std::string() : turntableManifestPath(s_, patterns_[0]);
 }
 
 namespace {
@@ -99,7 +100,7 @@ std::string checkOutputsInto(const TurntableSettings& s, OutputCheck& out) {
     (kind == ImageFileKind::Exr ? out.hasExr : out.hasDisplay) = true;
     out.patterns.push_back(p);
   }
-  const fs::path manifest(s.manifestPath.empty() ? manifestPathFor(out.patterns[0]) : s.manifestPath);
+  const fs::path manifest(turntableManifestPath(s, out.patterns[0]));
   if (firstNames.count(manifest.string())) return "the manifest '" + manifest.string() + "' would overwrite a frame";
   if (auto d = manifest.parent_path(); !d.empty() && !fs::is_directory(d))
     return "manifest '" + manifest.string() + "': directory '" + d.string() + "' does not exist";
@@ -418,14 +419,18 @@ void TurntableExporter::writeManifest(const ManifestInfo& info) const {
   j["format"] = "eyetooth-turntable";
   j["version"] = 1;
   j["status"] = info.status;
+  // A partial range (a render-farm task) is one fragment of the sequence; `turntable --merge`
+  // checks the fragments against each other and writes the whole manifest.
+  j["kind"] = isPartialRange(s_) ? "fragment" : "sequence";
   if (!info.error.empty()) j["error"] = info.error;
   j["eyetooth_version"] = EYETOOTH_VERSION;
   j["gl"] = {{"vendor", info.glVendor}, {"renderer", info.glRenderer}, {"version", info.glVersion},
              {"platform", info.glPlatform}};
-  j["preset"] = {{"path", info.presetPath}, {"fnv1a64", info.presetHash}};
+  // Paths and arguments that are not UTF-8 are stored as {"bytes": hex} (render/core/json_path.h).
+  j["preset"] = {{"path", jsonFromPath<json>(info.presetPath)}, {"fnv1a64", info.presetHash}};
   j["look_fnv1a64"] = fnv1a64Hex(serializePreset(base_));
   j["pixel_settings_hash"] = pixelSettingsHash(base_, s_);
-  j["command_line"] = info.commandLine;
+  j["command_line"] = jsonFromPaths<json>(info.commandLine);
   json st;
   st["turn"] = turnTargetName(s_.turn);
   st["angle_deg"] = s_.angleDeg;
@@ -437,7 +442,8 @@ void TurntableExporter::writeManifest(const ManifestInfo& info) const {
   st["supersample"] = s_.supersample;
   st["filter"] = s_.supersample > 1 ? "blackman-harris 3px (colour), centre sample (data)" : "none";
   st["transparent"] = s_.transparent;
-  st["outputs"] = s_.outputs;
+  st["outputs"] = jsonFromPaths<json>(s_.outputs);
+  if (!s_.manifestPath.empty()) st["manifest"] = jsonFromPath<json>(s_.manifestPath);
   st["exr_compression"] = s_.compression;
   st["exr_channels"] = hasExr_ ? exrChannelNames(aovs_) : std::vector<std::string>{};
   st["pupil"] = pupilModeName(s_.pupil);
@@ -450,7 +456,7 @@ void TurntableExporter::writeManifest(const ManifestInfo& info) const {
   std::sort(recs.begin(), recs.end(), [](const FrameRecord& a, const FrameRecord& b) { return a.frame < b.frame; });
   json frames = json::array();
   for (const FrameRecord& r : recs) {
-    json fr = {{"frame", r.frame}, {"status", r.skipped ? "kept" : "written"}, {"angle_deg", r.angleDeg}, {"files", r.files}};
+    json fr = {{"frame", r.frame}, {"status", r.skipped ? "kept" : "written"}, {"angle_deg", r.angleDeg}, {"files", jsonFromPaths<json>(r.files)}};
     if (!r.skipped) {
       fr["pupil_mm"] = r.pupilMm;
       fr["render_ms"] = r.renderMs;
@@ -462,7 +468,7 @@ void TurntableExporter::writeManifest(const ManifestInfo& info) const {
   }
   j["frames"] = frames;
   j["elapsed_s"] = progress_.elapsedS;
-  writeFileAtomically(manifestPath(), j.dump(2) + "\n");
+  writeFileAtomically(manifestPath(), j.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace eyetooth

@@ -128,13 +128,47 @@ Look frameLook(const Look& base, const TurntableSettings& s, int frame) {
   return l;
 }
 
-std::string manifestPathFor(const FramePattern& first) {
+namespace {
+
+// "out/frame_####.exr" -> "out/frame.manifest" (token and trailing "._-" dropped).
+fs::path manifestStem(const FramePattern& first) {
   const fs::path whole(first.prefix());  // without a token: the whole file name
   const fs::path dir = whole.parent_path();
   std::string stem = first.hasToken() ? whole.filename().string() : whole.stem().string();
   while (!stem.empty() && (stem.back() == '.' || stem.back() == '_' || stem.back() == '-')) stem.pop_back();
   if (stem.empty()) stem = "turntable";
-  return (dir / (stem + ".manifest.json")).string();
+  return dir / (stem + ".manifest");
+}
+
+}  // namespace
+
+std::string manifestPathFor(const FramePattern& first) { return manifestStem(first).string() + ".json"; }
+
+bool isPartialRange(const TurntableSettings& s) { return s.range.first > 1 || s.range.last < s.frames; }
+
+std::string fragmentManifestPathFor(const FramePattern& first, const FrameRange& r) {
+  const int pad = std::max(4, first.padding());
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ".%0*d-%0*d.json", pad, r.first, pad, r.last);
+  return manifestStem(first).string() + buf;
+}
+
+std::string turntableManifestPath(const TurntableSettings& s, const FramePattern& first) {
+  if (!s.manifestPath.empty()) return s.manifestPath;
+  return isPartialRange(s) ? fragmentManifestPathFor(first, s.range) : manifestPathFor(first);
+}
+
+std::string taskFrameRange(int frames, int perTask, int task, FrameRange& out) {
+  if (frames < 1) return "the sequence has no frames";
+  if (perTask < 1 || perTask > kMaxFrameNumber)
+    return "--frames-per-task " + std::to_string(perTask) + ": expected 1.." + std::to_string(kMaxFrameNumber);
+  const int tasks = (frames + perTask - 1) / perTask;
+  if (task < 1 || task > tasks)
+    return "--task " + std::to_string(task) + ": " + std::to_string(frames) + " frames at " + std::to_string(perTask) +
+           " per task make tasks 1.." + std::to_string(tasks);
+  out.first = (task - 1) * perTask + 1;
+  out.last = std::min(task * perTask, frames);
+  return "";
 }
 
 std::string fnv1a64Hex(const std::string& bytes) {

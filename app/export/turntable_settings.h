@@ -70,6 +70,19 @@ Look frameLook(const Look& base, const TurntableSettings& s, int frame);
 // "out/frame_####.exr" -> "out/frame.manifest.json" (token and trailing "._-" dropped).
 std::string manifestPathFor(const FramePattern& firstOutput);
 
+// A run that renders part of the sequence (a render-farm task): it writes a manifest fragment
+// beside the frames, and `eyetooth turntable --merge` later writes the whole manifest.
+bool isPartialRange(const TurntableSettings& s);
+// "out/frame_####.exr", 31-60 -> "out/frame.manifest.0031-0060.json" (the numbers padded to 4,
+// or to the pattern's padding when wider, so fragments sort by their first frame).
+std::string fragmentManifestPathFor(const FramePattern& firstOutput, const FrameRange& range);
+// The manifest a run writes: --manifest, else the fragment of a partial range, else the whole one.
+std::string turntableManifestPath(const TurntableSettings& s, const FramePattern& firstOutput);
+// Task `task` (1-based) of a sequence of `frames` cut into chunks of `perTask` frames, as a
+// render-farm array job numbers them: frames (task-1)*perTask+1 .. min(task*perTask, frames).
+// "" or a one-line error (e.g. a task past the last chunk, naming how many tasks there are).
+std::string taskFrameRange(int frames, int perTask, int task, FrameRange& out);
+
 // FNV-1a 64-bit of bytes, as 16 hex digits (content hashes in the manifest).
 std::string fnv1a64Hex(const std::string& bytes);
 // Hash of everything that decides the pixels: the look and the turn, size, filter, pupil.

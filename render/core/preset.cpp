@@ -1,5 +1,7 @@
 #include "render/core/preset.h"
 
+#include "render/core/json_path.h"
+
 #include <charconv>
 #include <cctype>
 #include <cstdio>
@@ -196,8 +198,11 @@ std::string readValue(P id, const json& j, ParamValue& v) {
       }
       break;
     case ParamType::Path:
-      if (!j.is_string()) return std::string("expected a string, got ") + jsonTypeName(j);
-      v.path = j.get<std::string>();
+      // A plain string, or {"bytes": hex} for a path that is not UTF-8 (render/core/json_path.h).
+      if (!pathFromJson(j, v.path)) {
+        if (j.is_object()) return "expected a string or {\"bytes\": \"<hex>\"}";
+        return std::string("expected a string, got ") + jsonTypeName(j);
+      }
       break;
   }
   return validateParamValue(id, v);
@@ -217,7 +222,7 @@ json writeValue(P id, const ParamValue& v) {
       for (auto& p : v.curve) a.push_back(json::array({shortestDouble(p.x), shortestDouble(p.y)}));
       return a;
     }
-    case ParamType::Path: return v.path;
+    case ParamType::Path: return jsonFromPath<json>(v.path);
   }
   return nullptr;
 }
@@ -304,8 +309,9 @@ void readParts(const json& j, Look& look, std::vector<PresetProblem>& problems) 
         for (auto t = f.value().begin(); t != f.value().end(); ++t) {
           const std::string tp = presetChildPath(path, t.key());
           if (auto e = checkSlotName(t.key()); !e.empty()) { problems.push_back({tp, e}); ok = false; continue; }
-          if (!t.value().is_string()) { problems.push_back({tp, "expected a file name"}); ok = false; continue; }
-          o.textures[t.key()] = t.value().get<std::string>();
+          std::string file;
+          if (!pathFromJson(t.value(), file)) { problems.push_back({tp, "expected a file name"}); ok = false; continue; }
+          o.textures[t.key()] = file;
         }
       } else {
         std::string msg = "unknown key";
@@ -460,11 +466,13 @@ std::string serializePreset(const Look& look) {
       if (o.visible >= 0) j["visible"] = o.visible != 0;
       if (!o.textures.empty()) {
         j["textures"] = json::object();
-        for (const auto& [slot, file] : o.textures) j["textures"][slot] = file;
+        for (const auto& [slot, file] : o.textures) j["textures"][slot] = jsonFromPath<json>(file);
       }
     }
   }
-  return root.dump(2) + "\n";
+  // Paths are stored losslessly above; names from a mesh (parts, blendshapes) or a description
+  // that are not UTF-8 are written with U+FFFD rather than failing the save.
+  return root.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 void loadPresetFile(const std::string& path, Look& out) {

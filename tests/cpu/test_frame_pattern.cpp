@@ -177,6 +177,50 @@ TEST(Turntable, ManifestBesideTheFrames) {
   EXPECT_EQ(m("still.exr"), "still.manifest.json");
 }
 
+TEST(Turntable, FarmTasksWriteFragmentsNamedByTheirRange) {
+  FramePattern p;
+  ASSERT_EQ(p.parse("out/frame_####.exr"), "");
+  EXPECT_EQ(fragmentManifestPathFor(p, {31, 60}), "out/frame.manifest.0031-0060.json");
+  FramePattern wide;
+  ASSERT_EQ(wide.parse("out/f_%06d.png"), "");
+  EXPECT_EQ(fragmentManifestPathFor(wide, {1, 2}), "out/f.manifest.000001-000002.json") << "padded as the frames";
+  TurntableSettings s;
+  s.frames = 120;
+  s.range = {1, 120};
+  EXPECT_FALSE(isPartialRange(s));
+  EXPECT_EQ(turntableManifestPath(s, p), "out/frame.manifest.json");
+  s.range = {1, 130};  // past N (a loop's extra frames) still holds the whole sequence
+  EXPECT_FALSE(isPartialRange(s));
+  s.range = {61, 120};
+  EXPECT_TRUE(isPartialRange(s));
+  EXPECT_EQ(turntableManifestPath(s, p), "out/frame.manifest.0061-0120.json");
+  s.manifestPath = "elsewhere.json";
+  EXPECT_EQ(turntableManifestPath(s, p), "elsewhere.json") << "--manifest wins";
+}
+
+TEST(Turntable, TaskRangesCoverTheSequenceOnce) {
+  for (int frames : {1, 7, 120, 121})
+    for (int per : {1, 10, 30, 200}) {
+      std::vector<int> seen(size_t(frames) + 1, 0);
+      const int tasks = (frames + per - 1) / per;
+      for (int k = 1; k <= tasks; ++k) {
+        FrameRange r;
+        ASSERT_EQ(taskFrameRange(frames, per, k, r), "") << frames << " " << per << " " << k;
+        EXPECT_LE(r.count(), per);
+        for (int f = r.first; f <= r.last; ++f) ++seen[size_t(f)];
+      }
+      for (int f = 1; f <= frames; ++f) EXPECT_EQ(seen[size_t(f)], 1) << "frame " << f << " of " << frames << " / " << per;
+      FrameRange r;
+      EXPECT_NE(taskFrameRange(frames, per, tasks + 1, r), "") << "a task past the last chunk";
+      EXPECT_NE(taskFrameRange(frames, per, 0, r), "");
+    }
+  FrameRange r;
+  EXPECT_EQ(taskFrameRange(120, 30, 4, r), "");
+  EXPECT_EQ(r.first, 91);
+  EXPECT_EQ(r.last, 120);
+  EXPECT_NE(taskFrameRange(120, 30, 5, r).find("tasks 1..4"), std::string::npos);
+}
+
 TEST(Turntable, PixelHashFollowsWhatDecidesPixels) {
   Look base;
   TurntableSettings s = settings(TurnTarget::Model, 4);
