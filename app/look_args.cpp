@@ -34,6 +34,8 @@ std::string lookFromArgs(const cli::ParsedArgs& args, Look& look) {
   }
   for (auto& s : args.all("set"))
     if (auto e = applyOverride(s, look); !e.empty()) return e;
+  // A file named on the command line is relative to the working directory, not the preset's folder.
+  absolutizeOverridePaths(args.all("set"), look);
   return "";
 }
 

@@ -1,5 +1,7 @@
 #include "app/editor/document.h"
 
+#include <filesystem>
+
 #include <stdexcept>
 
 #include "render/core/preset.h"
@@ -74,6 +76,10 @@ void Document::save(const std::string& path) {
   if (target.empty()) throw std::runtime_error("no file name to save to");
   endGesture();
   savePresetFile(target, look_);
+  // The document now lives in the target's folder: its relative paths are rebased as the file's were.
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(target, ec);
+  if (!ec) look_ = committed_ = rebaseLookPaths(look_, abs.parent_path().string());
   path_ = target;
   saved_ = look_;
 }

@@ -501,7 +501,63 @@ void loadPresetFile(const std::string& path, Look& out) {
   throw std::runtime_error(msg);
 }
 
-void savePresetFile(const std::string& path, const Look& look) { writeFileAtomically(path, serializePreset(look)); }
+namespace {
+
+// `path` (relative to `from`, or absolute) as seen from `to`.
+std::string rebasePath(const std::string& path, const std::string& from, const std::string& to) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  std::error_code ec;
+  const fs::path abs = fs::absolute(from.empty() ? fs::path(path) : fs::path(from) / path, ec).lexically_normal();
+  if (ec) return path;
+  if (to.empty()) return abs.string();
+  const fs::path rel = abs.lexically_relative(fs::absolute(to, ec).lexically_normal());
+  return rel.empty() || ec ? abs.string() : rel.string();
+}
+
+}  // namespace
+
+Look rebaseLookPaths(const Look& look, const std::string& dir) {
+  Look out = look;
+  out.baseDir = dir;
+  if (look.baseDir == dir) return out;
+  const auto& t = paramTable();
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i].type == ParamType::Path) out[P(i)].path = rebasePath(look[P(i)].path, look.baseDir, dir);
+  for (auto& [name, o] : out.parts)
+    for (auto& [slot, file] : o.textures) file = rebasePath(file, look.baseDir, dir);
+  return out;
+}
+
+void absolutizeOverridePaths(const std::vector<std::string>& assignments, Look& look) {
+  namespace fs = std::filesystem;
+  auto absolute = [](std::string& p) {
+    std::error_code ec;
+    if (p.empty() || fs::path(p).is_absolute()) return;
+    const fs::path a = fs::absolute(p, ec);
+    if (!ec) p = a.lexically_normal().string();
+  };
+  for (const std::string& a : assignments) {
+    const std::string name = a.substr(0, a.find('='));
+    if (auto id = findParam(name); id && paramDesc(*id).type == ParamType::Path) {
+      absolute(look[*id].path);
+    } else if (name.rfind("parts.", 0) == 0) {
+      const auto t = name.rfind(".textures.");
+      if (t == std::string::npos || t <= 6) continue;
+      auto it = look.parts.find(name.substr(6, t - 6));
+      if (it == look.parts.end()) continue;
+      auto tex = it->second.textures.find(name.substr(t + 10));
+      if (tex != it->second.textures.end()) absolute(tex->second);
+    }
+  }
+}
+
+void savePresetFile(const std::string& path, const Look& look) {
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+  const Look stored = ec ? look : rebaseLookPaths(look, abs.parent_path().string());
+  writeFileAtomically(path, serializePreset(stored));
+}
 
 std::string applyOverride(const std::string& assignment, Look& look) {
   const auto eq = assignment.find('=');

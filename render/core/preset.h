@@ -44,4 +44,14 @@ std::string presetChildPath(const std::string& parent, const std::string& key);
 // Applies "group.field=value" overrides (CLI --set); returns error or "".
 std::string applyOverride(const std::string& assignment, Look& look);
 
+// The look with baseDir = `dir` and every relative path (Path parameters, part textures)
+// rewritten to name the same file from there: relative again when it can be, absolute
+// otherwise. savePresetFile() rebases to the preset's folder, so a preset saved elsewhere
+// ("Save as" into another folder) still finds its maps.
+Look rebaseLookPaths(const Look& look, const std::string& dir);
+
+// Every relative path the user typed in these `--set` overrides (a Path parameter or a part
+// texture) made absolute against the working directory, as command lines mean them.
+void absolutizeOverridePaths(const std::vector<std::string>& assignments, Look& look);
+
 }  // namespace eyetooth

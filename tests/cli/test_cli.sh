@@ -120,5 +120,18 @@ expect_fail 2 "expected studio or sky" -- env export "$T/x.exr" --builtin moon
 expect_fail 2 "bad_env.exr" -- env info "$T/bad_env.exr"
 "$ET" render --out "$T/sky.png" --size 32x32 --set env.builtin=sky >/dev/null && [[ -s "$T/sky.png" ]] && ok || bad "render under the built-in sky"
 
+# Relative paths: in a preset, against the preset's folder (wherever the command runs); in
+# --set, against the working directory, as command lines mean them.
+mkdir -p "$T/look/maps" "$T/elsewhere" "$T/p2"
+oiiotool --pattern constant:color=0.5,0.6,0.7 32x16 3 -d half -o "$T/look/maps/env.exr" >/dev/null 2>&1
+printf '{"env": {"path": "maps/env.exr"}}' >"$T/look/look.json"
+printf '{"post": {"exposure": 0.5}}' >"$T/p2/look2.json"
+(cd "$T/elsewhere" && "$ET" render --preset "$T/look/look.json" --out r.png --size 32x24 >/dev/null 2>&1) &&
+  ok || bad "a preset's relative env.path resolves against the preset's folder"
+(cd "$T/look" && "$ET" render --preset "$T/p2/look2.json" --set env.path=maps/env.exr --out "$T/r2.png" --size 32x24 >/dev/null 2>&1) &&
+  ok || bad "--set env.path is relative to the working directory"
+(cd "$T/elsewhere" && "$ET" render --preset "$T/p2/look2.json" --set env.path=maps/env.exr --out "$T/r3.png" --size 32x24 >/dev/null 2>&1) &&
+  bad "--set env.path=maps/env.exr from a folder without it should fail" || ok
+
 echo "cli: $passes passed, $fails failed"
 [[ $fails -eq 0 ]]

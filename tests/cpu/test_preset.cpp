@@ -158,3 +158,28 @@ TEST(Preset, EveryShippedPresetValidates) {
   }
   EXPECT_GE(count, 1);
 }
+
+TEST(Preset, RelativePathsResolveAgainstThePresetsFolderWhereverItIsSaved) {
+  Look look;
+  look.baseDir = "/proj/looks";
+  look[P::env_path].path = "../maps/studio.exr";
+  look[P::scene_mesh].path = "/abs/head.obj";
+  look.parts["skin"].textures["albedo"] = "tex/skin.png";
+  const Look moved = rebaseLookPaths(look, "/proj/shots/sh010");
+  EXPECT_EQ(moved.baseDir, "/proj/shots/sh010");
+  EXPECT_EQ(moved[P::env_path].path, "../../maps/studio.exr");
+  EXPECT_EQ(moved[P::scene_mesh].path, "/abs/head.obj") << "absolute paths are kept";
+  EXPECT_EQ(moved.parts.at("skin").textures.at("albedo"), "../../looks/tex/skin.png");
+  EXPECT_EQ(fs::path(resolveLookPath(moved, moved[P::env_path].path)).lexically_normal(),
+            fs::path(resolveLookPath(look, look[P::env_path].path)).lexically_normal());
+  EXPECT_EQ(rebaseLookPaths(look, "/proj/looks")[P::env_path].path, "../maps/studio.exr") << "same folder: unchanged";
+}
+
+TEST(Preset, OverridePathsAreRelativeToTheWorkingDirectory) {
+  Look look;
+  look.baseDir = "/somewhere/else";
+  ASSERT_EQ(applyOverride("env.path=maps/x.exr", look), "");
+  ASSERT_EQ(applyOverride("post.exposure=1", look), "");
+  absolutizeOverridePaths({"env.path=maps/x.exr", "post.exposure=1"}, look);
+  EXPECT_EQ(look[P::env_path].path, (fs::current_path() / "maps/x.exr").lexically_normal().string());
+}

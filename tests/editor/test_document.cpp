@@ -185,3 +185,25 @@ TEST(Document, AFailedEditIsTakenBackWithoutAStep) {
   ASSERT_TRUE(doc.undo());
   EXPECT_EQ(doc.look(), good);
 }
+
+TEST(Document, SaveAsIntoAnotherFolderKeepsRelativePathsPointingAtTheSameFiles) {
+  const fs::path a = tempDir() / "rebase-a", b = tempDir() / "rebase-b" / "deeper";
+  fs::create_directories(a / "maps");
+  fs::create_directories(b);
+  std::ofstream(a / "look.json") << R"({"env": {"path": "maps/studio.exr"}, "parts": {"skin": {"textures": {"albedo": "maps/skin.png"}}}})";
+  Document d;
+  d.open((a / "look.json").string());
+  const std::string env = resolveLookPath(d.look(), d.look()[P::env_path].path);
+  const std::string tex = resolveLookPath(d.look(), d.look().parts.at("skin").textures.at("albedo"));
+  EXPECT_EQ(fs::path(env).lexically_normal(), (a / "maps/studio.exr").lexically_normal());
+  d.save((b / "copy.json").string());
+  EXPECT_FALSE(d.dirty());
+  EXPECT_EQ(fs::path(resolveLookPath(d.look(), d.look()[P::env_path].path)).lexically_normal(), fs::path(env).lexically_normal());
+  Look reloaded;
+  loadPresetFile((b / "copy.json").string(), reloaded);
+  EXPECT_EQ(reloaded[P::env_path].path, "../../rebase-a/maps/studio.exr") << "relative stays relative";
+  EXPECT_EQ(fs::path(resolveLookPath(reloaded, reloaded[P::env_path].path)).lexically_normal(),
+            fs::path(env).lexically_normal());
+  EXPECT_EQ(fs::path(resolveLookPath(reloaded, reloaded.parts.at("skin").textures.at("albedo"))).lexically_normal(),
+            fs::path(tex).lexically_normal());
+}
