@@ -27,6 +27,8 @@ if(EYETOOTH_BUILD_EDITOR)
     editor/export_dialog.cpp
     editor/editor_app.cpp
     editor/editor_settings.cpp
+    editor/relative_slider.cpp
+    editor/resolution_gate.cpp
     editor/editor_ui.cpp
     editor/file_browser.cpp
     editor/glfw_context.cpp

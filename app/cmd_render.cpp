@@ -171,25 +171,9 @@ int cmdRender(const std::vector<std::string>& argv) {
     std::vector<Aov> aovChoice;
     if (kind == ImageFileKind::Exr) {
       const std::vector<Aov> available = renderer.availableAovs();
-      const std::string list = args.get("aovs", "all");
-      if (list == "all") {
-        aovChoice = available;
-      } else if (list != "none") {
-        size_t start = 0;
-        while (start <= list.size()) {
-          const size_t comma = list.find(',', start);
-          const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-          auto it = std::find_if(available.begin(), available.end(), [&](Aov a) { return name == aovName(a); });
-          if (it == available.end()) {
-            std::string names;
-            for (Aov a : available) names += std::string(names.empty() ? "" : ", ") + aovName(a);
-            printError("render: --aovs: '" + name + "' is not an AOV of this frame (" + names + ", or all, none)");
-            return kExitUsage;
-          }
-          if (std::find(aovChoice.begin(), aovChoice.end(), *it) == aovChoice.end()) aovChoice.push_back(*it);
-          if (comma == std::string::npos) break;
-          start = comma + 1;
-        }
+      if (auto e = parseAovList(args.get("aovs", "all"), available, aovChoice); !e.empty()) {
+        printError("render: " + e);
+        return kExitUsage;
       }
     }
     tPhase = SteadyClock::now();
@@ -200,10 +184,7 @@ int cmdRender(const std::vector<std::string>& argv) {
       if (ss > 1) linear = downsampleColour(linear, w, h);
       for (size_t p = 0; p < size_t(w) * h; ++p) img.pixels[p * 4 + 3] = std::clamp(linear.pixels[p * 4 + 3], 0.0f, 1.0f);
     } else if (isDisplayKind(kind)) {  // opaque 8-bit files: RGB only, as a turntable's
-      Image rgb(w, h, 3);
-      for (size_t p = 0; p < size_t(w) * h; ++p)
-        for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = img.pixels[p * 4 + c];
-      img = std::move(rgb);
+      img = rgbOf(img);
     }
     for (const std::string& warning : renderer.sceneWarnings())
       std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());

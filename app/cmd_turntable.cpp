@@ -144,6 +144,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
       {"size", "WxH", "Output size in pixels (default 1280x720)"},
       {"supersample", "S", "1 (default), 2, 3 or 4: render S*S samples a pixel and filter down"},
       {"transparent", "", "Background black with alpha 0 (alpha = coverage)"},
+      {"aovs", "LIST", "EXR layers beside the beauty: all (default), none, or a list of diffuse,specular,ao,normal,depth,material"},
       {"compression", "NAME", "EXR compression: zip (default), piz, dwaa, dwab, zips, rle, pxr24, b44, b44a, none"},
       {"pupil", "MODE", "settle (default: each frame's pupil settled) or animate (adapts over 1/fps per frame)"},
       {"fps", "FPS", "Frame rate of --pupil animate and --mp4 (default 24)"},
@@ -233,6 +234,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
   }
   s.transparent = args.has("transparent");
   s.compression = args.get("compression", "zip");
+  s.aovs = args.get("aovs", "all");
   if (args.has("pupil")) {
     const std::string m = args.get("pupil");
     if (m != "settle" && m != "animate") return usage("--pupil '" + m + "' is not one of settle, animate");

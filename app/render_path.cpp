@@ -145,10 +145,7 @@ int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, 
       if (transparent) {  // alpha = coverage, as the raster's
         for (size_t p = 0; p < size_t(w) * h; ++p) display.pixels[p * 4 + 3] = beauty.pixels[p * 4 + 3];
       } else {  // opaque 8-bit files: RGB only
-        Image rgb(w, h, 3);
-        for (size_t p = 0; p < size_t(w) * h; ++p)
-          for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = display.pixels[p * 4 + c];
-        display = std::move(rgb);
+        display = rgbOf(display);
       }
       writeImage(out, display);
     } else {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/editor/resolution_gate.h"
 #include "app/editor/bake_job.h"
 #include "app/editor/curve_widget.h"
 #include "app/editor/document.h"
@@ -66,19 +67,32 @@ struct PendingAction {
 // mirrored from the exporter each frame (app/editor/export_dialog.h).
 struct ExportJob {
   bool dialogOpen = false;
-  std::string pattern = "out/turntable_####.png";
+  // What `eyetooth turntable` offers, with its defaults (docs/TURNTABLE.md).
+  std::string pattern = "out/turntable_####.png";  // --out: .png/.jpg tone-mapped, .exr layers
+  std::string pattern2;                             // a second --out ("" none), e.g. the EXR beside PNGs
   int frames = 24, width = 640, height = 360;
   int turn = 0;                 // TurnTarget: model, environment, light, camera
   float angleDeg = 360.0f;
   int supersample = 1;
-  bool overwrite = true;
+  bool transparent = false;     // --transparent
+  bool aovLayers = true;        // --aovs all (true) or none, for .exr outputs
+  int compression = 0;          // index into exportCompressions()
+  int pupil = 0;                // PupilMode: settle, animate
+  float fps = 24.0f;            // --fps (pupil animation, MP4)
+  std::string mp4;              // --mp4 ("" none): encoded from the PNG/JPEG frames after them
+  // Existing files are never replaced without asking: Start finds them and asks; the answer
+  // (overwrite or resume) holds for that one start.
+  std::string existing;         // the first existing file when the question is open, else ""
+  bool overwrite = false, resume = false;
   bool start = false, cancel = false;  // requests
   bool running = false;
+  bool encoding = false;        // ffmpeg is writing the MP4 (in the background)
   int done = 0, total = 0;
-  double fps = 0.0, etaS = -1.0;
+  double rate = 0.0, etaS = -1.0;  // progress: frames a second, seconds left
   std::string status;
   bool statusIsError = false;
 };
+const std::vector<std::string>& exportCompressions();  // zip (default), piz, dwaa, ...
 
 // The scene of the current look as the viewport's renderer last built it, and what the
 // Parts and Blendshapes panels keep between frames (app/editor/scene_actions.h).
@@ -114,6 +128,8 @@ struct EditorState {
   CompareState compare;
   SceneState scene;
   ExportJob exportJob;
+  bool resolutionGate = false;          // View > Resolution gate: the export's frame over the viewport
+  GateLayout gate;                      // this frame's gate (identity when off)
   BakeJob bakeJob;                      // the Virtual Light Stage (app/editor/bake_job.h)
   EditorSettings settings;
   FileBrowser browser;

@@ -93,6 +93,7 @@ void menuBar(EditorState& s) {
       ImGui::EndMenu();
     }
     ImGui::MenuItem("Pick parts by clicking", nullptr, &s.scene.pickMode);
+    ImGui::MenuItem("Resolution gate", nullptr, &s.resolutionGate);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {

@@ -13,6 +13,10 @@ namespace eyetooth::editor {
 
 struct EditorState;
 
+// The answer to "a file already exists" (ExportJob::existing).
+enum class ExportAnswer { Overwrite, Resume, Cancel };
+void answerExportQuestion(EditorState& s, ExportAnswer a);
+
 // Starts a requested export, advances a running one by one frame, finishes it.
 void updateExport(EditorState& s, ShaderLibrary& shaders);
 // The dialog window (File > Export Turntable...).

@@ -1,4 +1,5 @@
 #include "app/editor/param_panel.h"
+#include "app/editor/relative_slider.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -92,12 +93,11 @@ void paramWidget(EditorState& s, P id) {
     case ParamType::Float: {
       // Wide ranges (exponents, intensities) are easier on a log scale.
       const bool logScale = d.min >= 0.0f && d.max - d.min >= 1000.0f;
-      ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logScale ? ImGuiSliderFlags_Logarithmic : 0);
-      changed = ImGui::SliderFloat("##v", &v.v.x, d.min, d.max, floatFormat(d).c_str(), flags);
+      changed = relativeSlider("##v", &v.v.x, d.min, d.max, floatFormat(d).c_str(), logScale);
       break;
     }
     case ParamType::Int:
-      changed = ImGui::SliderInt("##v", &v.i, int(d.min), int(d.max), "%d", ImGuiSliderFlags_AlwaysClamp);
+      changed = relativeSliderInt("##v", &v.i, int(d.min), int(d.max));
       break;
     case ParamType::Bool: {
       bool b = v.i != 0;
@@ -175,8 +175,7 @@ void focalLengthRow(Document& doc) {
   const ParamDesc& fov = paramDesc(P::camera_fov);
   const float minMm = focalLengthFromFov(fov.max), maxMm = focalLengthFromFov(fov.min);
   ImGui::SetNextItemWidth(-1.0f);
-  if (ImGui::SliderFloat("##focal", &mm, minMm, maxMm, "%.1f mm", ImGuiSliderFlags_Logarithmic |
-                                                                   ImGuiSliderFlags_AlwaysClamp)) {
+  if (relativeSlider("##focal", &mm, minMm, maxMm, "%.1f mm", true)) {
     ParamValue v = doc.look()[P::camera_fov];
     v.v.x = std::clamp(fovFromFocalLength(mm), fov.min, fov.max);
     edit(doc, P::camera_fov, v);

@@ -1,4 +1,5 @@
 #include "app/editor/parts_panel.h"
+#include "app/editor/relative_slider.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -220,7 +221,7 @@ void blendshapes(EditorState& s) {
     ImGui::TableSetColumnIndex(1);
     ImGui::SetNextItemWidth(-1.0f);
     // 0..1 by dragging; Ctrl+click types any weight in the look's range (no AlwaysClamp).
-    if (ImGui::SliderFloat("##w", &w, 0.0f, 1.0f, "%.2f")) {
+    if (relativeSlider("##w", &w, 0.0f, 1.0f, "%.2f", false, false)) {
       Look l = doc.look();
       setBlendshapeWeight(l, name, w);
       if (ImGui::IsAnyItemActive()) doc.beginGesture();  // a drag is one undo step

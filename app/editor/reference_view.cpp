@@ -90,7 +90,7 @@ void stepReference(EditorState& s, ReferenceDisplay& d, int w, int h) {
     v.error.clear();
     return;
   }
-  const Look& look = s.doc.look();
+  const Look look = gatedLook(s.doc.look(), s.gate);  // as the viewport shows it
   ReferenceRequest req{look, 0, 0, v.brdf == 1 ? PathSettings::Brdf::Spec : PathSettings::Brdf::Physical};
   referenceSize(w, h, v.scale, req.width, req.height);
   v.paused = c.mode == ViewMode::A;

@@ -1,5 +1,7 @@
 #include "app/editor/script.h"
 
+#include "app/editor/export_dialog.h"
+
 #include <imgui.h>
 
 #include <cmath>
@@ -32,7 +34,8 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"window-screenshot", {1, -1}}, {"expect-error", {1, -1}}, {"expect-not", {2, -1}},
       {"close", {0, 0}},       {"answer", {1, 1}},     {"expect-prompt", {1, 1}}, {"filter", {0, -1}},
       {"sleep", {1, 1}},       {"expect-shader-error", {1, -1}},
-      {"export", {3, 3}},      {"wait-export", {0, 0}}, {"bake", {1, -1}}, {"wait-bake", {0, 0}},
+      {"export", {3, -1}},     {"wait-export", {0, 0}}, {"export-answer", {1, 1}}, {"expect-export-question", {1, 1}},
+      {"gate", {1, 1}}, {"bake", {1, -1}}, {"wait-bake", {0, 0}},
       {"cancel-bake", {0, 0}},
       {"drag", {3, 3}},        {"click", {1, 2}},      {"key", {1, 1}},
       {"part-model", {2, 2}},  {"part-visible", {2, 2}}, {"isolate", {1, 1}},  {"part-texture", {2, -1}},
@@ -258,18 +261,54 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     s.errorText.clear();  // dismisses the error dialog
   } else if (v == "new") {
     s.doc.reset();
-  } else if (v == "export") {  // export PATTERN FRAMES WxH: the dialog's Start with these settings
+  } else if (v == "export") {
+    // export PATTERN FRAMES WxH [out2=P] [mp4=F] [transparent=0|1] [aovs=0|1] [fps=N] [compression=NAME]:
+    // the dialog's Start with these settings
     ExportJob& j = s.exportJob;
     float frames;
     const auto x = a.args[2].find('x');
     if (!toFloat(a.args[1], frames) || frames < 1 || x == std::string::npos)
-      return fail("export: expected PATTERN FRAMES WIDTHxHEIGHT");
+      return fail("export: expected PATTERN FRAMES WIDTHxHEIGHT [key=value...]");
     j.pattern = a.args[0];
     j.frames = int(frames);
     j.width = std::atoi(a.args[2].substr(0, x).c_str());
     j.height = std::atoi(a.args[2].substr(x + 1).c_str());
+    for (size_t k = 3; k < a.args.size(); ++k) {
+      const std::string& kv = a.args[k];
+      const auto eq = kv.find('=');
+      const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
+      float f = 0;
+      if (key == "out2") j.pattern2 = value;
+      else if (key == "mp4") j.mp4 = value;
+      else if (key == "transparent" && toFloat(value, f)) j.transparent = f != 0;
+      else if (key == "aovs" && toFloat(value, f)) j.aovLayers = f != 0;
+      else if (key == "fps" && toFloat(value, f)) j.fps = f;
+      else if (key == "compression") {
+        const auto& c = exportCompressions();
+        const auto it = std::find(c.begin(), c.end(), value);
+        if (it == c.end()) return fail("export: unknown compression '" + value + "'");
+        j.compression = int(it - c.begin());
+      } else {
+        return fail("export: unknown setting '" + kv + "' (out2, mp4, transparent, aovs, fps, compression)");
+      }
+    }
     j.dialogOpen = true;
     j.start = true;
+  } else if (v == "export-answer") {
+    if (s.exportJob.existing.empty()) return fail("export-answer: no question is open");
+    const std::string& w = a.args[0];
+    if (w == "overwrite") answerExportQuestion(s, ExportAnswer::Overwrite);
+    else if (w == "resume") answerExportQuestion(s, ExportAnswer::Resume);
+    else if (w == "cancel") answerExportQuestion(s, ExportAnswer::Cancel);
+    else return fail("export-answer: expected overwrite, resume or cancel");
+  } else if (v == "expect-export-question") {
+    if (s.exportJob.start) return ScriptStep::Again;  // the Start is handled on the next frame
+    if (s.exportJob.existing.empty() == (a.args[0] == "yes"))
+      return fail(std::string("expected ") + (a.args[0] == "yes" ? "a" : "no") + " question about existing files (" +
+                  s.exportJob.status + ")");
+  } else if (v == "gate") {
+    if (a.args[0] != "on" && a.args[0] != "off") return fail("gate: expected on or off");
+    s.resolutionGate = a.args[0] == "on";
   } else if (v == "bake") {  // bake PART|MODEL...: the Parts panel's Bake button for these parts
     if (s.bakeJob.running) return fail("a bake is already running");
     s.bakeJob.parts = a.args;
@@ -280,7 +319,7 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     if (s.bakeJob.start || s.bakeJob.running) return ScriptStep::Again;
     if (s.bakeJob.statusIsError) return fail(s.bakeJob.status);
   } else if (v == "wait-export") {
-    if (s.exportJob.start || s.exportJob.running) return ScriptStep::Again;
+    if (s.exportJob.start || s.exportJob.running || s.exportJob.encoding) return ScriptStep::Again;
     if (s.exportJob.statusIsError) return fail(s.exportJob.status);
   } else if (v == "part-model" || v == "part-visible" || v == "isolate" || v == "part-texture" || v == "select") {
     // The Parts panel's edits, through the functions its widgets call.

@@ -83,6 +83,10 @@ void sceneToolbar(EditorState& s) {
   ImGui::SameLine();
   ImGui::TextDisabled("|");
   ImGui::SameLine();
+  ImGui::Checkbox("gate", &s.resolutionGate);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Resolution gate: the frame of the export's size (File > Export Turntable)");
+  ImGui::SameLine();
   ImGui::Checkbox("pick", &s.scene.pickMode);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("a click selects the part under the cursor (Alt+click always does); "
@@ -99,7 +103,7 @@ void pickAtCursor(EditorState& s, ImVec2 origin, ImVec2 size) {
   const ImVec2 m = ImGui::GetIO().MouseClickedPos[ImGuiMouseButton_Left];
   const double px = m.x - origin.x, py = m.y - origin.y;
   if (px < 0 || py < 0 || px >= size.x || py >= size.y || !s.scene.built) return;
-  const Camera cam = Camera::fromLook(s.doc.look());
+  const Camera cam = Camera::fromLook(gatedLook(s.doc.look(), s.gate));
   glm::dvec3 o, d;
   cam.primaryRay(px, py, std::max(1, int(size.x)), std::max(1, int(size.y)), o, d);
   pickPartAt(s, glm::vec3(o), glm::vec3(d), glm::vec2(float(px), float(py)));
@@ -158,12 +162,28 @@ void overlayText(ImDrawList* dl, ImVec2 p, ImU32 col, const char* text) {
   dl->AddText(p, col, text);
 }
 
+// The export's frame: the outside dimmed, a thin border, its size in the corner.
+void drawGate(const EditorState& s, ImDrawList* dl, ImVec2 origin, ImVec2 size) {
+  const GateLayout& g = s.gate;
+  const ImVec2 a(origin.x + g.x0 * size.x, origin.y + g.y0 * size.y), b(origin.x + g.x1 * size.x, origin.y + g.y1 * size.y);
+  const ImVec2 end(origin.x + size.x, origin.y + size.y);
+  const ImU32 dim = IM_COL32(0, 0, 0, 150);
+  if (a.x > origin.x) dl->AddRectFilled(origin, ImVec2(a.x, end.y), dim);
+  if (b.x < end.x) dl->AddRectFilled(ImVec2(b.x, origin.y), end, dim);
+  if (a.y > origin.y) dl->AddRectFilled(ImVec2(a.x, origin.y), ImVec2(b.x, a.y), dim);
+  if (b.y < end.y) dl->AddRectFilled(ImVec2(a.x, b.y), ImVec2(b.x, end.y), dim);
+  dl->AddRect(a, b, IM_COL32(255, 255, 255, 130), 0.0f, 0, 1.0f);
+  char label[64];
+  std::snprintf(label, sizeof label, "%dx%d", s.exportJob.width, s.exportJob.height);
+  dl->AddText(ImVec2(a.x + 6, b.y - ImGui::GetTextLineHeight() - 4), IM_COL32(255, 255, 255, 150), label);
+}
+
 // The selected part: its world bounds projected to a screen rectangle, and its name.
 void selectionOutline(const EditorState& s, ImDrawList* dl, ImVec2 origin, ImVec2 size) {
   const SceneState& sc = s.scene;
   const int k = findPart(sc, sc.selected);
   if (k < 0 || size_t(k) >= sc.boundsMin.size() || !sc.parts.parts[size_t(k)].visible) return;
-  const Camera cam = Camera::fromLook(s.doc.look());
+  const Camera cam = Camera::fromLook(gatedLook(s.doc.look(), s.gate));
   const glm::mat4 vp = cam.projection(size.x / std::max(size.y, 1.0f)) * cam.view();
   const glm::vec3 lo = sc.boundsMin[size_t(k)], hi = sc.boundsMax[size_t(k)];
   ImVec2 a(1e30f, 1e30f), b(-1e30f, -1e30f);
@@ -185,7 +205,7 @@ void writeScreenshot(EditorState& s, ViewportRenderers& r) {
   const std::string path = s.screenshotPath;
   s.screenshotPath.clear();
   try {
-    const Image img = comparing(s) ? r.compare.read() : r.a.readDisplay();
+    const Image img = rgbOf(comparing(s) ? r.compare.read() : r.a.readDisplay());  // opaque: RGB, as `render`
     writeImage(path, img);
     showMessage(s, "screenshot " + path + " (" + std::to_string(img.width) + "x" + std::to_string(img.height) + ")");
   } catch (const std::exception& e) {
@@ -208,14 +228,15 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   const double dt = r.lastPupilUpdate < 0.0 ? -1.0 : std::min(now - r.lastPupilUpdate, 0.25);
   r.lastPupilUpdate = now;
   const double pupilBefore = r.a.pupilDiameterMm();
-  r.a.updatePupil(s.doc.look(), dt);
+  const Look lookA = gatedLook(s.doc.look(), s.gate);  // the resolution gate may widen the view
+  r.a.updatePupil(lookA, dt);
   const bool pupilMoving = std::abs(r.a.pupilDiameterMm() - pupilBefore) > 1e-3;
   // A texture made in the background is done: render again to show it.
   const bool texturesArrived = r.a.texturesReady();
-  if (!r.validA || r.aw != w || r.ah != h || r.lastA != s.doc.look() || pupilMoving || texturesArrived) {
+  if (!r.validA || r.aw != w || r.ah != h || r.lastA != lookA || pupilMoving || texturesArrived) {
     r.validA = false;
-    r.a.render(s.doc.look(), w, h);
-    r.lastA = s.doc.look();
+    r.a.render(lookA, w, h);
+    r.lastA = lookA;
     r.aw = w;
     r.ah = h;
     r.validA = rendered = true;
@@ -237,11 +258,12 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     }
     return r.compare.output();
   }
-  if (!r.validB || r.bw != w || r.bh != h || r.lastB != s.compare.b || r.b.texturesReady()) {
+  const Look lookB = gatedLook(s.compare.b, s.gate);
+  if (!r.validB || r.bw != w || r.bh != h || r.lastB != lookB || r.b.texturesReady()) {
     r.validB = false;
-    r.b.updatePupil(s.compare.b, -1.0);
-    r.b.render(s.compare.b, w, h);
-    r.lastB = s.compare.b;
+    r.b.updatePupil(lookB, -1.0);
+    r.b.render(lookB, w, h);
+    r.lastB = lookB;
     r.bw = w;
     r.bh = h;
     r.validB = rendered = true;
@@ -285,6 +307,10 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   // refines to its full pixel size on the next frame.
   int w = std::clamp(int(avail.x * scale.x), 1, kMaxImageDim);
   int h = std::clamp(int(avail.y * scale.y), 1, kMaxImageDim);
+  const ExportJob& job = s.exportJob;
+  s.gate = s.resolutionGate ? resolutionGate(std::max(avail.x, 1.0f) / std::max(avail.y, 1.0f),
+                                             float(std::max(job.width, 1)) / float(std::max(job.height, 1)))
+                            : GateLayout();
   stepReference(s, r.reference, w, h);  // the viewport's full size, also during a drag
   if (s.doc.inGesture() && s.screenshotPath.empty()) {
     const InteractionFrame f = interactionFrame(s.doc.look(), w, h);
@@ -308,6 +334,8 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   }
   if (tex) dl->AddImage(texId(*tex), origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
   else dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(40, 10, 10, 255));
+
+  if (s.resolutionGate) drawGate(s, dl, origin, size);
 
   // The divider is submitted before the navigation area so it wins the hover.
   if (comparing(s) && s.compare.mode == ViewMode::Split) {

@@ -34,6 +34,39 @@ AovLayout aovLayout(Aov a) {
   }
 }
 
+const std::vector<Aov>& allAovs() {
+  static const std::vector<Aov> kAll = {Aov::Diffuse, Aov::Specular, Aov::Ao, Aov::Normal, Aov::Depth, Aov::MaterialId};
+  return kAll;
+}
+
+std::string parseAovList(const std::string& list, const std::vector<Aov>& available, std::vector<Aov>& out) {
+  out.clear();
+  if (list == "all") {
+    out = available;
+    return "";
+  }
+  if (list == "none") return "";
+  std::vector<bool> want(available.size(), false);
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = list.find(',', start);
+    const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    size_t k = 0;
+    while (k < available.size() && name != aovName(available[k])) ++k;
+    if (k == available.size()) {
+      std::string names;
+      for (Aov a : available) names += std::string(names.empty() ? "" : ", ") + aovName(a);
+      return "--aovs: '" + name + "' is not an AOV of this frame (" + names + ", or all, none)";
+    }
+    want[k] = true;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  for (size_t k = 0; k < available.size(); ++k)
+    if (want[k]) out.push_back(available[k]);
+  return "";
+}
+
 std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs) {
   std::vector<std::string> n = {"R", "G", "B", "A"};
   for (Aov a : aovs)
@@ -188,10 +221,7 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) display.at(x, y)[3] = std::clamp(linear.at(x, y)[3], 0.0f, 1.0f);
     } else {  // opaque 8-bit files: RGB only
-      Image rgb(w, h, 3);
-      for (size_t p = 0; p < size_t(w) * h; ++p)
-        for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = display.pixels[p * 4 + c];
-      display = std::move(rgb);
+      display = rgbOf(display);
     }
   }
   job.linear = {};

@@ -31,6 +31,12 @@ struct AovLayout {
   bool isData = false;                // point-sampled, never filtered (ids, depth, normals)
 };
 AovLayout aovLayout(Aov a);
+// Every AOV this exporter knows how to lay out, in Renderer::availableAovs() order.
+const std::vector<Aov>& allAovs();
+// "all", "none" or a comma-separated list of aovName()s ("diffuse,depth"), picked from
+// `available` in its order; "" or a one-line error naming the bad entry and the choices.
+// `render --aovs`, `turntable --aovs` and the editor's export dialog.
+std::string parseAovList(const std::string& list, const std::vector<Aov>& available, std::vector<Aov>& out);
 // Every channel name an EXR frame holds for these AOVs ("R", "G", "B", "A", "depth.Z", ...).
 std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs);
 

@@ -142,7 +142,9 @@ std::string TurntableExporter::checkOutputs() {
 
 std::string TurntableExporter::prepare() {
   if (!checked_) throw std::logic_error("TurntableExporter::prepare before checkOutputs");
-  aovs_ = hasExr_ ? renderer_.availableAovs() : std::vector<Aov>{};
+  aovs_.clear();
+  if (hasExr_)
+    if (auto e = parseAovList(s_.aovs, renderer_.availableAovs(), aovs_); !e.empty()) return e;
   todo_.clear();
   records_.clear();
   progress_ = ExportProgress();
@@ -352,7 +354,7 @@ bool TurntableExporter::step() {
       advancePupilTo(f);
       renderer_.render(job->look, job->renderWidth, job->renderHeight);
       job->pupilMm = renderer_.pupilDiameterMm();
-      if (hasExr_) job->aovOrder = renderer_.availableAovs();
+      if (hasExr_) job->aovOrder = aovs_;
       if (!s_.async) {
         if (job->needLinear) job->linear = renderer_.readLinear(job->look);
         if (job->needDisplay) job->display = renderer_.readDisplay();
@@ -446,6 +448,7 @@ void TurntableExporter::writeManifest(const ManifestInfo& info) const {
   if (!s_.manifestPath.empty()) st["manifest"] = jsonFromPath<json>(s_.manifestPath);
   st["exr_compression"] = s_.compression;
   st["exr_channels"] = hasExr_ ? exrChannelNames(aovs_) : std::vector<std::string>{};
+  st["aovs"] = s_.aovs;
   st["pupil"] = pupilModeName(s_.pupil);
   st["fps"] = s_.fps;
   st["async"] = s_.async;

@@ -1,4 +1,5 @@
 #include "app/export/turntable_settings.h"
+#include "app/export/frame_encoder.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +39,8 @@ bool parseTurnTarget(const std::string& s, TurnTarget& out) {
 const char* pupilModeName(PupilMode m) { return m == PupilMode::Settle ? "settle" : "animate"; }
 
 std::string validateSettings(const TurntableSettings& s) {
+  std::vector<Aov> aovs;
+  if (auto e = parseAovList(s.aovs, allAovs(), aovs); !e.empty()) return e;
   if (!std::isfinite(s.angleDeg) || std::abs(s.angleDeg) > 36000.0)
     return "angle must be a finite number of degrees within ±36000";
   if (s.axis != 'x' && s.axis != 'y' && s.axis != 'z') return "axis must be x, y or z";

@@ -49,6 +49,7 @@ struct TurntableSettings {
   bool transparent = false;         // background black with alpha 0 (alpha = coverage)
   std::vector<std::string> outputs;  // frame patterns; extension picks EXR / PNG / JPEG
   std::string compression = "zip";   // EXR compression
+  std::string aovs = "all";          // EXR layers beside the beauty: all, none or a list (parseAovList)
   PupilMode pupil = PupilMode::Settle;
   double fps = 24.0;                 // pupil dt in Animate mode, MP4 frame rate
   std::string manifestPath;          // "" = derived from the first output (manifestPathFor)

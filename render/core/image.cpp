@@ -54,6 +54,14 @@ std::string makeOutputFolder(const std::string& filePath) {
   return "";
 }
 
+Image rgbOf(const Image& src) {
+  if (src.channels <= 3) return src;
+  Image rgb(src.width, src.height, 3);
+  for (size_t p = 0; p < size_t(src.width) * src.height; ++p)
+    for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = src.pixels[p * size_t(src.channels) + c];
+  return rgb;
+}
+
 void writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options) {
   if (auto e = checkWritableImagePath(path); !e.empty()) throw std::runtime_error(e);
   const ImageFileKind kind = imageFileKindFor(path);

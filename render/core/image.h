@@ -17,6 +17,10 @@ struct Image {
   const float* at(int x, int y) const { return &pixels[(size_t(y) * width + x) * channels]; }
 };
 
+// The first three channels of an RGBA image (an opaque picture is written as RGB: PNG
+// stills, turntable frames and editor screenshots alike).
+Image rgbOf(const Image& rgba);
+
 enum class ImageFileKind { Exr, Png, Jpeg, Hdr, Unknown };
 // From the file extension (case-insensitive).
 ImageFileKind imageFileKindFor(const std::string& path);

@@ -209,6 +209,50 @@ n=$(ls "$T"/tt_*.png 2>/dev/null | wc -l)
 ls "$T"/tt*.manifest.json >/dev/null 2>&1 && grep -q '"complete"' "$T"/tt*.manifest.json && ok || bad "export manifest"
 ls -a "$T" | grep -q '\.tmp' && bad "export left temporary files" || ok
 
+# The dialog offers what the CLI does, with its defaults: existing files are never replaced
+# without asking (cancel keeps them; overwrite and resume answer for one start), a second
+# output, transparency, AOV layers, the MP4.
+before=$(stat -c %Y.%s "$T/tt_0001.png")
+cat > "$T/export2.txt" <<SCRIPT
+export $T/tt_%04d.png 3 64x48
+expect-export-question yes
+export-answer cancel
+expect-export-question no
+export $T/tt_%04d.png 3 64x48 out2=$T/tt_%04d.exr transparent=1 aovs=0 mp4=$T/tt.mp4
+expect-export-question yes
+export-answer overwrite
+wait-export
+quit
+SCRIPT
+sleep 1.1  # a rewrite must show in the mtime
+out=$(edit "$START" --no-config --script "$T/export2.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "export parity session exited $rc: $out"
+[[ $(stat -c %Y.%s "$T/tt_0001.png") != "$before" ]] && ok || bad "overwrite (after asking) rewrote the frames"
+[[ -s $T/tt_0003.exr ]] && ok || bad "the second output (EXR) was written"
+chans=$(iinfo -v "$T/tt_0001.exr" 2>&1 | grep -i "channel list")
+[[ "$chans" == *" A"* && "$chans" != *"depth.Z"* ]] && ok || bad "EXR without AOV layers: $chans"
+oiiotool "$T/tt_0001.exr" --ch A --printstats 2>&1 | grep -q "Stats Min: 0.000000" && ok || bad "transparent export has alpha 0"
+[[ $(iinfo "$T/tt_0001.png") == *"4 channel"* ]] && ok || bad "transparent PNG is RGBA"
+if command -v ffmpeg >/dev/null; then [[ -s $T/tt.mp4 ]] && ok || bad "the dialog encoded the MP4"; fi
+ls -a "$T" | grep -q '\.tmp' && bad "export left temporary files" || ok
+
+# Sliders drag relative to where they are grabbed: a click leaves the value, a drag moves it.
+# The resolution gate changes what the window shows.
+cat > "$T/slider.txt" <<SCRIPT
+set post.exposure 2
+click post.exposure
+expect post.exposure 2
+drag post.exposure 30 0
+expect-not post.exposure 2
+window-screenshot $T/gate_off.png
+gate on
+window-screenshot $T/gate_on.png
+quit
+SCRIPT
+out=$(edit "$START" --no-config --script "$T/slider.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "relative slider session exited $rc: $out"
+cmp -s "$T/gate_off.png" "$T/gate_on.png" && bad "the resolution gate shows nothing" || ok
+
 # ---- 4b'. the Bake button: a small Virtual Light Stage bake in the background lands in the
 # cache, the scene picks its maps up (bake.use) and the UI kept drawing frames meanwhile.
 cat > "$T/bake.txt" <<SCRIPT
