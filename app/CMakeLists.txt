@@ -8,9 +8,9 @@ target_include_directories(eyetooth_export PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eyetooth_export PRIVATE EYETOOTH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(eyetooth_export PUBLIC eyetooth_render)
 
-add_library(eyetooth_cli STATIC cli_args.cpp look_args.cpp)
+add_library(eyetooth_cli STATIC cli_args.cpp look_args.cpp shared_options.cpp)
 target_include_directories(eyetooth_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eyetooth_cli PUBLIC eyetooth_render eyetooth_export)
+target_link_libraries(eyetooth_cli PUBLIC eyetooth_render eyetooth_export PRIVATE CLI11::CLI11)
 
 # The editor (ImGui + GLFW): app/editor/, docs/EDITOR.md. render/ never sees either.
 if(EYETOOTH_BUILD_EDITOR)

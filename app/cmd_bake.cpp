@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "app/timing.h"
 #include "app/look_args.h"
+#include "app/shared_options.h"
 #include "render/core/baked_maps.h"
 #include "render/core/params.h"
 #include "render/core/preset.h"
@@ -41,8 +42,8 @@ void onSignal(int sig) {
 }
 
 const char* kUsage =
-    "usage: eyetooth bake [--mesh FILE | --preset FILE] [--part NAME|MODEL ...] [--out DIR]\n"
-    "                     [--size N] [--samples N] [--seed S] [--set bake.X=V ...]\n\n"
+    "usage: eyetooth bake [--mesh FILE | -p FILE] [--part NAME|MODEL ...] [-o DIR]\n"
+    "                     [-s N] [--samples N] [--seed S] [--set bake.X=V ...]\n\n"
     "Bakes hybrid normal maps with the Virtual Light Stage (spec section 2): each part is rendered\n"
     "offline in its own UV layout under the light stage's gradient illumination, with occlusion,\n"
     "interreflection and subsurface scattering from measured tissue optics, and the per-channel\n"
@@ -52,24 +53,26 @@ const char* kUsage =
     "(bake.use). Parts default to every skin part. docs/VIRTUAL_LIGHT_STAGE.md\n\n";
 
 std::vector<cli::OptionSpec> specs() {
-  std::vector<cli::OptionSpec> s = lookOptionSpecs();
-  s.erase(std::remove_if(s.begin(), s.end(), [](const cli::OptionSpec& o) { return o.name == "view" || o.name == "gl"; }),
-          s.end());
-  s.push_back({"part", "NAME|MODEL", "A part by name, or every part of a shading model (skin, teeth, gums, ...)", true});
-  s.push_back({"out", "DIR", "Output folder (created like Blender does); default: the bake cache"});
-  s.push_back({"size", "N", "Map size in texels (bake.size, default 1024)"});
-  s.push_back({"samples", "N", "Paths per texel (bake.samples, default 64): the quality knob"});
-  s.push_back({"seed", "S", "Random seed (bake.seed); the same seed gives the same maps bit for bit"});
-  s.push_back({"threads", "N", "Worker threads (default: all cores)"});
-  s.push_back({"format", "exr|png", "Normal maps as half-float EXR (default) or 8-bit PNG"});
-  s.push_back({"no-uniform", "", "Do not write the uniform-light images"});
-  s.push_back({"list", "", "List the scene's parts and whether they can be baked, then exit"});
-  s.push_back({"bench", "", "Bake without writing and print JSON: rays, seconds, rays per second per part"});
-  s.push_back({"quiet", "", "No progress output"});
-  s.push_back({"help", "", "Show this help"});
-  return s;
+  return cli::join({
+      cli::group("Parts", {
+          {"part", "NAME|MODEL", "A part by name, or every part of a shading model (skin, teeth, gums, ...)", true},
+          {"list", "", "List the scene's parts and whether they can be baked, then exit"},
+      }),
+      cli::group("Output", {
+          {"out", "DIR", "Output folder (created like Blender does); default: the bake cache"},
+          {"format", "exr|png", "Normal maps as half-float EXR (default) or 8-bit PNG"},
+          {"no-uniform", "", "Do not write the uniform-light images"},
+          {"bench", "", "Bake without writing and print JSON: rays, seconds, rays per second per part"},
+      }),
+      cli::group("Quality", {
+          {"size", "N", "Map size in texels (bake.size, default 1024)"},
+          {"samples", "N", "Paths per texel (bake.samples, default 64): the quality knob"},
+          {"seed", "S", "Random seed (bake.seed); the same seed gives the same maps bit for bit"},
+      }),
+      {presetOption(), meshOption(), setOption()},
+      {threadsOption(), quietOption()},
+  });
 }
-
 
 }  // namespace
 
@@ -95,14 +98,9 @@ int cmdBake(const std::vector<std::string>& args) {
         return kExitUsage;
       }
   int threads = 0;
-  if (a.has("threads")) {
-    char* end = nullptr;
-    const long t = std::strtol(a.get("threads").c_str(), &end, 10);
-    if (!end || *end || t < 1 || t > 256) {
-      printError("bake: --threads '" + a.get("threads") + "': expected 1..256");
-      return kExitUsage;
-    }
-    threads = int(t);
+  if (auto e = threadsFromArgs(a, threads); !e.empty()) {
+    printError("bake: " + e);
+    return kExitUsage;
   }
   const std::string format = a.get("format", "exr");
   if (format != "exr" && format != "png") {

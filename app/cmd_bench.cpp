@@ -20,6 +20,7 @@
 #include "app/commands.h"
 #include "app/export/turntable_exporter.h"
 #include "app/look_args.h"
+#include "app/shared_options.h"
 #include "app/timing.h"
 #include "render/core/atomic_file.h"
 #include "render/core/environment.h"
@@ -146,14 +147,17 @@ void printTable(const json& j, const std::vector<SizeResult>& sizes) {
 }  // namespace
 
 int cmdBench(const std::vector<std::string>& argv) {
-  std::vector<cli::OptionSpec> specs = {
-      {"sizes", "LIST", "Comma-separated sizes (default 640x360,1280x720,1920x1080)"},
-      {"frames", "N", "Frames per measurement (default 3)"},
-      {"json", "", "Print JSON instead of the table"},
-      {"keep", "DIR", "Write the benchmark's files into DIR (an existing folder) and keep them"},
-      {"help", "", "Show this help"},
-  };
-  for (auto& s : lookOptionSpecs()) specs.push_back(s);
+  const std::vector<cli::OptionSpec> specs = cli::join({
+      cli::group("Measure", {
+          {"sizes", "LIST", "Comma-separated sizes (default 640x360,1280x720,1920x1080)"},
+          {"frames", "N", "Frames per measurement, 1..1000 (default 3)"},
+      }),
+      cli::group("Output", {
+          {"json", "", "Print JSON instead of the table"},
+          {"keep", "DIR", "Write the benchmark's files into DIR (an existing folder) and keep them"},
+      }),
+      lookOptionSpecs(),
+  });
   cli::ParsedArgs args;
   auto usage = [](const std::string& e) {
     printError("bench: " + e);
@@ -161,12 +165,11 @@ int cmdBench(const std::vector<std::string>& argv) {
   };
   if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) return usage(e);
   if (args.has("help")) {
-    std::printf("usage: eyetooth bench [--sizes WxH,...] [--frames N] [--json] [--preset FILE] [--set NAME=VALUE]...\n\n"
+    std::printf("usage: eyetooth bench [--sizes WxH,...] [--frames N] [--json] [-p FILE] [--set NAME=VALUE]...\n\n"
                 "Measures every pass (GL timer queries), the whole frame against a baseline shader, the editor's\n"
                 "interaction frame, a still end to end, a turntable frame exported versus rendered, and the one-off\n"
                 "costs (environment prefilter, texture generation, mesh load). About 2 minutes with the defaults on\n"
-                "llvmpipe; docs/PERFORMANCE.md.\n\n"
-                "options:\n%s",
+                "llvmpipe; docs/PERFORMANCE.md.\n\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
   }
@@ -185,13 +188,11 @@ int cmdBench(const std::vector<std::string>& argv) {
   }
   int frames = 3;
   if (args.has("frames"))
-    if (auto e = parseFrameCount(args.get("frames"), frames); !e.empty()) return usage(e);
-  if (frames > 1000) return usage("--frames: at most 1000 for a benchmark");
+    if (auto e = cli::parseInteger("frames", args.get("frames"), 1, 1000, frames); !e.empty()) return usage(e);
   Look look;
   if (auto e = lookFromArgs(args, look); !e.empty()) return usage(e);
   HeadlessOptions gl;
-  if (args.has("gl") && !parseHeadlessPlatform(args.get("gl"), gl.platform))
-    return usage("--gl '" + args.get("gl") + "' is not one of auto, device, surfaceless");
+  if (auto e = glFromArgs(args, gl); !e.empty()) return usage(e);
 
   std::string dir = args.get("keep");
   const bool keep = !dir.empty();

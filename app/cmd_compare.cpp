@@ -38,12 +38,19 @@ const char* kUsage =
     "Exit status: 0 compared, 1 the diff image could not be written, 2 bad usage or input.\n\n";
 
 std::vector<cli::OptionSpec> specs() {
-  return {{"mask", "material=NAME", "Report only these materials (NAME: a shading model)", true},
+  return cli::join({
+      cli::group("Regions", {
+          {"mask", "material=NAME", "Report only these materials (NAME: a shading model)", true},
           {"mask-from", "a|b", "Whose material layer defines the regions (default a)"},
-          {"exposure", "STOPS", "Exposure before the tone curve for SSIM, linear inputs only (default 0)"},
+      }),
+      cli::group("Metrics", {
+          {"exposure", "STOPS", "Exposure before the tone curve for SSIM, linear inputs only, -32..32 (default 0)"},
+      }),
+      cli::group("Output", {
           {"json", "", "Print one JSON object instead of the table"},
           {"diff", "FILE", "Write the difference: .exr |A-B| per channel (linear), .png/.jpg false colour"},
-          {"help", "", "Show this help"}};
+      }),
+  });
 }
 
 struct CompareArgs {
@@ -84,14 +91,8 @@ std::string parseCompareArgs(const cli::ParsedArgs& p, CompareArgs& out) {
   const std::string from = p.get("mask-from", "a");
   if (from != "a" && from != "b") return "--mask-from '" + from + "': expected a or b";
   out.maskFromB = from == "b";
-  if (p.has("exposure")) {
-    const std::string v = p.get("exposure");
-    char* end = nullptr;
-    const double e = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end || !std::isfinite(e) || std::abs(e) > 32.0)
-      return "--exposure '" + v + "': expected stops in -32..32";
-    out.options.exposure = e;
-  }
+  if (p.has("exposure"))
+    if (auto e = cli::parseReal("exposure", p.get("exposure"), -32, 32, out.options.exposure); !e.empty()) return e;
   out.json = p.has("json");
   out.diff = p.get("diff");
   if (!out.diff.empty())

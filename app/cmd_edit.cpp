@@ -5,30 +5,32 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/look_args.h"
 #include "app/editor/editor_app.h"
 #include "render/gl/renderer.h"
 
 namespace eyetooth {
 
 int cmdEdit(const std::vector<std::string>& argv) {
-  const std::vector<cli::OptionSpec> specs = {
-      {"set", "NAME=VALUE", "Override one look parameter after loading, e.g. --set post.exposure=1", true},
-      {"script", "FILE", "Run an action script, one action per frame (docs/EDITOR.md)"},
-      {"size", "WxH", "Window size in pixels (default: as last time, else 1600x900)"},
-      {"no-config", "", "Neither read nor write $XDG_CONFIG_HOME/eyetooth/editor.ini (tests)"},
-      {"verbose", "", "Print the GL renderer"},
-      {"help", "", "Show this help"},
-  };
+  const std::vector<cli::OptionSpec> specs = cli::join({
+      cli::group("Editor", {
+          {"script", "FILE", "Run an action script, one action per frame (docs/EDITOR.md)"},
+          {"size", "WxH", "Window size in pixels (default: as last time, else 1600x900)"},
+          {"no-config", "", "Neither read nor write $XDG_CONFIG_HOME/eyetooth/editor.ini (tests)"},
+      }),
+      {setOption()},
+      cli::group("Pipeline", {{"verbose", "", "Print the GL renderer"}}),
+  });
   cli::ParsedArgs args;
   if (auto e = cli::parseArgs(specs, argv, args, 1); !e.empty()) {
     printError("edit: " + e);
     return kExitUsage;
   }
   if (args.has("help")) {
-    std::printf("usage: eyetooth edit [preset.json | mesh.obj|.gltf|.glb] [--script FILE] [--size WxH] "
-                "[--set NAME=VALUE]...\n\n"
+    std::printf("usage: eyetooth edit [preset.json | mesh.obj|.gltf|.glb] [--script FILE] [-s WxH]\n"
+                "                     [--set NAME=VALUE]...\n\n"
                 "Opens the look-development editor (needs a display; see docs/EDITOR.md). A mesh opens\n"
-                "into the default look (scene.mesh), framed on the face.\n\noptions:\n%s",
+                "into the default look (scene.mesh), framed on the face.\n\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
   }

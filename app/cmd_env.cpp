@@ -27,8 +27,7 @@ const char* kUsage =
 std::vector<cli::OptionSpec> specs() {
   return {{"builtin", "NAME", "studio (default) or sky"},
           {"width", "N", "export: width in pixels, 16..8192 (default 1024; height = width / 2)"},
-          {"json", "", "info: print JSON"},
-          {"help", "", "Show this help"}};
+          {"json", "", "info: print JSON"}};
 }
 
 bool builtin(const cli::ParsedArgs& a, int width, EnvironmentMap& out) {
@@ -66,15 +65,11 @@ int cmdEnv(const std::vector<std::string>& args) {
       return kExitUsage;
     }
     int width = 1024;
-    if (a.has("width")) {
-      char* end = nullptr;
-      const long w = std::strtol(a.get("width").c_str(), &end, 10);
-      if (!end || *end || w < 16 || w > 8192) {
-        printError("env export: --width '" + a.get("width") + "': expected 16..8192");
+    if (a.has("width"))
+      if (auto e = cli::parseInteger("width", a.get("width"), 16, 8192, width); !e.empty()) {
+        printError("env export: " + e);
         return kExitUsage;
       }
-      width = int(w);
-    }
     EnvironmentMap map;
     if (!builtin(a, width, map)) return kExitUsage;
     try {

@@ -26,15 +26,14 @@ const char* kUsage =
     "info      load a mesh and print its parts, materials, triangle counts, blendshapes,\n"
     "          units (and whether they were guessed), warnings and the load time\n"
     "generate  write a UV-sphere OBJ with about N triangles (default 1000000) for load-time\n"
-    "          benchmarks\n\n"
-    "load options:\n";
+    "          benchmarks\n\n";
 
 std::vector<cli::OptionSpec> loadSpecs() {
-  return {
+  return cli::group("Load", {
       {"blendshapes", "DIR", "OBJ only: a folder of same-topology OBJs / .obj.xz, one blendshape each"},
       {"units", "U", "Units of the file: auto (OBJ: guessed from its size; glTF: m), mm, cm, m, in"},
       {"subdivide", "N", "Catmull-Clark subdivision levels 0..3 (default 0)"},
-  };
+  });
 }
 
 std::string parseLoadOptions(const cli::ParsedArgs& a, MeshImportOptions& o) {
@@ -144,7 +143,7 @@ void printInfo(const ImportedAsset& a, double ms) {
 }  // namespace
 
 int cmdMesh(const std::vector<std::string>& argv) {
-  if (argv.empty() || argv[0] == "--help" || argv[0] == "help") {
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
     std::fprintf(argv.empty() ? stderr : stdout, "%s%s", kUsage, cli::formatOptions(loadSpecs()).c_str());
     return argv.empty() ? kExitUsage : kExitOk;
   }
@@ -155,13 +154,12 @@ int cmdMesh(const std::vector<std::string>& argv) {
     return kExitUsage;
   };
   std::vector<cli::OptionSpec> specs = loadSpecs();
-  specs.push_back({"help", "", "Show this help"});
   if (verb == "convert")
-    specs.push_back({"out", "OUT.glb", "The binary glTF to write (atomically)"});
+    specs.push_back({"out", "OUT.glb", "The binary glTF to write (atomically)", false, "Output"});
   else if (verb == "info")
-    specs.push_back({"json", "", "Print JSON instead of text"});
+    specs.push_back({"json", "", "Print JSON instead of text", false, "Output"});
   else if (verb == "generate")
-    specs = {{"triangles", "N", "Triangles, 8..10000000 (default 1000000)"}, {"help", "", "Show this help"}};
+    specs = {{"triangles", "N", "Triangles, 8..10000000 (default 1000000)"}};
   else
     return usage("unknown action (convert, info, generate)");
   cli::ParsedArgs args;
@@ -174,11 +172,11 @@ int cmdMesh(const std::vector<std::string>& argv) {
   const std::string file = args.positionals[0];
 
   if (verb == "generate") {
-    const std::string n = args.get("triangles", "1000000");
-    char* end = nullptr;
-    const unsigned long long t = std::strtoull(n.c_str(), &end, 10);
-    if (n.empty() || *end || t < 8 || t > kMaxMeshTriangles)
-      return usage("--triangles '" + n + "': expected 8..10000000");
+    long long t = 1000000;
+    if (args.has("triangles"))
+      if (auto e = cli::parseInteger("triangles", args.get("triangles"), 8LL, (long long)kMaxMeshTriangles, t);
+          !e.empty())
+        return usage(e);
     try {
       writeBenchmarkObj(file, size_t(t));
     } catch (const std::exception& e) {

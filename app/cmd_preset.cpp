@@ -1,6 +1,8 @@
 // eyetooth preset validate|show FILE...
+#include <cstdint>
 #include <cstdio>
 
+#include "app/cli_args.h"
 #include "app/commands.h"
 #include "render/core/preset.h"
 
@@ -11,13 +13,19 @@ int cmdPreset(const std::vector<std::string>& args) {
       "usage: eyetooth preset validate FILE...   check presets; every problem is listed with its JSON path\n"
       "       eyetooth preset show FILE          print the resolved look (every parameter) as JSON\n"
       "       eyetooth preset defaults           print the all-defaults preset\n"
-      "       eyetooth preset params             list every parameter: name, type, default, range, unit, help\n";
-  if (args.empty() || args[0] == "--help") {
-    std::fputs(usage, args.empty() ? stderr : stdout);
+      "       eyetooth preset params             every parameter: name, type, default, range, unit, help\n";
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fprintf(args.empty() ? stderr : stdout, "%s\n%s", usage, cli::formatOptions({}).c_str());
     return args.empty() ? kExitUsage : kExitOk;
   }
   const std::string verb = args[0];
-  const std::vector<std::string> files(args.begin() + 1, args.end());
+  cli::ParsedArgs parsed;  // no options but --help; files may be many
+  if (auto e = cli::parseArgs({}, {args.begin() + 1, args.end()}, parsed, SIZE_MAX); !e.empty()) {
+    printError("preset " + verb + ": " + e);
+    return kExitUsage;
+  }
+  if (parsed.has("help")) return cmdPreset({"--help"});
+  const std::vector<std::string>& files = parsed.positionals;
   if (verb == "validate") {
     if (files.empty()) { printError("preset validate: no files given"); return kExitUsage; }
     int bad = 0;

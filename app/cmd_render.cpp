@@ -9,6 +9,7 @@
 #include "app/export/frame_encoder.h"
 #include "app/look_args.h"
 #include "app/render_path.h"
+#include "app/shared_options.h"
 #include "app/timing.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/gl_debug.h"
@@ -23,24 +24,26 @@
 namespace eyetooth {
 
 int cmdRender(const std::vector<std::string>& argv) {
-  std::vector<cli::OptionSpec> specs = {
-      {"out", "FILE", "Output image: .png/.jpg (tone-mapped sRGB) or .exr (linear half float); default eyetooth.png"},
-      {"size", "WxH", "Image size in pixels (default 1280x720)"},
-      {"supersample", "S", "1 (default), 2, 3 or 4: render S*S samples a pixel and filter down (as turntable)"},
-      {"aovs", "LIST", "EXR only: the AOV layers beside the beauty, comma-separated (diffuse,specular,ao,normal,depth,material), all (default, as turntables) or none"},
-      {"memory-limit", "SIZE", "Refuse sizes whose estimate exceeds SIZE (e.g. 8G, 50%; default 3/4 of RAM, env EYETOOTH_MEMORY_LIMIT)"},
-      {"help", "", "Show this help"},
-  };
-  for (auto& s : pathRenderOptionSpecs()) specs.push_back(s);
-  for (auto& s : lookOptionSpecs()) specs.push_back(s);
+  const std::vector<cli::OptionSpec> specs = cli::join({
+      cli::group("Output", {
+          {"out", "FILE", "Output image: .png/.jpg (tone-mapped sRGB) or .exr (linear half float); default eyetooth.png"},
+          imageSizeOption(),
+          {"aovs", "LIST", "EXR only: the AOV layers beside the beauty, comma-separated (diffuse,specular,ao,normal,depth,material), all (default, as turntables) or none"},
+      }),
+      {supersampleOption()},
+      pathRenderOptionSpecs(),
+      lookOptionSpecs(),
+      {memoryLimitOption()},
+  });
   cli::ParsedArgs args;
   if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) {
     printError("render: " + e);
     return kExitUsage;
   }
   if (args.has("help")) {
-    std::printf("usage: eyetooth render [--out FILE] [--size WxH] [--supersample S] [--engine raster|path [--spp N] [--brdf physical|spec]] [--preset FILE] [--mesh FILE] [--view NAME] [--set NAME=VALUE]...\n\n"
-                "Renders one image of the look headless and writes it atomically.\n\noptions:\n%s",
+    std::printf("usage: eyetooth render [-o FILE] [-s WxH] [--supersample S] [-p FILE] [--mesh FILE] [--view NAME]\n"
+                "                       [--set NAME=VALUE]... [--engine raster|path [--spp N] [--brdf physical|spec]]\n\n"
+                "Renders one image of the look headless and writes it atomically.\n\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
   }
@@ -51,18 +54,14 @@ int cmdRender(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   int ss = 1;  // antialiasing: render ss*w x ss*h, filtered down like a turntable frame (app/export/frame_encoder.h)
-  if (args.has("supersample")) {
-    const std::string v = args.get("supersample");
-    if (v.size() != 1 || v[0] < '1' || v[0] > '4') {
-      printError("render: --supersample '" + v + "' is not one of 1, 2, 3, 4");
-      return kExitUsage;
-    }
-    ss = v[0] - '0';
-    if (w * ss > kMaxImageDim || h * ss > kMaxImageDim) {
-      printError("render: --supersample " + v + ": " + std::to_string(w * ss) + "x" + std::to_string(h * ss) +
-                 " exceeds " + std::to_string(kMaxImageDim));
-      return kExitUsage;
-    }
+  if (auto e = supersampleFromArgs(args, ss); !e.empty()) {
+    printError("render: " + e);
+    return kExitUsage;
+  }
+  if (w * ss > kMaxImageDim || h * ss > kMaxImageDim) {
+    printError("render: --supersample " + args.get("supersample") + ": " + std::to_string(w * ss) + "x" +
+               std::to_string(h * ss) + " exceeds " + std::to_string(kMaxImageDim));
+    return kExitUsage;
   }
   size_t memoryLimit = 0;
   if (auto e = memoryLimitBytes(args.get("memory-limit"), memoryLimit); !e.empty()) {
@@ -85,8 +84,8 @@ int cmdRender(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   HeadlessOptions gl;
-  if (args.has("gl") && !parseHeadlessPlatform(args.get("gl"), gl.platform)) {
-    printError("render: --gl '" + args.get("gl") + "' is not one of auto, device, surfaceless");
+  if (auto e = glFromArgs(args, gl); !e.empty()) {
+    printError("render: " + e);
     return kExitUsage;
   }
   Look look;

@@ -21,17 +21,16 @@ nlohmann::ordered_json vec(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 }  // namespace
 
 int cmdScene(const std::vector<std::string>& argv) {
-  std::vector<cli::OptionSpec> specs = {
-      {"json", "", "Print JSON: parts, eyes, dentitions, blendshapes and the material ids"},
-      {"preset", "FILE", "Look preset (its scene, part overrides and blendshape weights)"},
-      {"set", "NAME=VALUE", "Override one look parameter", true},
-      {"help", "", "Show this help"},
+  const std::vector<cli::OptionSpec> specs = {
+      {"json", "", "Print JSON: parts, eyes, dentitions, blendshapes and the material ids", false, "Output"},
+      presetOption(),
+      setOption(),
   };
   cli::ParsedArgs args;
   if (argv.empty() || argv[0] != "show") {
     if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-      std::printf("usage: eyetooth scene show [FILE] [--preset P] [--set NAME=VALUE]... [--json]\n\n"
-                  "Describes the scene's parts; without FILE the preset's scene, or the default head.\n\noptions:\n%s",
+      std::printf("usage: eyetooth scene show [FILE] [-p FILE] [--set NAME=VALUE]... [--json]\n\n"
+                  "Describes the scene's parts; without FILE the preset's scene, or the default head.\n\n%s",
                   cli::formatOptions(specs).c_str());
       return kExitOk;
     }

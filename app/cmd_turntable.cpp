@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "app/export/turntable_exporter.h"
 #include "app/look_args.h"
+#include "app/shared_options.h"
 #include "render/core/framing.h"
 #include "render/core/atomic_file.h"
 #include "render/gl/gl_context.h"
@@ -121,36 +122,43 @@ void printProgress(const ExportProgress& p, bool tty) {
 }  // namespace
 
 int cmdTurntable(const std::vector<std::string>& argv) {
-  std::vector<cli::OptionSpec> specs = {
-      {"out", "PATTERN", "Frame files, e.g. out/frame_####.exr or out/f_%04d.png; .exr: beauty + AOV layers, "
-                         ".png/.jpg: tone-mapped 8-bit (give several --out for several formats)", true},
-      {"frames", "N", "Frames in the turn: frame f shows angle*(f-1)/N (default 120, or LAST of --range)"},
-      {"range", "FIRST-LAST", "Frames to render, 1-based inclusive (default 1-N); LAST may exceed N"},
-      {"blendshape", "NAME=FROM:TO", "Animate a blendshape's weight from frame 1 to frame N, e.g. mouthSmile_L=0:0.8", true},
-      {"turn", "WHAT", "What turns: model (default), environment, light (light0), camera (orbit)"},
-      {"angle", "DEG", "Total turn over N frames in degrees (default 360)"},
-      {"axis", "AXIS", "x, y (default) or z; model and environment turn about y only"},
-      {"direction", "DIR", "ccw (default) or cw, seen looking down the axis from its + end"},
-      {"camera-position", "X,Y,Z", "Camera position (overrides the preset's camera.position)"},
-      {"camera-target", "X,Y,Z", "Point the camera looks at (overrides camera.target)"},
-      {"fov", "DEG", "Vertical field of view (overrides camera.fov)"},
-      {"size", "WxH", "Output size in pixels (default 1280x720)"},
-      {"supersample", "S", "1 (default), 2, 3 or 4: render S*S samples a pixel and filter down"},
-      {"transparent", "", "Background black with alpha 0 (alpha = coverage)"},
-      {"compression", "NAME", "EXR compression: zip (default), piz, dwaa, dwab, zips, rle, pxr24, b44, b44a, none"},
-      {"pupil", "MODE", "settle (default: each frame's pupil settled) or animate (adapts over 1/fps per frame)"},
-      {"fps", "FPS", "Frame rate of --pupil animate and --mp4 (default 24)"},
-      {"mp4", "FILE", "Also encode the .png/.jpg frames to an H.264 MP4 with ffmpeg"},
-      {"manifest", "FILE", "Manifest JSON (default: beside the frames, e.g. out/frame.manifest.json)"},
-      {"resume", "", "Keep frames that are already complete and valid, render the rest"},
-      {"overwrite", "", "Replace existing frames"},
-      {"no-async", "", "Read back and write each frame before rendering the next (for comparison)"},
-      {"writers", "N", "Writer threads (default 2)"},
-      {"memory-limit", "SIZE", "Refuse jobs whose memory estimate exceeds SIZE (e.g. 8G, 50%; default 3/4 of RAM, env EYETOOTH_MEMORY_LIMIT)"},
-      {"quiet", "", "No progress output"},
-      {"help", "", "Show this help"},
-  };
-  for (auto& s : lookOptionSpecs()) specs.push_back(s);
+  const std::vector<cli::OptionSpec> specs = cli::join({
+      cli::group("Output", {
+          {"out", "PATTERN", "Frame files, e.g. out/frame_####.exr or out/f_%04d.png; .exr: beauty + AOV layers, "
+                             ".png/.jpg: tone-mapped 8-bit (give several --out for several formats)", true},
+          imageSizeOption(),
+          {"transparent", "", "Background black with alpha 0 (alpha = coverage)"},
+          {"compression", "NAME", "EXR compression: zip (default), piz, dwaa, dwab, zips, rle, pxr24, b44, b44a, none"},
+          {"mp4", "FILE", "Also encode the .png/.jpg frames to an H.264 MP4 with ffmpeg"},
+          {"manifest", "FILE", "Manifest JSON (default: beside the frames, e.g. out/frame.manifest.json)"},
+          {"resume", "", "Keep frames that are already complete and valid, render the rest"},
+          {"overwrite", "", "Replace existing frames"},
+      }),
+      cli::group("Turn", {
+          {"frames", "N", "Frames in the turn: frame f shows angle*(f-1)/N (default 120, or LAST of --range)"},
+          {"range", "FIRST-LAST", "Frames to render, 1-based inclusive (default 1-N); LAST may exceed N"},
+          {"turn", "WHAT", "What turns: model (default), environment, light (light0), camera (orbit)"},
+          {"angle", "DEG", "Total turn over N frames in degrees, -36000..36000 (default 360)"},
+          {"axis", "AXIS", "x, y (default) or z; model and environment turn about y only"},
+          {"direction", "DIR", "ccw (default) or cw, seen looking down the axis from its + end"},
+          {"blendshape", "NAME=FROM:TO", "Animate a blendshape's weight from frame 1 to frame N, e.g. mouthSmile_L=0:0.8", true},
+          {"pupil", "MODE", "settle (default: each frame's pupil settled) or animate (adapts over 1/fps per frame)"},
+          {"fps", "FPS", "Frame rate of --pupil animate and --mp4, in (0, 1000] (default 24)"},
+      }),
+      cli::group("Camera", {
+          {"camera-position", "X,Y,Z", "Camera position (overrides the preset's camera.position)"},
+          {"camera-target", "X,Y,Z", "Point the camera looks at (overrides camera.target)"},
+          {"fov", "DEG", "Vertical field of view (overrides camera.fov)"},
+      }),
+      {supersampleOption()},
+      lookOptionSpecs(),
+      cli::group("Pipeline", {
+          {"no-async", "", "Read back and write each frame before rendering the next (for comparison)"},
+          {"writers", "N", "Writer threads, 1..16 (default 2)"},
+          memoryLimitOption(),
+          quietOption(),
+      }),
+  });
   cli::ParsedArgs args;
   auto usage = [](const std::string& e) {
     printError("turntable: " + e);
@@ -158,10 +166,10 @@ int cmdTurntable(const std::vector<std::string>& argv) {
   };
   if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) return usage(e);
   if (args.has("help")) {
-    std::printf("usage: eyetooth turntable --out PATTERN [--frames N | --range A-B] [--turn WHAT] [options]\n\n"
+    std::printf("usage: eyetooth turntable -o PATTERN [--frames N | --range A-B] [--turn WHAT] [options]\n\n"
                 "Renders the look turning into a frame sequence (EXR layers and/or PNG/JPEG), atomically,\n"
                 "with a manifest beside the frames. Ctrl+C stops after the frames in flight (exit 130);\n"
-                "--resume finishes the set. docs/TURNTABLE.md.\n\noptions:\n%s",
+                "--resume finishes the set. docs/TURNTABLE.md.\n\n%s",
                 cli::formatOptions(specs).c_str());
     return kExitOk;
   }
@@ -185,15 +193,10 @@ int cmdTurntable(const std::vector<std::string>& argv) {
   }
   if (args.has("turn") && !parseTurnTarget(args.get("turn"), s.turn))
     return usage("--turn '" + args.get("turn") + "' is not one of model, environment, light, camera");
-  auto parseNumber = [&](const std::string& name, double& out) -> std::string {
-    const std::string v = args.get(name);
-    char* end = nullptr;
-    out = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end != '\0' || !std::isfinite(out)) return "--" + name + " '" + v + "': expected a number";
-    return "";
-  };
   if (args.has("angle"))
-    if (auto e = parseNumber("angle", s.angleDeg); !e.empty()) return usage(e);
+    if (auto e = cli::parseReal("angle", args.get("angle"), -kMaxTurnAngleDeg, kMaxTurnAngleDeg, s.angleDeg);
+        !e.empty())
+      return usage(e);
   if (args.has("axis")) {
     const std::string a = args.get("axis");
     if (a != "x" && a != "y" && a != "z") return usage("--axis '" + a + "' is not one of x, y, z");
@@ -206,11 +209,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
   }
   if (auto e = cli::parseSize(args.get("size", "1280x720"), kMaxImageDim, s.width, s.height); !e.empty())
     return usage(e);
-  if (args.has("supersample")) {
-    const std::string v = args.get("supersample");
-    if (v.size() != 1 || v[0] < '1' || v[0] > '4') return usage("--supersample '" + v + "' is not one of 1, 2, 3, 4");
-    s.supersample = v[0] - '0';
-  }
+  if (auto e = supersampleFromArgs(args, s.supersample); !e.empty()) return usage(e);
   s.transparent = args.has("transparent");
   s.compression = args.get("compression", "zip");
   if (args.has("pupil")) {
@@ -219,12 +218,10 @@ int cmdTurntable(const std::vector<std::string>& argv) {
     s.pupil = m == "settle" ? PupilMode::Settle : PupilMode::Animate;
   }
   if (args.has("fps"))
-    if (auto e = parseNumber("fps", s.fps); !e.empty()) return usage(e);
-  if (args.has("writers")) {
-    double n = 0;
-    if (auto e = parseNumber("writers", n); !e.empty() || n != std::floor(n)) return usage("--writers: expected 1..16");
-    s.writerThreads = int(n);
-  }
+    if (auto e = cli::parseReal("fps", args.get("fps"), 0, kMaxFps, s.fps, true); !e.empty()) return usage(e);
+  if (args.has("writers"))
+    if (auto e = cli::parseInteger("writers", args.get("writers"), 1, kMaxWriterThreads, s.writerThreads); !e.empty())
+      return usage(e);
   s.memoryLimit = args.get("memory-limit");
   s.manifestPath = args.get("manifest");
   s.resume = args.has("resume");
@@ -244,8 +241,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
     look[id] = v;
   }
   HeadlessOptions gl;
-  if (args.has("gl") && !parseHeadlessPlatform(args.get("gl"), gl.platform))
-    return usage("--gl '" + args.get("gl") + "' is not one of auto, device, surfaceless");
+  if (auto e = glFromArgs(args, gl); !e.empty()) return usage(e);
 
   // Everything that can be refused is refused before a GL context exists.
   const std::string mp4 = args.get("mp4");

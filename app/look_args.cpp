@@ -3,19 +3,33 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "app/shared_options.h"
 #include "render/core/preset.h"
 
 namespace eyetooth {
 
+cli::OptionSpec presetOption() {
+  return {"preset", "FILE", "Look preset (JSON); absent keys keep their defaults", false, "Look"};
+}
+
+cli::OptionSpec meshOption() {
+  return {"mesh", "FILE", "Render this head (.obj, .gltf, .glb) instead of the preset's scene; framed on the face",
+          false, "Look"};
+}
+
+cli::OptionSpec viewOption() {
+  return {"view", "NAME",
+          "Camera view from the scene's bounds: face, eyes, eye_right, eye_left, mouth, three_quarter, profile", false,
+          "Look"};
+}
+
+cli::OptionSpec setOption() {
+  return {"set", "NAME=VALUE",
+          "Override one look parameter, e.g. --set post.exposure=1 or --set blendshapes.jawOpen=0.3", true, "Look"};
+}
+
 std::vector<cli::OptionSpec> lookOptionSpecs() {
-  return {
-      {"preset", "FILE", "Look preset (JSON); absent keys keep their defaults"},
-      {"mesh", "FILE", "Render this head (.obj, .gltf, .glb) instead of the preset's scene; framed on the face"},
-      {"view", "NAME", "Camera view from the scene's bounds: face, eyes, eye_right, eye_left, mouth, three_quarter, profile"},
-      {"set", "NAME=VALUE", "Override one look parameter, e.g. --set post.exposure=1 or --set blendshapes.jawOpen=0.3", true},
-      {"gl", "PLATFORM", "Headless GL: auto (default), device (EGL GPU), surfaceless (Mesa); env EYETOOTH_GL"},
-      {"verbose", "", "Print the GL renderer and timings"},
-  };
+  return {presetOption(), meshOption(), viewOption(), setOption(), glOption(), verboseOption()};
 }
 
 std::string lookFromArgs(const cli::ParsedArgs& args, Look& look) {

@@ -1,4 +1,5 @@
-// The options every rendering command shares: --preset, --set, --gl, --verbose.
+// The look's options, shared by every command that builds a look: --preset, --mesh, --view,
+// --set (the Look group), with --gl and --verbose for the ones that render (shared_options.h).
 #pragma once
 #include <string>
 #include <vector>
@@ -8,6 +9,12 @@
 
 namespace eyetooth {
 
+cli::OptionSpec presetOption();  // -p, --preset FILE
+cli::OptionSpec meshOption();    // --mesh FILE
+cli::OptionSpec viewOption();    // --view NAME
+cli::OptionSpec setOption();     // --set NAME=VALUE (repeatable)
+
+// The four above, then --gl and --verbose: what a rendering command takes.
 std::vector<cli::OptionSpec> lookOptionSpecs();
 // Builds the look from --preset, --mesh and --set; returns "" or a one-line error.
 std::string lookFromArgs(const cli::ParsedArgs& args, Look& look);

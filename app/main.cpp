@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "render/core/params.h"
 
 #ifndef EYETOOTH_VERSION
 #define EYETOOTH_VERSION "0.0.0"
@@ -35,8 +36,8 @@ void printUsage(FILE* f) {
                "Realistic real-time eyes and teeth (Chiang & Fyffe 2010): a look-development tool.\n\n"
                "commands:\n");
   for (auto& c : kCommands) std::fprintf(f, "  %-10s %s\n", c.name, c.summary);
-  std::fprintf(f, "\nRun 'eyetooth <command> --help' for a command's options.\n"
-                  "  --help       this message\n  --version    print the version\n");
+  std::fprintf(f, "\nRun 'eyetooth <command> --help' (or -h) for a command's options.\n"
+                  "  -h, --help   this message\n  --version    print the version\n");
 }
 
 }  // namespace
@@ -57,8 +58,13 @@ int main(int argc, char** argv) {
     std::printf("eyetooth %s\n", EYETOOTH_VERSION);
     return kExitOk;
   }
-  for (auto& c : kCommands)
+  std::vector<std::string> names;
+  for (auto& c : kCommands) {
     if (first == c.name) return c.run(std::vector<std::string>(argv + 2, argv + argc));
-  printError("unknown command '" + first + "' (see eyetooth --help)");
+    names.push_back(c.name);
+  }
+  const std::string hint = suggestName(first, names);
+  printError("unknown command '" + first + "' (" + (hint.empty() ? "see eyetooth --help" : "did you mean '" + hint + "'?") +
+             ")");
   return kExitUsage;
 }

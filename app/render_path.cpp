@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cstdio>
 #include <stdexcept>
 
 #include "app/commands.h"
 #include "app/look_args.h"
+#include "app/shared_options.h"
 #include "app/timing.h"
 #include "render/core/exr_writer.h"
 #include "render/core/framing.h"
@@ -26,50 +28,36 @@ namespace {
 std::atomic<bool> g_cancel{false};
 void onSignal(int) { g_cancel = true; }
 
-bool parseCount(const std::string& s, long lo, long hi, long& v) {
-  char* end = nullptr;
-  v = std::strtol(s.c_str(), &end, 10);
-  return !s.empty() && end && !*end && v >= lo && v <= hi;
-}
-
 }  // namespace
 
 std::vector<cli::OptionSpec> pathRenderOptionSpecs() {
-  return {
-      {"engine", "raster|path", "raster (default): the real-time look; path: the path-traced reference (CPU, Embree)"},
-      {"spp", "N", "path: samples per pixel (default 64; noise falls as 1/sqrt(N))"},
-      {"brdf", "physical|spec", "path: physical (default: scattering, refraction, area lights) or spec (the real-time BRDFs, full visibility)"},
-      {"seed", "S", "path: random seed (default 1); the same seed gives the same image bit for bit"},
-      {"threads", "N", "path: worker threads (default: all cores)"},
-      {"quiet", "", "path: no progress output"},
+  auto pathOnly = [](cli::OptionSpec s) {  // a shared option the raster engine does not read
+    s.help = "path: " + std::string(1, char(std::tolower((unsigned char)s.help[0]))) + s.help.substr(1);
+    return s;
   };
+  return cli::group("Engine", {
+      {"engine", "raster|path", "raster (default): the real-time look; path: the path-traced reference (CPU, Embree)"},
+      {"spp", "N", "path: samples per pixel, 1..1048576 (default 64; noise falls as 1/sqrt(N))"},
+      {"brdf", "physical|spec", "path: physical (default: scattering, refraction, area lights) or spec (the real-time BRDFs, full visibility)"},
+      {"seed", "S", "path: random seed, 0..4294967295 (default 1); the same seed gives the same image bit for bit"},
+      pathOnly(threadsOption()),
+      pathOnly(quietOption()),
+  });
 }
 
 int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, const std::string& out) {
   PathSettings settings;
-  long v = 0;
   int spp = 64;
-  if (args.has("spp")) {
-    if (!parseCount(args.get("spp"), 1, 1 << 20, v)) {
-      printError("render: --spp '" + args.get("spp") + "': expected 1..1048576");
-      return kExitUsage;
-    }
-    spp = int(v);
+  long long seed = settings.seed;
+  std::string err;
+  if (args.has("spp")) err = cli::parseInteger("spp", args.get("spp"), 1, 1 << 20, spp);
+  if (err.empty() && args.has("seed")) err = cli::parseInteger("seed", args.get("seed"), 0LL, 4294967295LL, seed);
+  if (err.empty()) err = threadsFromArgs(args, settings.threads);
+  if (!err.empty()) {
+    printError("render: " + err);
+    return kExitUsage;
   }
-  if (args.has("seed")) {
-    if (!parseCount(args.get("seed"), 0, 4294967295L, v)) {
-      printError("render: --seed '" + args.get("seed") + "': expected 0..4294967295");
-      return kExitUsage;
-    }
-    settings.seed = uint32_t(v);
-  }
-  if (args.has("threads")) {
-    if (!parseCount(args.get("threads"), 1, 256, v)) {
-      printError("render: --threads '" + args.get("threads") + "': expected 1..256");
-      return kExitUsage;
-    }
-    settings.threads = int(v);
-  }
+  settings.seed = uint32_t(seed);
   const std::string brdf = args.get("brdf", "physical");
   if (brdf != "physical" && brdf != "spec") {
     printError("render: --brdf '" + brdf + "': expected physical or spec");

@@ -29,6 +29,8 @@ macro(eyetooth_require_config name debpkg)
 endmacro()
 eyetooth_require_config(tinyobjloader libtinyobjloader-dev)
 eyetooth_require_config(TinyGLTF libtinygltf-dev)
+# The command-line parser (app/cli_args.cpp), header-only.
+eyetooth_require_config(CLI11 libcli11-dev)
 # Not OpenSubdivConfig.cmake: Debian's names libosdCPU.a, which the package does not ship,
 # and CMake then refuses to configure. The shared library and headers are found directly.
 find_library(EYETOOTH_OSD_CPU osdCPU)

@@ -23,6 +23,7 @@ required=(
   libosd-dev            # OpenSubdiv: Catmull-Clark subdivision of quad meshes
   liblzma-dev xz-utils  # .obj.xz blendshapes
   ffmpeg                # MP4 turntables (eyetooth turntable --mp4) and their test
+  libcli11-dev          # CLI11 2.1 (header-only): the command-line parser (app/cli_args.cpp)
 )
 optional=()
 

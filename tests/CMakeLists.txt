@@ -27,6 +27,9 @@ gtest_discover_tests(eyetooth_tests_gl PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60
 add_test(NAME cli.render_and_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.render_and_errors PROPERTIES LABELS cli)
+add_test(NAME cli.options
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_options.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.options PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.turntable
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_turntable.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.turntable PROPERTIES LABELS cli TIMEOUT 300)

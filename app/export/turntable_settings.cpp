@@ -38,7 +38,7 @@ bool parseTurnTarget(const std::string& s, TurnTarget& out) {
 const char* pupilModeName(PupilMode m) { return m == PupilMode::Settle ? "settle" : "animate"; }
 
 std::string validateSettings(const TurntableSettings& s) {
-  if (!std::isfinite(s.angleDeg) || std::abs(s.angleDeg) > 36000.0)
+  if (!std::isfinite(s.angleDeg) || std::abs(s.angleDeg) > kMaxTurnAngleDeg)
     return "angle must be a finite number of degrees within ±36000";
   if (s.axis != 'x' && s.axis != 'y' && s.axis != 'z') return "axis must be x, y or z";
   if ((s.turn == TurnTarget::Model || s.turn == TurnTarget::Environment) && s.axis != 'y')
@@ -53,9 +53,9 @@ std::string validateSettings(const TurntableSettings& s) {
   if (s.outputs.empty()) return "no output given (--out PATTERN)";
   if (!isExrCompression(s.compression))
     return "compression '" + s.compression + "' is not one of none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab";
-  if (!(s.fps > 0.0 && s.fps <= 1000.0)) return "fps must be in (0, 1000]";
+  if (!(s.fps > 0.0 && s.fps <= kMaxFps)) return "fps must be in (0, 1000]";
   if (s.resume && s.overwrite) return "--resume and --overwrite exclude each other";
-  if (s.writerThreads < 1 || s.writerThreads > 16) return "writer threads must be 1..16";
+  if (s.writerThreads < 1 || s.writerThreads > kMaxWriterThreads) return "writer threads must be 1..16";
   return "";
 }
 

@@ -37,6 +37,11 @@ struct BlendshapeRamp {
 // "NAME=FROM:TO" (or "NAME=W" for a constant); "" or a one-line error.
 std::string parseBlendshapeRamp(const std::string& text, BlendshapeRamp& out);
 
+// The limits validateSettings() holds a turntable to (the CLI checks its options against them).
+constexpr double kMaxTurnAngleDeg = 36000.0;  // |angle|: a hundred turns
+constexpr double kMaxFps = 1000.0;            // fps in (0, kMaxFps]
+constexpr int kMaxWriterThreads = 16;
+
 struct TurntableSettings {
   TurnTarget turn = TurnTarget::Model;
   double angleDeg = 360.0;  // total turn over `frames` frames; any finite value

@@ -96,7 +96,7 @@ expect_fail 2 "'$tmp/none.exr': cannot read image" -- compare "$tmp/a.exr" "$tmp
 expect_fail 2 "is a display image (PNG/JPEG)" -- compare "$tmp/b.png" "$tmp/b.exr"
 expect_fail 2 "expected two images" -- compare "$tmp/a.exr"
 expect_fail 2 "expected a or b" -- compare "$tmp/a.exr" "$tmp/b.exr" --mask-from c
-expect_fail 2 "expected stops" -- compare "$tmp/a.exr" "$tmp/b.exr" --exposure lots
+expect_fail 2 "exposure 'lots': expected a number in \[-32, 32]" -- compare "$tmp/a.exr" "$tmp/b.exr" --exposure lots
 expect_fail 2 "--diff: '$tmp/no/d.exr': directory" -- compare "$tmp/a.exr" "$tmp/b.exr" --diff "$tmp/no/d.exr"
 if "$ET" compare --help | grep -q "usage: eyetooth compare A B"; then ok; else bad "compare --help"; fi
 
