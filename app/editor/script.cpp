@@ -6,12 +6,15 @@
 #include <map>
 #include <sstream>
 
+#include "app/cli_args.h"
 #include "app/editor/camera_controls.h"
 #include "app/editor/editor_actions.h"
 #include "app/editor/reference_view.h"
 #include "app/editor/scene_actions.h"
+#include "app/export/frame_pattern.h"
 #include "render/core/camera.h"
 #include "render/core/preset.h"
+#include "render/gl/renderer.h"
 
 namespace eyetooth::editor {
 
@@ -260,14 +263,14 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     s.doc.reset();
   } else if (v == "export") {  // export PATTERN FRAMES WxH: the dialog's Start with these settings
     ExportJob& j = s.exportJob;
-    float frames;
-    const auto x = a.args[2].find('x');
-    if (!toFloat(a.args[1], frames) || frames < 1 || x == std::string::npos)
+    int frames = 0, w = 0, h = 0;  // checked, never cast: "1e20" frames or a 10-digit width is refused
+    if (!cli::parseInteger("frames", a.args[1], 1, kMaxFrameNumber, frames).empty() ||
+        !cli::parseSize(a.args[2], kMaxImageDim, w, h).empty())
       return fail("export: expected PATTERN FRAMES WIDTHxHEIGHT");
     j.pattern = a.args[0];
-    j.frames = int(frames);
-    j.width = std::atoi(a.args[2].substr(0, x).c_str());
-    j.height = std::atoi(a.args[2].substr(x + 1).c_str());
+    j.frames = frames;
+    j.width = w;
+    j.height = h;
     j.dialogOpen = true;
     j.start = true;
   } else if (v == "bake") {  // bake PART|MODEL...: the Parts panel's Bake button for these parts
