@@ -8,12 +8,15 @@
 #include <map>
 #include <sstream>
 
+#include "app/cli_args.h"
 #include "app/editor/camera_controls.h"
 #include "app/editor/editor_actions.h"
 #include "app/editor/reference_view.h"
 #include "app/editor/scene_actions.h"
+#include "app/export/frame_pattern.h"
 #include "render/core/camera.h"
 #include "render/core/preset.h"
+#include "render/gl/renderer.h"
 
 namespace eyetooth::editor {
 
@@ -265,31 +268,31 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     // export PATTERN FRAMES WxH [out2=P] [mp4=F] [transparent=0|1] [aovs=0|1] [fps=N] [compression=NAME]:
     // the dialog's Start with these settings
     ExportJob& j = s.exportJob;
-    float frames;
-    const auto x = a.args[2].find('x');
-    if (!toFloat(a.args[1], frames) || frames < 1 || x == std::string::npos)
+    int frames = 0, w = 0, h = 0;  // checked, never cast: "1e20" frames or a 10-digit width is refused
+    if (!cli::parseInteger("frames", a.args[1], 1, kMaxFrameNumber, frames).empty() ||
+        !cli::parseSize(a.args[2], kMaxImageDim, w, h).empty())
       return fail("export: expected PATTERN FRAMES WIDTHxHEIGHT [key=value...]");
     j.pattern = a.args[0];
-    j.frames = int(frames);
-    j.width = std::atoi(a.args[2].substr(0, x).c_str());
-    j.height = std::atoi(a.args[2].substr(x + 1).c_str());
+    j.frames = frames;
+    j.width = w;
+    j.height = h;
     for (size_t k = 3; k < a.args.size(); ++k) {
       const std::string& kv = a.args[k];
       const auto eq = kv.find('=');
       const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
-      float f = 0;
+      double f = 0;
       if (key == "out2") j.pattern2 = value;
       else if (key == "mp4") j.mp4 = value;
-      else if (key == "transparent" && toFloat(value, f)) j.transparent = f != 0;
-      else if (key == "aovs" && toFloat(value, f)) j.aovLayers = f != 0;
-      else if (key == "fps" && toFloat(value, f)) j.fps = f;
+      else if ((key == "transparent" || key == "aovs") && (value == "0" || value == "1"))
+        (key == "transparent" ? j.transparent : j.aovLayers) = value == "1";
+      else if (key == "fps" && cli::parseReal("fps", value, 1.0, 240.0, f).empty()) j.fps = float(f);
       else if (key == "compression") {
         const auto& c = exportCompressions();
         const auto it = std::find(c.begin(), c.end(), value);
         if (it == c.end()) return fail("export: unknown compression '" + value + "'");
         j.compression = int(it - c.begin());
       } else {
-        return fail("export: unknown setting '" + kv + "' (out2, mp4, transparent, aovs, fps, compression)");
+        return fail("export: bad setting '" + kv + "' (out2=P, mp4=F, transparent=0|1, aovs=0|1, fps=1..240, compression=NAME)");
       }
     }
     j.dialogOpen = true;

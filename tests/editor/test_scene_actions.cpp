@@ -118,7 +118,10 @@ TEST_F(SceneActions, TheOverrideIsSavedInThePreset) {
   Look back;
   loadPresetFile(path, back);
   EXPECT_EQ(back.parts.at("M_Teeth").model, "gums");
-  EXPECT_EQ(back.parts.at("M_Face").textures.at("albedo"), "face.png");
+  // The new document's relative name meant the working directory; the saved preset names the
+  // same file from its own folder.
+  EXPECT_EQ(fs::path(resolveLookPath(back, back.parts.at("M_Face").textures.at("albedo"))).lexically_normal(),
+            fs::absolute("face.png").lexically_normal());
   setPartTexture(s, "M_Face", "albedo", "");
   EXPECT_EQ(s.doc.look().parts.count("M_Face"), 0u);
 }
