@@ -283,8 +283,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
       return usage("--mp4: ffmpeg was not found on PATH; install it (e.g. apt install ffmpeg) or leave out --mp4");
     if (fs::exists(mp4) && !s.overwrite && !s.resume)
       return usage("'" + mp4 + "' already exists: use --resume or --overwrite to encode it again");
-    fs::path d = fs::path(mp4).parent_path();
-    if (!fs::is_directory(d.empty() ? "." : d)) return usage("--mp4 '" + mp4 + "': directory does not exist");
+    if (auto e = makeOutputFolder(mp4); !e.empty()) return usage("--mp4: " + e);  // made, as the frames' folders
   }
 
   if (auto e = checkTurntableOutputs(s); !e.empty()) return usage(e);

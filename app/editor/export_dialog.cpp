@@ -69,7 +69,7 @@ std::string checkMp4(const ExportJob& j) {
   if (fs::path(j.mp4).extension() != ".mp4") return "MP4 '" + j.mp4 + "': the file name must end in .mp4";
   if (!displayPattern(j)) return "the MP4 is made from .png or .jpg frames: give a PNG or JPEG output";
   if (findFfmpeg().empty()) return "the MP4 needs ffmpeg on PATH (apt install ffmpeg)";
-  return "";
+  return makeOutputFolder(j.mp4);  // made, as the frames' folders are
 }
 
 void finish(EditorState& s, const std::string& status, const std::string& error) {

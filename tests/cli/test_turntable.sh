@@ -130,16 +130,16 @@ expect_fail 2 "other settings" -- turntable "${LOOK[@]}" --resume --set post.exp
 
 # 4. Supersampled, transparent, MP4 (when ffmpeg is installed).
 mkdir -p "$T/m"
-if command -v ffmpeg >/dev/null; then MP4=(--mp4 "$T/m/t.mp4"); else MP4=(); fi
+if command -v ffmpeg >/dev/null; then MP4=(--mp4 "$T/m/movies/t.mp4"); else MP4=(); fi  # a folder to be made
 "$ET" turntable --size 64x48 --frames 2 --supersample 2 --transparent --quiet --turn camera \
   --set scene.model=sphere --camera-position 0,0,4 --camera-target 0,0,0 --set env.enabled=false \
   --out "$T/m/f_%02d.png" --out "$T/m/f_%02d.exr" "${MP4[@]}" >/dev/null && ok || bad "turntable m"
 PY3 png 64 48 6 "$T/m/f_01.png" "$T/m/f_02.png" && ok || bad "transparent png is RGBA 64x48"
 if [[ ${#MP4[@]} -gt 0 ]]; then
-  [[ -s "$T/m/t.mp4" ]] && head -c 12 "$T/m/t.mp4" | grep -q ftyp && ok || bad "mp4 written"
+  [[ -s "$T/m/movies/t.mp4" ]] && head -c 12 "$T/m/movies/t.mp4" | grep -q ftyp && ok || bad "mp4 written (into a new folder)"
   if command -v ffprobe >/dev/null; then  # #15 item 12: tagged Rec.709 throughout
     tags=$(ffprobe -v error -select_streams v:0 -show_entries stream=color_space,color_transfer,color_primaries,color_range \
-      -of default=noprint_wrappers=1 "$T/m/t.mp4" | sort | tr '\n' ' ')
+      -of default=noprint_wrappers=1 "$T/m/movies/t.mp4" | sort | tr '\n' ' ')
     [[ "$tags" == "color_primaries=bt709 color_range=tv color_space=bt709 color_transfer=bt709 " ]] && ok \
       || bad "mp4 colour tags: $tags"
   fi
