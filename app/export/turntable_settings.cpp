@@ -2,6 +2,7 @@
 #include "app/export/frame_encoder.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -94,10 +95,11 @@ std::string parseBlendshapeRamp(const std::string& text, BlendshapeRamp& out) {
   const std::string v = text.substr(eq + 1);
   const auto colon = v.find(':');
   auto num = [](const std::string& t, float& x) {
-    char* end = nullptr;
-    const double d = std::strtod(t.c_str(), &end);
-    if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(d) || d < kMinBlendshapeWeight ||
-        d > kMaxBlendshapeWeight)
+    // Plain decimal only: from_chars takes no hex, no leading spaces or '+'; inf and nan fail isfinite.
+    double d = 0.0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), d, std::chars_format::general);
+    if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(d) ||
+        d < kMinBlendshapeWeight || d > kMaxBlendshapeWeight)
       return false;
     x = float(d);
     return true;

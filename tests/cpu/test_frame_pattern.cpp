@@ -262,6 +262,10 @@ TEST(Turntable, BlendshapeRampsAnimateWeightsFromFirstToLastFrame) {
   EXPECT_NE(parseBlendshapeRamp("jawOpen", r), "");
   EXPECT_NE(parseBlendshapeRamp("jawOpen=0:9", r), "");
   EXPECT_NE(parseBlendshapeRamp("=0:1", r), "");
+  for (const char* bad : {"jawOpen=0x1", "jawOpen=inf", "jawOpen=nan", "jawOpen= 0.5", "jawOpen=0:1e400", "jawOpen=0.5:"})
+    EXPECT_NE(parseBlendshapeRamp(bad, r), "") << bad << ": plain decimal numbers only";
+  ASSERT_EQ(parseBlendshapeRamp("jawOpen=-0.5:1e0", r), "");
+  EXPECT_FLOAT_EQ(r.from, -0.5f);
 }
 
 }  // namespace eyetooth
