@@ -29,6 +29,7 @@ int cmdRender(const std::vector<std::string>& argv) {
           {"out", "FILE", "Output image: .png/.jpg (tone-mapped sRGB) or .exr (linear half float); default eyetooth.png"},
           imageSizeOption(),
           {"transparent", "", "Background black with alpha 0 (alpha = coverage; PNG gets an alpha channel), as turntable"},
+          {"cryptomatte", "", "EXR: CryptoMaterial mattes (4 ranks) for compositors; antialiased with --supersample"},
           {"aovs", "LIST", "EXR only: the AOV layers beside the beauty, comma-separated (diffuse,specular,ao,normal,depth,material), all (default, as turntables) or none"},
       }),
       {supersampleOption()},
@@ -94,7 +95,11 @@ int cmdRender(const std::vector<std::string>& argv) {
     printError(e);
     return kExitUsage;
   }
-  const bool transparent = args.has("transparent");
+  const bool transparent = args.has("transparent"), cryptomatte = args.has("cryptomatte");
+  if (cryptomatte && imageFileKindFor(out) != ImageFileKind::Exr) {
+    printError("render: --cryptomatte: '" + out + "' is not an EXR; Cryptomatte layers live in .exr files");
+    return kExitUsage;
+  }
   if (transparent) {  // black behind the scene; the surface pass's alpha is coverage (as turntable)
     if (imageFileKindFor(out) == ImageFileKind::Jpeg) {
       printError("render: --transparent: '" + out + "' is a JPEG, which has no alpha; use .png or .exr");
@@ -194,12 +199,17 @@ int cmdRender(const std::vector<std::string>& argv) {
         Image aov = renderer.readAov(a, look);
         aovs.emplace_back(a, aovLayout(a).isData ? downsampleData(aov, ss) : downsampleColour(aov, w, h));
       }
+    // Cryptomatte: the material ids at the rendered size, so supersampled edges get coverage.
+    const Image cryptoSamples = cryptomatte ? renderer.readAov(Aov::MaterialId, look) : Image();
     const double readMs = msSince(tPhase);
     tPhase = SteadyClock::now();
     if (kind == ImageFileKind::Exr) {
       FrameExrOptions eo;
       eo.transparent = transparent;
       eo.attributes = {{"eyetooth:engine", "raster"}};
+      eo.cryptomatte = cryptomatte;
+      eo.cryptoSamples = cryptomatte ? &cryptoSamples : nullptr;
+      eo.cryptoSupersample = ss;
       writeFrameExr(out, img, aovs, look, eo);
     } else {
       writeImage(out, img);

@@ -128,6 +128,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
           imageSizeOption(),
           {"transparent", "", "Background black with alpha 0 (alpha = coverage)"},
           {"aovs", "LIST", "EXR layers beside the beauty: all (default), none, or a list of diffuse,specular,ao,normal,depth,material"},
+          {"cryptomatte", "", "EXR: CryptoMaterial mattes (4 ranks) for Nuke, Fusion, Resolve; antialiased with --supersample"},
           {"compression", "NAME", "EXR compression: zip (default), piz, dwaa, dwab, zips, rle, pxr24, b44, b44a, none"},
           {"mp4", "FILE", "Also encode the .png/.jpg frames to an H.264 MP4 with ffmpeg"},
           {"manifest", "FILE", "Manifest JSON (default: beside the frames, e.g. out/frame.manifest.json)"},
@@ -232,6 +233,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
   s.transparent = args.has("transparent");
   s.compression = args.get("compression", "zip");
   s.aovs = args.get("aovs", "all");
+  s.cryptomatte = args.has("cryptomatte");
   if (args.has("pupil")) {
     const std::string m = args.get("pupil");
     if (m != "settle" && m != "animate") return usage("--pupil '" + m + "' is not one of settle, animate");

@@ -123,6 +123,7 @@ int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, 
           {Aov::Normal, tracer.normalAov()}, {Aov::Depth, tracer.depthAov()}, {Aov::MaterialId, tracer.materialAov()}};
       FrameExrOptions eo;
       eo.transparent = transparent;
+      eo.cryptomatte = args.has("cryptomatte");  // from the material AOV: one sample a pixel
       eo.attributes = {{"eyetooth:engine", "path"},
                        {"eyetooth:brdf", brdf},
                        {"eyetooth:spp", std::to_string(spp)},

@@ -76,6 +76,7 @@ struct ExportJob {
   int supersample = 1;
   bool transparent = false;     // --transparent
   bool aovLayers = true;        // --aovs all (true) or none, for .exr outputs
+  bool cryptomatte = false;     // --cryptomatte (needs the AOV layers)
   int compression = 0;          // index into exportCompressions()
   int pupil = 0;                // PupilMode: settle, animate
   float fps = 24.0f;            // --fps (pupil animation, MP4)

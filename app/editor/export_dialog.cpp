@@ -46,6 +46,7 @@ TurntableSettings settingsFor(const ExportJob& j) {
   if (!j.pattern2.empty()) t.outputs.push_back(j.pattern2);
   t.transparent = j.transparent;
   t.aovs = j.aovLayers ? "all" : "none";
+  t.cryptomatte = j.cryptomatte && j.aovLayers;
   t.compression = exportCompressions().at(size_t(std::clamp(j.compression, 0, int(exportCompressions().size()) - 1)));
   t.pupil = j.pupil == 1 ? PupilMode::Animate : PupilMode::Settle;
   t.fps = j.fps;
@@ -241,6 +242,11 @@ void drawExportDialog(EditorState& s) {
   ImGui::SameLine();
   ImGui::Checkbox("AOV layers in EXR", &j.aovLayers);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("diffuse, specular, ao, normal, depth, material beside the beauty");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!j.aovLayers);
+  ImGui::Checkbox("Cryptomatte", &j.cryptomatte);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("CryptoMaterial mattes in the EXR (antialiased with supersampling)");
   std::vector<const char*> comp;
   for (auto& c : exportCompressions()) comp.push_back(c.c_str());
   ImGui::Combo("EXR compression", &j.compression, comp.data(), int(comp.size()));

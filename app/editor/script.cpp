@@ -283,8 +283,8 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
       double f = 0;
       if (key == "out2") j.pattern2 = value;
       else if (key == "mp4") j.mp4 = value;
-      else if ((key == "transparent" || key == "aovs") && (value == "0" || value == "1"))
-        (key == "transparent" ? j.transparent : j.aovLayers) = value == "1";
+      else if ((key == "transparent" || key == "aovs" || key == "cryptomatte") && (value == "0" || value == "1"))
+        (key == "transparent" ? j.transparent : key == "aovs" ? j.aovLayers : j.cryptomatte) = value == "1";
       else if (key == "fps" && cli::parseReal("fps", value, 1.0, 240.0, f).empty()) j.fps = float(f);
       else if (key == "compression") {
         const auto& c = exportCompressions();
@@ -292,7 +292,7 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
         if (it == c.end()) return fail("export: unknown compression '" + value + "'");
         j.compression = int(it - c.begin());
       } else {
-        return fail("export: bad setting '" + kv + "' (out2=P, mp4=F, transparent=0|1, aovs=0|1, fps=1..240, compression=NAME)");
+        return fail("export: bad setting '" + kv + "' (out2=P, mp4=F, transparent=0|1, aovs=0|1, cryptomatte=0|1, fps=1..240, compression=NAME)");
       }
     }
     j.dialogOpen = true;

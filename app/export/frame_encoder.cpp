@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include "render/core/camera.h"
+#include "render/core/cryptomatte.h"
+#include "render/core/shading_models.h"
 #include "render/core/exr_writer.h"
 #include "render/core/shading.h"
 
@@ -67,10 +69,23 @@ std::string parseAovList(const std::string& list, const std::vector<Aov>& availa
   return "";
 }
 
-std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs) {
+namespace {
+constexpr int kCryptoRanks = 4;  // two RGBA layers: id, coverage, id, coverage
+const char* kCryptoLayer = "CryptoMaterial";
+
+std::string materialName(int id) {
+  const ShadingModelInfo* m = shadingModelForMaterialId(id);
+  return m ? m->name : "";
+}
+}  // namespace
+
+std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs, bool cryptomatte) {
   std::vector<std::string> n = {"R", "G", "B", "A"};
   for (Aov a : aovs)
     for (auto& c : aovLayout(a).channels) n.push_back(std::string(aovName(a)) + "." + c);
+  if (cryptomatte)
+    for (int l = 0; l < kCryptoRanks / 2; ++l)
+      for (const char* c : {"R", "G", "B", "A"}) n.push_back(std::string(kCryptoLayer) + "0" + std::to_string(l) + "." + c);
   return n;
 }
 
@@ -192,8 +207,30 @@ void writeFrameExr(const std::string& path, const Image& beauty, const std::vect
       layers.push_back({aovName(a), &img, l.channels, l.source, l.isFloat});
     }
   }
+  Image crypto;
+  if (options.cryptomatte) {
+    const Image* samples = options.cryptoSamples;
+    int ss = options.cryptoSupersample;
+    if (!samples) {
+      for (auto& [a, img] : aovs)
+        if (a == Aov::MaterialId) samples = &img;
+      ss = 1;
+    }
+    if (!samples) throw std::runtime_error("'" + path + "': Cryptomatte needs the material AOV");
+    crypto = cryptomatteRanks(*samples, ss, kCryptoRanks, 3, materialName);
+    if (crypto.width != rgba.width || crypto.height != rgba.height)
+      throw std::runtime_error("'" + path + "': the Cryptomatte samples do not match the beauty's size");
+    for (int l = 0; l < kCryptoRanks / 2; ++l)
+      layers.push_back({std::string(kCryptoLayer) + "0" + std::to_string(l), &crypto, {"R", "G", "B", "A"},
+                        {4 * l, 4 * l + 1, 4 * l + 2, 4 * l + 3}, true});
+  }
   ExrWriteOptions o;
   o.compression = options.compression;
+  if (options.cryptomatte) {
+    std::vector<std::string> names;
+    for (const ShadingModelInfo& m : shadingModels()) names.push_back(m.name);
+    for (auto& kv : cryptomatteAttributes(kCryptoLayer, names)) o.attributes.push_back(kv);
+  }
   o.attributes.push_back({"Software", options.software.empty() ? std::string("eyetooth ") + EYETOOTH_VERSION : options.software});
   for (auto& kv : options.attributes) o.attributes.push_back(kv);
   const Camera cam = Camera::fromLook(look);
@@ -207,6 +244,9 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
   convertRaw(job);
   const int w = es.width, h = es.height, s = es.supersample;
   Image linear = job.needLinear ? downsampleColour(job.linear, w, h) : Image();
+  Image cryptoSamples;  // the material ids at the rendered size: fractional coverage at edges
+  if (es.cryptomatte)
+    if (const Image* m = findAov(job, Aov::MaterialId)) cryptoSamples = *m;
   std::vector<std::pair<Aov, Image>> aovs;
   for (Aov a : job.aovOrder) {
     const Image* img = findAov(job, a);
@@ -239,6 +279,9 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
       o.compression = es.compression;
       o.software = es.software;
       o.attributes = {{"eyetooth:frame", std::to_string(job.frame)}};
+      o.cryptomatte = es.cryptomatte;
+      o.cryptoSamples = cryptoSamples.pixels.empty() ? nullptr : &cryptoSamples;
+      o.cryptoSupersample = s;
       writeFrameExr(path, linear, aovs, job.look, o);
     } else {
       writeImage(path, display);

@@ -37,13 +37,20 @@ const std::vector<Aov>& allAovs();
 // `available` in its order; "" or a one-line error naming the bad entry and the choices.
 // `render --aovs`, `turntable --aovs` and the editor's export dialog.
 std::string parseAovList(const std::string& list, const std::vector<Aov>& available, std::vector<Aov>& out);
-// Every channel name an EXR frame holds for these AOVs ("R", "G", "B", "A", "depth.Z", ...).
-std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs);
+// Every channel name an EXR frame holds for these AOVs ("R", "G", "B", "A", "depth.Z", ...),
+// and the Cryptomatte layers' when asked.
+std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs, bool cryptomatte = false);
 
 // Header, every file: chromaticities (Rec.709, D65), worldToCamera and worldToNDC of the
 // frame's camera (render/core/exr_writer.h has the conventions), Software, no capDate.
 struct FrameExrOptions {
   bool transparent = false;
+  // Cryptomatte of the materials (render/core/cryptomatte.h): CryptoMaterial00 and 01, four
+  // ranks, from `cryptoSamples` (the material AOV at cryptoSupersample × the output size, so
+  // edges get fractional coverage) or, when null, from the material AOV in `aovs`.
+  bool cryptomatte = false;
+  const Image* cryptoSamples = nullptr;
+  int cryptoSupersample = 1;
   std::string compression = "zip";
   std::vector<std::pair<std::string, std::string>> attributes;  // besides Software
   std::string software;
@@ -61,6 +68,7 @@ struct EncodeSettings {
   std::string compression = "zip";
   std::vector<FramePattern> outputs;
   std::string software;  // EXR "Software" attribute
+  bool cryptomatte = false;  // CryptoMaterial layers from the material AOV (before the filter)
 };
 
 // What the asynchronous path copies for a frame: the textures behind readLinear(),

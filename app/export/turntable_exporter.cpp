@@ -134,6 +134,7 @@ std::string TurntableExporter::checkOutputs() {
   enc_.supersample = s_.supersample;
   enc_.transparent = s_.transparent;
   enc_.compression = s_.compression;
+  enc_.cryptomatte = s_.cryptomatte;
   enc_.outputs = patterns_;
   enc_.software = std::string("eyetooth ") + EYETOOTH_VERSION;
   checked_ = true;
@@ -172,7 +173,7 @@ std::string TurntableExporter::prepare() {
       names[path.parent_path().string()].insert(path.filename().string());
     }
   for (auto& [dir, files] : names) removeStaleTemporaries(dir, files);
-  std::vector<std::string> exrChannels = exrChannelNames(aovs_);
+  std::vector<std::string> exrChannels = exrChannelNames(aovs_, s_.cryptomatte);
   for (int f = s_.range.first; f <= s_.range.last; ++f) {
     bool complete = s_.resume;
     std::vector<std::string> files;
@@ -447,8 +448,9 @@ void TurntableExporter::writeManifest(const ManifestInfo& info) const {
   st["outputs"] = jsonFromPaths<json>(s_.outputs);
   if (!s_.manifestPath.empty()) st["manifest"] = jsonFromPath<json>(s_.manifestPath);
   st["exr_compression"] = s_.compression;
-  st["exr_channels"] = hasExr_ ? exrChannelNames(aovs_) : std::vector<std::string>{};
+  st["exr_channels"] = hasExr_ ? exrChannelNames(aovs_, s_.cryptomatte) : std::vector<std::string>{};
   st["aovs"] = s_.aovs;
+  st["cryptomatte"] = s_.cryptomatte;
   st["pupil"] = pupilModeName(s_.pupil);
   st["fps"] = s_.fps;
   st["async"] = s_.async;

@@ -95,7 +95,7 @@ public:
   const std::vector<FrameRecord>& records() const { return records_; }
   const TurntableSettings& settings() const { return s_; }
   std::string manifestPath() const;
-  std::vector<std::string> exrChannels() const { return exrChannelNames(aovs_); }
+  std::vector<std::string> exrChannels() const { return exrChannelNames(aovs_, s_.cryptomatte); }
 
   // The manifest beside the frames (atomic). status: "complete", "interrupted", "failed".
   struct ManifestInfo {

@@ -42,6 +42,8 @@ const char* pupilModeName(PupilMode m) { return m == PupilMode::Settle ? "settle
 std::string validateSettings(const TurntableSettings& s) {
   std::vector<Aov> aovs;
   if (auto e = parseAovList(s.aovs, allAovs(), aovs); !e.empty()) return e;
+  if (s.cryptomatte && std::find(aovs.begin(), aovs.end(), Aov::MaterialId) == aovs.end())
+    return "--cryptomatte needs the material AOV (--aovs all, or a list with material)";
   if (!std::isfinite(s.angleDeg) || std::abs(s.angleDeg) > kMaxTurnAngleDeg)
     return "angle must be a finite number of degrees within ±36000";
   if (s.axis != 'x' && s.axis != 'y' && s.axis != 'z') return "axis must be x, y or z";

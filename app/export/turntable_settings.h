@@ -55,6 +55,7 @@ struct TurntableSettings {
   std::vector<std::string> outputs;  // frame patterns; extension picks EXR / PNG / JPEG
   std::string compression = "zip";   // EXR compression
   std::string aovs = "all";          // EXR layers beside the beauty: all, none or a list (parseAovList)
+  bool cryptomatte = false;          // CryptoMaterial layers in EXR outputs (needs the material AOV)
   PupilMode pupil = PupilMode::Settle;
   double fps = 24.0;                 // pupil dt in Animate mode, MP4 frame rate
   std::string manifestPath;          // "" = derived from the first output (manifestPathFor)

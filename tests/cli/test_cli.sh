@@ -42,6 +42,13 @@ stats "$T/t.exr" A | grep -q "Stats Min: 0.000000" && stats "$T/t.exr" A | grep 
   bad "--transparent png is RGBA with alpha 0 behind the scene: $(iinfo "$T/t.png")"
 [[ $(iinfo "$T/a.png") == *"3 channel"* ]] && ok || bad "an opaque png is RGB: $(iinfo "$T/a.png")"
 expect_fail 2 "JPEG, which has no alpha" -- render --out "$T/t.jpg" --size 16x16 --transparent
+# Cryptomatte: the material mattes compositors key from (tests/cpu/test_cryptomatte.cpp has the maths).
+"$ET" render --out "$T/cm.exr" --size 64x48 --supersample 2 --cryptomatte --aovs none --preset "$SRC/presets/reference-sphere.json" >/dev/null
+hdr=$(iinfo -v "$T/cm.exr")
+grep -q "CryptoMaterial00.R" <<<"$hdr" && grep -q "CryptoMaterial01.A" <<<"$hdr" && grep -q 'cryptomatte/[0-9a-f]*/hash: "MurmurHash3_32"' <<<"$hdr" &&
+  grep -q 'cryptomatte/[0-9a-f]*/manifest: .*sclera' <<<"$hdr" && ok || bad "render --cryptomatte layers and header: $hdr"
+expect_fail 2 "Cryptomatte layers live in .exr files" -- render --out "$T/cm.png" --size 16x16 --cryptomatte
+expect_fail 2 "needs the material AOV" -- turntable --out "$T/cmt/f_####.exr" --frames 1 --size 16x16 --cryptomatte --aovs depth
 expect_fail 2 "'bogus' is not an AOV" -- render --out "$T/c.exr" --size 32x24 --aovs bogus --preset "$SRC/presets/reference-sphere.json"
 
 expect_fail 2 "unknown option '--bogus'" -- render --bogus
