@@ -306,7 +306,9 @@ const SceneParts& SceneBuilder::build(const Look& look) {
   }
 
   // ---- the preset's part overrides ----
-  for (const auto& [name, o] : look.parts) {
+  for (const auto& entry : look.parts) {
+    const std::string& name = entry.first;  // not a structured binding: C++17 lambdas cannot capture one
+    const PartOverride& o = entry.second;
     auto it = std::find_if(s.parts.begin(), s.parts.end(), [&](const ScenePart& p) { return p.name == name; });
     if (it == s.parts.end()) {
       std::vector<std::string> names;
