@@ -79,6 +79,12 @@ void ShadowMaps::bind(ShaderProgram& prog) const {
   glUniform3fv(prog.uniform("u_envDominant"), 1, glm::value_ptr(envDominant));
 }
 
+void bindNoShadows(ShaderProgram& prog) {
+  glm::vec4 frame[ET_SHADOW_MAPS];
+  for (glm::vec4& f : frame) f = glm::vec4(0, 0, 0, 1);  // x = 0: map off, as bind() writes it
+  glUniform4fv(prog.uniform("u_shadowFrame"), ET_SHADOW_MAPS, glm::value_ptr(frame[0]));
+}
+
 namespace {
 
 // The casters' depth through view v into the bound framebuffer's depth attachment: opaque

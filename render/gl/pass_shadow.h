@@ -56,6 +56,10 @@ private:
   int lightRes_ = 0, envRes_ = 0;
 };
 
+// Sets every map of common_shadow.glsl off on `program`, for a scene without shadow maps: a
+// program keeps its uniforms, so it would otherwise shadow with the last scene's maps.
+void bindNoShadows(ShaderProgram& program);
+
 void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
                    ShadowMaps& maps);
 

@@ -113,6 +113,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       glUniform1f(prog.uniform("u_pupilDiameter"), scene.pupilDiameterMm);
       if (scene.environment) scene.environment->bind(prog);
       if (scene.shadows) scene.shadows->bind(prog);
+      else bindNoShadows(prog);
     }
     if (o.twoSided) glDisable(GL_CULL_FACE);
     else glEnable(GL_CULL_FACE);
