@@ -325,11 +325,17 @@ void readParts(const json& j, Look& look, std::vector<PresetProblem>& problems) 
   }
 }
 
+// Part and blendshape names are JSON keys in a preset, which hold UTF-8 only: serializePreset
+// would write another name (U+FFFD for the bad bytes), and two such names the same one, so
+// the saved preset would not load (duplicate key; found by tests/fuzz/fuzz_set).
+constexpr const char* kNotUtf8 = "the name is not valid UTF-8 (a preset could not hold it)";
+
 // --set blendshapes.NAME=w | parts.NAME.model=m | parts.NAME.visible=b | parts.NAME.textures.SLOT=file
 std::string applyMeshOverride(const std::string& name, const std::string& value, Look& look) {
   if (name.rfind("blendshapes.", 0) == 0) {
     const std::string shape = name.substr(12);
     if (shape.empty()) return "--set " + name + ": empty blendshape name";
+    if (!isValidUtf8(shape)) return "--set " + utf8Lossy(name) + ": " + kNotUtf8;
     float w;
     if (!parseFloatText(value, w)) return "--set " + name + ": expected a number, got '" + value + "'";
     if (w < kMinBlendshapeWeight || w > kMaxBlendshapeWeight) return "--set " + name + ": weight out of range [-1, 2]";
@@ -337,13 +343,20 @@ std::string applyMeshOverride(const std::string& name, const std::string& value,
     return "";
   }
   const std::string rest = name.substr(6);  // after "parts."
+  // The part's overrides so far, copied: a refused --set leaves look.parts as it was.
+  auto current = [&](const std::string& part) {
+    const auto it = look.parts.find(part);
+    return it == look.parts.end() ? PartOverride() : it->second;
+  };
   PartOverride o;
   std::string part;
   if (const auto t = rest.rfind(".textures."); t != std::string::npos) {
     part = rest.substr(0, t);
+    // A preset refuses an empty part name, so --set does too (its look could not be saved and loaded).
+    if (part.empty()) return "--set " + name + ": empty part name";
     const std::string slot = rest.substr(t + 10);
     if (auto e = checkSlotName(slot); !e.empty()) return "--set " + name + ": " + e;
-    o = look.parts[part];
+    o = current(part);
     o.textures[slot] = value;
   } else {
     const auto dot = rest.rfind('.');
@@ -351,7 +364,7 @@ std::string applyMeshOverride(const std::string& name, const std::string& value,
       return "--set " + name + ": expected parts.NAME.model, parts.NAME.visible or parts.NAME.textures.SLOT";
     part = rest.substr(0, dot);
     const std::string field = rest.substr(dot + 1);
-    o = look.parts[part];
+    o = current(part);
     if (field == "model") {
       if (auto e = checkModelName(value); !e.empty()) return "--set " + name + ": " + e;
       o.model = value;
@@ -362,6 +375,7 @@ std::string applyMeshOverride(const std::string& name, const std::string& value,
       return "--set " + name + ": unknown part setting '" + field + "' (model, visible, textures.SLOT)";
     }
   }
+  if (!isValidUtf8(part)) return "--set " + utf8Lossy(name) + ": " + kNotUtf8;
   look.parts[part] = o;
   return "";
 }

@@ -120,6 +120,27 @@ TEST(Preset, OverridesUseTheSameNames) {
   EXPECT_NE(applyOverride("camera.fov=-3", l).find("out of range"), std::string::npos);
 }
 
+// Found by tests/fuzz/fuzz_set: --set took names a saved preset cannot hold (an empty part
+// name in the textures form, names that are not UTF-8), so the preset it saved failed to
+// load, and a refused part --set left an empty entry for the part behind.
+TEST(Preset, PartOverridesTheSavedPresetCannotHoldAreRefused) {
+  Look l;
+  EXPECT_NE(applyOverride("parts..textures.albedo=x.png", l).find("empty part name"), std::string::npos);
+  EXPECT_NE(applyOverride("parts.M_Face.model=skni", l).find("did you mean 'skin'"), std::string::npos);
+  EXPECT_NE(applyOverride("parts.M_Face.colour=red", l).find("unknown part setting"), std::string::npos);
+  // Names that are not UTF-8 came back from the saved preset with U+FFFD, two of them as one
+  // duplicate key. File names keep their bytes (render/core/json_path.h).
+  EXPECT_NE(applyOverride("parts.M_\xFF.visible=false", l).find("not valid UTF-8"), std::string::npos);
+  EXPECT_NE(applyOverride("blendshapes.jaw\xFE=0.5", l).find("not valid UTF-8"), std::string::npos);
+  EXPECT_TRUE(l.parts.empty());
+  EXPECT_EQ(l.blendshapes, Look().blendshapes);
+  ASSERT_EQ(applyOverride("parts.M_Face.textures.albedo=x\xFF.png", l), "");
+  ASSERT_EQ(applyOverride("blendshapes.jaw\xC3\xA9=0.5", l), "");
+  Look loaded;
+  EXPECT_TRUE(parsePreset(serializePreset(l), loaded).empty());
+  EXPECT_EQ(loaded, l);
+}
+
 TEST(Preset, AtomicSaveReplacesAndLeavesNoTemporaries) {
   const fs::path dir = fs::temp_directory_path() / ("eyetooth-preset-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);
