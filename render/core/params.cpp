@@ -78,8 +78,9 @@ std::vector<ParamDesc> buildTable() {
 }
 
 // Optimal string alignment distance: insertions, deletions, substitutions and swaps of two
-// neighbours ("fvo" -> "fov") cost 1 each.
-size_t editDistance(std::string_view a, std::string_view b) {
+// neighbours ("fvo" -> "fov") cost 1 each. Past `limit` the exact value is not needed: limit + 1
+// is returned once a whole row exceeds it (a row's minimum never decreases down the table).
+size_t editDistance(std::string_view a, std::string_view b, size_t limit = SIZE_MAX) {
   std::vector<size_t> prev2(b.size() + 1), prev(b.size() + 1), cur(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
   for (size_t i = 1; i <= a.size(); ++i) {
@@ -88,6 +89,7 @@ size_t editDistance(std::string_view a, std::string_view b) {
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) cur[j] = std::min(cur[j], prev2[j - 2] + 1);
     }
+    if (*std::min_element(cur.begin(), cur.end()) > limit) return limit + 1;
     prev2 = prev;
     std::swap(prev, cur);
   }
@@ -183,21 +185,31 @@ bool closeEnough(size_t dist, size_t typed, size_t candidate) {
   return dist <= std::max<size_t>(1, std::min(typed, candidate) / 3) && dist < typed;
 }
 
+// The edit distance where it can pass closeEnough(), else a value that cannot. A distance is at
+// least the difference in length, so names that length alone rules out are skipped, and the
+// table stops past the closeness limit: a preset key or --set name of megabytes was compared in
+// full with every parameter (11 s for a 1 MB key, 41 s for a 4 MiB preset; tests/fuzz/).
+size_t closeEnoughDistance(std::string_view typed, std::string_view candidate, size_t typedLen, size_t candLen) {
+  const size_t limit = std::max<size_t>(1, std::min(typedLen, candLen) / 3);
+  const size_t longer = std::max(typed.size(), candidate.size()), shorter = std::min(typed.size(), candidate.size());
+  return longer - shorter > limit ? SIZE_MAX : editDistance(typed, candidate, limit);
+}
+
 }  // namespace
 
 std::string suggestParam(std::string_view name) {
   std::string best;
   size_t bestD = SIZE_MAX;
+  const std::string_view last = name.substr(name.rfind('.') == std::string_view::npos ? 0 : name.rfind('.') + 1);
   for (const auto& d : paramTable()) {
-    const size_t whole = editDistance(name, d.name);
     // Within the right group only the field is judged: "camera.xyz" is not close to "camera.fov".
     const bool sameGroup = name.size() > d.group.size() && name.substr(0, d.group.size() + 1) == d.group + ".";
     const size_t typedLen = sameGroup ? name.size() - d.group.size() - 1 : name.size();
     const size_t candLen = sameGroup ? d.field.size() : d.name.size();
+    const size_t whole = closeEnoughDistance(name, d.name, typedLen, candLen);
     if (closeEnough(whole, typedLen, candLen) && whole < bestD) bestD = whole, best = d.name;
     // also match on the field alone, for keys typed without their group (ranked one edit worse)
-    const std::string_view last = name.substr(name.rfind('.') == std::string_view::npos ? 0 : name.rfind('.') + 1);
-    const size_t field = editDistance(last, d.field);
+    const size_t field = closeEnoughDistance(last, d.field, last.size(), d.field.size());
     if (closeEnough(field, last.size(), d.field.size()) && field + 1 < bestD) bestD = field + 1, best = d.name;
   }
   return best;
@@ -206,8 +218,10 @@ std::string suggestParam(std::string_view name) {
 std::string suggestName(std::string_view name, const std::vector<std::string>& candidates) {
   std::string best;
   size_t bestD = SIZE_MAX;
-  for (const auto& c : candidates)
-    if (size_t d = editDistance(name, c); closeEnough(d, name.size(), c.size()) && d < bestD) bestD = d, best = c;
+  for (const auto& c : candidates) {
+    const size_t d = closeEnoughDistance(name, c, name.size(), c.size());
+    if (closeEnough(d, name.size(), c.size()) && d < bestD) bestD = d, best = c;
+  }
   return best;
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -100,4 +101,18 @@ TEST(PresetMessages, DidYouMeanOnlyForCloseNames) {
   EXPECT_NE(problemsOf(R"({"post": {"exposur": 1}})").find("did you mean 'post.exposure'"), std::string::npos);
   EXPECT_EQ(suggestParam("camera.fvo"), "camera.fov");
   EXPECT_EQ(suggestParam("q"), "");
+}
+
+// Found by tests/fuzz/fuzz_set: "did you mean" ran the full edit distance between every
+// unknown key and every parameter, so a 1 MB key took 11 s (a 4 MiB preset of long keys,
+// 41 s) in the release build. Lengths that rule a name out now skip the distance. The bound
+// is ten times what the ASan build needs (0.3 s) and a quarter of what the release build took.
+TEST(PresetMessages, AHugeUnknownKeyIsReportedAtOnce) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string key(1 << 20, 'x');
+  const std::string p = problemsOf("{\"camera\": {\"" + key + "\": 1}, \"" + key + "\": {}}");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(p, "camera." + key + ": unknown key\n" + key + ": unknown key\n");
+  EXPECT_LT(s, 3.0);
+  EXPECT_EQ(suggestParam("camera.fvo" + std::string(1, 'v')), "camera.fov");  // lengths close: still judged
 }
