@@ -24,6 +24,8 @@ required=(
   liblzma-dev xz-utils  # .obj.xz blendshapes
   ffmpeg                # MP4 turntables (eyetooth turntable --mp4) and their test
   libcli11-dev          # CLI11 2.1 (header-only): the command-line parser (app/cli_args.cpp)
+  clang libclang-rt-14-dev  # clang 14 + libFuzzer and its sanitizer runtimes (scripts/fuzz.sh, tests/fuzz/)
+  llvm                  # llvm-symbolizer: file:line in sanitizer and fuzzer reports
 )
 optional=()
 

@@ -11,17 +11,32 @@ target_include_directories(eyetooth_testlib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eyetooth_testlib PUBLIC ${TEST_DEFS})
 target_link_libraries(eyetooth_testlib PUBLIC eyetooth_render eyetooth_cli GTest::gtest)
 
+# One CTest test per gtest case; in a sanitizer build (scripts/test-sanitize.sh) each binary
+# runs whole instead, in 4 gtest shards: an ASan process takes ~1 s to start (268 shared
+# libraries) and a GL one its context and shaders again, which made the run 338 s, not 117 s.
+function(eyetooth_gtest_tests target label)
+  if(EYETOOTH_SANITIZE)
+    foreach(shard RANGE 3)
+      add_test(NAME ${label}.shard${shard} COMMAND ${target})
+      set_tests_properties(${label}.shard${shard} PROPERTIES LABELS ${label}
+                           ENVIRONMENT "GTEST_TOTAL_SHARDS=4;GTEST_SHARD_INDEX=${shard}")
+    endforeach()
+  else()
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
 # CPU tests: analytic checks, tables, JSON, parsing. Always run.
 file(GLOB CPU_TESTS CONFIGURE_DEPENDS cpu/*.cpp)
 add_executable(eyetooth_tests_cpu ${CPU_TESTS})
 target_link_libraries(eyetooth_tests_cpu PRIVATE eyetooth_testlib eyetooth_offline GTest::gtest_main)
-gtest_discover_tests(eyetooth_tests_cpu PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+eyetooth_gtest_tests(eyetooth_tests_cpu cpu)
 
 # GL tests: need a headless GL 4.5 context (Mesa llvmpipe in CI). Label: gl.
 file(GLOB GL_TESTS CONFIGURE_DEPENDS gl/*.cpp)
 add_executable(eyetooth_tests_gl gl_main.cpp ${GL_TESTS})
 target_link_libraries(eyetooth_tests_gl PRIVATE eyetooth_testlib eyetooth_offline)
-gtest_discover_tests(eyetooth_tests_gl PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+eyetooth_gtest_tests(eyetooth_tests_gl gl)
 
 # CLI tests: the eyetooth executable as a user runs it. Label: cli.
 add_test(NAME cli.render_and_errors

@@ -2,6 +2,19 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define EYETOOTH_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EYETOOTH_ASAN 1
+#endif
+#endif
+#ifdef EYETOOTH_ASAN
+#include <dlfcn.h>
+#include <link.h>
+#endif
 
 #include "render/gl/gl_context.h"
 #include "tests/gl_test.h"
@@ -11,6 +24,23 @@ namespace eyetooth::test {
 namespace {
 std::unique_ptr<GlContext> gContext;
 std::unique_ptr<ShaderLibrary> gShaders;
+
+// ASan builds (scripts/test-sanitize.sh): eglTerminate unloads Mesa's driver (swrast_dri.so),
+// and LeakSanitizer, which checks at exit, then reports the driver's own allocations, whose
+// pointers lived in its unmapped data, as leaks; their frames, in a module no longer mapped,
+// are named after the test binary, so no suppression can single them out. RTLD_NODELETE keeps
+// the driver mapped until exit, and the report keeps only real leaks.
+void keepGlDriversLoaded() {
+#ifdef EYETOOTH_ASAN
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void*) {
+        if (info->dlpi_name && std::strstr(info->dlpi_name, "_dri.so"))
+          dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
+#endif
+}
 }  // namespace
 
 ShaderLibrary& GlTest::shaders() {
@@ -24,6 +54,7 @@ public:
     HeadlessOptions o;
     o.debug = true;
     gContext = createHeadlessContext(o);
+    keepGlDriversLoaded();
     if (!enableGlDebug()) std::fprintf(stderr, "warning: no KHR_debug; GL errors are checked with glGetError only\n");
     const GlInfo info = queryGlInfo();
     std::fprintf(stderr, "GL: %s | %s (%s)\n", info.renderer.c_str(), info.version.c_str(),
