@@ -187,6 +187,7 @@ int cmdRender(const std::vector<std::string>& argv) {
       Image linear = renderer.readLinear(look);
       if (ss > 1) linear = downsampleColour(linear, w, h);
       for (size_t p = 0; p < size_t(w) * h; ++p) img.pixels[p * 4 + 3] = std::clamp(linear.pixels[p * 4 + 3], 0.0f, 1.0f);
+      straightenDisplayAlpha(img);
     } else if (isDisplayKind(kind)) {  // opaque 8-bit files: RGB only, as a turntable's
       img = rgbOf(img);
     }

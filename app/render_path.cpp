@@ -133,6 +133,7 @@ int renderWithPathTracer(const cli::ParsedArgs& args, Look& look, int w, int h, 
       Image display = displayFromLinear(beauty, look);
       if (transparent) {  // alpha = coverage, as the raster's
         for (size_t p = 0; p < size_t(w) * h; ++p) display.pixels[p * 4 + 3] = beauty.pixels[p * 4 + 3];
+        straightenDisplayAlpha(display);
       } else {  // opaque 8-bit files: RGB only
         display = rgbOf(display);
       }

@@ -17,6 +17,7 @@ eyetooth_require_pkg(NLOHMANN nlohmann_json nlohmann-json3-dev)
 # which exists only with libopencv-dev installed, and CMake then refuses to generate.
 eyetooth_require_pkg(OIIO OpenImageIO libopenimageio-dev)
 eyetooth_require_pkg(OPENEXR OpenEXR libopenexr-dev)
+eyetooth_require_pkg(PNG libpng libpng-dev)
 eyetooth_require_pkg(LZMA liblzma liblzma-dev)
 find_package(Threads REQUIRED)
 

@@ -9,8 +9,19 @@ target_compile_definitions(eyetooth_core
   PUBLIC GLM_FORCE_CTOR_INIT
   PRIVATE EYETOOTH_VERSION="${PROJECT_VERSION}" EYETOOTH_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(eyetooth_core PUBLIC
-  PkgConfig::GLM PkgConfig::NLOHMANN PkgConfig::OIIO PkgConfig::OPENEXR Threads::Threads
-  PRIVATE tinyobjloader::tinyobjloader tinygltf eyetooth_opensubdiv PkgConfig::LZMA)
+  PkgConfig::GLM PkgConfig::NLOHMANN PkgConfig::OPENEXR Threads::Threads ${CMAKE_DL_LIBS}
+  PRIVATE tinyobjloader::tinyobjloader tinygltf eyetooth_opensubdiv PkgConfig::LZMA PkgConfig::PNG)
+
+# The image module (render/core/image_module.h): OpenImageIO behind dlopen, for JPEG and HDR.
+# Nothing links it: eyetooth_core loads it on first use, so a process that reads and writes
+# only EXR and PNG never pays OIIO's ~240 libraries at start (docs/PERFORMANCE.md).
+# It sits beside the eyetooth executable; the build tree's path is compiled in for the tests.
+add_library(eyetooth_oiio MODULE oiio/oiio_module.cpp)
+target_include_directories(eyetooth_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(eyetooth_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(eyetooth_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)
+add_dependencies(eyetooth_core eyetooth_oiio)
+target_compile_definitions(eyetooth_core PRIVATE EYETOOTH_IMAGE_MODULE_BUILD_PATH="$<TARGET_FILE:eyetooth_oiio>")
 
 # The OpenGL 4.5 renderer: context, passes, GPU resources, shaders.
 file(GLOB EYETOOTH_GL_SOURCES CONFIGURE_DEPENDS gl/*.cpp)

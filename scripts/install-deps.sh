@@ -9,9 +9,10 @@ required=(
   libimgui-dev          # Dear ImGui 1.86 (static lib includes GLFW + OpenGL3 backends)
   libglfw3-dev          # GLFW 3.3 (editor window)
   libglm-dev            # GLM
-  libopenimageio-dev    # OpenImageIO 2.4 (image I/O, compare)
+  libopenimageio-dev    # OpenImageIO 2.4 (JPEG/HDR via the image module, tests' compare)
   openimageio-tools     # oiiotool/iinfo (used by scripts and for inspection)
   libopenexr-dev        # OpenEXR 3.1
+  libpng-dev            # libpng 1.6: PNG read and write without loading OIIO (render/core/png_codec.cpp)
   nlohmann-json3-dev    # nlohmann-json 3.11
   libgtest-dev          # GoogleTest
   libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri  # EGL/GL + Mesa llvmpipe

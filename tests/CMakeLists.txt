@@ -9,7 +9,8 @@ set(TEST_DEFS
 add_library(eyetooth_testlib STATIC image_compare.cpp golden.cpp test_looks.cpp)
 target_include_directories(eyetooth_testlib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eyetooth_testlib PUBLIC ${TEST_DEFS})
-target_link_libraries(eyetooth_testlib PUBLIC eyetooth_render eyetooth_cli GTest::gtest)
+# The tests compare and write images with OIIO directly (the product loads it only on demand).
+target_link_libraries(eyetooth_testlib PUBLIC eyetooth_render eyetooth_cli GTest::gtest PkgConfig::OIIO)
 
 # One CTest test per gtest case; in a sanitizer build (scripts/test-sanitize.sh) each binary
 # runs whole instead, in 4 gtest shards: an ASan process takes ~1 s to start (268 shared

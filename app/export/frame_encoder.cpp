@@ -2,8 +2,6 @@
 
 #include "render/gl/readback_convert.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <cmath>
 #include <cstring>
@@ -14,9 +12,9 @@
 #include "render/core/cryptomatte.h"
 #include "render/core/shading_models.h"
 #include "render/core/exr_writer.h"
+#include "render/core/image_filter.h"
 #include "render/core/shading.h"
 
-OIIO_NAMESPACE_USING
 
 #ifndef EYETOOTH_VERSION
 #define EYETOOTH_VERSION "0.0.0"
@@ -113,7 +111,6 @@ const Image* findAov(const FrameJob& job, Aov a) {
   return nullptr;
 }
 
-double srgbDecode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
 }  // namespace
 
@@ -142,18 +139,17 @@ ReadbackPlan planReadback(const FrameTargets& t, bool linear, bool display, cons
   return plan;
 }
 
-Image downsampleColour(const Image& src, int w, int h) {
-  if (src.width == w && src.height == h) return src;
-  const ImageSpec inSpec(src.width, src.height, src.channels, TypeDesc::FLOAT);
-  ImageBuf in(inSpec, const_cast<float*>(src.pixels.data()));  // wraps, never written
-  Image out(w, h, src.channels);
-  ImageBuf dst(ImageSpec(w, h, src.channels, TypeDesc::FLOAT), out.pixels.data());
-  // Filter width in output pixels (OIIO's convention); 3 is Blackman-Harris's default support.
-  // nthreads 1: a writer thread already runs beside the renderer and the other writers.
-  if (!ImageBufAlgo::resize(dst, in, "blackman-harris", 3.0f, ROI(), 1))
-    throw std::runtime_error("supersample filter failed: " + dst.geterror());
-  return out;
+void straightenDisplayAlpha(Image& display) {
+  for (size_t p = 0; p < size_t(display.width) * display.height; ++p) {
+    float* px = &display.pixels[p * 4];
+    const float a = px[3];
+    if (!(a > 0.0f)) px[0] = px[1] = px[2] = 0.0f;
+    else if (a < 1.0f)
+      for (int c = 0; c < 3; ++c) px[c] = float(shading::srgbEncode(shading::srgbDecode(px[c]) / a));
+  }
 }
+
+Image downsampleColour(const Image& src, int w, int h) { return resizeBlackmanHarris(src, w, h); }
 
 Image downsampleData(const Image& src, int s) {
   if (s == 1) return src;
@@ -170,7 +166,7 @@ Image downsampleDisplay(const Image& src, int w, int h) {
   if (src.width == w && src.height == h) return src;
   Image lin = src;
   for (size_t i = 0; i < lin.pixels.size(); ++i)
-    if (i % size_t(lin.channels) != 3) lin.pixels[i] = float(srgbDecode(lin.pixels[i]));
+    if (i % size_t(lin.channels) != 3) lin.pixels[i] = float(shading::srgbDecode(lin.pixels[i]));
   Image out = downsampleColour(lin, w, h);
   for (size_t i = 0; i < out.pixels.size(); ++i) {
     float& v = out.pixels[i];
@@ -260,6 +256,7 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
     if (es.transparent) {  // the tone map writes alpha 1: take coverage from the linear image
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) display.at(x, y)[3] = std::clamp(linear.at(x, y)[3], 0.0f, 1.0f);
+      straightenDisplayAlpha(display);
     } else {  // opaque 8-bit files: RGB only
       display = rgbOf(display);
     }

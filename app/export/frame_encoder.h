@@ -115,10 +115,16 @@ struct EncodedFrame {
 // Throws std::runtime_error naming the file.
 EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& settings);
 
-// Supersample filtering, exposed for tests. Colour: OIIO resize with a Blackman-Harris
-// filter (positive everywhere: no ringing or negative lobes around bright highlights, which
+// Supersample filtering, exposed for tests. Colour: a separable Blackman-Harris filter
+// (render/core/image_filter.h; positive everywhere: no ringing or negative lobes around bright highlights, which
 // a Lanczos would add); data: the sample nearest the output pixel centre.
 Image downsampleColour(const Image& src, int w, int h);
+
+// A transparent display image (RGBA, sRGB-encoded colour of the premultiplied render, alpha =
+// coverage) made straight, as PNG stores alpha: colour = encode(decode(colour) / alpha) where
+// 0 < alpha < 1, 0 where alpha is 0. Un-premultiplied in linear light, so edges keep their
+// colour instead of darkening against whatever they are composited over.
+void straightenDisplayAlpha(Image& display);
 Image downsampleData(const Image& src, int s);
 // Display (sRGB-encoded) images are filtered in linear light, then re-encoded.
 Image downsampleDisplay(const Image& src, int w, int h);

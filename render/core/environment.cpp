@@ -99,7 +99,7 @@ std::string environmentPathError(const std::string& path) {
 EnvironmentMap loadEnvironmentMap(const std::string& path) {
   if (auto e = environmentPathError(path); !e.empty() || path.empty())
     throw std::runtime_error("'" + path + "': " + (path.empty() ? std::string("no file given") : e));
-  // Only the two HDR formats reach OIIO, each through its own reader (never OIIO's fallback
+  // Only the two HDR formats are read, each through its own reader (never OIIO's fallback
   // through every format), only for regular files (a FIFO or /dev/zero named .exr would block
   // or never end), and the size is checked from the header before any pixel is read.
   if (auto e = regularFileError(path); !e.empty())

@@ -1,6 +1,7 @@
 #include "render/core/exr_writer.h"
 
 #include "render/core/atomic_file.h"
+#include "render/core/image_read.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -9,8 +10,6 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -23,7 +22,6 @@
 #include <stdexcept>
 
 namespace fs = std::filesystem;
-OIIO_NAMESPACE_USING
 
 namespace eyetooth {
 
@@ -162,37 +160,33 @@ void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers
 
 std::string validateImageFile(const std::string& path, int w, int h, const std::vector<std::string>& channels,
                               ImageFileInfo* info) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return "not a file";
-  auto in = ImageInput::open(path);
-  if (!in) {
-    OIIO::geterror();  // clear the thread's error so it does not leak into a later message
-    return "unreadable header";
-  }
-  const ImageSpec& spec = in->spec();
+  if (!regularFileError(path).empty()) return "not a file";
+  const char* format = imageio::readerFor(imageFileKindFor(path));
+  if (!format) return "unknown image extension";
+  std::unique_ptr<imageio::Input> in;
+  if (!imageio::open(format, path, nullptr, 0, in).empty()) return "unreadable header";
+  const imageio::Header& spec = in->header();
   if (info) {
     info->width = spec.width;
     info->height = spec.height;
-    info->channels = spec.channelnames;
+    info->channels = spec.channels;
   }
   if (spec.width != w || spec.height != h)
     return "size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", expected " +
            std::to_string(w) + "x" + std::to_string(h);
   for (const std::string& c : channels)
-    if (std::find(spec.channelnames.begin(), spec.channelnames.end(), c) == spec.channelnames.end())
+    if (std::find(spec.channels.begin(), spec.channels.end(), c) == spec.channels.end())
       return "channel '" + c + "' missing";
   // A header can be intact while scanlines are missing. EXR: blocks are written in increasing
   // y, so a cut-off file lacks the last one; reading the first and last scanline finds it
   // without decoding the whole frame. Other formats decode sequentially: read everything.
-  const bool exr = std::string(in->format_name()) == "openexr";
-  std::vector<float> px(size_t(spec.width) * (exr ? 1 : spec.height) * spec.nchannels);
-  const bool ok = exr ? in->read_scanline(spec.y, 0, TypeDesc::FLOAT, px.data()) &&
-                            in->read_scanline(spec.y + spec.height - 1, 0, TypeDesc::FLOAT, px.data())
-                      : in->read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, px.data());
-  if (!ok) {
-    in->geterror();
-    return "truncated or corrupt pixels";
-  }
+  const bool exr = std::string(format) == "openexr";
+  std::vector<int> all(spec.channels.size());
+  for (size_t c = 0; c < all.size(); ++c) all[c] = int(c);
+  std::vector<float> px(size_t(spec.width) * (exr ? 1 : spec.height) * all.size());
+  const bool ok = exr ? in->read(0, 1, all, px.data()).empty() && in->read(h - 1, h, all, px.data()).empty()
+                      : in->read(0, h, all, px.data()).empty();
+  if (!ok) return "truncated or corrupt pixels";
   return "";
 }
 

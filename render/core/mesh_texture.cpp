@@ -1,8 +1,6 @@
 // Texture images for imported materials: PNG, JPEG, EXR and HDR only, each opened
-// with its own OIIO reader (never OIIO's probing of every format), from a file or
-// from bytes embedded in a glb / data URI. Anything else becomes a checker.
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+// with its own reader (render/core/image_read.h; never a probe of every format), from a file
+// or from bytes embedded in a glb / data URI. Anything else becomes a checker.
 
 #include <cstring>
 #include <filesystem>
@@ -23,7 +21,7 @@ constexpr int kMaxTextureDim = 16384;
 // channels read) is refused before its pixels are allocated.
 constexpr size_t kMaxTextureBytes = size_t(kMaxTextureDim) * kMaxTextureDim * 4 * sizeof(float);
 
-// The OIIO format an image's first bytes show, or nullptr.
+// The reader an image's first bytes name (imageio::open), or nullptr.
 const char* formatOf(const unsigned char* d, size_t n) {
   if (n >= 8 && std::memcmp(d, "\x89PNG\r\n\x1a\n", 8) == 0) return "png";
   if (n >= 3 && d[0] == 0xFF && d[1] == 0xD8 && d[2] == 0xFF) return "jpeg";
@@ -32,14 +30,14 @@ const char* formatOf(const unsigned char* d, size_t n) {
   return nullptr;
 }
 
-bool readAs(const char* format, const std::string& name, OIIO::Filesystem::IOProxy* proxy, Image& out,
+bool readAs(const char* format, const std::string& name, const unsigned char* memory, size_t size, Image& out,
             std::string& why) {
-  std::unique_ptr<OIIO::ImageInput> in;
-  if (auto e = imageio::open(format, name, proxy, in); !e.empty()) {
+  std::unique_ptr<imageio::Input> in;
+  if (auto e = imageio::open(format, name, memory, size, in); !e.empty()) {
     why = "corrupt " + std::string(format) + " image: " + e;
     return false;
   }
-  const OIIO::ImageSpec& spec = in->spec();
+  const imageio::Header& spec = in->header();
   if (spec.width > kMaxTextureDim || spec.height > kMaxTextureDim) {
     why = "image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", larger than " +
           std::to_string(kMaxTextureDim) + "x" + std::to_string(kMaxTextureDim);
@@ -59,8 +57,7 @@ bool decodeImageMemory(const unsigned char* data, size_t size, Image& out, std::
     why = "not a PNG, JPEG, EXR or HDR image";
     return false;
   }
-  OIIO::Filesystem::IOMemReader proxy(data, size);
-  return readAs(format, std::string("memory.") + format, &proxy, out, why);
+  return readAs(format, std::string("memory.") + format, data, size, out, why);
 }
 
 Image checkerImage() {
@@ -98,7 +95,7 @@ Image loadTextureOrChecker(const TextureRef& ref, std::string& warning) {
   if (!format) return checker("not a PNG, JPEG, EXR or HDR image");
   Image img;
   std::string why;
-  if (!readAs(format, ref.path, nullptr, img, why)) return checker(why);
+  if (!readAs(format, ref.path, nullptr, 0, img, why)) return checker(why);
   return img;
 }
 

@@ -68,4 +68,10 @@ inline double srgbEncode(double x) {
   return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
 }
 
+// Its inverse: the linear value of an sRGB-encoded one in [0,1].
+inline double srgbDecode(double v) {
+  v = glm::clamp(v, 0.0, 1.0);
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
 }  // namespace eyetooth::shading

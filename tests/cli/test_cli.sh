@@ -37,6 +37,15 @@ grep -q "chromaticities: 0.64, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329" <<<"$h
 "$ET" render --out "$T/t.exr" --size 64x48 --transparent --aovs none --preset "$SRC/presets/reference-sphere.json" >/dev/null
 stats "$T/t.exr" A | grep -q "Stats Min: 0.000000" && stats "$T/t.exr" A | grep -q "Stats Max: 1.000000" && ok ||
   bad "--transparent exr: alpha is coverage: $(stats "$T/t.exr" A)"
+# Process start (docs/PERFORMANCE.md): the default scene's PNG and EXR reads and writes never
+# load OIIO (its ~240 libraries cost 0.4-0.6 s a process); a JPEG loads the image module.
+oiio_loads() { LD_DEBUG=files "$@" 2>&1 >/dev/null | grep -c 'file=libOpenImageIO\.so'; }
+[[ $(oiio_loads "$ET" render --out "$T/nl.png" --size 32x24) == 0 && $(oiio_loads "$ET" render --out "$T/nl.exr" --size 32x24) == 0 &&
+   $(oiio_loads "$ET" --help) == 0 ]] && [[ -s $T/nl.png && -s $T/nl.exr ]] && ok || bad "a PNG or EXR render loaded OIIO"
+[[ $(oiio_loads "$ET" render --out "$T/nl.jpg" --size 32x24 --preset "$SRC/presets/reference-sphere.json") -ge 1 ]] &&
+  [[ $(iinfo "$T/nl.jpg") == *"32 x   24, 3 channel, uint8 jpeg"* ]] && ok || bad "a JPEG render through the image module: $(iinfo "$T/nl.jpg")"
+EYETOOTH_IMAGE_MODULE=/nonexistent/libeyetooth_oiio.so expect_fail 1 "cannot load the image module (needed for JPEG images)" -- \
+  render --out "$T/nm.jpg" --size 16x16 --preset "$SRC/presets/reference-sphere.json"
 "$ET" render --out "$T/t.png" --size 64x48 --transparent --preset "$SRC/presets/reference-sphere.json" >/dev/null
 [[ $(iinfo "$T/t.png") == *"4 channel"* ]] && stats "$T/t.png" A | grep -q "Stats Min: 0.000000" && ok ||
   bad "--transparent png is RGBA with alpha 0 behind the scene: $(iinfo "$T/t.png")"

@@ -107,20 +107,20 @@ TEST(BoundedInput, ExrClaimingHugeChannelsIsRefusedBeforeAllocating) {
   const std::string p = t / "claims.exr";
   writeLyingExr(p, 16, 8192, 4096);
   ASSERT_LT(fs::file_size(p), 8192u);
-  std::unique_ptr<OIIO::ImageInput> in;
-  ASSERT_EQ(imageio::open("openexr", p, nullptr, in), "");
-  ASSERT_EQ(in->spec().nchannels, 16);
+  std::unique_ptr<imageio::Input> in;
+  ASSERT_EQ(imageio::open("openexr", p, nullptr, 0, in), "");
+  ASSERT_EQ(in->header().channels.size(), 16u);
   // Only the R, G, B, A span is ever allocated (it was all 16 channels: 2 GiB), and what the
   // header claims is checked against the limit before the buffer exists.
-  EXPECT_EQ(imageio::readBytes(in->spec()), size_t(8192) * 4096 * 4 * sizeof(float));
+  EXPECT_EQ(imageio::readBytes(in->header()), size_t(8192) * 4096 * 4 * sizeof(float));
   Image img;
   const std::string e = imageio::readRgba(*in, size_t(64) << 20, false, img);
   EXPECT_EQ(e, "image claims 8192x4096 x 4 channels (512 MiB as float), over the limit of 64 MiB");
   EXPECT_TRUE(img.pixels.empty());
   // One named channel (compare's material layer): its claim is checked the same way.
-  const int m05 = imageio::findChannel(in->spec(), "M05");
+  const int m05 = imageio::findChannel(in->header(), "M05");
   ASSERT_GE(m05, 0);
-  EXPECT_EQ(imageio::findChannel(in->spec(), "material.R"), -1);
+  EXPECT_EQ(imageio::findChannel(in->header(), "material.R"), -1);
   EXPECT_EQ(imageio::readChannel(*in, m05, size_t(64) << 20, img),
             "image claims 8192x4096 (128 MiB as float), over the limit of 64 MiB");
   EXPECT_TRUE(img.pixels.empty());

@@ -19,6 +19,7 @@
 #include "render/core/exr_writer.h"
 #include "render/core/image.h"
 #include "render/core/params.h"
+#include "render/core/shading.h"
 
 namespace fs = std::filesystem;
 
@@ -208,6 +209,18 @@ TEST(FrameExr, HeaderCarriesTheCamera) {
   const auto* sw = file.header().findTypedAttribute<Imf::StringAttribute>("Software");
   ASSERT_NE(sw, nullptr);
   EXPECT_EQ(sw->value().rfind("eyetooth ", 0), 0u);
+}
+
+TEST(FrameDisplay, TransparentPngColourIsStraightAlphaInLinearLight) {
+  // A half-covered pixel of a premultiplied render: linear 0.25 at alpha 0.5 is a surface of 0.5.
+  Image d(3, 1, 4);
+  const float half = float(shading::srgbEncode(0.25));
+  d.pixels = {half, half, half, 0.5f,  0.7f, 0.2f, 0.1f, 1.0f,  0.3f, 0.3f, 0.3f, 0.0f};
+  straightenDisplayAlpha(d);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(d.pixels[size_t(c)], float(shading::srgbEncode(0.5)), 1e-6f);
+  EXPECT_FLOAT_EQ(d.pixels[3], 0.5f);
+  EXPECT_EQ(std::vector<float>(d.pixels.begin() + 4, d.pixels.begin() + 8), (std::vector<float>{0.7f, 0.2f, 0.1f, 1.0f}));
+  EXPECT_EQ(std::vector<float>(d.pixels.begin() + 8, d.pixels.end()), (std::vector<float>{0.0f, 0.0f, 0.0f, 0.0f}));
 }
 
 }  // namespace
