@@ -12,18 +12,22 @@ target_compile_definitions(eyetooth_testlib PUBLIC ${TEST_DEFS})
 # The tests compare and write images with OIIO directly (the product loads it only on demand).
 target_link_libraries(eyetooth_testlib PUBLIC eyetooth_render eyetooth_cli GTest::gtest PkgConfig::OIIO)
 
-# One CTest test per gtest case; in a sanitizer build (scripts/test-sanitize.sh) each binary
-# runs whole instead, in 4 gtest shards: an ASan process takes ~1 s to start (268 shared
-# libraries) and a GL one its context and shaders again, which made the run 338 s, not 117 s.
+# Each gtest binary runs whole, in 4 gtest shards (cpu.shard0..3, gl.shard0..3), not as one
+# process per test case: a process per case spent most of the run starting up (a GL case its
+# context and shaders again, ~2 s of the 2-4 s each; under ASan ~1 s of dynamic loading), and
+# the cases are independent of their order (the whole gl binary passes in one process).
+# -DEYETOOTH_TEST_PER_CASE=ON registers one CTest test per case instead (ctest -R NAME); one case
+# by hand: build/tests/eyetooth_tests_gl --gtest_filter='AoGl.*'.
+option(EYETOOTH_TEST_PER_CASE "One CTest test per gtest case instead of 4 shards per binary" OFF)
 function(eyetooth_gtest_tests target label)
-  if(EYETOOTH_SANITIZE)
+  if(EYETOOTH_TEST_PER_CASE AND NOT EYETOOTH_SANITIZE)
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  else()
     foreach(shard RANGE 3)
-      add_test(NAME ${label}.shard${shard} COMMAND ${target})
-      set_tests_properties(${label}.shard${shard} PROPERTIES LABELS ${label}
+      add_test(NAME ${label}.shard${shard} COMMAND ${target} --gtest_brief=1)
+      set_tests_properties(${label}.shard${shard} PROPERTIES LABELS ${label} TIMEOUT 900
                            ENVIRONMENT "GTEST_TOTAL_SHARDS=4;GTEST_SHARD_INDEX=${shard}")
     endforeach()
-  else()
-    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 
