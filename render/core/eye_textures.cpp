@@ -158,7 +158,10 @@ Image generateScleraTexture(const ScleraTextureParams& p) {
   for (int i = 0; i < trees; ++i) {
     // Start at θ ≈ 80–100° (r ≈ 0.45–0.55), mostly towards the canthi (φ near 0 or π).
     const float side = next() < 0.5f ? 0.0f : kPi;
-    const float phi = side + (next() - 0.5f) * 2.2f + (next() < 0.2f ? kPi * 0.5f : 0.0f);
+    // One draw per statement: the operands of + and * are unsequenced, so two draws in one
+    // expression would leave their order to the compiler (GCC and clang both go left to right).
+    const float spread = (next() - 0.5f) * 2.2f;
+    const float phi = side + spread + (next() < 0.2f ? kPi * 0.5f : 0.0f);
     const float r = 0.45f + 0.1f * next();
     const float x = 0.5f * n + std::cos(phi) * r * 0.5f * n, y = 0.5f * n + std::sin(phi) * r * 0.5f * n;
     stack.push_back({x, y, -std::cos(phi), -std::sin(phi), (1.2f + 2.0f * next()) * px, 0.6f + 0.4f * next(), 0});
@@ -184,7 +187,8 @@ Image generateScleraTexture(const ScleraTextureParams& p) {
       v.x += v.dirX * step; v.y += v.dirY * step;
       v.width *= 0.993f;
       if (next() < 0.025f && stack.size() < 4000) {
-        const float a = (next() < 0.5f ? -1.0f : 1.0f) * (0.4f + 0.5f * next());
+        const float sign = next() < 0.5f ? -1.0f : 1.0f;
+        const float a = sign * (0.4f + 0.5f * next());
         stack.push_back({v.x, v.y, v.dirX * std::cos(a) - v.dirY * std::sin(a), v.dirX * std::sin(a) + v.dirY * std::cos(a),
                          v.width * 0.7f, v.strength * 0.9f, v.steps});
       }

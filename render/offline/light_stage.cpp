@@ -121,7 +121,8 @@ int tracePath(const RayScene& rays, glm::vec3 org, glm::vec3 dir, float eps, int
     T *= albedo[size_t(h.part)];
     if (std::max({T.x, T.y, T.z}) < 1e-4f) return traced;
     org = sf.position + ngh * eps;
-    dir = cosineDirection(nh, rng.uniform(), rng.uniform());
+    const Rng::Pair u = rng.uniform2();
+    dir = cosineDirection(nh, u.a, u.b);
     if (glm::dot(dir, ngh) <= 0.0f) return traced;
     skipEye = -1;  // after a bounce off the lids the path may well meet its own eyeball
   }

@@ -63,7 +63,8 @@ struct SpecLobes {
       sampling::frame(r, t, b);
       wi = glm::normalize(t * (sn * std::cos(ph)) + b * (sn * std::sin(ph)) + r * c);
     } else {
-      wi = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
+      const sampling::Rng::Pair u = rng.uniform2();
+      wi = sampling::cosineDirection(n, double(u.a), double(u.b));
     }
     const dvec3 f = eval(wi, pdf);
     if (pdf <= 0.0) return false;

@@ -340,7 +340,8 @@ dvec3 PathTracer::Impl::directLight(const Material& m, const dvec3& p, const dve
     return f * cosI;
   };
   for (const TracerLight& L : lights) {
-    const LightSample s = sampleLight(L, p, rng.uniform(), rng.uniform());
+    const Rng::Pair u = rng.uniform2();
+    const LightSample s = sampleLight(L, p, u.a, u.b);
     if (!s.valid) continue;
     double pdfB;
     const dvec3 fc = bsdf(s.l, pdfB);
@@ -351,7 +352,8 @@ dvec3 PathTracer::Impl::directLight(const Material& m, const dvec3& p, const dve
   if (envOn) {
     dvec3 l;
     double pdfL;
-    const dvec3 Le = env->sample(rng.uniform(), rng.uniform(), l, pdfL);
+    const Rng::Pair u = rng.uniform2();
+    const dvec3 Le = env->sample(u.a, u.b, l, pdfL);
     double pdfB;
     const dvec3 fc = bsdf(l, pdfB);
     if (pdfL > 0.0 && maxOf(fc) > 0.0 && maxOf(Le) > 0.0 && !occluded(origin, l, kInf))
@@ -416,7 +418,8 @@ dvec3 PathTracer::Impl::irisDirect(const Hit& hit, const Material& m, Rng& rng) 
     }
     dvec3 l = axis;
     if (cosMax < 1.0 - 1e-12) {
-      l = sampleCone(axis, cosMax, rng.uniform(), rng.uniform());
+      const Rng::Pair u = rng.uniform2();
+      l = sampleCone(axis, cosMax, u.a, u.b);
       value = L.Le * (2.0 * kPi * (1.0 - cosMax));  // Le / pdf
     }
     const dvec3 lL = worldToEyeDir(e, l);
@@ -434,7 +437,8 @@ dvec3 PathTracer::Impl::irisDirect(const Hit& hit, const Material& m, Rng& rng) 
   for (int k = 0; envOn && k < kEnvSamples; ++k) {
     dvec3 l;
     double pdf;
-    const dvec3 Le = env->sample(rng.uniform(), rng.uniform(), l, pdf);
+    const Rng::Pair u = rng.uniform2();
+    const dvec3 Le = env->sample(u.a, u.b, l, pdf);
     if (pdf <= 0.0 || maxOf(Le) <= 0.0) continue;
     const CausticPath cp = refractedLightPath(e.model, look.f(P::cornea_ior), hit.local, worldToEyeDir(e, l));
     if (!cp.found) continue;
@@ -606,7 +610,8 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
       if (envOn) {
         dvec3 l;
         double pdfL;
-        const dvec3 Le = env->sample(rng.uniform(), rng.uniform(), l, pdfL);
+        const Rng::Pair u = rng.uniform2();
+        const dvec3 Le = env->sample(u.a, u.b, l, pdfL);
         double pdfB;
         const dvec3 fc = lobes.eval(l, pdfB);
         if (pdfL > 0.0 && maxOf(fc) > 0.0 && !occluded(hit.p + (glm::dot(l, ng) > 0.0 ? ng : -ng) * eps, l, kInf))
@@ -627,7 +632,8 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
         // The iris plane: lights only through the cornea's caustic; the environment by the paths.
         L += T * irisDirect(hit, m, rng);
         lightsDone = true;
-        d = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
+        const Rng::Pair u = rng.uniform2();
+        d = sampling::cosineDirection(n, double(u.a), double(u.b));
         T *= m.albedo;
         o = p + ng * eps;
         lastNee = false;
@@ -637,7 +643,8 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
         specOnly.albedo = dvec3(0.0);
         if (m.specAlbedo > 0.0) L += T * directLight(specOnly, p, n, ng, wo, false, rng);
         if (rng.uniform() < pSpec) {
-          const dvec3 wi = sampleSpecular(m, n, wo, rng.uniform(), rng.uniform(), rng.uniform());
+          const Rng::Triple u = rng.uniform3();
+          const dvec3 wi = sampleSpecular(m, n, wo, u.a, u.b, u.c);
           const double cosI = glm::dot(n, wi);
           if (cosI <= 0.0 || glm::dot(ng, wi) <= 0.0) break;
           const double pdf = specularPdf(m, n, wo, wi);
@@ -667,7 +674,8 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
           }
           T *= wC / (1.0 - pSpec);
           const dvec3 po = poC, no = noC, ns = nsC;
-          d = sampling::cosineDirection(ns, double(rng.uniform()), double(rng.uniform()));
+          const Rng::Pair u = rng.uniform2();
+          d = sampling::cosineDirection(ns, double(u.a), double(u.b));
           if (glm::dot(d, no) <= 0.0) break;
           o = po + no * eps;
           lastPdf = glm::dot(ns, d) / kPi;
@@ -676,8 +684,13 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
       } else {
         L += T * directLight(m, p, n, ng, wo, false, rng);
         dvec3 wi;
-        if (rng.uniform() < pSpec) wi = sampleSpecular(m, n, wo, rng.uniform(), rng.uniform(), rng.uniform());
-        else wi = sampling::cosineDirection(n, double(rng.uniform()), double(rng.uniform()));
+        if (rng.uniform() < pSpec) {
+          const Rng::Triple u = rng.uniform3();
+          wi = sampleSpecular(m, n, wo, u.a, u.b, u.c);
+        } else {
+          const Rng::Pair u = rng.uniform2();
+          wi = sampling::cosineDirection(n, double(u.a), double(u.b));
+        }
         const double cosI = glm::dot(n, wi);
         if (cosI <= 0.0 || glm::dot(ng, wi) <= 0.0) break;
         const double pdf = (1.0 - pSpec) * cosI / kPi + (pSpec > 0.0 ? pSpec * specularPdf(m, n, wo, wi) : 0.0);
@@ -893,7 +906,8 @@ bool PathTracer::addSamples(int count, const PathProgressFn& progress, const std
             Rng rng(sampling::mix64(uint64_t(I.settings.seed) * 0x100000001b3ULL ^
                                     sampling::mix64((uint64_t(px) << 24) ^ uint64_t(s))));
             glm::dvec3 o, d;
-            I.camera.primaryRay(x + rng.uniform(), y + rng.uniform(), I.w, I.h, o, d);
+            const Rng::Pair u = rng.uniform2();
+            I.camera.primaryRay(x + u.a, y + u.b, I.w, I.h, o, d);
             int mat = 0;
             dvec3 L = I.shadeRay(o, d, rng, true, &mat);
             if (!std::isfinite(L.x + L.y + L.z)) L = dvec3(0.0);

@@ -35,6 +35,29 @@ struct Rng {
     return (x >> rot) | (x << ((32u - rot) & 31u));
   }
   float uniform() { return float(next() >> 8) * (1.0f / 16777216.0f); }  // [0, 1)
+  // Two or three draws in a fixed order, for samplers that take them as arguments. Writing
+  // f(rng.uniform(), rng.uniform()) leaves the order to the compiler (GCC draws the last
+  // argument first, clang the first), so a bake or a path-traced reference differed between
+  // compilers. The order kept is GCC's, which made the shipped maps and the goldens: last first.
+  struct Pair {
+    float a, b;
+  };
+  struct Triple {
+    float a, b, c;
+  };
+  Pair uniform2() {
+    Pair p;
+    p.b = uniform();
+    p.a = uniform();
+    return p;
+  }
+  Triple uniform3() {
+    Triple t;
+    t.c = uniform();
+    t.b = uniform();
+    t.a = uniform();
+    return t;
+  }
 };
 
 // SplitMix64's finaliser: decorrelates seeds built from indices.
