@@ -182,10 +182,10 @@ int cmdRender(const std::vector<std::string>& argv) {
     }
     tPhase = SteadyClock::now();
     Image img = isDisplayKind(kind) ? renderer.readDisplay() : renderer.readLinear(look);
-    if (ss > 1) img = isDisplayKind(kind) ? downsampleDisplay(img, w, h) : downsampleColour(img, w, h);
+    if (ss > 1) img = isDisplayKind(kind) ? downsampleDisplay(std::move(img), w, h) : downsampleColour(std::move(img), w, h);
     if (transparent && isDisplayKind(kind)) {  // the tone map writes alpha 1: coverage from the linear image
       Image linear = renderer.readLinear(look);
-      if (ss > 1) linear = downsampleColour(linear, w, h);
+      if (ss > 1) linear = downsampleColour(std::move(linear), w, h);
       for (size_t p = 0; p < size_t(w) * h; ++p) img.pixels[p * 4 + 3] = std::clamp(linear.pixels[p * 4 + 3], 0.0f, 1.0f);
       straightenDisplayAlpha(img);
     } else if (isDisplayKind(kind)) {  // opaque 8-bit files: RGB only, as a turntable's
@@ -198,7 +198,7 @@ int cmdRender(const std::vector<std::string>& argv) {
     if (kind == ImageFileKind::Exr)
       for (Aov a : aovChoice) {
         Image aov = renderer.readAov(a, look);
-        aovs.emplace_back(a, aovLayout(a).isData ? downsampleData(aov, ss) : downsampleColour(aov, w, h));
+        aovs.emplace_back(a, aovLayout(a).isData ? downsampleData(std::move(aov), ss) : downsampleColour(std::move(aov), w, h));
       }
     // Cryptomatte: the material ids at the rendered size, so supersampled edges get coverage.
     const Image cryptoSamples = cryptomatte ? renderer.readAov(Aov::MaterialId, look) : Image();
@@ -211,7 +211,7 @@ int cmdRender(const std::vector<std::string>& argv) {
       eo.cryptomatte = cryptomatte;
       eo.cryptoSamples = cryptomatte ? &cryptoSamples : nullptr;
       eo.cryptoSupersample = ss;
-      writeFrameExr(out, img, aovs, look, eo);
+      writeFrameExr(out, std::move(img), aovs, look, eo);
     } else {
       writeImage(out, img);
     }

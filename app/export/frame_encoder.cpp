@@ -105,7 +105,7 @@ void convertRaw(FrameJob& job) {
   job.raw.clear();
 }
 
-const Image* findAov(const FrameJob& job, Aov a) {
+Image* findAov(FrameJob& job, Aov a) {
   for (auto& [k, img] : job.aovs)
     if (k == a) return &img;
   return nullptr;
@@ -149,9 +149,12 @@ void straightenDisplayAlpha(Image& display) {
   }
 }
 
-Image downsampleColour(const Image& src, int w, int h) { return resizeBlackmanHarris(src, w, h); }
+Image downsampleColour(Image src, int w, int h) {
+  if (src.width == w && src.height == h) return src;
+  return resizeBlackmanHarris(src, w, h);
+}
 
-Image downsampleData(const Image& src, int s) {
+Image downsampleData(Image src, int s) {
   if (s == 1) return src;
   Image out(src.width / s, src.height / s, src.channels);
   for (int y = 0; y < out.height; ++y)
@@ -162,12 +165,12 @@ Image downsampleData(const Image& src, int s) {
   return out;
 }
 
-Image downsampleDisplay(const Image& src, int w, int h) {
+Image downsampleDisplay(Image src, int w, int h) {
   if (src.width == w && src.height == h) return src;
-  Image lin = src;
+  Image lin = std::move(src);
   for (size_t i = 0; i < lin.pixels.size(); ++i)
     if (i % size_t(lin.channels) != 3) lin.pixels[i] = float(shading::srgbDecode(lin.pixels[i]));
-  Image out = downsampleColour(lin, w, h);
+  Image out = downsampleColour(std::move(lin), w, h);
   for (size_t i = 0; i < out.pixels.size(); ++i) {
     float& v = out.pixels[i];
     v = i % size_t(out.channels) != 3 ? float(shading::srgbEncode(v)) : std::clamp(v, 0.0f, 1.0f);
@@ -175,12 +178,12 @@ Image downsampleDisplay(const Image& src, int w, int h) {
   return out;
 }
 
-void writeFrameExr(const std::string& path, const Image& beauty, const std::vector<std::pair<Aov, Image>>& aovs,
+void writeFrameExr(const std::string& path, Image beauty, const std::vector<std::pair<Aov, Image>>& aovs,
                    const Look& look, const FrameExrOptions& options) {
   if (beauty.channels != 4) throw std::runtime_error("'" + path + "': the beauty image needs RGBA");
   // A premultiplied beauty: opaque wherever a background is drawn; transparent: nothing but
   // the scene's coverage (a glow spilling onto the background would be light without alpha).
-  Image rgba = beauty;
+  Image& rgba = beauty;
   for (size_t p = 0; p < size_t(rgba.width) * rgba.height; ++p) {
     float* px = &rgba.pixels[p * 4];
     if (!options.transparent) px[3] = 1.0f;
@@ -239,20 +242,21 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
   const auto t0 = std::chrono::steady_clock::now();
   convertRaw(job);
   const int w = es.width, h = es.height, s = es.supersample;
-  Image linear = job.needLinear ? downsampleColour(job.linear, w, h) : Image();
+  // The read-back images are moved through the filters: without supersampling nothing is copied.
+  Image linear = job.needLinear ? downsampleColour(std::move(job.linear), w, h) : Image();
   Image cryptoSamples;  // the material ids at the rendered size: fractional coverage at edges
   if (es.cryptomatte)
     if (const Image* m = findAov(job, Aov::MaterialId)) cryptoSamples = *m;
   std::vector<std::pair<Aov, Image>> aovs;
   for (Aov a : job.aovOrder) {
-    const Image* img = findAov(job, a);
+    Image* img = findAov(job, a);
     if (!img) throw std::runtime_error(std::string("frame ") + std::to_string(job.frame) + ": AOV '" + aovName(a) +
                                        "' was not read back");
-    aovs.emplace_back(a, aovLayout(a).isData ? downsampleData(*img, s) : downsampleColour(*img, w, h));
+    aovs.emplace_back(a, aovLayout(a).isData ? downsampleData(std::move(*img), s) : downsampleColour(std::move(*img), w, h));
   }
   Image display;
   if (job.needDisplay) {
-    display = downsampleDisplay(job.display, w, h);
+    display = downsampleDisplay(std::move(job.display), w, h);
     if (es.transparent) {  // the tone map writes alpha 1: take coverage from the linear image
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) display.at(x, y)[3] = std::clamp(linear.at(x, y)[3], 0.0f, 1.0f);
@@ -267,6 +271,8 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
 
   EncodedFrame done;
   done.frame = job.frame;
+  size_t exrLeft = 0;  // the last EXR output takes the beauty without a copy
+  for (const FramePattern& pattern : es.outputs) exrLeft += imageFileKindFor(pattern.expand(job.frame)) == ImageFileKind::Exr;
   for (const FramePattern& pattern : es.outputs) {
     const std::string path = pattern.expand(job.frame);
     const ImageFileKind kind = imageFileKindFor(path);
@@ -279,7 +285,7 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
       o.cryptomatte = es.cryptomatte;
       o.cryptoSamples = cryptoSamples.pixels.empty() ? nullptr : &cryptoSamples;
       o.cryptoSupersample = s;
-      writeFrameExr(path, linear, aovs, job.look, o);
+      writeFrameExr(path, --exrLeft == 0 ? std::move(linear) : Image(linear), aovs, job.look, o);
     } else {
       writeImage(path, display);
     }

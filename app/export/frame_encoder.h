@@ -58,7 +58,8 @@ struct FrameExrOptions {
 // One frame's EXR (the layout above) from the beauty (RGBA, alpha = coverage) and its AOV
 // images (alpha = coverage), at the size of `beauty`, for the camera of `look`. Used by
 // turntables, `render` and the path tracer alike. Throws std::runtime_error naming the file.
-void writeFrameExr(const std::string& path, const Image& beauty, const std::vector<std::pair<Aov, Image>>& aovs,
+// `beauty` is taken by value: its alpha is rewritten (pass an rvalue to spare the copy).
+void writeFrameExr(const std::string& path, Image beauty, const std::vector<std::pair<Aov, Image>>& aovs,
                    const Look& look, const FrameExrOptions& options);
 
 struct EncodeSettings {
@@ -117,16 +118,18 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& settings);
 
 // Supersample filtering, exposed for tests. Colour: a separable Blackman-Harris filter
 // (render/core/image_filter.h; positive everywhere: no ringing or negative lobes around bright highlights, which
-// a Lanczos would add); data: the sample nearest the output pixel centre.
-Image downsampleColour(const Image& src, int w, int h);
+// a Lanczos would add); data: the sample nearest the output pixel centre. Each takes its source
+// by value and hands it back unchanged (moved, not copied, from an rvalue) when there is
+// nothing to filter.
+Image downsampleColour(Image src, int w, int h);
 
 // A transparent display image (RGBA, sRGB-encoded colour of the premultiplied render, alpha =
 // coverage) made straight, as PNG stores alpha: colour = encode(decode(colour) / alpha) where
 // 0 < alpha < 1, 0 where alpha is 0. Un-premultiplied in linear light, so edges keep their
 // colour instead of darkening against whatever they are composited over.
 void straightenDisplayAlpha(Image& display);
-Image downsampleData(const Image& src, int s);
+Image downsampleData(Image src, int s);
 // Display (sRGB-encoded) images are filtered in linear light, then re-encoded.
-Image downsampleDisplay(const Image& src, int w, int h);
+Image downsampleDisplay(Image src, int w, int h);
 
 }  // namespace eyetooth

@@ -103,6 +103,16 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(a, b - a));
 }
 
+
+std::string fmtFloat(double x) {
+  std::ostringstream o;
+  o.precision(9);
+  o << x;
+  return o.str();
+}
+
+}  // namespace
+
 // A decimal number as typed: [+-]digits[.digits][e[+-]digits]. No hex ("0x10" was read as
 // 16), no "inf"/"nan", no trailing text. The value is a double; callers range-check it
 // before converting to float or int (a conversion out of range is undefined behaviour).
@@ -127,15 +137,6 @@ bool parseDecimal(std::string_view text, double& out) {
   out = std::strtod(s.c_str(), nullptr);  // ±HUGE_VAL for 1e999: refused by the range check
   return true;
 }
-
-std::string fmtFloat(double x) {
-  std::ostringstream o;
-  o.precision(9);
-  o << x;
-  return o.str();
-}
-
-}  // namespace
 
 const LightParams kLightParams[4] = {
     {P::light0_enabled, P::light0_type, P::light0_color, P::light0_intensity, P::light0_position,

@@ -147,6 +147,11 @@ private:
 // A path of the look resolved against look.baseDir ("" stays "").
 std::string resolveLookPath(const Look& look, const std::string& path);
 
+// A decimal number as typed, surrounding blanks allowed: [+-]digits[.digits][e[+-]digits]. No
+// hex, "inf" or "nan", no trailing text. ±HUGE_VAL when it overflows a double (callers
+// range-check before converting to float or int). The one number syntax of --set and presets.
+bool parseDecimal(std::string_view text, double& out);
+
 // Parses a textual value ("1.5", "true", "filmic", "1,0.5,0.2", "0 1; 1 0.5")
 // for `id`, range-checked; returns an error message (empty on success).
 std::string parseParamValue(P id, std::string_view text, ParamValue& out);

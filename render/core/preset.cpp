@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -228,11 +229,10 @@ json writeValue(P id, const ParamValue& v) {
 }
 
 
+// A --set number: parseDecimal's syntax (no hex: "0x1" was read as 1), within float range.
 bool parseFloatText(const std::string& text, float& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  const double d = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || !std::isfinite(d)) return false;
+  double d;
+  if (!parseDecimal(text, d) || !(std::fabs(d) <= double(std::numeric_limits<float>::max()))) return false;
   out = float(d);
   return true;
 }

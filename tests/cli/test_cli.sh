@@ -146,8 +146,11 @@ printf '{"post": {"exposure": 0.5}}' >"$T/p2/look2.json"
   ok || bad "a preset's relative env.path resolves against the preset's folder"
 (cd "$T/look" && "$ET" render --preset "$T/p2/look2.json" --set env.path=maps/env.exr --out "$T/r2.png" --size 32x24 >/dev/null 2>&1) &&
   ok || bad "--set env.path is relative to the working directory"
-(cd "$T/elsewhere" && "$ET" render --preset "$T/p2/look2.json" --set env.path=maps/env.exr --out "$T/r3.png" --size 32x24 >/dev/null 2>&1) &&
-  bad "--set env.path=maps/env.exr from a folder without it should fail" || ok
+# From a folder without it: one line naming the path as resolved (the working directory's).
+err=$(cd "$T/elsewhere" && "$ET" render --preset "$T/p2/look2.json" --set env.path=maps/env.exr --out "$T/r3.png" --size 32x24 2>&1 >/dev/null)
+rc=$?
+[[ $rc -eq 1 && $(wc -l <<<"$err") -eq 1 && $err == *"'$T/elsewhere/maps/env.exr'"* && ! -e $T/r3.png ]] && ok ||
+  bad "--set env.path=maps/env.exr from a folder without it: exit $rc, '$err'"
 
 echo "cli: $passes passed, $fails failed"
 [[ $fails -eq 0 ]]

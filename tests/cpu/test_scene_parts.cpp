@@ -109,6 +109,12 @@ TEST(PresetMeshSections, BlendshapesAndPartsRoundTripAndAreValidated) {
 
   EXPECT_NE(applyOverride("parts.M_Face.model=skinn", look).find("did you mean 'skin'"), std::string::npos);
   EXPECT_NE(applyOverride("blendshapes.jawOpen=5", look), "");
+  // Weights are plain decimals, as every other --set number: no hex, no inf, nothing past a float.
+  for (const char* v : {"0x1", "inf", "nan", "1e39", "0.5x", ""})
+    EXPECT_EQ(applyOverride(std::string("blendshapes.jawOpen=") + v, look),
+              std::string("--set blendshapes.jawOpen: expected a number, got '") + v + "'") << v;
+  ASSERT_EQ(applyOverride("blendshapes.jawOpen=1e-1", look), "");
+  EXPECT_FLOAT_EQ(look.blendshapes.at("jawOpen"), 0.1f);
   EXPECT_NE(applyOverride("parts.M_Face.textures.albedoo=x.png", look).find("albedo"), std::string::npos);
   Look l2;
   auto problems = parsePreset(R"({"parts": {"M_Face": {"modle": "skin"}}, "blendshapes": {"a": "x"}})", l2);
