@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -120,8 +121,10 @@ void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers
   // One plane per channel in the file's own type (OpenEXR converts pixel types when reading,
   // not when writing).
   const size_t n = size_t(w) * h;
-  std::vector<std::vector<float>> floats;
-  std::vector<std::vector<Imath::half>> halves;
+  // Uninitialized (new T[n], not vector(n)): every value is written below, and zero-filling
+  // ~15 planes of a 1280x720 frame was a tenth of a turntable's CPU time (perf: memset).
+  std::vector<std::unique_ptr<float[]>> floats;
+  std::vector<std::unique_ptr<Imath::half[]>> halves;
   floats.reserve(names.size());
   halves.reserve(names.size());
   Imf::FrameBuffer fb;
@@ -135,14 +138,14 @@ void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers
         return l.isFloat ? x : std::clamp(x, -65504.0f, 65504.0f);
       };
       if (l.isFloat) {
-        std::vector<float>& plane = floats.emplace_back(n);
+        float* plane = floats.emplace_back(new float[n]).get();
         for (size_t p = 0; p < n; ++p) plane[p] = value(p);
-        fb.insert(names[name], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(plane.data()), sizeof(float),
+        fb.insert(names[name], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(plane), sizeof(float),
                                           sizeof(float) * size_t(w)));
       } else {
-        std::vector<Imath::half>& plane = halves.emplace_back(n);
+        Imath::half* plane = halves.emplace_back(new Imath::half[n]).get();
         for (size_t p = 0; p < n; ++p) plane[p] = Imath::half(value(p));
-        fb.insert(names[name], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane.data()), sizeof(Imath::half),
+        fb.insert(names[name], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane), sizeof(Imath::half),
                                           sizeof(Imath::half) * size_t(w)));
       }
     }

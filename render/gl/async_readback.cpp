@@ -67,8 +67,9 @@ ReadbackFrame AsyncReadback::collect() {
     if (s.used[i] == 0) continue;
     const void* p = glMapNamedBufferRange(s.buffers[i], 0, GLsizeiptr(s.used[i]), GL_MAP_READ_BIT);
     if (!p) throw std::runtime_error("cannot map the readback buffer");
-    out.data[i].resize(s.used[i]);
-    std::memcpy(out.data[i].data(), p, s.used[i]);
+    // assign, not resize + memcpy: one pass over the frame's bytes instead of a zero-fill first.
+    const auto* bytes = static_cast<const unsigned char*>(p);
+    out.data[i].assign(bytes, bytes + s.used[i]);
     glUnmapNamedBuffer(s.buffers[i]);
   }
   return out;
