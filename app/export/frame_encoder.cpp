@@ -156,7 +156,7 @@ Image downsampleColour(Image src, int w, int h) {
 
 Image downsampleData(Image src, int s) {
   if (s == 1) return src;
-  Image out(src.width / s, src.height / s, src.channels);
+  Image out(src.width / s, src.height / s, src.channels, Image::Uninitialized{});  // every pixel copied below
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x) {
       const float* p = src.at(x * s + s / 2, y * s + s / 2);

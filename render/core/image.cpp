@@ -55,7 +55,7 @@ std::string makeOutputFolder(const std::string& filePath) {
 
 Image rgbOf(const Image& src) {
   if (src.channels <= 3) return src;
-  Image rgb(src.width, src.height, 3);
+  Image rgb(src.width, src.height, 3, Image::Uninitialized{});  // every value copied below
   for (size_t p = 0; p < size_t(src.width) * src.height; ++p)
     for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = src.pixels[p * size_t(src.channels) + c];
   return rgb;

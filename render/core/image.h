@@ -2,17 +2,49 @@
 // Linear images hold scene-referred radiance; display images hold sRGB-encoded
 // values in [0,1] (what an 8-bit file stores).
 #pragma once
+#include <memory>
 #include <optional>
+#include <type_traits>
+#include <utility>
 #include <string>
 #include <vector>
 
 namespace eyetooth {
 
+// An allocator whose value-initialization is default-initialization: a vector<float, A>(n)
+// leaves its floats unset instead of zero-filling them. Used by Image, whose buffers are mostly
+// written whole right after they are made: the zero-fill was 76 % of a small still's page
+// faults and a fifth of its CPU time (perf; docs/PERFORMANCE.md). resize(n) does not zero either.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() noexcept = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+using PixelBuffer = std::vector<float, DefaultInitAllocator<float>>;
+
 struct Image {
   int width = 0, height = 0, channels = 4;
-  std::vector<float> pixels;  // width * height * channels
+  PixelBuffer pixels;  // width * height * channels
   Image() = default;
+  // Zeroed: callers may accumulate into it or leave pixels unwritten.
   Image(int w, int h, int c = 4) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.0f) {}
+  // Unset values, for a caller that writes every one before reading any (readers, conversions).
+  struct Uninitialized {};
+  Image(int w, int h, int c, Uninitialized) : width(w), height(h), channels(c), pixels(size_t(w) * h * c) {}
   float* at(int x, int y) { return &pixels[(size_t(y) * width + x) * channels]; }
   const float* at(int x, int y) const { return &pixels[(size_t(y) * width + x) * channels]; }
 };

@@ -89,7 +89,7 @@ std::string readRgba(Input& in, size_t maxBytes, bool alphaFromLast, Image& out)
   }
   try {
     const size_t n = size_t(h.width) * size_t(h.height);
-    Image img(h.width, h.height, 4);
+    Image img(h.width, h.height, 4, Image::Uninitialized{});  // every value is read or set below
     if (read.size() == 4 && slot[0] == 0 && slot[1] == 1 && slot[2] == 2 && slot[3] == 3) {
       if (auto e = in.read(0, h.height, read, img.pixels.data()); !e.empty()) return e;
     } else {
@@ -118,7 +118,7 @@ std::string readChannel(Input& in, int channel, size_t maxBytes, Image& out) {
   const size_t bytes = size_t(h.width) * size_t(h.height) * sizeof(float);
   if (bytes > maxBytes) return claimed(h, 1, bytes, maxBytes);
   try {
-    Image img(h.width, h.height, 1);
+    Image img(h.width, h.height, 1, Image::Uninitialized{});  // read whole below
     if (auto e = in.read(0, h.height, {channel}, img.pixels.data()); !e.empty()) return e;
     out = std::move(img);
   } catch (const std::bad_alloc&) {

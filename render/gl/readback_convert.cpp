@@ -35,7 +35,7 @@ const std::vector<unsigned char>& checked(const std::vector<unsigned char>& raw,
 // source reads as (r, 0, 0, 1), as GL defines for RGBA reads of a RED texture.
 Image floatRgbaFromRaw(const std::vector<unsigned char>& raw, const ReadbackSource& src, const char* what) {
   const int w = src.width, h = src.height;
-  Image img(w, h, 4);
+  Image img(w, h, 4, Image::Uninitialized{});  // every value is written below
   checked(raw, src.bytes(), what);
   const size_t n = size_t(w) * h;
   if (src.type == GL_FLOAT && src.format == GL_RGBA) {
@@ -68,7 +68,7 @@ void sanitizeAndExpose(Image& img, const Look& look) {
 
 // Renderer::readDisplay: RGBA8 / 255, rows flipped.
 Image displayFromRawImpl(const std::vector<unsigned char>& raw, int w, int h) {
-  Image img(w, h, 4);
+  Image img(w, h, 4, Image::Uninitialized{});  // every value is written below
   checked(raw, img.pixels.size(), "display");
   for (size_t i = 0; i < raw.size(); ++i) img.pixels[i] = raw[i] / 255.0f;
   flipRows(img);

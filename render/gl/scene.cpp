@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <memory>
+
+#include <Imath/half.h>
 
 #include "render/core/eye_textures.h"
 #include "render/core/params.h"
@@ -18,11 +21,18 @@ Texture2D uploadTexture(const Image& img, GLenum wrapS) {
   for (int d = std::max(img.width, img.height); d > 1; d /= 2) ++levels;
   Texture2D tex(GL_RGBA16F, img.width, img.height, levels);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // Flipped (GL's rows go bottom up) and converted to the texture's own half floats in one pass,
+  // so the driver copies instead of converting: half the bytes of a float upload, and on
+  // llvmpipe a plain copy (perf: the float staging copy and its conversion were a fifth of a
+  // small still's CPU). Half rounds to nearest even, as the GL's own conversion.
   const size_t row = size_t(img.width) * 4;
-  std::vector<float> flipped(img.pixels.size());
-  for (int y = 0; y < img.height; ++y)
-    std::copy_n(img.pixels.begin() + (img.height - 1 - y) * row, row, flipped.begin() + y * row);
-  glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, flipped.data());
+  std::unique_ptr<uint16_t[]> halves(new uint16_t[row * size_t(img.height)]);
+  for (int y = 0; y < img.height; ++y) {
+    const float* src = img.pixels.data() + size_t(img.height - 1 - y) * row;
+    uint16_t* dst = halves.get() + size_t(y) * row;
+    for (size_t i = 0; i < row; ++i) dst[i] = Imath::half(src[i]).bits();
+  }
+  glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_HALF_FLOAT, halves.get());
   glGenerateTextureMipmap(tex.id());
   glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, wrapS);
   glTextureParameterf(tex.id(), GL_TEXTURE_MAX_ANISOTROPY, 8.0f);

@@ -125,7 +125,7 @@ TEST(PngCodec, ReadsWhatOiioWritesAtEightAndSixteenBits) {
   for (auto [type, levels] : {std::pair{OIIO::TypeDesc::UINT8, 255.0f}, std::pair{OIIO::TypeDesc::UINT16, 65535.0f}})
     for (int c : {1, 2, 3, 4}) {
       const Image src = randomImage(19, 11, c, 100u + unsigned(c));
-      std::vector<float> q = src.pixels;  // what the file can hold
+      std::vector<float> q(src.pixels.begin(), src.pixels.end());  // what the file can hold
       for (float& x : q) x = std::round(x * levels) / levels;
       const std::string p = t / ("in" + std::to_string(c) + "_" + std::to_string(int(levels)) + ".png");
       writeWithOiio(p, src.width, src.height, c, type, q);
@@ -169,7 +169,7 @@ TEST(ExrReader, ReadsTiledFilesAndDataWindowsAsOiioWritesThem) {
   const Image src = randomImage(23, 17, 4, 9u);
   for (int tile : {0, 16}) {
     const std::string p = t / ("w" + std::to_string(tile) + ".exr");
-    writeWithOiio(p, src.width, src.height, 4, OIIO::TypeDesc::FLOAT, src.pixels, tile, -5, 3);
+    writeWithOiio(p, src.width, src.height, 4, OIIO::TypeDesc::FLOAT, std::vector<float>(src.pixels.begin(), src.pixels.end()), tile, -5, 3);
     const Image img = readImage(p);
     ASSERT_EQ(img.width, 23);
     ASSERT_EQ(img.height, 17);
