@@ -257,7 +257,9 @@ Image cached(const std::string& key, const std::function<Image()>& generate) {
     try {
       fs::create_directories(dir, ec);
       ExrWriteOptions o;
-      o.compression = "zip";  // lossless
+      // Uncompressed: generated noise in float barely compresses (the 1024² sclera: 13 of 16 MB
+      // with zip), and inflating it was ~0.1 s of every still that reads it (docs/PERFORMANCE.md).
+      o.compression = "none";
       writeExrLayers(path, {{"", &img, {"R", "G", "B", "A"}, {0, 1, 2, 3}, true}}, o);
     } catch (const std::exception&) {
       // an unwritable cache only costs time
