@@ -9,21 +9,23 @@
 #include <fstream>
 
 #include "render/core/atomic_file.h"
+#include "tests/test_files.h"
 #include "render/core/exr_writer.h"
 #include "render/core/image.h"
 #include "render/core/preset.h"
 
 namespace fs = std::filesystem;
 using namespace eyetooth;
+using eyetooth::testing::thrown;
 
 namespace {
-
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("eyetooth-atomic-" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-  std::string operator/(const std::string& n) const { return (dir / n).string(); }
+// This file's temporary folders (tests/test_files.h).
+struct TempDir : eyetooth::testing::TempDir {
+  TempDir() : eyetooth::testing::TempDir("atomic") {}
 };
+}  // namespace
+
+namespace {
 
 std::string contents(const std::string& p) {
   std::ifstream in(p, std::ios::binary);

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "render/core/atomic_file.h"
+#include "tests/test_files.h"
 #include "render/core/environment.h"
 #include "render/core/image.h"
 #include "render/core/image_read.h"
@@ -18,26 +19,16 @@
 
 namespace fs = std::filesystem;
 using namespace eyetooth;
+using eyetooth::testing::thrown;
 
 namespace {
-
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("eyetooth-bounded-" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-  std::string operator/(const std::string& n) const { return (dir / n).string(); }
+// This file's temporary folders (tests/test_files.h).
+struct TempDir : eyetooth::testing::TempDir {
+  TempDir() : eyetooth::testing::TempDir("bounded") {}
 };
+}  // namespace
 
-// The message of what `f` throws ("" when it does not).
-template <class F>
-std::string thrown(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+namespace {
 
 // A 1x1 zip EXR with `channels` half channels (A, B, G, then M01.., then R: OpenEXR sorts
 // names, so R..A span them all) whose header then claims w x h: data and display window

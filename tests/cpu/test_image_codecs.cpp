@@ -13,6 +13,7 @@
 #include <random>
 
 #include "render/core/atomic_file.h"
+#include "tests/test_files.h"
 #include "render/core/exr_writer.h"
 #include "render/core/image.h"
 #include "render/core/image_filter.h"
@@ -22,25 +23,16 @@
 
 namespace fs = std::filesystem;
 using namespace eyetooth;
+using eyetooth::testing::thrown;
 
 namespace {
-
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("eyetooth-codecs-" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-  std::string operator/(const std::string& n) const { return (dir / n).string(); }
+// This file's temporary folders (tests/test_files.h).
+struct TempDir : eyetooth::testing::TempDir {
+  TempDir() : eyetooth::testing::TempDir("codecs") {}
 };
+}  // namespace
 
-template <class F>
-std::string thrown(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+namespace {
 
 Image randomImage(int w, int h, int c, unsigned seed) {
   std::mt19937 rng(seed);
