@@ -3,7 +3,6 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -39,8 +38,6 @@ struct Loaded {
   std::string error;
 };
 
-std::atomic<bool> gLoaded{false};
-
 Loaded load() {
   Loaded r;
   std::string tried;
@@ -64,7 +61,6 @@ Loaded load() {
       return r;
     }
     r.module = m;  // never dlclose'd: OIIO keeps threads and plugins alive until exit
-    gLoaded = true;
     return r;
   }
   r.error = std::string(kModuleFile) + " not found (looked at " + tried + ")";
@@ -81,6 +77,5 @@ const ImageModule& imageModule(const char* neededFor) {
   return *loaded.module;
 }
 
-bool imageModuleLoaded() { return gLoaded; }
 
 }  // namespace eyetooth::imageio

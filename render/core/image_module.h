@@ -37,9 +37,6 @@ struct ImageModule {
 // ("cannot load the image module (needed for FORMAT images): why") when it cannot.
 const ImageModule& imageModule(const char* neededFor);
 
-// Whether the module has been loaded in this process (tests: EXR and PNG never load it).
-bool imageModuleLoaded();
-
 }  // namespace eyetooth::imageio
 
 // The one symbol the module exports.

@@ -82,7 +82,7 @@ public:
     if (type == PNG_COLOR_TYPE_GRAY && depth_ < 8) png_set_expand_gray_1_2_4_to_8(png);
     if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
     if (depth_ == 16) png_set_swap(png);  // host (little-endian) order for uint16_t access
-    passes_ = png_set_interlace_handling(png);
+    png_set_interlace_handling(png);  // png_read_image then runs the passes itself
     png_read_update_info(png, info);
     depth_ = png_get_bit_depth(png, info);
     const int nc = png_get_channels(png, info);
@@ -143,7 +143,7 @@ private:
   png_infop info_ = nullptr;
   Source source_;
   ErrorSink sink_;
-  int depth_ = 8, passes_ = 1;
+  int depth_ = 8;
   size_t rowBytes_ = 0;
   bool decoded_ = false;
   std::string decodeError_;

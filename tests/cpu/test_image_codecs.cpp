@@ -236,6 +236,8 @@ TEST(ImageFilter, AgreesWithOiiosBlackmanHarrisResizeAwayFromTheBorder) {
     for (int y = 2; y < h - 2; ++y)
       for (int x = 2; x < w - 2; ++x)
         for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::fabs(ours.at(x, y)[c] - out.getchannel(x, y, 0, c))));
+    // Same window and support, but OIIO samples the filter at its own offsets and in its own
+    // order of summation; 2e-3 (half an 8-bit step) is what that may move a value in [0,1].
     EXPECT_LT(worst, 2e-3) << "supersample " << s;
   }
 }
