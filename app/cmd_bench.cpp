@@ -51,9 +51,13 @@ struct SizeResult {
   int width = 0, height = 0;
   std::vector<std::pair<std::string, double>> passesMs;      // GL timer queries per pass (readback: CPU clock)
   std::vector<std::pair<std::string, double>> passesWallMs;  // glFinish at each boundary + CPU clock
+  // The surface pass by material shader ("skin", "eye", ...; "other": clears and state), from
+  // the clocked passes: their sum is passesWallMs' "surface".
+  std::vector<std::pair<std::string, double>> surfaceByShaderMs;
   double fullMs = 0, fullReusedShadowsMs = 0, baselineMs = 0, interactiveMs = 0, stillTotalMs = 0;
   double renderOnlyMs = 0, exportMs = 0, exportSyncMs = 0;
   double supersampleMs = 0;  // render --supersample 2, end to end
+  int interactiveDivisor = 0;  // the interaction frame's settled divisor per axis
 };
 
 // Mean wall time of `frames` renders (each finished with glFinish), after one warm-up.
@@ -114,6 +118,23 @@ void printTable(const json& j, const std::vector<SizeResult>& sizes) {
   };
   passTable("ms per pass, GL timer queries", &SizeResult::passesMs);
   passTable("ms per pass, glFinish + clock", &SizeResult::passesWallMs);
+  // The surface pass by material shader (clocked), every shader any size drew.
+  std::vector<std::string> shaders;
+  for (const auto& s : sizes)
+    for (const auto& [name, ms] : s.surfaceByShaderMs)
+      if (std::find(shaders.begin(), shaders.end(), name) == shaders.end()) shaders.push_back(name);
+  std::printf("%-34s\n", "surface pass by shader, clocked");
+  for (const std::string& name : shaders) {
+    std::printf("  %-32s", name.c_str());
+    for (const auto& s : sizes) {
+      double ms = 0;
+      for (const auto& [n, v] : s.surfaceByShaderMs)
+        if (n == name) ms = v;
+      std::printf("%12.1f", ms);
+    }
+    std::printf("\n");
+  }
+  const bool frameOnly = j["frame_only"].get<bool>();
   auto row = [&](const char* label, auto value, const char* fmt = "%12.1f") {
     std::printf("%-34s", label);
     for (const auto& s : sizes) std::printf(fmt, double(value(s)));
@@ -124,6 +145,11 @@ void printTable(const json& j, const std::vector<SizeResult>& sizes) {
   row("baseline shader frame", [](const SizeResult& s) { return s.baselineMs; });
   row("full / baseline", [](const SizeResult& s) { return s.fullMs / s.baselineMs; }, "%12.2f");
   row("interaction frame (editor)", [](const SizeResult& s) { return s.interactiveMs; });
+  row("  its divisor per axis", [](const SizeResult& s) { return s.interactiveDivisor; }, "%12.0f");
+  if (frameOnly) {
+    std::printf("total %.1f s\n", j["total_s"].get<double>());
+    return;
+  }
   row("still end to end (render cmd)", [](const SizeResult& s) { return s.stillTotalMs; });
   row("still --supersample 2, e2e", [](const SizeResult& s) { return s.supersampleMs; });
   row("turntable render only / frame", [](const SizeResult& s) { return s.renderOnlyMs; });
@@ -151,6 +177,9 @@ int cmdBench(const std::vector<std::string>& argv) {
       cli::group("Measure", {
           {"sizes", "LIST", "Comma-separated sizes (default 640x360,1280x720,1920x1080)"},
           {"frames", "N", "Frames per measurement, 1..1000 (default 3)"},
+          {"frame-only", "", "Only the frame: its passes (and the surface pass by shader), the full and baseline "
+                             "frames and the interaction frame; no stills, turntables or one-off costs (seconds "
+                             "instead of minutes, for shader work)"},
       }),
       cli::group("Output", {
           {"json", "", "Print JSON instead of the table"},
@@ -189,6 +218,7 @@ int cmdBench(const std::vector<std::string>& argv) {
   int frames = 3;
   if (args.has("frames"))
     if (auto e = cli::parseInteger("frames", args.get("frames"), 1, 1000, frames); !e.empty()) return usage(e);
+  const bool frameOnly = args.has("frame-only");
   Look look;
   if (auto e = lookFromArgs(args, look); !e.empty()) return usage(e);
   HeadlessOptions gl;
@@ -242,14 +272,25 @@ int cmdBench(const std::vector<std::string>& argv) {
           const Image disp = renderer.readDisplay();
           readbackMs += msSince(t);  // synchronous reads: the CPU clock
         }
-        std::vector<std::pair<std::string, double>> mean;
-        for (auto& [name, ms] : sum) mean.emplace_back(name, ms / frames);
+        // The surface pass times each draw as "surface.<shader>" (render/gl/pass_surface.h):
+        // "surface" is their sum, the split goes to `byShader`.
+        std::vector<std::pair<std::string, double>> mean, byShader;
+        for (auto& [name, ms] : sum) {
+          if (name.rfind("surface", 0) != 0) {
+            mean.emplace_back(name, ms / frames);
+            continue;
+          }
+          auto total = std::find_if(mean.begin(), mean.end(), [](auto& p) { return p.first == "surface"; });
+          if (total == mean.end()) total = mean.insert(mean.end(), {"surface", 0.0});
+          total->second += ms / frames;
+          byShader.emplace_back(name == "surface" ? "other" : name.substr(8), ms / frames);
+        }
         mean.emplace_back("readback", readbackMs / frames);
-        return mean;
+        return std::make_pair(mean, byShader);
       };
       PassTimer queries(PassTimer::Mode::GpuQueries), clocked(PassTimer::Mode::FinishAndClock);
-      r.passesMs = measurePasses(queries);
-      r.passesWallMs = measurePasses(clocked);
+      r.passesMs = measurePasses(queries).first;
+      std::tie(r.passesWallMs, r.surfaceByShaderMs) = measurePasses(clocked);
       renderer.setOptions({});
       r.fullMs = meanWallMs(frames, [&](int) {
         renderer.invalidateShadows();
@@ -261,12 +302,28 @@ int cmdBench(const std::vector<std::string>& argv) {
       r.baselineMs = meanWallMs(frames, [&](int) { renderer.render(look, w, h); });
       renderer.setOptions({});
       // The editor's frame while a slider or the camera moves (render/core/interaction.h).
-      const InteractionFrame ia = interactionFrame(look, w, h);
-      r.interactiveMs = meanWallMs(frames, [&](int f) {
-        Look l = look;
+      // Its size adapts to the measured frames (InteractionScale), as in the editor: a few
+      // frames settle it, then it is measured at the settled size.
+      const Look moving = interactionLook(look);
+      auto interactionRender = [&](int f, const InteractionFrame& ia) {
+        Look l = moving;
         l.setF(P::camera_fov, look.f(P::camera_fov) + 0.01f * float(f));  // a moving camera
         renderer.render(l, ia.width, ia.height);
-      });
+      };
+      InteractionScale scale;
+      for (int f = 0; f < 2 * (kInteractionMaxDivisor - kInteractionMinDivisor) + 2; ++f) {
+        const auto t = Clock::now();
+        interactionRender(f, scale.frame(w, h));
+        glFinish();
+        scale.record(msSince(t));
+      }
+      const InteractionFrame ia = scale.frame(w, h);
+      r.interactiveDivisor = ia.divisor;
+      r.interactiveMs = meanWallMs(frames, [&](int f) { interactionRender(f, ia); });
+      if (frameOnly) {
+        results.push_back(r);
+        continue;
+      }
 
       // A turntable frame: rendered only, then exported (EXR with AOVs + PNG), both orders.
       TurntableSettings s;
@@ -304,8 +361,8 @@ int cmdBench(const std::vector<std::string>& argv) {
     }
 
     // Environment prefilter: the built-in studio uncached (GPU) and from the disk cache.
-    json envJ;
-    {
+    json envJ, texJ, mesh;
+    if (!frameOnly) {
       const EnvironmentMap studio = makeStudioEnvironment();
       EnvironmentGpu fresh;
       {  // an empty cache folder, so this one is computed
@@ -326,8 +383,7 @@ int cmdBench(const std::vector<std::string>& argv) {
       envJ["cached"] = msSince(t);
     }
     // Texture generation: the eye's iris and sclera at the look's size, uncached.
-    json texJ;
-    {
+    if (!frameOnly) {
       const int size = look.i(P::eye_texture_size);
       auto t = Clock::now();
       generateIrisTexture({IrisColor(look.i(P::iris_color)), uint32_t(look.i(P::iris_seed)), size});
@@ -339,8 +395,7 @@ int cmdBench(const std::vector<std::string>& argv) {
     }
     // Mesh load: the ICT head with its blendshapes ready on the GPU, warm (the second of two
     // loads, so the file is in the OS cache).
-    json mesh;
-    {
+    if (!frameOnly) {
       double headMs = 0;
       for (int k = 0; k < 2; ++k) {
         Renderer fresh(shaders);
@@ -366,32 +421,42 @@ int cmdBench(const std::vector<std::string>& argv) {
     j["gl"] = {{"vendor", gi.vendor}, {"renderer", gi.renderer}, {"version", gi.version},
                {"platform", context->platform()}};
     j["frames"] = frames;
+    j["frame_only"] = frameOnly;
     json sj = json::array();
     for (const SizeResult& r : results) {
       json passes = json::object(), passesWall = json::object();
       for (const auto& [name, ms] : r.passesMs) passes[name] = ms;
       for (const auto& [name, ms] : r.passesWallMs) passesWall[name] = ms;
-      sj.push_back({{"width", r.width},
-                    {"height", r.height},
-                    {"passes_ms", passes},
-                    {"passes_wall_ms", passesWall},
-                    {"full_ms", r.fullMs},
-                    {"full_reused_shadows_ms", r.fullReusedShadowsMs},
-                    {"baseline_ms", r.baselineMs},
-                    {"full_over_baseline", r.fullMs / r.baselineMs},
-                    {"interactive_ms", r.interactiveMs},
-                    {"still_total_ms", r.stillTotalMs},
-                    {"still_supersample2_total_ms", r.supersampleMs},
-                    {"render_only_ms", r.renderOnlyMs},
-                    {"export_ms", r.exportMs},
-                    {"export_over_render", r.exportMs / r.renderOnlyMs},
-                    {"export_sync_over_render", r.exportSyncMs / r.renderOnlyMs}});
+      json byShader = json::object();
+      for (const auto& [name, ms] : r.surfaceByShaderMs) byShader[name] = ms;
+      json sz = {{"width", r.width},
+                 {"height", r.height},
+                 {"passes_ms", passes},
+                 {"passes_wall_ms", passesWall},
+                 {"surface_by_shader_ms", byShader},
+                 {"full_ms", r.fullMs},
+                 {"full_reused_shadows_ms", r.fullReusedShadowsMs},
+                 {"baseline_ms", r.baselineMs},
+                 {"full_over_baseline", r.fullMs / r.baselineMs},
+                 {"interactive_ms", r.interactiveMs},
+                 {"interactive_divisor", r.interactiveDivisor}};
+      if (!frameOnly) {
+        sz["still_total_ms"] = r.stillTotalMs;
+        sz["still_supersample2_total_ms"] = r.supersampleMs;
+        sz["render_only_ms"] = r.renderOnlyMs;
+        sz["export_ms"] = r.exportMs;
+        sz["export_over_render"] = r.exportMs / r.renderOnlyMs;
+        sz["export_sync_over_render"] = r.exportSyncMs / r.renderOnlyMs;
+      }
+      sj.push_back(sz);
     }
     j["sizes"] = sj;
-    j["environment_prefilter_ms"] = envJ;
-    j["texture_generation_ms"] = texJ;
-    j["mesh"] = mesh;
-    {
+    if (!frameOnly) {
+      j["environment_prefilter_ms"] = envJ;
+      j["texture_generation_ms"] = texJ;
+      j["mesh"] = mesh;
+    }
+    if (!frameOnly) {
       // The offline renderer's speed (docs/VIRTUAL_LIGHT_STAGE.md): the default head's face baked
       // small, nothing written. Rays per second is the figure to compare between machines.
       Look bl;

@@ -215,7 +215,9 @@ void writeScreenshot(EditorState& s, ViewportRenderers& r) {
 
 }  // namespace
 
-const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int h) {
+// `interacting`: an interaction frame (render/core/interaction.h): its look, and its time
+// adapts the next one's size.
+const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int h, bool interacting) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   bool rendered = false;
@@ -228,7 +230,8 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   const double dt = r.lastPupilUpdate < 0.0 ? -1.0 : std::min(now - r.lastPupilUpdate, 0.25);
   r.lastPupilUpdate = now;
   const double pupilBefore = r.a.pupilDiameterMm();
-  const Look lookA = gatedLook(s.doc.look(), s.gate);  // the resolution gate may widen the view
+  auto viewLook = [&](const Look& l) { return interacting ? interactionLook(gatedLook(l, s.gate)) : gatedLook(l, s.gate); };
+  const Look lookA = viewLook(s.doc.look());  // the resolution gate may widen the view
   r.a.updatePupil(lookA, dt);
   const bool pupilMoving = std::abs(r.a.pupilDiameterMm() - pupilBefore) > 1e-3;
   // A texture made in the background is done: render again to show it.
@@ -245,6 +248,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     if (rendered) {
       glFinish();
       r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      if (interacting) r.interaction.record(r.renderMs);
     }
     return r.a.displayTexture();
   }
@@ -255,10 +259,11 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     if (rendered) {
       glFinish();
       r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      if (interacting) r.interaction.record(r.renderMs);
     }
     return r.compare.output();
   }
-  const Look lookB = gatedLook(s.compare.b, s.gate);
+  const Look lookB = viewLook(s.compare.b);
   if (!r.validB || r.bw != w || r.bh != h || r.lastB != lookB || r.b.texturesReady()) {
     r.validB = false;
     r.b.updatePupil(lookB, -1.0);
@@ -272,6 +277,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   if (rendered) {
     glFinish();
     r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (interacting) r.interaction.record(r.renderMs);
   }
   return r.compare.output();
 }
@@ -312,8 +318,9 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
                                              float(std::max(job.width, 1)) / float(std::max(job.height, 1)))
                             : GateLayout();
   stepReference(s, r.reference, w, h);  // the viewport's full size, also during a drag
-  if (s.doc.inGesture() && s.screenshotPath.empty()) {
-    const InteractionFrame f = interactionFrame(s.doc.look(), w, h);
+  const bool interacting = s.doc.inGesture() && s.screenshotPath.empty();
+  if (interacting) {
+    const InteractionFrame f = r.interaction.frame(w, h);
     w = f.width;
     h = f.height;
   }
@@ -327,7 +334,7 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
 
   const Texture2D* tex = nullptr;
   try {
-    tex = &renderViewport(s, r, w, h);
+    tex = &renderViewport(s, r, w, h, interacting);
     r.renderError.clear();
   } catch (const std::exception& e) {
     r.renderError = e.what();

@@ -8,6 +8,7 @@
 #include "app/editor/compare_pass.h"
 #include "app/editor/editor_state.h"
 #include "app/editor/reference_view.h"
+#include "render/core/interaction.h"
 #include "render/gl/renderer.h"
 
 namespace eyetooth::editor {
@@ -31,6 +32,7 @@ struct ViewportRenderers {
   bool validA = false, validB = false;
   std::string renderError;   // why the last frame could not render ("" when fine)
   double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
+  InteractionScale interaction;  // the interaction frames' divisor, adapted to their times
   int width = 0, height = 0; // viewport image size in pixels
   double lastPupilUpdate = -1.0;  // seconds (steady clock) of the last pupil update; < 0: settle next
   void invalidate() { validA = validB = false; }

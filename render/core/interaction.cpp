@@ -2,13 +2,34 @@
 
 #include <algorithm>
 
+#include "render/core/params.h"
+
 namespace eyetooth {
 
-InteractionFrame interactionFrame(const Look&, int width, int height) {
+Look interactionLook(const Look& look) {
+  Look l = look;
+  l.setI(P::shading_texture_anisotropy, 1);
+  return l;
+}
+
+InteractionFrame InteractionScale::frame(int width, int height) const {
   InteractionFrame f;
-  f.width = std::max(1, width / 2);
-  f.height = std::max(1, height / 2);
+  f.divisor = divisor_;
+  f.width = std::max(1, width / divisor_);
+  f.height = std::max(1, height / divisor_);
   return f;
+}
+
+void InteractionScale::record(double frameMs) {
+  if (!(frameMs >= 0.0)) return;  // NaN or negative: not a measurement
+  if (frameMs > kInteractionBudgetMs) {
+    divisor_ = std::min(divisor_ + 1, kInteractionMaxDivisor);
+    return;
+  }
+  if (divisor_ > kInteractionMinDivisor) {
+    const double d = divisor_, finer = frameMs * (d * d) / ((d - 1.0) * (d - 1.0));
+    if (finer <= 0.7 * kInteractionBudgetMs) --divisor_;
+  }
 }
 
 }  // namespace eyetooth

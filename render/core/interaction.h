@@ -1,18 +1,43 @@
 // The editor's interaction frame (issue 14): what the viewport draws while a slider or the
 // camera moves, before it refines to the full frame at rest. GL-free so the bench measures
-// exactly the frame the editor draws. Only the resolution changes, never the look: once
-// refined, the viewport shows the same image as a full render of the look.
+// exactly the frame the editor draws. Two things change while moving, never the look's
+// parameters otherwise: fewer pixels (a divisor per axis that adapts to the frame budget) and
+// trilinear instead of anisotropic texture filtering (shading.texture_anisotropy = 1, which on
+// llvmpipe is a third of a frame and invisible at reduced resolution). Once refined, the
+// viewport shows the same image as a full render of the look.
 #pragma once
 
 namespace eyetooth {
 
 class Look;
 
+// The frame time interaction aims at: 30 frames per second, ms.
+inline constexpr double kInteractionBudgetMs = 1000.0 / 30.0;
+// The divisors per axis interaction frames use: 1 (full size, a fast GPU) .. 4 (a sixteenth of
+// the pixels); 2 before any frame was measured.
+inline constexpr int kInteractionMinDivisor = 1;
+inline constexpr int kInteractionMaxDivisor = 4;
+inline constexpr int kInteractionStartDivisor = 2;
+
 struct InteractionFrame {
   int width = 0, height = 0;  // render size; the viewport scales it up to its own
+  int divisor = kInteractionStartDivisor;
 };
 
-// Half the resolution on each axis (a quarter of the pixels, at least 1x1).
-InteractionFrame interactionFrame(const Look& look, int width, int height);
+// The look an interaction frame renders: `look` with shading.texture_anisotropy = 1.
+Look interactionLook(const Look& look);
+
+// Adapts the divisor to the measured interaction frames: one step coarser when a frame misses
+// kInteractionBudgetMs, one step finer when the finer frame (pixels x (d / (d-1))^2) would
+// still take at most 70 % of it. One step per frame, so a noisy frame moves it only once.
+class InteractionScale {
+public:
+  InteractionFrame frame(int width, int height) const;  // the size to render (at least 1x1)
+  void record(double frameMs);                            // an interaction frame's render time
+  int divisor() const { return divisor_; }
+
+private:
+  int divisor_ = kInteractionStartDivisor;
+};
 
 }  // namespace eyetooth

@@ -159,6 +159,7 @@ ET_ENUM (ao, resolution, 1, "full|half", "Where the AO estimate runs: every pixe
 ET_ENUM (shading, debug_view, 0, "beauty|diffuse|specular|normals|iris_hit|ao|mask|shadows", "What the viewport shows: the full shading, only D, only S, the shading normal (0.5 + 0.5 n), the refracted iris-plane hit (x, y in mm; z = 1 on the cornea), the ambient occlusion term, the AO mask (white: AO applied; material colours), or the shadow visibilities (red and green: the lights' product, blue: the environment's; white lit, black in both shadows)")
 ET_ENUM (shading, diffuse_model, 0, "soft_terminator|lambert", "Point-light diffuse: the spec's soft shadow terminator (1.2.1) or Lambert for comparison")
 ET_ENUM (shading, light_specular, 0, "spec|physical", "Point/directional-light specular: the spec's S = alpha_s N(k) (n.h)^k F E (1.3.1), or physical: the same lobe as a BRDF, times pi (n.l), consistent with the diffuse D = alpha E (n.l) (the path-traced reference's highlights; docs/REFERENCE_RENDER.md, Light units)")
+ET_INT  (shading, texture_anisotropy, 8, 1, 16, "x", "Anisotropic filtering of the material textures (normal, albedo, iris and sclera maps): sharper at grazing angles, 1 = trilinear. Nearly free on GPUs; on llvmpipe any value above 1 costs about a third of a frame (docs/PERFORMANCE.md). The editor uses 1 while a slider or the camera moves")
 
 // ---- lights: up to ET_MAX_LIGHTS (shaders/common_constants.h) ------------------------------
 ET_BOOL (light0, enabled, true, "Light 0 on")

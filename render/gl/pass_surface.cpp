@@ -8,6 +8,7 @@
 #include "render/core/skin_color.h"
 #include "render/gl/environment_gpu.h"
 #include "render/gl/pass_shadow.h"
+#include "render/gl/pass_timer.h"
 #include "render/gl/frame_targets.h"
 #include "render/core/params.h"
 #include "render/gl/scene.h"
@@ -54,7 +55,7 @@ void setRimUniforms(ShaderProgram& prog, const OcclusionRim& rim) {
 }  // namespace
 
 void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
-                    FrameTargets& t, SurfaceShading shading) {
+                    FrameTargets& t, SurfaceShading shading, PassTimer* timer) {
   const bool baseline = shading == SurfaceShading::Baseline;
   t.surfaceFbo.bind(t.width, t.height);
   const glm::vec3 bg = look.v3(P::background_color);
@@ -74,6 +75,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   glCullFace(GL_BACK);
   glDisable(GL_BLEND);
 
+  const float anisotropy = float(look.i(P::shading_texture_anisotropy));
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   ShaderProgram* current = nullptr;
   bool overlays = false;
@@ -146,12 +148,19 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     int maps = 0;  // bit i: map ET_TEX_NORMAL_DIFFUSE_R + i bound (common_hybrid_normals.glsl; 4 albedo, 5 specular)
     for (const TextureBinding& b : o.textures) {
       glBindTextureUnit(GLuint(b.unit), b.texture);
+      // Every material texture filters as the look asks (GL ignores a value it already has).
+      glTextureParameterf(b.texture, GL_TEXTURE_MAX_ANISOTROPY, anisotropy);
       if (b.unit >= ET_TEX_NORMAL_DIFFUSE_R && b.unit <= ET_TEX_SPECULAR_ALBEDO)
         maps |= 1 << (b.unit - ET_TEX_NORMAL_DIFFUSE_R);
     }
     glUniform1i(prog.uniform("u_normalMapMask"), maps & 15);
     glUniform1i(prog.uniform("u_colorMapMask"), maps >> 4);
+    if (timer) {
+      const std::string& f = baseline ? std::string("surface_baseline.frag") : o.fragmentShader;
+      timer->begin("surface." + f.substr(0, f.rfind('.')));
+    }
     o.mesh->draw();
+    if (timer) timer->begin("surface");
   }
   glStencilMask(0xFF);
   glDisable(GL_STENCIL_TEST);

@@ -42,7 +42,8 @@ void Renderer::render(const Look& look, int width, int height) {
     scene.shadows = shadows_.get();
   }
   pass("surface");
-  runSurfacePass(shaders_, scene, camera, look, targets_, baseline ? SurfaceShading::Baseline : SurfaceShading::Look);
+  runSurfacePass(shaders_, scene, camera, look, targets_, baseline ? SurfaceShading::Baseline : SurfaceShading::Look,
+                 timer);
   if (!baseline) {
     pass("background");
     runBackgroundPass(shaders_, camera, look, &env_, targets_);

@@ -35,7 +35,7 @@ Texture2D uploadTexture(const Image& img, GLenum wrapS) {
   glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_HALF_FLOAT, halves.get());
   glGenerateTextureMipmap(tex.id());
   glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, wrapS);
-  glTextureParameterf(tex.id(), GL_TEXTURE_MAX_ANISOTROPY, 8.0f);
+  // GL_TEXTURE_MAX_ANISOTROPY follows shading.texture_anisotropy: set by the surface pass.
   return tex;
 }
 

@@ -29,7 +29,9 @@ TEST(ShadingModels, EveryModelOfTheIssueIsDeclaredOnceWithAUniqueId) {
     EXPECT_LT(m.materialId, ET_MATERIAL_COUNT) << m.name;
     EXPECT_EQ(int(m.model), m.materialId) << m.name;
     EXPECT_EQ(shadingModelForMaterialId(m.materialId), &m);
-    if (m.blend != BlendMode::None) EXPECT_STRNE(m.shader, "") << m.name;
+    if (m.blend != BlendMode::None) {
+      EXPECT_STRNE(m.shader, "") << m.name;
+    }
   }
   EXPECT_EQ(names, std::set<std::string>(expected.begin(), expected.end()));
   EXPECT_EQ(shadingModelForMaterialId(ET_MATERIAL_NONE), nullptr);

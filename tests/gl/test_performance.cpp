@@ -4,6 +4,8 @@
 // render; shadow maps are reused only while what they show is unchanged; a background
 // texture job superseded by a newer edit never shows its result. No timings are asserted.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <stdlib.h>
 
 #include <filesystem>
@@ -102,15 +104,34 @@ TEST_F(PerformanceGl, RefinedFrameIsTheFullRender) {
   // The editor: interaction frames while the camera moves, then the refined frame at rest.
   Renderer editor(shaders());
   render(editor, look, 96, 64);
-  const InteractionFrame f = interactionFrame(look, 96, 64);
+  const InteractionFrame f = InteractionScale().frame(96, 64);
   EXPECT_LT(f.width, 96);
   for (float dx : {5.0f, -3.0f}) {
-    Look moving = look;
+    Look moving = interactionLook(look);
     moving.setV3(P::camera_position, look.v3(P::camera_position) + glm::vec3(dx, 0.0f, 0.0f));
     render(editor, moving, f.width, f.height);
   }
   const Image refined = render(editor, look, 96, 64);
   EXPECT_TRUE(samePixels(full, refined)) << "the refined frame differs from a full render of the same look";
+}
+
+// shading.texture_anisotropy reaches every material texture each frame, both ways: the eyes'
+// generated textures seen at grazing angles (the eyeball's edge) filter differently, and going
+// back to 1 gives the first image again (no filter state left behind).
+TEST_F(PerformanceGl, TextureAnisotropyFollowsTheLook) {
+  Look trilinear = eyesLook();
+  trilinear.setI(P::shading_texture_anisotropy, 1);
+  Look anisotropic = trilinear;
+  anisotropic.setI(P::shading_texture_anisotropy, 16);
+  Renderer r(shaders());
+  const Image a = render(r, trilinear, 96, 64);
+  const Image b = render(r, anisotropic, 96, 64);
+  const Image c = render(r, trilinear, 96, 64);
+  EXPECT_TRUE(samePixels(a, c)) << "anisotropy 1 after 16 differs from the first anisotropy-1 frame";
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  size_t changed = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) changed += std::abs(a.pixels[i] - b.pixels[i]) > 1e-4f;
+  EXPECT_GT(changed, 0u) << "anisotropic filtering changed no pixel of the eyes";
 }
 
 TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {

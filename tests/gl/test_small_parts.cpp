@@ -34,7 +34,9 @@ protected:
     Look look;
     look.setI(P::eye_texture_size, 256);
     look.setI(P::post_tonemap, 0);
-    if (view == "mouth") EXPECT_EQ(applyOverride("blendshapes.jawOpen=0.6", look), "");
+    if (view == "mouth") {
+      EXPECT_EQ(applyOverride("blendshapes.jawOpen=0.6", look), "");
+    }
     SceneBuilder b;
     EXPECT_EQ(applyView(b.build(look), view, float(kW) / float(kH), look), "") << view;
     return look;

@@ -1,0 +1,77 @@
+// The editor's interaction frame (render/core/interaction.h): its look and its adaptive size.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/core/interaction.h"
+#include "render/core/params.h"
+
+namespace eyetooth {
+namespace {
+
+TEST(Interaction, LookOnlyDropsAnisotropicFiltering) {
+  Look look;
+  look.setF(P::post_exposure, 1.5f);
+  ASSERT_GT(look.i(P::shading_texture_anisotropy), 1);
+  const Look moving = interactionLook(look);
+  EXPECT_EQ(moving.i(P::shading_texture_anisotropy), 1);
+  EXPECT_NE(moving, look);
+  Look same = moving;
+  same.setI(P::shading_texture_anisotropy, look.i(P::shading_texture_anisotropy));
+  EXPECT_EQ(same, look) << "the interaction look changed more than the texture filtering";
+  EXPECT_EQ(interactionLook(moving), moving);
+}
+
+TEST(Interaction, StartsAtHalfSizeAndNeverBelowOnePixel) {
+  const InteractionScale s;
+  EXPECT_EQ(s.divisor(), 2);
+  const InteractionFrame f = s.frame(1280, 720);
+  EXPECT_EQ(f.width, 640);
+  EXPECT_EQ(f.height, 360);
+  EXPECT_EQ(f.divisor, 2);
+  const InteractionFrame tiny = s.frame(1, 3);
+  EXPECT_EQ(tiny.width, 1);
+  EXPECT_EQ(tiny.height, 1);
+}
+
+TEST(Interaction, SlowFramesCoarsenOneStepAtATimeDownToTheLimit) {
+  InteractionScale s;
+  s.record(300.0);  // a software-GL frame: far over the 33 ms budget
+  EXPECT_EQ(s.divisor(), 3);
+  s.record(300.0);
+  EXPECT_EQ(s.divisor(), kInteractionMaxDivisor);
+  s.record(300.0);
+  EXPECT_EQ(s.divisor(), kInteractionMaxDivisor) << "never coarser than the limit";
+  EXPECT_EQ(s.frame(1280, 720).width, 1280 / kInteractionMaxDivisor);
+}
+
+TEST(Interaction, FastFramesRefineOnlyWhenTheFinerFrameFitsTheBudget) {
+  InteractionScale s;
+  s.record(300.0);
+  s.record(300.0);
+  ASSERT_EQ(s.divisor(), 4);
+  // At divisor 4, divisor 3 has (4/3)^2 = 1.78x the pixels: 15 ms -> ~27 ms, over 70 % of 33 ms.
+  s.record(15.0);
+  EXPECT_EQ(s.divisor(), 4);
+  s.record(10.0);  // -> ~17.8 ms: fits
+  EXPECT_EQ(s.divisor(), 3);
+  s.record(1.0);  // a GPU: refine to full size, one step per frame
+  EXPECT_EQ(s.divisor(), 2);
+  s.record(1.0);
+  EXPECT_EQ(s.divisor(), 1);
+  s.record(1.0);
+  EXPECT_EQ(s.divisor(), kInteractionMinDivisor);
+  EXPECT_EQ(s.frame(1280, 720).width, 1280);
+}
+
+TEST(Interaction, WithinTheBudgetButNoRoomToRefineStays) {
+  InteractionScale s;
+  s.record(kInteractionBudgetMs);  // exactly on budget: not a miss
+  EXPECT_EQ(s.divisor(), 2);
+  s.record(std::nan(""));  // not a measurement
+  s.record(-1.0);
+  EXPECT_EQ(s.divisor(), 2);
+}
+
+}  // namespace
+}  // namespace eyetooth
