@@ -20,6 +20,15 @@ uniform vec4 u_shadowSource[ET_SHADOW_MAPS]; // x: ortho half-extent | tan(half 
 
 // Visibility of each light (index i = light i) and of the environment's dominant
 // direction (ET_SHADOW_ENV) at this fragment; 1 until beginShadows() runs.
+// The maps this program reads, bit i for map i: a compile-time set, because llvmpipe executes
+// both sides of every branch, so a map that is off but only skipped by its uniform still costs
+// its whole PCSS (a third of the skin's time with one light, docs/PERFORMANCE.md). The surface
+// pass compiles one variant per set of maps that are on (ShadowMaps::activeMask()); without
+// the define every map is read and the uniforms decide.
+#ifndef ET_SHADOW_MAPS_ON
+#define ET_SHADOW_MAPS_ON ((1 << ET_SHADOW_MAPS) - 1)
+#endif
+
 float g_visibility[ET_SHADOW_MAPS] = float[ET_SHADOW_MAPS](1.0, 1.0, 1.0, 1.0, 1.0);
 
 const vec2 kShadowDisk[ET_SHADOW_FILTER_TAPS] = vec2[ET_SHADOW_FILTER_TAPS](
@@ -102,6 +111,6 @@ void beginShadows(vec3 p, vec3 ng) {
   vec2 rot = vec2(cos(a), sin(a));
   ng = normalize(ng);
   for (int i = 0; i < ET_SHADOW_MAPS; ++i)
-    g_visibility[i] = u_shadowFrame[i].x > 0.5 ? shadowVisibility(i, p, ng, rot) : 1.0;
+    g_visibility[i] = ((ET_SHADOW_MAPS_ON >> i) & 1) != 0 && u_shadowFrame[i].x > 0.5 ? shadowVisibility(i, p, ng, rot) : 1.0;
   g_envVisibility = g_visibility[ET_SHADOW_ENV];
 }

@@ -79,6 +79,13 @@ void ShadowMaps::bind(ShaderProgram& prog) const {
   glUniform3fv(prog.uniform("u_envDominant"), 1, glm::value_ptr(envDominant));
 }
 
+int ShadowMaps::activeMask() const {
+  int mask = 0;
+  for (int i = 0; i < ET_SHADOW_MAPS; ++i)
+    if (views[size_t(i)]) mask |= 1 << i;
+  return mask;
+}
+
 void bindNoShadows(ShaderProgram& prog) {
   glm::vec4 frame[ET_SHADOW_MAPS];
   for (glm::vec4& f : frame) f = glm::vec4(0, 0, 0, 1);  // x = 0: map off, as bind() writes it

@@ -36,6 +36,9 @@ public:
   // Binds the maps to ET_TEX_SHADOW* and sets common_shadow.glsl's uniforms on `program`
   // (maps without a view are off there; all off when nothing was rendered).
   void bind(ShaderProgram& program) const;
+  // Bit i set when map i is in use (views[i]): the material programs' ET_SHADOW_MAPS_ON
+  // (common_shadow.glsl), so they read only these maps.
+  int activeMask() const;
 
   // What the last pass rendered: a view per map (nullopt: unshadowed), and the
   // environment's dominant direction (world).

@@ -76,6 +76,9 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   glDisable(GL_BLEND);
 
   const float anisotropy = float(look.i(P::shading_texture_anisotropy));
+  // One variant of each material program per set of shadow maps in use (common_shadow.glsl).
+  const std::string mapsDefine =
+      "ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows ? scene.shadows->activeMask() : 0);
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   ShaderProgram* current = nullptr;
   bool overlays = false;
@@ -104,7 +107,8 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       if (add) glBlendFunc(GL_ONE, GL_ONE);
       else glBlendFunc(GL_ZERO, GL_SRC_COLOR);  // dst * src
     }
-    ShaderProgram& prog = shaders.get({"surface.vert", baseline ? "surface_baseline.frag" : o.fragmentShader, {}});
+    ShaderProgram& prog = baseline ? shaders.get({"surface.vert", "surface_baseline.frag", {}})
+                                   : shaders.get({"surface.vert", o.fragmentShader, {mapsDefine}});
     if (&prog != current) {
       current = &prog;
       glUseProgram(prog.id());
