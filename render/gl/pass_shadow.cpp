@@ -27,7 +27,7 @@ ShadowMaps::ShadowMaps() {
   glSamplerParameteri(depthSampler_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glSamplerParameteri(depthSampler_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glCreateFramebuffers(1, &fbo_);
-  ensure(1, 1);
+  ensure(1, 1, 1);
 }
 
 ShadowMaps::~ShadowMaps() {
@@ -38,12 +38,13 @@ ShadowMaps::~ShadowMaps() {
   glDeleteSamplers(1, &depthSampler_);
 }
 
-void ShadowMaps::ensure(int lights, int env) {
-  if (lights != lightRes_) {
+void ShadowMaps::ensure(int lights, int env, int layers) {
+  if (lights != lightRes_ || layers != lightLayers_) {
     glDeleteTextures(1, &lights_);
     glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &lights_);
-    glTextureStorage3D(lights_, 1, GL_DEPTH_COMPONENT32F, lights, lights, ET_MAX_LIGHTS);
+    glTextureStorage3D(lights_, 1, GL_DEPTH_COMPONENT32F, lights, lights, layers);
     lightRes_ = lights;
+    lightLayers_ = layers;
     contents.clear();
   }
   if (env != envRes_) {
@@ -157,8 +158,6 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
                    ShadowMaps& maps) {
   for (auto& v : maps.views) v.reset();
   if (!look.b(P::shadow_enabled) || !scene.parts) return;
-  const int res = look.i(P::shadow_resolution);
-  maps.ensure(res, std::max(256, res / 4));
   // The frusta enclose every drawn part (computed once per scene build).
   const glm::vec3 lo = scene.parts->extentMin, hi = scene.parts->extentMax;
   if (!(hi.x > lo.x || hi.y > lo.y || hi.z > lo.z)) return;
@@ -172,6 +171,13 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
                                 ? pointShadowView(look.v3(L.position), centre, radius, look.f(L.softness))
                                 : directionalShadowView(look.v3(L.position), centre, radius, look.f(L.softness));
   }
+  // Layers up to the last shadowed light's: one for the default look instead of ET_MAX_LIGHTS
+  // (at 2048^2, 16 MB each that the driver zero-fills and the process page-faults in).
+  int layers = 1;
+  for (int i = 0; i < ET_MAX_LIGHTS; ++i)
+    if (maps.views[size_t(i)]) layers = i + 1;
+  const int res = look.i(P::shadow_resolution);
+  maps.ensure(res, std::max(256, res / 4), layers);
   if (env && look.b(P::env_enabled) && look.f(P::shadow_environment) > 0.0f) {
     maps.envDominant = env->dominantDirection(look);
     maps.views[ET_SHADOW_ENV] =

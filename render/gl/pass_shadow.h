@@ -31,8 +31,9 @@ public:
   ShadowMaps(const ShadowMaps&) = delete;
   ShadowMaps& operator=(const ShadowMaps&) = delete;
 
-  // (Re)allocates the maps: `lights` texels square for the lights, `env` for the environment.
-  void ensure(int lights, int env);
+  // (Re)allocates the maps: `lights` texels square for the lights (`layers` of them: light i
+  // draws into layer i), `env` for the environment.
+  void ensure(int lights, int env, int layers);
   // Binds the maps to ET_TEX_SHADOW* and sets common_shadow.glsl's uniforms on `program`
   // (maps without a view are off there; all off when nothing was rendered).
   void bind(ShaderProgram& program) const;
@@ -56,7 +57,7 @@ public:
 
 private:
   GLuint lights_ = 0, env_ = 0, fbo_ = 0, compareSampler_ = 0, depthSampler_ = 0;
-  int lightRes_ = 0, envRes_ = 0;
+  int lightRes_ = 0, envRes_ = 0, lightLayers_ = 0;
 };
 
 // Sets every map of common_shadow.glsl off on `program`, for a scene without shadow maps: a

@@ -15,24 +15,46 @@ namespace eyetooth {
 
 namespace {
 
-// An RGBA16F texture with mipmaps from a CPU image (row 0 at the top -> GL's bottom row).
+// True when every value is an 8-bit code c / 255 (what the PNG and JPEG readers produce from
+// 8-bit files): such an image is exactly an RGBA8 texture.
+bool isEightBit(const Image& img) {
+  for (const float v : img.pixels) {
+    if (!(v >= 0.0f && v <= 1.0f)) return false;
+    if (float(int(v * 255.0f + 0.5f)) / 255.0f != v) return false;
+  }
+  return true;
+}
+
+// A texture with mipmaps from a CPU image (row 0 at the top -> GL's bottom row): RGBA8 when the
+// image holds 8-bit codes (the baked maps, artists' PNGs: the same texel values as a float
+// upload, half the memory of RGBA16F, and llvmpipe's fast 8-bit sampling path), else RGBA16F.
 Texture2D uploadTexture(const Image& img, GLenum wrapS) {
   int levels = 1;
   for (int d = std::max(img.width, img.height); d > 1; d /= 2) ++levels;
-  Texture2D tex(GL_RGBA16F, img.width, img.height, levels);
+  const bool bytes = isEightBit(img);
+  Texture2D tex(bytes ? GL_RGBA8 : GL_RGBA16F, img.width, img.height, levels);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  // Flipped (GL's rows go bottom up) and converted to the texture's own half floats in one pass,
-  // so the driver copies instead of converting: half the bytes of a float upload, and on
-  // llvmpipe a plain copy (perf: the float staging copy and its conversion were a fifth of a
-  // small still's CPU). Half rounds to nearest even, as the GL's own conversion.
+  // Flipped (GL's rows go bottom up) and converted to the texture's own format in one pass, so
+  // the driver copies instead of converting (perf: the float staging copy and its conversion
+  // were a fifth of a small still's CPU). Half rounds to nearest even, as the GL's own conversion.
   const size_t row = size_t(img.width) * 4;
-  std::unique_ptr<uint16_t[]> halves(new uint16_t[row * size_t(img.height)]);
-  for (int y = 0; y < img.height; ++y) {
-    const float* src = img.pixels.data() + size_t(img.height - 1 - y) * row;
-    uint16_t* dst = halves.get() + size_t(y) * row;
-    for (size_t i = 0; i < row; ++i) dst[i] = Imath::half(src[i]).bits();
+  if (bytes) {
+    std::unique_ptr<uint8_t[]> codes(new uint8_t[row * size_t(img.height)]);
+    for (int y = 0; y < img.height; ++y) {
+      const float* src = img.pixels.data() + size_t(img.height - 1 - y) * row;
+      uint8_t* dst = codes.get() + size_t(y) * row;
+      for (size_t i = 0; i < row; ++i) dst[i] = uint8_t(src[i] * 255.0f + 0.5f);
+    }
+    glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, codes.get());
+  } else {
+    std::unique_ptr<uint16_t[]> halves(new uint16_t[row * size_t(img.height)]);
+    for (int y = 0; y < img.height; ++y) {
+      const float* src = img.pixels.data() + size_t(img.height - 1 - y) * row;
+      uint16_t* dst = halves.get() + size_t(y) * row;
+      for (size_t i = 0; i < row; ++i) dst[i] = Imath::half(src[i]).bits();
+    }
+    glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_HALF_FLOAT, halves.get());
   }
-  glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_HALF_FLOAT, halves.get());
   glGenerateTextureMipmap(tex.id());
   glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, wrapS);
   // GL_TEXTURE_MAX_ANISOTROPY follows shading.texture_anisotropy: set by the surface pass.
