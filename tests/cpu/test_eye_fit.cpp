@@ -115,7 +115,9 @@ Worst checkPoses(bool shell, bool disc, int segments, int scleraRings, int corne
     EXPECT_NEAR(f->limbusRadius, g.limbusRadius, 0.05) << where;
     EXPECT_NEAR(f->limbusZ, g.limbusZ(), 0.05) << where;
     EXPECT_NEAR(f->apexZ, g.apexZ(), 0.05) << where;
-    if (disc) EXPECT_NEAR(f->irisZ, g.irisZ(), 0.05) << where;
+    if (disc) {
+      EXPECT_NEAR(f->irisZ, g.irisZ(), 0.05) << where;
+    }
     // The model on the fit is the generator's eye: the same cap through the same apex.
     EXPECT_NEAR(fg.corneaApexRadius, g.corneaApexRadius, 0.1) << where;
     EXPECT_NEAR(fg.apexZ(), g.apexZ(), 0.05) << where;
