@@ -29,6 +29,16 @@ uniform vec4 u_shadowSource[ET_SHADOW_MAPS]; // x: ortho half-extent | tan(half 
 #define ET_SHADOW_MAPS_ON ((1 << ET_SHADOW_MAPS) - 1)
 #endif
 
+// shadow.quality = fast: a variant (ET_SHADOW_FAST, compiled as above) that takes the first taps
+// of the same disk, for the editor's interaction frames.
+#ifdef ET_SHADOW_FAST
+const int kShadowBlockerTaps = ET_SHADOW_FAST_BLOCKER_TAPS;
+const int kShadowFilterTaps = ET_SHADOW_FAST_FILTER_TAPS;
+#else
+const int kShadowBlockerTaps = ET_SHADOW_BLOCKER_TAPS;
+const int kShadowFilterTaps = ET_SHADOW_FILTER_TAPS;
+#endif
+
 float g_visibility[ET_SHADOW_MAPS] = float[ET_SHADOW_MAPS](1.0, 1.0, 1.0, 1.0, 1.0);
 
 const vec2 kShadowDisk[ET_SHADOW_FILTER_TAPS] = vec2[ET_SHADOW_FILTER_TAPS](
@@ -83,7 +93,7 @@ float shadowVisibility(int i, vec3 p, vec3 ng, vec2 rot) {
   float searchWorld = persp ? src.y * (depth - near) / near : src.y * (depth - near);
   float searchR = clamp(searchWorld / (2.0 * halfExtent), 1.5 * uvTexel, kShadowMaxRadiusTexels * uvTexel);
   float blockers = 0.0, sumDepth = 0.0;
-  for (int t = 0; t < ET_SHADOW_BLOCKER_TAPS; ++t) {
+  for (int t = 0; t < kShadowBlockerTaps; ++t) {
     vec2 o = searchR * vec2(rot.x * kShadowDisk[t].x - rot.y * kShadowDisk[t].y,
                             rot.y * kShadowDisk[t].x + rot.x * kShadowDisk[t].y);
     float d = shadowDepthAt(i, uv + o);
@@ -94,14 +104,14 @@ float shadowVisibility(int i, vec3 p, vec3 ng, vec2 rot) {
   float penumbra = persp ? src.y * (depth - zb) / max(zb, 1e-6) : src.y * (depth - zb);
   float filterR = clamp(penumbra / (2.0 * halfExtent), kShadowMinRadiusTexels * uvTexel, kShadowMaxRadiusTexels * uvTexel);
   float lit = 0.0;
-  for (int t = 0; t < ET_SHADOW_FILTER_TAPS; ++t) {
+  for (int t = 0; t < kShadowFilterTaps; ++t) {
     vec2 o = filterR * vec2(rot.x * kShadowDisk[t].x - rot.y * kShadowDisk[t].y,
                             rot.y * kShadowDisk[t].x + rot.x * kShadowDisk[t].y);
     lit += shadowCompareAt(i, uv + o, zr + dot(slope, o) - bias);
   }
   // Surfaces turned away from the light shadow themselves: past the terminator the shading
   // model's own falloff (the soft terminator's tail, spec 1.2.1) decides, not the map.
-  return mix(1.0, lit / float(ET_SHADOW_FILTER_TAPS), smoothstep(0.0, 0.15, cosT));
+  return mix(1.0, lit / float(kShadowFilterTaps), smoothstep(0.0, 0.15, cosT));
 }
 
 // Every material shader calls this first, with its world position and geometric normal:

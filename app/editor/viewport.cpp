@@ -238,6 +238,14 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   const bool texturesArrived = r.a.texturesReady();
   if (!r.validA || r.aw != w || r.ah != h || r.lastA != lookA || pupilMoving || texturesArrived) {
     r.validA = false;
+    if (!r.interactionWarm && !interacting) {
+      // Once, before the first full frame: an interaction frame, so the programs of its look
+      // (shadow.quality = fast variants, render/core/interaction.h) compile at startup and not
+      // as a stall when the first drag begins.
+      const InteractionFrame f = r.interaction.frame(w, h);
+      r.a.render(interactionLook(lookA), f.width, f.height);
+      r.interactionWarm = true;
+    }
     r.a.render(lookA, w, h);
     r.lastA = lookA;
     r.aw = w;

@@ -33,6 +33,7 @@ struct ViewportRenderers {
   std::string renderError;   // why the last frame could not render ("" when fine)
   double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
   InteractionScale interaction;  // the interaction frames' divisor, adapted to their times
+  bool interactionWarm = false;  // an interaction frame was rendered once (its programs exist)
   int width = 0, height = 0; // viewport image size in pixels
   double lastPupilUpdate = -1.0;  // seconds (steady clock) of the last pupil update; < 0: settle next
   void invalidate() { validA = validB = false; }

@@ -9,6 +9,7 @@ namespace eyetooth {
 Look interactionLook(const Look& look) {
   Look l = look;
   l.setI(P::shading_texture_anisotropy, 1);
+  l.setI(P::shadow_quality, 1);  // fast
   return l;
 }
 

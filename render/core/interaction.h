@@ -1,10 +1,11 @@
 // The editor's interaction frame (issue 14): what the viewport draws while a slider or the
 // camera moves, before it refines to the full frame at rest. GL-free so the bench measures
-// exactly the frame the editor draws. Two things change while moving, never the look's
-// parameters otherwise: fewer pixels (a divisor per axis that adapts to the frame budget) and
-// trilinear instead of anisotropic texture filtering (shading.texture_anisotropy = 1, which on
-// llvmpipe is a third of a frame and invisible at reduced resolution). Once refined, the
-// viewport shows the same image as a full render of the look.
+// exactly the frame the editor draws. Three things change while moving, no other parameter:
+// fewer pixels (a divisor per axis that adapts to the frame budget), trilinear instead of
+// anisotropic texture filtering (shading.texture_anisotropy = 1: on llvmpipe a third of a frame,
+// invisible at reduced resolution) and the fast shadow filter (shadow.quality = fast: fewer PCSS
+// taps, noisier penumbrae). Once refined, the viewport shows the same image as a full render of
+// the look.
 #pragma once
 
 namespace eyetooth {
@@ -24,7 +25,8 @@ struct InteractionFrame {
   int divisor = kInteractionStartDivisor;
 };
 
-// The look an interaction frame renders: `look` with shading.texture_anisotropy = 1.
+// The look an interaction frame renders: `look` with shading.texture_anisotropy = 1 and
+// shadow.quality = fast.
 Look interactionLook(const Look& look);
 
 // Adapts the divisor to the measured interaction frames: one step coarser when a frame misses

@@ -76,9 +76,11 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   glDisable(GL_BLEND);
 
   const float anisotropy = float(look.i(P::shading_texture_anisotropy));
-  // One variant of each material program per set of shadow maps in use (common_shadow.glsl).
-  const std::string mapsDefine =
-      "ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows ? scene.shadows->activeMask() : 0);
+  // One variant of each material program per set of shadow maps in use and per shadow.quality
+  // (common_shadow.glsl).
+  std::vector<std::string> shadowDefines = {
+      "ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows ? scene.shadows->activeMask() : 0)};
+  if (look.i(P::shadow_quality) == 1) shadowDefines.push_back("ET_SHADOW_FAST");
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   ShaderProgram* current = nullptr;
   bool overlays = false;
@@ -108,7 +110,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       else glBlendFunc(GL_ZERO, GL_SRC_COLOR);  // dst * src
     }
     ShaderProgram& prog = baseline ? shaders.get({"surface.vert", "surface_baseline.frag", {}})
-                                   : shaders.get({"surface.vert", o.fragmentShader, {mapsDefine}});
+                                   : shaders.get({"surface.vert", o.fragmentShader, shadowDefines});
     if (&prog != current) {
       current = &prog;
       glUseProgram(prog.id());

@@ -9,16 +9,19 @@
 namespace eyetooth {
 namespace {
 
-TEST(Interaction, LookOnlyDropsAnisotropicFiltering) {
+TEST(Interaction, LookOnlyDropsAnisotropicFilteringAndShadowTaps) {
   Look look;
   look.setF(P::post_exposure, 1.5f);
   ASSERT_GT(look.i(P::shading_texture_anisotropy), 1);
   const Look moving = interactionLook(look);
+  ASSERT_EQ(look.i(P::shadow_quality), 0);  // full
   EXPECT_EQ(moving.i(P::shading_texture_anisotropy), 1);
+  EXPECT_EQ(moving.i(P::shadow_quality), 1);  // fast
   EXPECT_NE(moving, look);
   Look same = moving;
   same.setI(P::shading_texture_anisotropy, look.i(P::shading_texture_anisotropy));
-  EXPECT_EQ(same, look) << "the interaction look changed more than the texture filtering";
+  same.setI(P::shadow_quality, look.i(P::shadow_quality));
+  EXPECT_EQ(same, look) << "the interaction look changed more than the texture and shadow filtering";
   EXPECT_EQ(interactionLook(moving), moving);
 }
 

@@ -134,6 +134,35 @@ TEST_F(PerformanceGl, TextureAnisotropyFollowsTheLook) {
   EXPECT_GT(changed, 0u) << "anisotropic filtering changed no pixel of the eyes";
 }
 
+// shadow.quality = fast (the interaction frame's) takes fewer taps of the same PCSS: it changes
+// pixels only where the filter sees a penumbra, a little, and the full quality comes back.
+TEST_F(PerformanceGl, FastShadowsChangeOnlyPenumbrae) {
+  Look full = eyesLook();
+  full.setI(P::scene_model, 4);  // the head: the lids and the nose cast penumbrae
+  full.setI(P::shadow_resolution, 512);
+  Look fast = full;
+  fast.setI(P::shadow_quality, 1);
+  Renderer r(shaders());
+  const Image a = render(r, full, 96, 64);
+  const Image b = render(r, fast, 96, 64);
+  const Image c = render(r, full, 96, 64);
+  EXPECT_TRUE(samePixels(a, c)) << "full quality after fast differs from the first full frame";
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  size_t changed = 0;
+  double sum = 0.0, sumA = 0.0;
+  for (size_t i = 0; i < a.pixels.size(); i += 4)
+    for (int k = 0; k < 3; ++k) {
+      const double d = std::abs(double(a.pixels[i + k]) - double(b.pixels[i + k]));
+      changed += d > 1e-4;
+      sum += d;
+      sumA += std::abs(double(a.pixels[i + k]));
+    }
+  std::printf("fast shadows: %zu of %zu values changed, mean |change| / mean value %.4f\n", changed,
+              a.pixels.size() / 4 * 3, sum / std::max(sumA, 1e-12));
+  EXPECT_GT(changed, 0u) << "fast shadows changed nothing: the variant was not used";
+  EXPECT_LT(sum / sumA, 0.02) << "fast shadows changed more than penumbrae";
+}
+
 TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {
   Look look = eyesLook();
   Renderer r(shaders());
