@@ -1,6 +1,9 @@
 // The scene of parts without GL: the shading-model registry, part-name mapping,
 // preset sections for blendshapes and parts, eye fitting, framing and the builder.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
@@ -219,6 +222,13 @@ TEST(ShippedPresets, DefaultIsExactlyTheDefaultsAndOthersNameTheirScene) {
   loadPresetFile(std::string(EYETOOTH_SOURCE_DIR) + "/presets/default.json", fromFile);
   EXPECT_TRUE(fromFile == Look());
   EXPECT_EQ(serializePreset(fromFile), serializePreset(Look()));
+  // And it spells every one out (it is the reference an artist reads): the file is exactly what
+  // `eyetooth preset defaults` prints, so a new parameter cannot be missing from it.
+  std::ifstream in(std::string(EYETOOTH_SOURCE_DIR) + "/presets/default.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(nlohmann::json::parse(text.str()), nlohmann::json::parse(serializePreset(Look())))
+      << "presets/default.json is not `eyetooth preset defaults`";
   for (const char* name : {"eyes-blue", "eyes-brown", "eyes-green", "eyes-grey", "eyes-hazel", "teeth-closeup",
                            "reference-sphere", "eyes-and-teeth"}) {
     Look l;
