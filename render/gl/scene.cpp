@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include <Imath/half.h>
 
@@ -25,37 +26,64 @@ bool isEightBit(const Image& img) {
   return true;
 }
 
+// The next mip level of an RGBA image: each texel the mean of a 2x2 block (GL's box filter for
+// even sizes; an odd size's last row or column is dropped), at least 1x1.
+Image halveRgba(const Image& src) {
+  const int w = std::max(1, src.width / 2), h = std::max(1, src.height / 2);
+  Image dst(w, h, 4, Image::Uninitialized{});
+  for (int y = 0; y < h; ++y) {
+    const int y0 = std::min(2 * y, src.height - 1), y1 = std::min(2 * y + 1, src.height - 1);
+    for (int x = 0; x < w; ++x) {
+      const int x0 = std::min(2 * x, src.width - 1), x1 = std::min(2 * x + 1, src.width - 1);
+      const float *a = src.at(x0, y0), *b = src.at(x1, y0), *c = src.at(x0, y1), *d = src.at(x1, y1);
+      float* o = dst.at(x, y);
+      for (int k = 0; k < 4; ++k) o[k] = 0.25f * ((a[k] + b[k]) + (c[k] + d[k]));
+    }
+  }
+  return dst;
+}
+
 // A texture with mipmaps from a CPU image (row 0 at the top -> GL's bottom row): RGBA8 when the
 // image holds 8-bit codes (the baked maps, artists' PNGs: the same texel values as a float
 // upload, half the memory of RGBA16F, and llvmpipe's fast 8-bit sampling path), else RGBA16F.
+// The mip levels are made here from the float image, not by glGenerateTextureMipmap: llvmpipe
+// compiles a blit shader per texture format the first time it generates mipmaps, 50-70 ms of
+// every still for each of the two formats.
 Texture2D uploadTexture(const Image& img, GLenum wrapS) {
   int levels = 1;
   for (int d = std::max(img.width, img.height); d > 1; d /= 2) ++levels;
   const bool bytes = isEightBit(img);
   Texture2D tex(bytes ? GL_RGBA8 : GL_RGBA16F, img.width, img.height, levels);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  // Flipped (GL's rows go bottom up) and converted to the texture's own format in one pass, so
-  // the driver copies instead of converting (perf: the float staging copy and its conversion
-  // were a fifth of a small still's CPU). Half rounds to nearest even, as the GL's own conversion.
-  const size_t row = size_t(img.width) * 4;
-  if (bytes) {
-    std::unique_ptr<uint8_t[]> codes(new uint8_t[row * size_t(img.height)]);
-    for (int y = 0; y < img.height; ++y) {
-      const float* src = img.pixels.data() + size_t(img.height - 1 - y) * row;
-      uint8_t* dst = codes.get() + size_t(y) * row;
-      for (size_t i = 0; i < row; ++i) dst[i] = uint8_t(src[i] * 255.0f + 0.5f);
+  // Each level flipped (GL's rows go bottom up) and converted to the texture's own format in one
+  // pass, so the driver copies instead of converting (perf: the float staging copy and its
+  // conversion were a fifth of a small still's CPU). Half rounds to nearest even, as the GL's own
+  // conversion; 8-bit codes round to nearest, as the GL's.
+  std::vector<uint8_t> codes;
+  std::vector<uint16_t> halves;
+  Image next;
+  for (int level = 0; level < levels; ++level) {
+    const Image& m = level == 0 ? img : next;
+    const size_t row = size_t(m.width) * 4;
+    if (bytes) {
+      codes.resize(row * size_t(m.height));
+      for (int y = 0; y < m.height; ++y) {
+        const float* src = m.pixels.data() + size_t(m.height - 1 - y) * row;
+        uint8_t* dst = codes.data() + size_t(y) * row;
+        for (size_t i = 0; i < row; ++i) dst[i] = uint8_t(std::clamp(src[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+      }
+      glTextureSubImage2D(tex.id(), level, 0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, codes.data());
+    } else {
+      halves.resize(row * size_t(m.height));
+      for (int y = 0; y < m.height; ++y) {
+        const float* src = m.pixels.data() + size_t(m.height - 1 - y) * row;
+        uint16_t* dst = halves.data() + size_t(y) * row;
+        for (size_t i = 0; i < row; ++i) dst[i] = Imath::half(src[i]).bits();
+      }
+      glTextureSubImage2D(tex.id(), level, 0, 0, m.width, m.height, GL_RGBA, GL_HALF_FLOAT, halves.data());
     }
-    glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, codes.get());
-  } else {
-    std::unique_ptr<uint16_t[]> halves(new uint16_t[row * size_t(img.height)]);
-    for (int y = 0; y < img.height; ++y) {
-      const float* src = img.pixels.data() + size_t(img.height - 1 - y) * row;
-      uint16_t* dst = halves.get() + size_t(y) * row;
-      for (size_t i = 0; i < row; ++i) dst[i] = Imath::half(src[i]).bits();
-    }
-    glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_HALF_FLOAT, halves.get());
+    if (level + 1 < levels) next = halveRgba(m);
   }
-  glGenerateTextureMipmap(tex.id());
   glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, wrapS);
   // GL_TEXTURE_MAX_ANISOTROPY follows shading.texture_anisotropy: set by the surface pass.
   return tex;
