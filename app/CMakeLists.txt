@@ -47,7 +47,7 @@ if(EYETOOTH_BUILD_EDITOR)
   target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli eyetooth_export eyetooth_offline)
 endif()
 
-set(EYETOOTH_APP_SOURCES main.cpp cmd_render.cpp cmd_scene.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp cmd_mesh.cpp cmd_env.cpp cmd_bake.cpp cmd_compare.cpp render_path.cpp)
+set(EYETOOTH_APP_SOURCES main.cpp huge_pages.cpp cmd_render.cpp cmd_scene.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp cmd_mesh.cpp cmd_env.cpp cmd_bake.cpp cmd_compare.cpp render_path.cpp)
 if(EYETOOTH_BUILD_EDITOR)
   list(APPEND EYETOOTH_APP_SOURCES cmd_edit.cpp)
 else()

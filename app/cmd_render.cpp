@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/cli_args.h"
+#include "app/huge_pages.h"
 #include "app/commands.h"
 #include "app/export/frame_encoder.h"
 #include "app/look_args.h"
@@ -134,8 +135,8 @@ int cmdRender(const std::vector<std::string>& argv) {
 #endif
     if (verbose) {
       const GlInfo info = queryGlInfo();
-      std::fprintf(stderr, "eyetooth: GL %s | %s | %s (%s)\n", info.vendor.c_str(), info.renderer.c_str(),
-                   info.version.c_str(), context->platform().c_str());
+      std::fprintf(stderr, "eyetooth: GL %s | %s | %s (%s); malloc huge pages %s\n", info.vendor.c_str(),
+                   info.renderer.c_str(), info.version.c_str(), context->platform().c_str(), hugePagesOn() ? "on" : "off");
     }
     const double contextMs = msSince(t0);
     ShaderLibrary shaders(ShaderSources::fromEnvironment());

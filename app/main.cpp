@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/huge_pages.h"
 #include "render/core/params.h"
 
 #ifndef EYETOOTH_VERSION
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
     std::printf("eyetooth %s\n", EYETOOTH_VERSION);
     return kExitOk;
   }
+  reexecWithHugePages(argv);  // returns in the re-executed process (app/huge_pages.cpp)
   std::vector<std::string> names;
   for (auto& c : kCommands) {
     if (first == c.name) return c.run(std::vector<std::string>(argv + 2, argv + argc));

@@ -44,6 +44,15 @@ oiio_loads() { LD_DEBUG=files "$@" 2>&1 >/dev/null | grep -c 'file=libOpenImageI
    $(oiio_loads "$ET" --help) == 0 ]] && [[ -s $T/nl.png && -s $T/nl.exr ]] && ok || bad "a PNG or EXR render loaded OIIO"
 [[ $(oiio_loads "$ET" render --out "$T/nl.jpg" --size 32x24 --preset "$SRC/presets/reference-sphere.json") -ge 1 ]] &&
   [[ $(iinfo "$T/nl.jpg") == *"32 x   24, 3 channel, uint8 jpeg"* ]] && ok || bad "a JPEG render through the image module: $(iinfo "$T/nl.jpg")"
+# Malloc on transparent huge pages (app/huge_pages.cpp): the process re-executes itself with the
+# glibc tunable, renders the same pixels, and EYETOOTH_HUGE_PAGES=0 or a user's own setting of the
+# tunable is left alone.
+hp() { env "$@" "$ET" render --verbose --out "$T/hp.png" --size 32x24 2>&1 >/dev/null | grep -o 'malloc huge pages [a-z]*'; }
+if [[ $(hp X=1) == "malloc huge pages on" && $(hp EYETOOTH_HUGE_PAGES=0) == "malloc huge pages off" &&
+      $(hp GLIBC_TUNABLES=glibc.malloc.hugetlb=0) == "malloc huge pages off" ]]; then ok
+else bad "huge pages: default '$(hp X=1)', opted out '$(hp EYETOOTH_HUGE_PAGES=0)', user's '$(hp GLIBC_TUNABLES=glibc.malloc.hugetlb=0)'"; fi
+EYETOOTH_HUGE_PAGES=0 "$ET" render --out "$T/hp0.png" --size 32x24 >/dev/null && "$ET" render --out "$T/hp1.png" --size 32x24 >/dev/null &&
+  cmp -s "$T/hp0.png" "$T/hp1.png" && ok || bad "huge pages changed the pixels"
 EYETOOTH_IMAGE_MODULE=/nonexistent/libeyetooth_oiio.so expect_fail 1 "cannot load the image module (needed for JPEG images)" -- \
   render --out "$T/nm.jpg" --size 16x16 --preset "$SRC/presets/reference-sphere.json"
 "$ET" render --out "$T/t.png" --size 64x48 --transparent --preset "$SRC/presets/reference-sphere.json" >/dev/null
