@@ -115,23 +115,42 @@ TEST_F(PerformanceGl, RefinedFrameIsTheFullRender) {
   EXPECT_TRUE(samePixels(full, refined)) << "the refined frame differs from a full render of the same look";
 }
 
+namespace {
+
+// How a quality switch changes the linear RGB of one frame: A, then B, then A again on one
+// renderer (A's second frame must equal its first: no state left behind).
+struct SwitchChange {
+  size_t changed = 0, values = 0;  // RGB values that moved by more than 1e-4, of all
+  double relative = 0.0;           // sum |A - B| / sum |A|
+};
+SwitchChange switchBackAndForth(Renderer& r, const Look& a, const Look& b) {
+  const Image first = render(r, a, 96, 64), other = render(r, b, 96, 64), again = render(r, a, 96, 64);
+  EXPECT_TRUE(samePixels(first, again)) << "switching back did not give the first frame again";
+  SwitchChange c;
+  double sum = 0.0, sumA = 0.0;
+  for (size_t i = 0; i + 3 < first.pixels.size() && first.pixels.size() == other.pixels.size(); i += 4)
+    for (int k = 0; k < 3; ++k) {
+      const double d = std::abs(double(first.pixels[i + k]) - double(other.pixels[i + k]));
+      c.changed += d > 1e-4;
+      ++c.values;
+      sum += d;
+      sumA += std::abs(double(first.pixels[i + k]));
+    }
+  c.relative = sum / std::max(sumA, 1e-12);
+  return c;
+}
+
+}  // namespace
+
 // shading.texture_anisotropy reaches every material texture each frame, both ways: the eyes'
-// generated textures seen at grazing angles (the eyeball's edge) filter differently, and going
-// back to 1 gives the first image again (no filter state left behind).
+// generated textures seen at grazing angles (the eyeball's edge) filter differently.
 TEST_F(PerformanceGl, TextureAnisotropyFollowsTheLook) {
   Look trilinear = eyesLook();
   trilinear.setI(P::shading_texture_anisotropy, 1);
   Look anisotropic = trilinear;
   anisotropic.setI(P::shading_texture_anisotropy, 16);
   Renderer r(shaders());
-  const Image a = render(r, trilinear, 96, 64);
-  const Image b = render(r, anisotropic, 96, 64);
-  const Image c = render(r, trilinear, 96, 64);
-  EXPECT_TRUE(samePixels(a, c)) << "anisotropy 1 after 16 differs from the first anisotropy-1 frame";
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  size_t changed = 0;
-  for (size_t i = 0; i < a.pixels.size(); ++i) changed += std::abs(a.pixels[i] - b.pixels[i]) > 1e-4f;
-  EXPECT_GT(changed, 0u) << "anisotropic filtering changed no pixel of the eyes";
+  EXPECT_GT(switchBackAndForth(r, trilinear, anisotropic).changed, 0u) << "anisotropic filtering changed no pixel";
 }
 
 // shadow.quality = fast (the interaction frame's) takes fewer taps of the same PCSS: it changes
@@ -143,24 +162,11 @@ TEST_F(PerformanceGl, FastShadowsChangeOnlyPenumbrae) {
   Look fast = full;
   fast.setI(P::shadow_quality, 1);
   Renderer r(shaders());
-  const Image a = render(r, full, 96, 64);
-  const Image b = render(r, fast, 96, 64);
-  const Image c = render(r, full, 96, 64);
-  EXPECT_TRUE(samePixels(a, c)) << "full quality after fast differs from the first full frame";
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  size_t changed = 0;
-  double sum = 0.0, sumA = 0.0;
-  for (size_t i = 0; i < a.pixels.size(); i += 4)
-    for (int k = 0; k < 3; ++k) {
-      const double d = std::abs(double(a.pixels[i + k]) - double(b.pixels[i + k]));
-      changed += d > 1e-4;
-      sum += d;
-      sumA += std::abs(double(a.pixels[i + k]));
-    }
-  std::printf("fast shadows: %zu of %zu values changed, mean |change| / mean value %.4f\n", changed,
-              a.pixels.size() / 4 * 3, sum / std::max(sumA, 1e-12));
-  EXPECT_GT(changed, 0u) << "fast shadows changed nothing: the variant was not used";
-  EXPECT_LT(sum / sumA, 0.02) << "fast shadows changed more than penumbrae";
+  const SwitchChange c = switchBackAndForth(r, full, fast);
+  std::printf("fast shadows: %zu of %zu values changed, mean |change| / mean value %.4f\n", c.changed, c.values,
+              c.relative);
+  EXPECT_GT(c.changed, 0u) << "fast shadows changed nothing: the variant was not used";
+  EXPECT_LT(c.relative, 0.02) << "fast shadows changed more than penumbrae";
 }
 
 TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {
