@@ -16,14 +16,8 @@ namespace eyetooth {
 
 namespace {
 
-// GL rows start at the bottom; Image rows start at the top.
-void flipRows(Image& img) {
-  const size_t row = size_t(img.width) * img.channels;
-  for (int y = 0; y < img.height / 2; ++y)
-    std::swap_ranges(img.pixels.begin() + y * row, img.pixels.begin() + (y + 1) * row,
-                     img.pixels.begin() + (img.height - 1 - y) * row);
-}
-
+// GL rows start at the bottom, Image rows at the top: every conversion below writes row y of the
+// raw copy to row h-1-y.
 const std::vector<unsigned char>& checked(const std::vector<unsigned char>& raw, size_t bytes, const char* what) {
   if (raw.size() != bytes) throw std::runtime_error(std::string(what) + " readback has the wrong size");
   return raw;
@@ -37,22 +31,40 @@ Image floatRgbaFromRaw(const std::vector<unsigned char>& raw, const ReadbackSour
   const int w = src.width, h = src.height;
   Image img(w, h, 4, Image::Uninitialized{});  // every value is written below
   checked(raw, src.bytes(), what);
-  const size_t n = size_t(w) * h;
+  const size_t row = size_t(w) * 4;
+  // Each source row (bottom-up) straight into its flipped place: one pass over the frame, which
+  // the exporter's writer threads make for every AOV of every frame.
   if (src.type == GL_FLOAT && src.format == GL_RGBA) {
-    std::memcpy(img.pixels.data(), raw.data(), raw.size());
-  } else if (src.type == GL_HALF_FLOAT && (src.format == GL_RGBA || src.format == GL_RED)) {
-    const int c = src.format == GL_RGBA ? 4 : 1;
+    const auto* f = reinterpret_cast<const float*>(raw.data());
+    for (int y = 0; y < h; ++y) std::memcpy(img.pixels.data() + size_t(h - 1 - y) * row, f + size_t(y) * row, row * 4);
+  } else if (src.type == GL_HALF_FLOAT && src.format == GL_RGBA) {
     const auto* bits = reinterpret_cast<const uint16_t*>(raw.data());
-    for (size_t p = 0; p < n; ++p)
-      for (int k = 0; k < 4; ++k) {
+    for (int y = 0; y < h; ++y) {
+      const uint16_t* in = bits + size_t(y) * row;
+      float* out = img.pixels.data() + size_t(h - 1 - y) * row;
+      for (size_t i = 0; i < row; ++i) {
         Imath::half v;
-        if (k < c) v.setBits(bits[p * c + k]);
-        img.pixels[p * 4 + k] = k < c ? float(v) : (k == 3 ? 1.0f : 0.0f);
+        v.setBits(in[i]);
+        out[i] = float(v);
       }
+    }
+  } else if (src.type == GL_HALF_FLOAT && src.format == GL_RED) {
+    const auto* bits = reinterpret_cast<const uint16_t*>(raw.data());
+    for (int y = 0; y < h; ++y) {
+      const uint16_t* in = bits + size_t(y) * w;
+      float* out = img.pixels.data() + size_t(h - 1 - y) * row;
+      for (int x = 0; x < w; ++x) {
+        Imath::half v;
+        v.setBits(in[x]);
+        out[4 * x] = float(v);
+        out[4 * x + 1] = 0.0f;
+        out[4 * x + 2] = 0.0f;
+        out[4 * x + 3] = 1.0f;
+      }
+    }
   } else {
     throw std::logic_error(std::string(what) + ": unsupported readback format");
   }
-  flipRows(img);
   return img;
 }
 
@@ -70,8 +82,12 @@ void sanitizeAndExpose(Image& img, const Look& look) {
 Image displayFromRawImpl(const std::vector<unsigned char>& raw, int w, int h) {
   Image img(w, h, 4, Image::Uninitialized{});  // every value is written below
   checked(raw, img.pixels.size(), "display");
-  for (size_t i = 0; i < raw.size(); ++i) img.pixels[i] = raw[i] / 255.0f;
-  flipRows(img);
+  const size_t row = size_t(w) * 4;
+  for (int y = 0; y < h; ++y) {  // flipped as it is converted
+    const unsigned char* in = raw.data() + size_t(y) * row;
+    float* out = img.pixels.data() + size_t(h - 1 - y) * row;
+    for (size_t i = 0; i < row; ++i) out[i] = in[i] / 255.0f;
+  }
   return img;
 }
 
