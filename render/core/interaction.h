@@ -14,10 +14,11 @@ class Look;
 
 // The frame time interaction aims at: 30 frames per second, ms.
 inline constexpr double kInteractionBudgetMs = 1000.0 / 30.0;
-// The divisors per axis interaction frames use: 1 (full size, a fast GPU) .. 4 (a sixteenth of
-// the pixels); 2 before any frame was measured.
+// The divisors per axis interaction frames use: 1 (full size, a fast GPU) .. 6 (a 36th of the
+// pixels: llvmpipe at a 1280x720 viewport settles at 5, 256x144, ~28 ms); 2 before any frame
+// was measured.
 inline constexpr int kInteractionMinDivisor = 1;
-inline constexpr int kInteractionMaxDivisor = 4;
+inline constexpr int kInteractionMaxDivisor = 6;
 inline constexpr int kInteractionStartDivisor = 2;
 
 struct InteractionFrame {

@@ -25,7 +25,7 @@ for s in sizes:
     by = s["surface_by_shader_ms"]
     assert {"skin", "eye", "teeth"} <= set(by), by
     assert abs(sum(by.values()) - s["passes_wall_ms"]["surface"]) < 1e-6 * max(1.0, s["passes_wall_ms"]["surface"]), by
-    assert 1 <= s["interactive_divisor"] <= 4, s["interactive_divisor"]
+    assert 1 <= s["interactive_divisor"] <= 6, s["interactive_divisor"]
 for k in ["environment_prefilter_ms", "texture_generation_ms", "mesh"]:
     assert k in j, k
 assert j["bake"]["rays"] > 0 and j["bake"]["rays_per_second"] > 0, j["bake"]  # the offline renderer's speed

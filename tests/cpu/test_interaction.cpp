@@ -42,6 +42,8 @@ TEST(Interaction, SlowFramesCoarsenOneStepAtATimeDownToTheLimit) {
   s.record(300.0);  // a software-GL frame: far over the 33 ms budget
   EXPECT_EQ(s.divisor(), 3);
   s.record(300.0);
+  EXPECT_EQ(s.divisor(), 4) << "one step per frame";
+  for (int i = 0; i < kInteractionMaxDivisor; ++i) s.record(300.0);
   EXPECT_EQ(s.divisor(), kInteractionMaxDivisor);
   s.record(300.0);
   EXPECT_EQ(s.divisor(), kInteractionMaxDivisor) << "never coarser than the limit";
@@ -52,7 +54,7 @@ TEST(Interaction, FastFramesRefineOnlyWhenTheFinerFrameFitsTheBudget) {
   InteractionScale s;
   s.record(300.0);
   s.record(300.0);
-  ASSERT_EQ(s.divisor(), 4);
+  ASSERT_EQ(s.divisor(), 4);  // 2 -> 3 -> 4
   // At divisor 4, divisor 3 has (4/3)^2 = 1.78x the pixels: 15 ms -> ~27 ms, over 70 % of 33 ms.
   s.record(15.0);
   EXPECT_EQ(s.divisor(), 4);
