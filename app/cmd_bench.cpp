@@ -194,7 +194,7 @@ int cmdBench(const std::vector<std::string>& argv) {
   };
   if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) return usage(e);
   if (args.has("help")) {
-    std::printf("usage: eyetooth bench [--sizes WxH,...] [--frames N] [--json] [-p FILE] [--set NAME=VALUE]...\n\n"
+    std::printf("usage: eyetooth bench [--sizes WxH,...] [--frames N] [--frame-only] [--json] [-p FILE] [--set NAME=VALUE]...\n\n"
                 "Measures every pass (GL timer queries), the whole frame against a baseline shader, the editor's\n"
                 "interaction frame, a still end to end, a turntable frame exported versus rendered, and the one-off\n"
                 "costs (environment prefilter, texture generation, mesh load). About 2 minutes with the defaults on\n"
