@@ -58,7 +58,7 @@ Image resizeBlackmanHarris(const Image& src, int w, int h) {
   const int nc = src.channels;
   const Taps tx = tapsFor(src.width, w), ty = tapsFor(src.height, h);
   // Horizontal pass: src.height rows of w pixels.
-  std::vector<float> mid(size_t(w) * size_t(src.height) * size_t(nc));
+  PixelBuffer mid(size_t(w) * size_t(src.height) * size_t(nc));  // every value is written below
   std::vector<float> acc(static_cast<size_t>(nc));
   for (int y = 0; y < src.height; ++y) {
     const float* row = &src.pixels[size_t(y) * src.width * nc];
