@@ -234,8 +234,11 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   const Look lookA = viewLook(s.doc.look());  // the resolution gate may widen the view
   r.a.updatePupil(lookA, dt);
   const bool pupilMoving = std::abs(r.a.pupilDiameterMm() - pupilBefore) > 1e-3;
-  // A texture made in the background is done: render again to show it.
-  const bool texturesArrived = r.a.texturesReady();
+  if (!s.screenshotPath.empty() && (r.a.environment().finish() | r.b.environment().finish()))
+    r.invalidate();  // a screenshot shows the current environment, never the previous one
+  // A texture made in the background is done, or a new environment finished its prefilter
+  // steps (one per frame, the last image up meanwhile): render again to show it.
+  const bool texturesArrived = r.a.texturesReady() || (r.a.environment().pending() && r.a.environment().advance());
   if (!r.validA || r.aw != w || r.ah != h || r.lastA != lookA || pupilMoving || texturesArrived) {
     r.validA = false;
     if (!r.interactionWarm && !interacting) {
@@ -272,7 +275,8 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     return r.compare.output();
   }
   const Look lookB = viewLook(s.compare.b);
-  if (!r.validB || r.bw != w || r.bh != h || r.lastB != lookB || r.b.texturesReady()) {
+  if (!r.validB || r.bw != w || r.bh != h || r.lastB != lookB || r.b.texturesReady() ||
+      (r.b.environment().pending() && r.b.environment().advance())) {
     r.validB = false;
     r.b.updatePupil(lookB, -1.0);
     r.b.render(lookB, w, h);
@@ -392,6 +396,10 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   }
   if (r.a.texturesPending()) {  // the last image stays up meanwhile
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "generating eye textures...");
+    y -= ImGui::GetTextLineHeight() + 6.0f;
+  }
+  if (r.environmentPending()) {
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "prefiltering the environment...");
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (!r.shaders.lastError().empty()) {

@@ -21,7 +21,13 @@ struct ViewportRenderers {
     o.backgroundTextures = true;  // new iris/sclera textures are made off the UI thread
     a.setOptions(o);
     b.setOptions(o);
+    // A new environment map prefilters in steps of about this long between frames, the previous
+    // one shown meanwhile (EnvironmentGpu::setStepBudgetMs; ~0.75 s uncached on llvmpipe).
+    a.environment().setStepBudgetMs(kEnvironmentStepMs);
+    b.environment().setStepBudgetMs(kEnvironmentStepMs);
   }
+  static constexpr double kEnvironmentStepMs = 30.0;
+  bool environmentPending() const { return a.environment().pending() || b.environment().pending(); }
   ShaderLibrary& shaders;
   Renderer a, b;
   ComparePass compare;

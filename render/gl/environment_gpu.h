@@ -35,6 +35,19 @@ public:
   // is not retried until it changes or requestReload() is called.
   void update(ShaderLibrary& shaders, const Look& look);
   void requestReload() { requested_.clear(); hasRequest_ = false; }
+  // Prefilter in steps (the editor, issue 14): with a budget > 0, a new map's prefilter runs
+  // about this many ms per update() or advance() call (one cube face of one level at least)
+  // while the previous environment stays bound; 0 (default): all at once (CLI, tests, exports).
+  // The first environment is always made whole. The disk cache's hits load in one step.
+  void setStepBudgetMs(double ms) { stepBudgetMs_ = ms; }
+  // A prefilter in steps is under way (its environment is not shown yet).
+  bool pending() const { return job_ != nullptr; }
+  // Runs the pending prefilter's next steps within the budget; true when it just finished (the
+  // new environment is bound from now on: render again).
+  bool advance();
+  // Runs the pending prefilter to its end (a screenshot must show the current look); true when
+  // one was pending.
+  bool finish();
   // The last load's failure (one line naming the file), or "".
   const std::string& error() const { return error_; }
   // The last load's warning (NaN/Inf texels replaced), or "".
@@ -71,7 +84,12 @@ public:
 
 private:
   struct Textures;
+  struct Job;
+  std::unique_ptr<Job> startJob(ShaderLibrary& shaders, const EnvironmentMap& map);
+  bool runSteps(double budgetMs);  // true when the job finished and its textures are bound
   std::unique_ptr<Textures> tex_;
+  std::unique_ptr<Job> job_;
+  double stepBudgetMs_ = 0.0;
   std::string sourceName_;
   EnvironmentTiming timing_;
   std::vector<float> diffuseTexels_;

@@ -169,6 +169,53 @@ TEST_F(PerformanceGl, FastShadowsChangeOnlyPenumbrae) {
   EXPECT_LT(c.relative, 0.02) << "fast shadows changed more than penumbrae";
 }
 
+// The editor's environment prefilter in steps (EnvironmentGpu::setStepBudgetMs): while a new
+// map is prefiltered, frames show the previous environment; a newer request replaces a pending
+// one, whose result is never shown; once done, the frame is the one a whole prefilter gives.
+TEST_F(PerformanceGl, SteppedEnvironmentPrefilterShowsTheOldMapUntilDone) {
+  TempCacheDir cache;  // computed, not read from the disk cache (which loads in one step)
+  Look studio;
+  studio.setI(P::scene_model, 0);  // the sphere: the environment is all that changes
+  studio.setI(P::shadow_enabled, 0);
+  Look sky = studio;
+  sky.setI(P::env_builtin, 1);
+  Renderer whole(shaders());
+  const Image studioWhole = render(whole, studio, 64, 48);
+  const Image skyWhole = render(whole, sky, 64, 48);
+  ASSERT_FALSE(samePixels(studioWhole, skyWhole));
+
+  TempCacheDir fresh;  // the stepped renderer computes both maps too
+  Renderer stepped(shaders());
+  stepped.environment().setStepBudgetMs(1e-6);  // one step per call
+  EXPECT_TRUE(samePixels(render(stepped, studio, 64, 48), studioWhole)) << "the first map is made whole";
+  EXPECT_FALSE(stepped.environment().pending());
+  EXPECT_TRUE(samePixels(render(stepped, sky, 64, 48), studioWhole)) << "a pending map was shown";
+  EXPECT_TRUE(stepped.environment().pending());
+  EXPECT_TRUE(samePixels(render(stepped, studio, 64, 48), studioWhole));  // back: the sky's job is dropped
+  EXPECT_FALSE(stepped.environment().pending());
+  render(stepped, sky, 64, 48);
+  int steps = 1;
+  while (stepped.environment().pending()) {
+    const bool finished = stepped.environment().advance();
+    ++steps;
+    EXPECT_EQ(finished, !stepped.environment().pending());
+    ASSERT_LT(steps, 1000);
+  }
+  EXPECT_GT(steps, 10) << "the prefilter did not run in steps";
+  EXPECT_TRUE(samePixels(render(stepped, sky, 64, 48), skyWhole)) << "a stepped prefilter differs from a whole one";
+  EXPECT_EQ(stepped.environment().sourceName(), whole.environment().sourceName());
+
+  TempCacheDir third;  // finish(): what a screenshot does with a pending map
+  Renderer shot(shaders());
+  shot.environment().setStepBudgetMs(1e-6);
+  render(shot, studio, 64, 48);
+  render(shot, sky, 64, 48);
+  ASSERT_TRUE(shot.environment().pending());
+  EXPECT_TRUE(shot.environment().finish());
+  EXPECT_FALSE(shot.environment().pending());
+  EXPECT_TRUE(samePixels(render(shot, sky, 64, 48), skyWhole));
+}
+
 TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {
   Look look = eyesLook();
   Renderer r(shaders());
