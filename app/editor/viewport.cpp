@@ -237,8 +237,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   if (!s.screenshotPath.empty() && (r.a.environment().finish() | r.b.environment().finish()))
     r.invalidate();  // a screenshot shows the current environment, never the previous one
   // A texture made in the background is done, or a new environment finished its prefilter
-  // steps (one per frame, the last image up meanwhile): render again to show it.
-  const bool texturesArrived = r.a.texturesReady() || (r.a.environment().pending() && r.a.environment().advance());
+  // steps (~30 ms of them per frame, the last image up meanwhile): render again to show it.
+  r.a.environment().advance();
+  const bool texturesArrived = r.a.texturesReady() || r.a.environment().generation() != r.envA;
   if (!r.validA || r.aw != w || r.ah != h || r.lastA != lookA || pupilMoving || texturesArrived) {
     r.validA = false;
     if (!r.interactionWarm && !interacting) {
@@ -250,6 +251,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.interactionWarm = true;
     }
     r.a.render(lookA, w, h);
+    r.envA = r.a.environment().generation();
     r.lastA = lookA;
     r.aw = w;
     r.ah = h;
@@ -275,11 +277,13 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     return r.compare.output();
   }
   const Look lookB = viewLook(s.compare.b);
+  r.b.environment().advance();
   if (!r.validB || r.bw != w || r.bh != h || r.lastB != lookB || r.b.texturesReady() ||
-      (r.b.environment().pending() && r.b.environment().advance())) {
+      r.b.environment().generation() != r.envB) {
     r.validB = false;
     r.b.updatePupil(lookB, -1.0);
     r.b.render(lookB, w, h);
+    r.envB = r.b.environment().generation();
     r.lastB = lookB;
     r.bw = w;
     r.bh = h;

@@ -36,6 +36,7 @@ struct ViewportRenderers {
   Look lastA, lastB;
   int aw = 0, ah = 0, bw = 0, bh = 0;
   bool validA = false, validB = false;
+  unsigned envA = 0, envB = 0;  // the environment generation a and b last rendered with
   std::string renderError;   // why the last frame could not render ("" when fine)
   double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
   InteractionScale interaction;  // the interaction frames' divisor, adapted to their times

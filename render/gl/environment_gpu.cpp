@@ -310,6 +310,7 @@ bool EnvironmentGpu::runSteps(double budgetMs) {
   dominant_ = j.dominant;
   sourceName_ = j.sourceName;
   timing_ = j.timing;
+  ++generation_;
   job_.reset();
   return true;
 }

@@ -42,6 +42,9 @@ public:
   void setStepBudgetMs(double ms) { stepBudgetMs_ = ms; }
   // A prefilter in steps is under way (its environment is not shown yet).
   bool pending() const { return job_ != nullptr; }
+  // Counts the environments bound so far: it changes whenever new textures replace the old
+  // ones, through whichever call finished them (render again when it differs from a frame's).
+  unsigned generation() const { return generation_; }
   // Runs the pending prefilter's next steps within the budget; true when it just finished (the
   // new environment is bound from now on: render again).
   bool advance();
@@ -90,6 +93,7 @@ private:
   std::unique_ptr<Textures> tex_;
   std::unique_ptr<Job> job_;
   double stepBudgetMs_ = 0.0;
+  unsigned generation_ = 0;
   std::string sourceName_;
   EnvironmentTiming timing_;
   std::vector<float> diffuseTexels_;

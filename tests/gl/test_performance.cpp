@@ -194,6 +194,7 @@ TEST_F(PerformanceGl, SteppedEnvironmentPrefilterShowsTheOldMapUntilDone) {
   EXPECT_TRUE(samePixels(render(stepped, studio, 64, 48), studioWhole));  // back: the sky's job is dropped
   EXPECT_FALSE(stepped.environment().pending());
   render(stepped, sky, 64, 48);
+  const unsigned shown = stepped.environment().generation();  // the viewport renders again when it moves
   int steps = 1;
   while (stepped.environment().pending()) {
     const bool finished = stepped.environment().advance();
@@ -202,6 +203,7 @@ TEST_F(PerformanceGl, SteppedEnvironmentPrefilterShowsTheOldMapUntilDone) {
     ASSERT_LT(steps, 1000);
   }
   EXPECT_GT(steps, 10) << "the prefilter did not run in steps";
+  EXPECT_EQ(stepped.environment().generation(), shown + 1) << "finishing did not count a new environment";
   EXPECT_TRUE(samePixels(render(stepped, sky, 64, 48), skyWhole)) << "a stepped prefilter differs from a whole one";
   EXPECT_EQ(stepped.environment().sourceName(), whole.environment().sourceName());
 
