@@ -1,4 +1,5 @@
 #include "render/offline/path_tracer.h"
+#include "render/offline/path_tracer_impl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,11 +31,6 @@
 
 namespace eyetooth {
 
-using glm::dvec2;
-using glm::dvec3;
-using sampling::Rng;
-using namespace pathtrace;
-
 namespace {
 
 // ---- textures ----------------------------------------------------------------------------------
@@ -55,8 +51,6 @@ dvec3 sampleImage(const Image& img, double u, double v, bool wrapU) {
   return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), fx), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), fx), fy);
 }
 
-double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
-
 dvec2 scleraUv(const dvec3& dir) {
   const double theta = std::acos(std::clamp(dir.z, -1.0, 1.0)), r = theta / kPi;
   const double l = std::sqrt(dir.x * dir.x + dir.y * dir.y);
@@ -69,87 +63,7 @@ double smoothstep(double a, double b, double x) {
   return t * t * (3.0 - 2.0 * t);
 }
 
-// ---- materials ---------------------------------------------------------------------------------
-
-struct PartMaterial {
-  Material base;
-  std::optional<Image> albedoMap;  // linear (decoded from sRGB)
-  bool skinRegions = false;
-  // Teeth (1) and gums or tongue (2): teeth.frag's procedural colours (render/core/mouth_albedo.h).
-  int mouth = 0;
-  SceneDentition dentition;
-  glm::mat4 worldToObject{1.0f};
-  std::shared_ptr<const MeshData> mesh;  // for the loaded teeth's crown layout (layoutUvs)
-};
-
 }  // namespace
-
-// ---- the tracer ----------------------------------------------------------------------------------
-
-struct PathTracer::Impl {
-  Look look;
-  PathSettings settings;
-  int w = 0, h = 0;
-  Camera camera;
-  dvec3 camForward{0, 0, -1};
-  double exposure = 1.0, eps = 1e-3;
-  std::unique_ptr<RayScene> rays;
-  // The lash cards: a hit counts only on a strand (render/core/lash_strands.h; RayScene's filter).
-  struct LashCards {
-    std::shared_ptr<const MeshData> mesh;
-    std::vector<glm::vec4> coords;  // per vertex: strand coordinates
-  };
-  std::map<int, LashCards> lashCards;  // by part
-  LashStrandParams lashParams;
-  MaterialConstants skinConstants;  // materialConstants(look, "skin"), once
-  std::unique_ptr<EnvironmentLight> env;
-  bool envOn = false, backgroundEnv = false;
-  dvec3 backgroundColor{0.0};
-  std::vector<TracerLight> lights;
-  std::vector<PartMaterial> parts;
-  std::vector<SceneEye> eyes;
-  std::vector<DiffusionProfile3> profiles;  // per medium in use
-  int scleraProfile = -1;
-  Image irisTex, scleraTex;
-  dvec3 irisTint{1.0}, scleraTint{1.0};
-  double limbalRing = 0.0, pupilMm = 4.0;
-  dvec3 scleraAlbedoConst{0.75};
-  std::vector<double> sum;            // w*h*4: RGB radiance sums, coverage
-  std::vector<float> normal, depth, material;  // w*h*3, w*h, w*h
-  std::vector<unsigned char> covered;  // centre ray hit
-  int done = 0;
-  mutable std::atomic<uint64_t> rayCount{0};  // flushed from each thread's tally once per row
-
-  // ---- scene queries ----
-  struct Hit {
-    enum class Kind { None, Mesh, Sclera, Cornea, IrisPlane } kind = Kind::None;
-    double t = kInf;
-    dvec3 p{0.0}, n{0, 0, 1}, ng{0, 0, 1};
-    dvec2 uv{0.0};
-    int part = -1, eye = -1;
-    int prim = -1;            // mesh: triangle and Embree's barycentrics (per-vertex data)
-    glm::vec2 bary{0.0f};
-    dvec3 local{0.0};  // eye-local point (analytic eyes)
-  };
-
-  Hit intersect(const dvec3& o, const dvec3& d, double tMax, bool insideEyeOf, int eyeIndex) const;
-  bool occluded(const dvec3& o, const dvec3& d, double dist) const;
-  Material materialAt(const Hit& hit) const;
-  // Radiance along a ray; *materialOut (camera rays): 1 when it meets the scene (coverage).
-  dvec3 shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* materialOut) const;
-  // The AOVs of the first surface along a camera ray (overlays passed through).
-  void firstHitAovs(dvec3 o, const dvec3& d, int& material, dvec3& normal, double& depth) const;
-  dvec3 directLight(const Material& m, const dvec3& p, const dvec3& n, const dvec3& ng, const dvec3& wo, bool diffuseOnly,
-                    Rng& rng) const;
-  dvec3 irisDirect(const Hit& hit, const Material& m, Rng& rng) const;
-  dvec3 specDirect(const Material& m, const dvec3& p, const dvec3& n, const dvec3& ng, const dvec3& wo) const;
-  // no: the exit's geometric normal (ray offsets), ns: its shading normal (interpolated).
-  // channel >= 0: the radius from that channel's profile, weight in that channel only (the
-  // others 0); -1: one of the three at random, MIS-weighted over all.
-  bool subsurfaceExit(const Hit& hit, const Material& m, Rng& rng, int channel, dvec3& po, dvec3& no, dvec3& ns,
-                      dvec3& weight) const;
-  dvec3 background(const dvec3& d) const;
-};
 
 namespace {
 
@@ -711,170 +625,6 @@ dvec3 PathTracer::Impl::shadeRay(dvec3 o, dvec3 d, Rng& rng, bool camera, int* m
     if (maxOf(T) <= 0.0 || !std::isfinite(T.x + T.y + T.z)) break;
   }
   return L;
-}
-
-// ---- construction ---------------------------------------------------------------------------------
-
-int PathSettings::threadCount() const {
-  return threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-namespace {
-
-// The parts the tracer intersects as meshes: opaque visible parts except the eyeballs (analytic
-// here) and the lash cards; the tear film as a thin coat.
-bool tracedAsMesh(const ScenePart& p) {
-  if (p.eye >= 0) return false;
-  if (p.model == ShadingModel::TearFilm || p.model == ShadingModel::Cornea) return p.visible && p.mesh;
-  return occludesInOfflineRender(p);
-}
-
-}  // namespace
-
-PathTracer::PathTracer(const SceneParts& scene, const Look& look, int width, int height, const PathSettings& settings,
-                       const EnvironmentMap* environment)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& I = *impl_;
-  if (width <= 0 || height <= 0) throw std::runtime_error("path tracer: image size must be positive");
-  I.look = look;
-  I.settings = settings;
-  I.w = width;
-  I.h = height;
-  I.camera = Camera::fromLook(look);
-  I.camForward = glm::normalize(dvec3(I.camera.target - I.camera.position));
-  I.exposure = std::exp2(double(look.f(P::post_exposure)));
-  auto isLashCard = [](const ScenePart& p) {
-    return p.model == ShadingModel::Eyelashes && p.eye < 0 && p.visible && p.mesh && !p.mesh->indices.empty();
-  };
-  I.lashParams = LashStrandParams::fromLook(look);
-  I.skinConstants = materialConstants(look, "skin");
-  for (size_t i = 0; i < scene.parts.size(); ++i) {
-    const ScenePart& p = scene.parts[i];
-    if (!isLashCard(p)) continue;
-    // As render/gl/scene.cpp's partData: the face front in the part's object space.
-    const glm::vec3 front = glm::normalize(glm::mat3(glm::inverse(p.transform)) * scene.faceFront);
-    I.lashCards[int(i)] = {p.mesh, lashStrandCoordinates(*p.mesh, front)};
-  }
-  // Lash cards count only where a strand is: a ray is a point, so with a tiny footprint the
-  // coverage is 1 on a strand and 0 beside it.
-  Impl* impl = impl_.get();
-  RayScene::HitFilter onStrand = [impl](int part, int prim, const glm::vec2& bary) {
-    const Impl::LashCards& cards = impl->lashCards.at(part);
-    const uint32_t* tri = &cards.mesh->indices[3 * size_t(prim)];
-    const float b0 = 1.0f - bary.x - bary.y;
-    const glm::vec4 c = b0 * cards.coords[tri[0]] + bary.x * cards.coords[tri[1]] + bary.y * cards.coords[tri[2]];
-    return lashCoverage(c, glm::vec2(1e-3f), impl->lashParams) >= 0.5f;
-  };
-  auto traced = [&](const ScenePart& p) { return tracedAsMesh(p) || isLashCard(p); };
-  if (std::any_of(scene.parts.begin(), scene.parts.end(), traced))
-    I.rays = std::make_unique<RayScene>(scene, traced, isLashCard, onStrand);
-  const dvec3 lo(scene.extentMin), hi(scene.extentMax);
-  const double extent = std::max(glm::length(hi - lo), 1e-3);
-  I.eps = extent * 2e-6;
-  I.eyes = scene.eyes;
-  I.lights = tracerLights(look, 0.5 * (lo + hi));
-
-  I.envOn = look.b(P::env_enabled);
-  I.backgroundEnv = look.i(P::background_mode) != 2;
-  I.backgroundColor = dvec3(look.v3(P::background_color));
-  EnvironmentMap own;
-  const Image* equirect = nullptr;
-  if (I.envOn) {
-    if (!environment) own = loadLookEnvironment(look);
-    equirect = environment ? &environment->equirect : &own.equirect;
-    I.env = std::make_unique<EnvironmentLight>(*equirect, look.f(P::env_rotation), std::exp2(double(look.f(P::env_intensity))));
-  }
-
-  // Media of the scattering tissues (the baker's, render/offline/media.h), one profile each.
-  const double scatterScale = look.f(P::bake_scattering);
-  auto profileFor = [&](ShadingModel model) -> int {
-    const Medium med = mediumFor(model, look);
-    if (!med.scatters || scatterScale <= 0.0) return -1;
-    I.profiles.push_back(DiffusionProfile3::fromMedium(med, scatterScale));
-    return int(I.profiles.size()) - 1;
-  };
-  std::map<ShadingModel, int> profileOf;
-  for (ShadingModel mdl : {ShadingModel::Skin, ShadingModel::Teeth, ShadingModel::Gums, ShadingModel::Tongue,
-                           ShadingModel::Sclera})
-    profileOf[mdl] = profileFor(mdl);
-  I.scleraProfile = profileOf[ShadingModel::Sclera];
-
-  I.parts.resize(scene.parts.size());
-  for (size_t i = 0; i < scene.parts.size(); ++i) {
-    const ScenePart& sp = scene.parts[i];
-    PartMaterial& pm = I.parts[i];
-    Material& m = pm.base;
-    m.part = int(i);
-    m.materialId = shadingModelInfo(sp.model).materialId;
-    const ShadingModelInfo& info = shadingModelInfo(sp.model);
-    const MaterialConstants c = materialConstants(look, info.group);
-    m.albedo = dvec3(bakeAlbedoForPath(sp.model, look));
-    m.specAlbedo = c.specularAlbedo;
-    m.k1 = c.specularExponent;
-    m.k2 = c.specularExponent2;
-    m.mix = c.specularMix;
-    m.ior = c.ior;
-    if (sp.model == ShadingModel::Teeth) {
-      m.specAlbedo = look.f(P::teeth_specular_albedo);
-      m.k1 = m.k2 = look.f(P::teeth_specular_exponent);
-      m.ior = look.f(P::teeth_ior);
-    } else if (sp.model == ShadingModel::Gums) {
-      m.specAlbedo = look.f(P::gums_specular_albedo);
-      m.k1 = m.k2 = look.f(P::gums_specular_exponent);
-      m.ior = look.f(P::gums_ior);
-    } else if (sp.model == ShadingModel::TearFilm) {
-      m.kind = Material::Kind::ThinCoat;
-      m.ior = look.f(P::tear_film_ior);
-    } else if (sp.model == ShadingModel::Cornea) {  // a clear part outside any eye: a dielectric mesh
-      m.kind = Material::Kind::Dielectric;
-      m.ior = look.f(P::cornea_ior);
-    }
-    pm.skinRegions = sp.model == ShadingModel::Skin && c.regionStrength > 0.0f;
-    if ((sp.model == ShadingModel::Teeth || sp.model == ShadingModel::Gums || sp.model == ShadingModel::Tongue) &&
-        sp.dentition >= 0 && size_t(sp.dentition) < scene.dentitions.size()) {
-      pm.mouth = sp.model == ShadingModel::Teeth ? 1 : 2;
-      pm.dentition = scene.dentitions[size_t(sp.dentition)];
-      pm.worldToObject = glm::inverse(sp.transform);
-      pm.mesh = sp.mesh;
-    } else if (sp.model == ShadingModel::Tongue) {
-      pm.mouth = 2;  // no dentition: the mottling only
-      pm.worldToObject = glm::inverse(sp.transform);
-    }
-    if (settings.brdf == PathSettings::Brdf::Physical) {
-      auto it = profileOf.find(sp.model);
-      if (it != profileOf.end() && it->second >= 0) {
-        m.scatters = true;
-        m.profile = it->second;
-      }
-    }
-    // An albedo map (sRGB) multiplies the constant, as the shaders do.
-    if (auto t = sp.textures.find("albedo"); t != sp.textures.end() && t->second.present()) {
-      std::string warning;
-      Image img = loadTextureOrChecker(t->second, warning);
-      for (float& v : img.pixels) v = float(srgbToLinear(v));
-      pm.albedoMap = std::move(img);
-      if (c.albedoFromModel) m.albedo = dvec3(1.0);  // the map replaces the colour model
-    }
-  }
-
-  if (!scene.eyes.empty()) {
-    const int size = std::min(look.i(P::eye_texture_size), 1024);
-    I.irisTex = cachedIrisTexture(IrisTextureParams{IrisColor(look.i(P::iris_color)), uint32_t(look.i(P::iris_seed)), size});
-    I.scleraTex = cachedScleraTexture(ScleraTextureParams{uint32_t(look.i(P::sclera_seed)), look.f(P::sclera_vascularity), size});
-    I.irisTint = dvec3(look.v3(P::iris_tint));
-    I.scleraTint = dvec3(look.v3(P::sclera_tint));
-    I.limbalRing = look.f(P::iris_limbal_ring);
-    I.pupilMm = settings.pupilDiameterMm > 0.0
-                    ? settings.pupilDiameterMm
-                    : pupilTargetMm(look, adaptingRadianceCpu(scene, look, equirect));
-  }
-
-  const size_t n = size_t(width) * height;
-  I.sum.assign(n * 4, 0.0);
-  I.normal.assign(n * 3, 0.0f);
-  I.depth.assign(n, 0.0f);
-  I.material.assign(n, 0.0f);
-  I.covered.assign(n, 0);
 }
 
 PathTracer::~PathTracer() = default;
