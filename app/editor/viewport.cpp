@@ -234,8 +234,11 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   const Look lookA = viewLook(s.doc.look());  // the resolution gate may widen the view
   r.a.updatePupil(lookA, dt);
   const bool pupilMoving = std::abs(r.a.pupilDiameterMm() - pupilBefore) > 1e-3;
-  if (!s.screenshotPath.empty() && (r.a.environment().finish() | r.b.environment().finish()))
-    r.invalidate();  // a screenshot shows the current environment, never the previous one
+  if (!s.screenshotPath.empty()) {  // a screenshot shows the current environment, never the previous one
+    const bool finishedA = r.a.environment().finish();
+    const bool finishedB = r.b.environment().finish();
+    if (finishedA || finishedB) r.invalidate();
+  }
   // A texture made in the background is done, or a new environment finished its prefilter
   // steps (~30 ms of them per frame, the last image up meanwhile): render again to show it.
   r.a.environment().advance();

@@ -337,10 +337,9 @@ bool EnvironmentGpu::finish() {
 void EnvironmentGpu::update(ShaderLibrary& shaders, const Look& look) {
   if (!look.b(P::env_enabled)) return;
   const std::string key = environmentKey(look);
-  if (hasRequest_ && key == requested_) {
-    advance();  // a prefilter of this request in steps goes on
-    if (valid()) return;
-  }
+  // The same request: nothing to do (a prefilter in steps goes on only through advance(), so a
+  // caller that renders several times a frame does not spend the budget several times).
+  if (valid() && hasRequest_ && key == requested_) return;
   requested_ = key;
   hasRequest_ = true;
   error_.clear();

@@ -35,9 +35,10 @@ public:
   // is not retried until it changes or requestReload() is called.
   void update(ShaderLibrary& shaders, const Look& look);
   void requestReload() { requested_.clear(); hasRequest_ = false; }
-  // Prefilter in steps (the editor, issue 14): with a budget > 0, a new map's prefilter runs
-  // about this many ms per update() or advance() call (one cube face of one level at least)
-  // while the previous environment stays bound; 0 (default): all at once (CLI, tests, exports).
+  // Prefilter in steps (the editor, issue 14): with a budget > 0, update() starts a new map's
+  // prefilter and runs about this many ms of it (one cube face of one level at least), each
+  // advance() call the next ones, while the previous environment stays bound; 0 (default): all
+  // at once (CLI, tests, exports).
   // The first environment is always made whole. The disk cache's hits load in one step.
   void setStepBudgetMs(double ms) { stepBudgetMs_ = ms; }
   // A prefilter in steps is under way (its environment is not shown yet).

@@ -166,6 +166,8 @@ TEST_F(PerformanceGl, FastShadowsChangeOnlyPenumbrae) {
   std::printf("fast shadows: %zu of %zu values changed, mean |change| / mean value %.4f\n", c.changed, c.values,
               c.relative);
   EXPECT_GT(c.changed, 0u) << "fast shadows changed nothing: the variant was not used";
+  // Measured 0.002 (6 % of the values move); 0.02 leaves 10x for other CPUs' rasterization
+  // while still failing if fast shadows darkened or lit whole surfaces.
   EXPECT_LT(c.relative, 0.02) << "fast shadows changed more than penumbrae";
 }
 
