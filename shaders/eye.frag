@@ -57,6 +57,31 @@ vec3 shadeLights(vec3 p, vec3 nd, vec3 ns, vec3 ng, vec3 v, vec3 albedo, float s
   return d;
 }
 
+// The polar iris maps (u_iris, u_irisNormal) are filtered anisotropically here, with
+// ET_IRIS_ANISO_PROBES trilinear probes (shading.texture_anisotropy, a compile-time count set by
+// render/gl/pass_surface.cpp) spread along the footprint's major axis, each with the footprint's
+// minor width (or a 1/N share of the major one, if wider). Their samplers have hardware
+// anisotropy off: llvmpipe's anisotropic path takes the footprint from the coordinate's implicit
+// derivatives, which are garbage where u wraps and across the cornea's rim (the lanes of both
+// branches run on a CPU), and cost 100 ms a frame at any resolution (docs/PERFORMANCE.md).
+#ifndef ET_IRIS_ANISO_PROBES
+#define ET_IRIS_ANISO_PROBES 1
+#endif
+vec4 textureAniso(sampler2D tex, vec2 uv, vec2 gx, vec2 gy) {
+#if ET_IRIS_ANISO_PROBES <= 1
+  return textureGrad(tex, uv, gx, gy);
+#else
+  vec2 texels = vec2(textureSize(tex, 0));
+  bool xMajor = dot(gx * texels, gx * texels) >= dot(gy * texels, gy * texels);
+  vec2 major = xMajor ? gx : gy, minor = xMajor ? gy : gx;
+  const float n = float(ET_IRIS_ANISO_PROBES);
+  vec4 sum = vec4(0.0);
+  for (int i = 0; i < ET_IRIS_ANISO_PROBES; ++i)
+    sum += textureGrad(tex, uv + major * ((float(i) + 0.5) / n - 0.5), major / n, minor);
+  return sum / n;
+#endif
+}
+
 // Texture gradients from the derivatives of a branch's inputs can be garbage where a 2×2 quad
 // straddles the cornea's edge; a footprint beyond a twentieth of the texture is one anyway.
 vec2 clampGrad(vec2 g) {
@@ -103,14 +128,14 @@ void main() {
       vec2 gu = rho > 1e-5 ? vec2(-irisP.y, irisP.x) / (rho * rho * 2.0 * ET_PI) : vec2(0.0);
       vec2 gt = rho > 1e-5 ? irisP.xy / (rho * (irisR - pupilR)) : vec2(0.0);
       vec2 gx = clampGrad(vec2(dot(gu, dIx), dot(gt, dIx))), gy = clampGrad(vec2(dot(gu, dIy), dot(gt, dIy)));
-      vec3 irisAlbedo = textureGrad(u_iris, vec2(u, t), gx, gy).rgb * iris.tint * irisDarkening(t);
+      vec3 irisAlbedo = textureAniso(u_iris, vec2(u, t), gx, gy).rgb * iris.tint * irisDarkening(t);
       irisAlbedo *= 1.0 - iris.limbal_ring * smoothstep(0.82, 1.0, t);
       irisAlbedo = mix(vec3(0.004), irisAlbedo, wPupil);  // the pupil: light that enters the eye rarely returns
       albedo = mix(albedo, irisAlbedo, wIris);
       // Spec 1.5: the iris normal from the Virtual Light Stage (through the cornea), moved half-way
       // towards the concave normal for the caustics; without a bake the iris plane's +z.
       vec3 nIris = vec3(0.0, 0.0, 1.0);
-      if ((u_normalMapMask & 1) != 0) nIris = normalize(textureGrad(u_irisNormal, vec2(u, t), gx, gy).xyz * 2.0 - 1.0);
+      if ((u_normalMapMask & 1) != 0) nIris = normalize(textureAniso(u_irisNormal, vec2(u, t), gx, gy).xyz * 2.0 - 1.0);
       ndL = normalize(mix(nIris, concaveIrisNormal(irisP.xy), iris.caustic_blend * wIris * wPupil));
     }
     vec3 ndW = toWorldDir(ndL);

@@ -153,6 +153,38 @@ TEST_F(PerformanceGl, TextureAnisotropyFollowsTheLook) {
   EXPECT_GT(switchBackAndForth(r, trilinear, anisotropic).changed, 0u) << "anisotropic filtering changed no pixel";
 }
 
+// The iris filters its polar maps with shading.texture_anisotropy probes of its own (eye.frag,
+// textureAniso; the hardware's anisotropy is off for those maps): the iris's pixels, away from
+// the limbus where the sclera's map (hardware-filtered) joins in, change with the count.
+TEST_F(PerformanceGl, IrisProbesFollowTheTextureAnisotropy) {
+  Look look = eyesLook();
+  look.setI(P::eye_texture_size, 1024);  // minified: the footprint covers many texels
+  look.setI(P::shading_texture_anisotropy, 1);
+  look.setF(P::scene_rotation_y, 35.0f);  // foreshortened irises
+  look.setV3(P::camera_position, glm::vec3(0.0f, 5.2f, 200.0f));  // closer: the eyes fill the frame
+  Look hit = look;
+  hit.setI(P::shading_debug_view, 4);  // iris_hit: the refracted iris-plane point (mm), z = 1 on the cornea
+  Renderer r(shaders());
+  const Image where = render(r, hit, 192, 128);
+  const Image one = render(r, look, 192, 128);
+  Look probes = look;
+  probes.setI(P::shading_texture_anisotropy, 8);
+  const Image eight = render(r, probes, 192, 128);
+  const float inner = 0.7f * look.f(P::eye_limbus_radius);  // mm: the sclera's map does not reach here
+  size_t irisPixels = 0, changed = 0;
+  for (size_t i = 0; i + 3 < where.pixels.size(); i += 4) {
+    if (std::abs(where.pixels[i + 2] - 1.0f) > 1e-3f) continue;
+    if (std::hypot(where.pixels[i], where.pixels[i + 1]) > inner) continue;
+    ++irisPixels;
+    float d = 0.0f;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(one.pixels[i + k] - eight.pixels[i + k]));
+    changed += d > 1e-4f;
+  }
+  std::printf("iris probes: %zu of %zu inner iris pixels changed from 1 to 8\n", changed, irisPixels);
+  ASSERT_GT(irisPixels, 50u) << "the view shows too little iris to test";
+  EXPECT_GT(changed, irisPixels / 4) << "the iris's own anisotropic probes changed too few of its pixels";
+}
+
 // shadow.quality = fast (the interaction frame's) takes fewer taps of the same PCSS: it changes
 // pixels only where the filter sees a penumbra, a little, and the full quality comes back.
 TEST_F(PerformanceGl, FastShadowsChangeOnlyPenumbrae) {
