@@ -31,6 +31,7 @@ if(EYETOOTH_BUILD_EDITOR)
     editor/resolution_gate.cpp
     editor/editor_ui.cpp
     editor/file_browser.cpp
+    editor/frame_log.cpp
     editor/glfw_context.cpp
     editor/input_injection.cpp
     editor/look_history.cpp

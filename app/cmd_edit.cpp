@@ -17,6 +17,7 @@ int cmdEdit(const std::vector<std::string>& argv) {
           {"script", "FILE", "Run an action script, one action per frame (docs/EDITOR.md)"},
           {"size", "WxH", "Window size in pixels (default: as last time, else 1600x900)"},
           {"no-config", "", "Neither read nor write $XDG_CONFIG_HOME/eyetooth/editor.ini (tests)"},
+          {"frame-log", "FILE", "At exit, write every frame's time as JSON: per script `mark`, and the longest"},
       }),
       {setOption()},
       cli::group("Pipeline", {{"verbose", "", "Print the GL renderer"}}),
@@ -39,6 +40,7 @@ int cmdEdit(const std::vector<std::string>& argv) {
   opt.overrides = args.all("set");
   opt.noConfig = args.has("no-config");
   opt.verbose = args.has("verbose");
+  if (args.has("frame-log")) opt.frameLogPath = args.get("frame-log");
   if (args.has("size")) {
     if (auto e = cli::parseSize(args.get("size"), kMaxImageDim, opt.width, opt.height); !e.empty()) {
       printError("edit: " + e);

@@ -19,6 +19,7 @@
 #include "app/editor/scene_actions.h"
 #include "app/editor/viewport.h"
 #include "render/gl/gl.h"
+#include "render/core/atomic_file.h"
 #include "render/core/image.h"
 #include "render/core/preset.h"
 #include "render/gl/shader_program.h"
@@ -267,6 +268,7 @@ int runEditor(const EditorOptions& opt) {
 
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
         info.frameMs = info.frameMs == 0.0 ? ms : info.frameMs * 0.9 + ms * 0.1;
+        s.frameLog.record(ms);
       }
       stopBakeJob();  // a bake in flight is cancelled: nothing half-written lands
       s.settings.window = ctx.geometry();
@@ -280,6 +282,14 @@ int runEditor(const EditorOptions& opt) {
     exitCode = 1;
   }
   ImGui::DestroyContext();
+  if (!opt.frameLogPath.empty()) {
+    try {
+      writeFileAtomically(opt.frameLogPath, s.frameLog.toJson());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "eyetooth: edit: --frame-log: %s\n", e.what());
+      if (exitCode == 0) exitCode = 1;
+    }
+  }
   return exitCode;
 }
 

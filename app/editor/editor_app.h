@@ -16,6 +16,7 @@ struct EditorOptions {
   bool noConfig = false;               // no ini file read or written (tests)
   int width = 0, height = 0;           // window size override; 0 = remembered
   bool verbose = false;
+  std::string frameLogPath;            // --frame-log: frame times written here at exit (frame_log.h)
 };
 
 // Returns the process exit code: 0, 1 (a script action failed, no window), 2

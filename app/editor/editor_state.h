@@ -16,6 +16,7 @@
 #include "app/editor/document.h"
 #include "app/editor/editor_settings.h"
 #include "app/editor/file_browser.h"
+#include "app/editor/frame_log.h"
 #include "app/editor/input_injection.h"
 #include "render/core/scene_parts.h"
 
@@ -157,6 +158,7 @@ struct EditorState {
   bool scriptWaitsForJob = false;        // this frame's action waits for a background job (`wait-reference`)
   std::string shaderError;               // ShaderLibrary::lastError() as of this frame
   InputInjector input;
+  FrameLog frameLog;                     // every frame's time under the script's `mark` (--frame-log)
   bool showCurveSandbox = false;
   Curve sandboxCurve{{0.0f, 0.0f}, {0.4f, 0.7f}, {1.0f, 1.0f}};
 };

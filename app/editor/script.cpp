@@ -39,7 +39,7 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"sleep", {1, 1}},       {"expect-shader-error", {1, -1}},
       {"export", {3, -1}},     {"wait-export", {0, 0}}, {"export-answer", {1, 1}}, {"expect-export-question", {1, 1}},
       {"gate", {1, 1}}, {"bake", {1, -1}}, {"wait-bake", {0, 0}},
-      {"cancel-bake", {0, 0}},
+      {"cancel-bake", {0, 0}}, {"mark", {1, 1}},
       {"drag", {3, 3}},        {"click", {1, 2}},      {"key", {1, 1}},
       {"part-model", {2, 2}},  {"part-visible", {2, 2}}, {"isolate", {1, 1}},  {"part-texture", {2, -1}},
       {"select", {1, 1}},      {"expect-selected", {1, 1}}, {"pick-mode", {1, 1}},
@@ -251,6 +251,8 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
       return fail(std::string("expected ") + (a.args[0] == "yes" ? "an" : "no") + " unsaved-changes prompt");
   } else if (v == "filter") {
     s.paramFilter = a.rest;
+  } else if (v == "mark") {  // mark NAME: the following frames' times count under NAME (--frame-log)
+    s.frameLog.mark(a.args[0]);
   } else if (v == "sleep") {
     float secs;
     if (!toFloat(a.args[0], secs) || secs < 0) return fail("sleep: expected seconds");
