@@ -1,5 +1,6 @@
 #include "render/gl/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,50 +18,105 @@
 
 namespace eyetooth {
 
+// The frame's state between its steps.
+struct Renderer::Frame {
+  Look look;
+  int width = 0, height = 0, bands = 1;
+  int next = 0;  // the next step: 0 scene + shadows, 1..bands surface bands, then background + AO, then composite + tone map
+  Camera camera;
+  Scene scene;
+};
+
 Renderer::Renderer(ShaderLibrary& shaders) : shaders_(shaders) {}
 Renderer::~Renderer() = default;
 
 void Renderer::render(const Look& look, int width, int height) {
+  beginFrame(look, width, height, 1);
+  while (!stepFrame()) {
+  }
+}
+
+void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBands) {
+  frame_.reset();
   if (width < 1 || height < 1 || width > kMaxImageDim || height > kMaxImageDim)
     throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
                              " is outside 1.." + std::to_string(kMaxImageDim));
+  auto f = std::make_unique<Frame>();
+  f->look = look;
+  f->width = width;
+  f->height = height;
+  f->bands = std::clamp(surfaceBands, 1, height);
+  frame_ = std::move(f);
+}
+
+int Renderer::frameStepsDone() const { return frame_ ? frame_->next : 0; }
+
+bool Renderer::stepFrame() {
+  if (!frame_) return true;
+  Frame& f = *frame_;
+  const Look& look = f.look;
   PassTimer* timer = options_.timer;
   auto pass = [timer](const char* name) {
     if (timer) timer->begin(name);
   };
-  targets_.ensure(width, height);
-  const Camera camera = Camera::fromLook(look);
-  Scene scene = assets_.build(look);
-  scene.pupilDiameterMm = float(pupil_.diameter());
-  env_.update(shaders_, look);
-  scene.environment = &env_;
-  if (!shadows_) shadows_ = std::make_unique<ShadowMaps>();
   const bool baseline = options_.baseline;
-  if (!baseline) {
-    pass("shadow");
-    runShadowPass(shaders_, scene, look, &env_, *shadows_);
-    scene.shadows = shadows_.get();
+  try {
+    if (f.next == 0) {
+      targets_.ensure(f.width, f.height);
+      glDisable(GL_SCISSOR_TEST);
+      f.camera = Camera::fromLook(look);
+      f.scene = assets_.build(look);
+      f.scene.pupilDiameterMm = float(pupil_.diameter());
+      env_.update(shaders_, look);
+      f.scene.environment = &env_;
+      if (!shadows_) shadows_ = std::make_unique<ShadowMaps>();
+      if (!baseline) {
+        pass("shadow");
+        runShadowPass(shaders_, f.scene, look, &env_, *shadows_);
+        f.scene.shadows = shadows_.get();
+      }
+    } else if (f.next <= f.bands) {
+      // Band b of the surface pass: rows [h b / n, h (b + 1) / n) (GL rows, bottom up).
+      const int b = f.next - 1;
+      if (f.bands > 1) {
+        const int y0 = f.height * b / f.bands, y1 = f.height * (b + 1) / f.bands;
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, y0, f.width, y1 - y0);
+      }
+      pass("surface");
+      runSurfacePass(shaders_, f.scene, f.camera, look, targets_,
+                     baseline ? SurfaceShading::Baseline : SurfaceShading::Look, timer);
+      glDisable(GL_SCISSOR_TEST);
+    } else if (f.next == f.bands + 1) {
+      if (!baseline) {
+        pass("background");
+        runBackgroundPass(shaders_, f.camera, look, &env_, targets_);
+      }
+      Look noAo;
+      if (baseline) {
+        noAo = look;
+        noAo.setI(P::ao_enabled, 0);
+      }
+      runAoPass(shaders_, baseline ? noAo : look, f.camera.projection(float(f.width) / float(f.height)),
+                f.camera.view(), targets_, timer);
+    } else {
+      pass("composite");
+      runCompositePass(shaders_, look, targets_);
+      pass("tonemap");
+      runTonemapPass(shaders_, look, targets_);
+      if (timer) timer->end();
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      frame_.reset();
+      return true;
+    }
+  } catch (...) {
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    frame_.reset();
+    throw;
   }
-  pass("surface");
-  runSurfacePass(shaders_, scene, camera, look, targets_, baseline ? SurfaceShading::Baseline : SurfaceShading::Look,
-                 timer);
-  if (!baseline) {
-    pass("background");
-    runBackgroundPass(shaders_, camera, look, &env_, targets_);
-  }
-  Look noAo;
-  if (baseline) {
-    noAo = look;
-    noAo.setI(P::ao_enabled, 0);
-  }
-  runAoPass(shaders_, baseline ? noAo : look, camera.projection(float(width) / float(height)), camera.view(), targets_,
-            timer);
-  pass("composite");
-  runCompositePass(shaders_, look, targets_);
-  pass("tonemap");
-  runTonemapPass(shaders_, look, targets_);
-  if (timer) timer->end();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  ++f.next;
+  return false;
 }
 
 void Renderer::invalidateShadows() {

@@ -50,8 +50,24 @@ public:
   explicit Renderer(ShaderLibrary& shaders);
   ~Renderer();
 
-  // Renders one frame of `look` at w×h (1..kMaxImageDim) with the current pupil state.
+  // Renders one frame of `look` at w×h (1..kMaxImageDim) with the current pupil state:
+  // beginFrame(look, w, h, 1) and every step.
   void render(const Look& look, int width, int height);
+  // The same frame in steps (the editor's refined frame at rest, issue 14: no UI frame longer
+  // than ~100 ms on a CPU rasterizer): the scene, environment and shadow maps; the surface pass
+  // in `surfaceBands` horizontal bands (scissored: its clears and draws touch one band each);
+  // background and AO; composite and tone map. Each stepFrame() runs one step and returns true
+  // when the frame is complete (bit for bit the frame render() makes). Until then the frame
+  // targets hold a partial frame: show a copy of the last display texture meanwhile. render()
+  // or a new beginFrame() drops a pending frame; a step that throws drops it and rethrows.
+  // The look is copied; the scene's parts must not be rebuilt for another look between steps
+  // (begin again after an edit).
+  void beginFrame(const Look& look, int width, int height, int surfaceBands);
+  bool stepFrame();
+  bool framePending() const { return frame_ != nullptr; }
+  // Steps of a frame of `surfaceBands` bands (beginFrame); the steps the pending frame has run.
+  static int frameSteps(int surfaceBands) { return surfaceBands + 3; }
+  int frameStepsDone() const;
   void setOptions(const RenderOptions& options) {
     options_ = options;
     assets_.setBackgroundTextures(options.backgroundTextures);
@@ -105,6 +121,8 @@ private:
   PupilState pupil_;
   RenderOptions options_;
   std::unique_ptr<ShadowMaps> shadows_;  // created with the first frame (needs the GL context)
+  struct Frame;
+  std::unique_ptr<Frame> frame_;  // the frame in steps (beginFrame), or null
 };
 
 }  // namespace eyetooth

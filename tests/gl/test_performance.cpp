@@ -153,6 +153,37 @@ TEST_F(PerformanceGl, TextureAnisotropyFollowsTheLook) {
   EXPECT_GT(switchBackAndForth(r, trilinear, anisotropic).changed, 0u) << "anisotropic filtering changed no pixel";
 }
 
+// The editor's refined frame in steps (Renderer::beginFrame/stepFrame): the surface pass in
+// scissored bands, then the screen-space passes. Bit for bit the frame render() makes, in
+// frameSteps(bands) steps; a frame dropped half-way (a new edit) leaves nothing behind.
+TEST_F(PerformanceGl, AFrameInStepsIsTheWholeFrame) {
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);  // the head: every pass, overlays and the AO across band edges
+  look.setI(P::shadow_resolution, 512);
+  Renderer whole(shaders());
+  const Image expected = render(whole, look, 96, 64);
+
+  Renderer stepped(shaders());
+  stepped.updatePupil(look, -1.0);
+  Look other = look;
+  other.setF(P::scene_rotation_y, 25.0f);  // every surface pixel differs
+  stepped.beginFrame(other, 96, 64, 3);  // dropped after two steps by the next beginFrame
+  EXPECT_FALSE(stepped.stepFrame());
+  EXPECT_FALSE(stepped.stepFrame());
+  for (int bands : {1, 5, 64}) {
+    stepped.render(other, 96, 64);  // the targets hold another frame: every pixel must be redrawn
+    stepped.beginFrame(look, 96, 64, bands);
+    int steps = 1;
+    while (!stepped.stepFrame()) {
+      ASSERT_TRUE(stepped.framePending());
+      ++steps;
+    }
+    EXPECT_FALSE(stepped.framePending());
+    EXPECT_EQ(steps, Renderer::frameSteps(bands)) << bands << " bands";
+    EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame in " << bands << " bands differs";
+  }
+}
+
 // The iris filters its polar maps with shading.texture_anisotropy probes of its own (eye.frag,
 // textureAniso; the hardware's anisotropy is off for those maps): the iris's pixels, away from
 // the limbus where the sclera's map (hardware-filtered) joins in, change with the count.
