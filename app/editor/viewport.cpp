@@ -223,7 +223,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   bool rendered = false;
   // While a turntable export runs it owns the GL time (one frame per UI frame): the
   // viewport keeps showing its last image.
-  if (s.exportJob.running && r.validA) return comparing(s) ? r.compare.output() : r.a.displayTexture();
+  if (s.exportJob.running && r.validA) return comparing(s) ? r.compare.output() : r.shownA;
   // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
   // frame (the first frame settles it) and re-render while it still moves.
   const double now = std::chrono::duration<double>(t0.time_since_epoch()).count();
@@ -253,12 +253,54 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.a.render(interactionLook(lookA), f.width, f.height);
       r.interactionWarm = true;
     }
-    r.a.render(lookA, w, h);
-    r.envA = r.a.environment().generation();
-    r.lastA = lookA;
-    r.aw = w;
-    r.ah = h;
-    r.validA = rendered = true;
+    // At rest (not comparing, no screenshot): the frame in steps over several UI frames, begun
+    // again when the look, size or environment changes or new textures arrived meanwhile.
+    const bool stepped = !interacting && !comparing(s) && s.screenshotPath.empty();
+    bool complete = true;
+    if (stepped) {
+      if (!r.a.framePending() || r.pendingLook != lookA || r.pendingW != w || r.pendingH != h ||
+          r.pendingEnv != r.a.environment().generation() || r.a.texturesReady()) {
+        const int bands = r.steppedFrameMs > 0.0
+                              ? std::clamp(int(std::ceil(0.7 * r.steppedFrameMs / ViewportRenderers::kBandMs)), 1, 16)
+                              : 8;
+        r.a.beginFrame(lookA, w, h, bands);
+        r.pendingLook = lookA;
+        r.pendingW = w;
+        r.pendingH = h;
+        r.pendingEnv = r.a.environment().generation();
+        r.pendingMs = 0.0;
+        if (int(r.stepMs.size()) != Renderer::frameSteps(bands)) r.stepMs.assign(size_t(Renderer::frameSteps(bands)), 0.0);
+      }
+      // Steps while the next one (as long as it took last time) still fits the UI frame's budget.
+      const auto s0 = Clock::now();
+      auto since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+      do {
+        const size_t step = size_t(r.a.frameStepsDone());
+        const auto t = Clock::now();
+        complete = r.a.stepFrame();
+        glFinish();  // each step's time is its own: nothing queued for the swap
+        if (r.stepMs.size() <= step) r.stepMs.resize(step + 1, 0.0);
+        r.stepMs[step] = since(t);
+      } while (!complete && since(s0) + (size_t(r.a.frameStepsDone()) < r.stepMs.size() ? r.stepMs[size_t(r.a.frameStepsDone())] : 0.0) <
+                                ViewportRenderers::kFrameStepMs);
+      r.pendingMs += since(s0);
+      if (complete) r.steppedFrameMs = r.pendingMs;
+    } else {
+      r.a.render(lookA, w, h);
+    }
+    if (complete) {
+      // What the viewport shows: a copy, so that a frame in steps never shows half-drawn.
+      const Texture2D& src = r.a.displayTexture();
+      if (r.shownA.width() != src.width() || r.shownA.height() != src.height() || r.shownA.format() != src.format())
+        r.shownA = Texture2D(src.format(), src.width(), src.height());
+      glCopyImageSubData(src.id(), GL_TEXTURE_2D, 0, 0, 0, 0, r.shownA.id(), GL_TEXTURE_2D, 0, 0, 0, 0, src.width(),
+                         src.height(), 1);
+      r.envA = r.a.environment().generation();
+      r.lastA = lookA;
+      r.aw = w;
+      r.ah = h;
+      r.validA = rendered = true;
+    }
   }
   if (!comparing(s)) {
     if (rendered) {
@@ -266,7 +308,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
       if (interacting) r.interaction.record(r.renderMs);
     }
-    return r.a.displayTexture();
+    return r.shownA;
   }
   const CompareMode mode = s.compare.mode == ViewMode::Difference ? CompareMode::Difference : CompareMode::Split;
   if (referenceIsB(s.compare)) {  // B is traced in the background (stepReference)
@@ -403,6 +445,10 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   }
   if (r.a.texturesPending()) {  // the last image stays up meanwhile
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "generating eye textures...");
+    y -= ImGui::GetTextLineHeight() + 6.0f;
+  }
+  if (r.refining()) {  // the last image stays up meanwhile
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 160), "refining...");
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (r.environmentPending()) {

@@ -4,6 +4,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "app/editor/compare_pass.h"
 #include "app/editor/editor_state.h"
@@ -27,6 +28,12 @@ struct ViewportRenderers {
     b.environment().setStepBudgetMs(kEnvironmentStepMs);
   }
   static constexpr double kEnvironmentStepMs = 30.0;
+  // The refined frame at rest renders in steps (Renderer::beginFrame: the surface pass in bands)
+  // of about this many ms per UI frame, the last complete image (shownA) up meanwhile; a band
+  // aims at kBandMs. Interaction frames, the A/B views and screenshots render whole.
+  static constexpr double kFrameStepMs = 50.0;
+  static constexpr double kBandMs = 40.0;
+  bool refining() const { return a.framePending(); }
   bool environmentPending() const { return a.environment().pending() || b.environment().pending(); }
   ShaderLibrary& shaders;
   Renderer a, b;
@@ -37,6 +44,13 @@ struct ViewportRenderers {
   int aw = 0, ah = 0, bw = 0, bh = 0;
   bool validA = false, validB = false;
   unsigned envA = 0, envB = 0;  // the environment generation a and b last rendered with
+  Texture2D shownA;            // a copy of A's last complete frame: what the viewport shows
+  Look pendingLook;            // the look, size and environment of A's frame in steps
+  int pendingW = 0, pendingH = 0;
+  unsigned pendingEnv = 0;
+  double pendingMs = 0.0;      // its steps' time so far
+  double steppedFrameMs = 0.0; // the last frame in steps, all of its steps (picks the bands)
+  std::vector<double> stepMs;  // how long each step of the last such frame took (ms)
   std::string renderError;   // why the last frame could not render ("" when fine)
   double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
   InteractionScale interaction;  // the interaction frames' divisor, adapted to their times

@@ -25,6 +25,9 @@ struct Renderer::Frame {
   int next = 0;  // the next step: 0 scene + shadows, 1..bands surface bands, then background + AO, then composite + tone map
   Camera camera;
   Scene scene;
+  float pupilMm = 0.0f;       // the pupil of the whole frame (it may move between steps)
+  unsigned environment = 0;   // EnvironmentGpu::generation() at the first step
+  unsigned textures = 0;      // SceneAssets::textureGeneration() at the first step
 };
 
 Renderer::Renderer(ShaderLibrary& shaders) : shaders_(shaders) {}
@@ -61,14 +64,26 @@ bool Renderer::stepFrame() {
   };
   const bool baseline = options_.baseline;
   try {
+    if (f.next > 0) {
+      // The scene as of this step (its parts' addresses may have moved); the environment and the
+      // generated textures must be the first step's, else the frame begins again.
+      f.scene = assets_.build(look);
+      if (env_.generation() != f.environment || assets_.textureGeneration() != f.textures) f.next = 0;
+      f.scene.pupilDiameterMm = f.pupilMm;
+      f.scene.environment = &env_;
+      if (!baseline) f.scene.shadows = shadows_.get();
+    }
     if (f.next == 0) {
       targets_.ensure(f.width, f.height);
       glDisable(GL_SCISSOR_TEST);
       f.camera = Camera::fromLook(look);
       f.scene = assets_.build(look);
-      f.scene.pupilDiameterMm = float(pupil_.diameter());
+      f.pupilMm = float(pupil_.diameter());
+      f.scene.pupilDiameterMm = f.pupilMm;
       env_.update(shaders_, look);
       f.scene.environment = &env_;
+      f.environment = env_.generation();
+      f.textures = assets_.textureGeneration();
       if (!shadows_) shadows_ = std::make_unique<ShadowMaps>();
       if (!baseline) {
         pass("shadow");

@@ -60,8 +60,10 @@ public:
   // when the frame is complete (bit for bit the frame render() makes). Until then the frame
   // targets hold a partial frame: show a copy of the last display texture meanwhile. render()
   // or a new beginFrame() drops a pending frame; a step that throws drops it and rethrows.
-  // The look is copied; the scene's parts must not be rebuilt for another look between steps
-  // (begin again after an edit).
+  // The look is copied, and each step takes the scene's parts afresh (others may build the
+  // scene between steps: the pupil's probes, the editor's parts list); the frame begins again
+  // from its first step when the environment or a generated texture was replaced meanwhile.
+  // After an edit, begin again.
   void beginFrame(const Look& look, int width, int height, int surfaceBands);
   bool stepFrame();
   bool framePending() const { return frame_ != nullptr; }

@@ -142,12 +142,14 @@ Scene SceneAssets::build(const Look& look) {
       if (!backgroundTextures_ || !tex.id()) {
         tex = uploadTexture(make(), wrap);
         current = key;
+        ++textureGeneration_;
         return;
       }
       job.request(key, std::move(make));
       if (std::optional<Image> img = job.take()) {  // the latest request's: always `key`
         tex = uploadTexture(*img, wrap);
         current = key;
+        ++textureGeneration_;
       }
     };
     update(ip.key(), irisKey_, iris_, irisJob_, [ip] { return cachedIrisTexture(ip); }, GL_REPEAT);

@@ -71,6 +71,9 @@ public:
   void setBackgroundTextures(bool on) { backgroundTextures_ = on; }
   bool texturesPending() const { return irisJob_.pending() || scleraJob_.pending(); }
   bool texturesReady() const { return irisJob_.ready() || scleraJob_.ready(); }
+  // Counts the generated textures uploaded so far: it changes whenever build() replaced the iris
+  // or sclera texture (a frame in steps begins again then: Renderer::stepFrame).
+  unsigned textureGeneration() const { return textureGeneration_; }
   // Warnings of loading textures (missing files: a checker was used), one line each.
   const std::vector<std::string>& textureWarnings() const { return textureWarnings_; }
 
@@ -90,6 +93,7 @@ private:
   std::vector<std::string> textureWarnings_;
   std::string irisKey_, scleraKey_;
   Texture2D iris_, sclera_;
+  unsigned textureGeneration_ = 0;
   bool backgroundTextures_ = false;
   BackgroundImageJob irisJob_, scleraJob_;
 };
