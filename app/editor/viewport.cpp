@@ -254,37 +254,17 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.interactionWarm = true;
     }
     // At rest (not comparing, no screenshot): the frame in steps over several UI frames, begun
-    // again when the look, size or environment changes or new textures arrived meanwhile.
+    // again for another look or size (the Renderer begins it again itself for a new environment
+    // or texture).
     const bool stepped = !interacting && !comparing(s) && s.screenshotPath.empty();
     bool complete = true;
     if (stepped) {
-      if (!r.a.framePending() || r.pendingLook != lookA || r.pendingW != w || r.pendingH != h ||
-          r.pendingEnv != r.a.environment().generation() || r.a.texturesReady()) {
-        const int bands = r.steppedFrameMs > 0.0
-                              ? std::clamp(int(std::ceil(0.7 * r.steppedFrameMs / ViewportRenderers::kBandMs)), 1, 16)
-                              : 8;
+      if (!r.a.framePendingFor(lookA, w, h)) {
+        const double last = r.a.steppedFrameMs();  // ~0.7 of a frame is its surface pass
+        const int bands = last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
         r.a.beginFrame(lookA, w, h, bands);
-        r.pendingLook = lookA;
-        r.pendingW = w;
-        r.pendingH = h;
-        r.pendingEnv = r.a.environment().generation();
-        r.pendingMs = 0.0;
-        if (int(r.stepMs.size()) != Renderer::frameSteps(bands)) r.stepMs.assign(size_t(Renderer::frameSteps(bands)), 0.0);
       }
-      // Steps while the next one (as long as it took last time) still fits the UI frame's budget.
-      const auto s0 = Clock::now();
-      auto since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
-      do {
-        const size_t step = size_t(r.a.frameStepsDone());
-        const auto t = Clock::now();
-        complete = r.a.stepFrame();
-        glFinish();  // each step's time is its own: nothing queued for the swap
-        if (r.stepMs.size() <= step) r.stepMs.resize(step + 1, 0.0);
-        r.stepMs[step] = since(t);
-      } while (!complete && since(s0) + (size_t(r.a.frameStepsDone()) < r.stepMs.size() ? r.stepMs[size_t(r.a.frameStepsDone())] : 0.0) <
-                                ViewportRenderers::kFrameStepMs);
-      r.pendingMs += since(s0);
-      if (complete) r.steppedFrameMs = r.pendingMs;
+      complete = r.a.advanceFrame(ViewportRenderers::kFrameStepMs);
     } else {
       r.a.render(lookA, w, h);
     }

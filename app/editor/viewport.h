@@ -4,7 +4,6 @@
 #pragma once
 #include <functional>
 #include <string>
-#include <vector>
 
 #include "app/editor/compare_pass.h"
 #include "app/editor/editor_state.h"
@@ -45,12 +44,6 @@ struct ViewportRenderers {
   bool validA = false, validB = false;
   unsigned envA = 0, envB = 0;  // the environment generation a and b last rendered with
   Texture2D shownA;            // a copy of A's last complete frame: what the viewport shows
-  Look pendingLook;            // the look, size and environment of A's frame in steps
-  int pendingW = 0, pendingH = 0;
-  unsigned pendingEnv = 0;
-  double pendingMs = 0.0;      // its steps' time so far
-  double steppedFrameMs = 0.0; // the last frame in steps, all of its steps (picks the bands)
-  std::vector<double> stepMs;  // how long each step of the last such frame took (ms)
   std::string renderError;   // why the last frame could not render ("" when fine)
   double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
   InteractionScale interaction;  // the interaction frames' divisor, adapted to their times

@@ -1,6 +1,7 @@
 #include "render/gl/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -49,10 +50,37 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   f->width = width;
   f->height = height;
   f->bands = std::clamp(surfaceBands, 1, height);
+  if (f->bands != stepBands_) stepMs_.assign(size_t(frameSteps(f->bands)), 0.0);  // steps mean other work now
+  stepBands_ = f->bands;
+  pendingMs_ = 0.0;
   frame_ = std::move(f);
 }
 
-int Renderer::frameStepsDone() const { return frame_ ? frame_->next : 0; }
+bool Renderer::framePendingFor(const Look& look, int width, int height) const {
+  return frame_ && frame_->width == width && frame_->height == height && frame_->look == look;
+}
+
+bool Renderer::advanceFrame(double budgetMs) {
+  using Clock = std::chrono::steady_clock;
+  auto msSince = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+  const auto start = Clock::now();
+  bool first = true;
+  while (frame_) {
+    const size_t step = size_t(frame_->next);
+    if (!first && msSince(start) + stepMs_[step] > budgetMs) return false;
+    first = false;
+    const auto t = Clock::now();
+    const bool done = stepFrame();
+    glFinish();  // the step's own time: nothing left queued for later
+    stepMs_[step] = msSince(t);
+    pendingMs_ += stepMs_[step];
+    if (done) {
+      steppedFrameMs_ = pendingMs_;
+      return true;
+    }
+  }
+  return true;
+}
 
 bool Renderer::stepFrame() {
   if (!frame_) return true;
@@ -64,31 +92,28 @@ bool Renderer::stepFrame() {
   };
   const bool baseline = options_.baseline;
   try {
-    if (f.next > 0) {
-      // The scene as of this step (its parts' addresses may have moved); the environment and the
-      // generated textures must be the first step's, else the frame begins again.
-      f.scene = assets_.build(look);
-      if (env_.generation() != f.environment || assets_.textureGeneration() != f.textures) f.next = 0;
-      f.scene.pupilDiameterMm = f.pupilMm;
-      f.scene.environment = &env_;
-      if (!baseline) f.scene.shadows = shadows_.get();
-    }
+    // The scene as of this step (others may have built it since: its parts' addresses may have
+    // moved, and a finished texture may have replaced one); a frame whose environment or
+    // generated textures changed since its first step begins again.
+    f.scene = assets_.build(look);
+    if (f.next > 0 && (env_.generation() != f.environment || assets_.textureGeneration() != f.textures)) f.next = 0;
     if (f.next == 0) {
       targets_.ensure(f.width, f.height);
       glDisable(GL_SCISSOR_TEST);
       f.camera = Camera::fromLook(look);
-      f.scene = assets_.build(look);
       f.pupilMm = float(pupil_.diameter());
-      f.scene.pupilDiameterMm = f.pupilMm;
       env_.update(shaders_, look);
-      f.scene.environment = &env_;
       f.environment = env_.generation();
       f.textures = assets_.textureGeneration();
       if (!shadows_) shadows_ = std::make_unique<ShadowMaps>();
+    }
+    f.scene.pupilDiameterMm = f.pupilMm;
+    f.scene.environment = &env_;
+    if (!baseline) f.scene.shadows = shadows_.get();  // the shadow pass draws them, the later passes read them
+    if (f.next == 0) {
       if (!baseline) {
         pass("shadow");
         runShadowPass(shaders_, f.scene, look, &env_, *shadows_);
-        f.scene.shadows = shadows_.get();
       }
     } else if (f.next <= f.bands) {
       // Band b of the surface pass: rows [h b / n, h (b + 1) / n) (GL rows, bottom up).

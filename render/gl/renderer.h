@@ -67,9 +67,15 @@ public:
   void beginFrame(const Look& look, int width, int height, int surfaceBands);
   bool stepFrame();
   bool framePending() const { return frame_ != nullptr; }
-  // Steps of a frame of `surfaceBands` bands (beginFrame); the steps the pending frame has run.
+  // A frame of this look and size is pending (go on with advanceFrame rather than begin again).
+  bool framePendingFor(const Look& look, int width, int height) const;
+  // Runs the pending frame's steps, each glFinish()ed, while the next one (as long as the same
+  // step took last time) fits `budgetMs`; at least one. True when the frame is complete.
+  bool advanceFrame(double budgetMs);
+  // All the steps' time of the last frame advanceFrame() completed, ms (0: none yet).
+  double steppedFrameMs() const { return steppedFrameMs_; }
+  // Steps of a frame of `surfaceBands` bands (beginFrame).
   static int frameSteps(int surfaceBands) { return surfaceBands + 3; }
-  int frameStepsDone() const;
   void setOptions(const RenderOptions& options) {
     options_ = options;
     assets_.setBackgroundTextures(options.backgroundTextures);
@@ -125,6 +131,9 @@ private:
   std::unique_ptr<ShadowMaps> shadows_;  // created with the first frame (needs the GL context)
   struct Frame;
   std::unique_ptr<Frame> frame_;  // the frame in steps (beginFrame), or null
+  std::vector<double> stepMs_;    // advanceFrame: each step's last time, ms (for the bands of stepBands_)
+  int stepBands_ = 0;
+  double pendingMs_ = 0.0, steppedFrameMs_ = 0.0;
 };
 
 }  // namespace eyetooth

@@ -182,6 +182,17 @@ TEST_F(PerformanceGl, AFrameInStepsIsTheWholeFrame) {
     EXPECT_EQ(steps, Renderer::frameSteps(bands)) << bands << " bands";
     EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame in " << bands << " bands differs";
   }
+  // The editor's way: advanceFrame with no budget left runs one step a call (at least one).
+  stepped.render(other, 96, 64);
+  stepped.beginFrame(look, 96, 64, 4);
+  EXPECT_TRUE(stepped.framePendingFor(look, 96, 64));
+  EXPECT_FALSE(stepped.framePendingFor(other, 96, 64));
+  EXPECT_FALSE(stepped.framePendingFor(look, 96, 48));
+  int calls = 1;
+  while (!stepped.advanceFrame(0.0)) ++calls;
+  EXPECT_EQ(calls, Renderer::frameSteps(4));
+  EXPECT_GT(stepped.steppedFrameMs(), 0.0);
+  EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame advanced step by step differs";
 }
 
 // The iris filters its polar maps with shading.texture_anisotropy probes of its own (eye.frag,
@@ -213,6 +224,8 @@ TEST_F(PerformanceGl, IrisProbesFollowTheTextureAnisotropy) {
   }
   std::printf("iris probes: %zu of %zu inner iris pixels changed from 1 to 8\n", changed, irisPixels);
   ASSERT_GT(irisPixels, 50u) << "the view shows too little iris to test";
+  // Measured 136 of 149 with the probes, 10 of 149 with them compiled out (the sclera's hardware-filtered map
+  // at the lower lid's edge): a quarter separates the two with room for other CPUs.
   EXPECT_GT(changed, irisPixels / 4) << "the iris's own anisotropic probes changed too few of its pixels";
 }
 
