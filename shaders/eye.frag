@@ -59,11 +59,12 @@ vec3 shadeLights(vec3 p, vec3 nd, vec3 ns, vec3 ng, vec3 v, vec3 albedo, float s
 
 // The polar iris maps (u_iris, u_irisNormal) are filtered anisotropically here, with
 // ET_IRIS_ANISO_PROBES trilinear probes (shading.texture_anisotropy, a compile-time count set by
-// render/gl/pass_surface.cpp) spread along the footprint's major axis, each with the footprint's
-// minor width (or a 1/N share of the major one, if wider). Their samplers have hardware
-// anisotropy off: llvmpipe's anisotropic path takes the footprint from the coordinate's implicit
-// derivatives, which are garbage where u wraps and across the cornea's rim (the lanes of both
-// branches run on a CPU), and cost 100 ms a frame at any resolution (docs/PERFORMANCE.md).
+// render/gl/pass_surface.cpp for maps bound as TextureSlot::shaderFiltered) spread along the
+// footprint's major axis, each with the footprint's minor width (or a 1/N share of the major
+// one, if wider). Their samplers have hardware anisotropy off: llvmpipe's anisotropic path takes
+// the footprint from the coordinate's implicit derivatives, which are garbage where u wraps and
+// across the cornea's rim (the lanes of both branches run on a CPU), and cost 100 ms a frame at
+// any resolution (docs/PERFORMANCE.md).
 #ifndef ET_IRIS_ANISO_PROBES
 #define ET_IRIS_ANISO_PROBES 1
 #endif

@@ -39,7 +39,8 @@ std::vector<TextureSlot> mouthSlots(const char* albedoHelp) {
 std::vector<TextureSlot> irisSlots() {
   return {{"normal_iris", ET_TEX_IRIS_NORMAL,
            "the iris's diffuse normal seen through the cornea (Virtual Light Stage, spec 1.5 and 2), eye frame, polar "
-           "layout u = angle, t = pupil to limbus; the caustic blend then moves it towards the concave normal"}};
+           "layout u = angle, t = pupil to limbus; the caustic blend then moves it towards the concave normal",
+           true}};
 }
 
 std::vector<ShadingModelInfo> makeRegistry() {

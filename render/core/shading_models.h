@@ -46,6 +46,9 @@ struct TextureSlot {
   const char* name;  // "albedo", "normal_diffuse_r", ...
   int unit;          // ET_TEX_*
   const char* help;
+  // The model's shader filters this map anisotropically itself (eye.frag's textureAniso for the
+  // polar iris maps): the surface pass leaves the hardware's anisotropy off for it.
+  bool shaderFiltered = false;
 };
 
 struct ShadingModelInfo {

@@ -1,5 +1,6 @@
 #include "render/gl/pass_surface.h"
 
+#include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
 #include <vector>
 
@@ -81,10 +82,10 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   std::vector<std::string> shadowDefines = {
       "ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows ? scene.shadows->activeMask() : 0)};
   if (look.i(P::shadow_quality) == 1) shadowDefines.push_back("ET_SHADOW_FAST");
-  // The eye filters its polar iris maps itself (eye.frag, textureAniso): that many probes, and
-  // the hardware's anisotropy off for those two units.
-  std::vector<std::string> eyeDefines = shadowDefines;
-  eyeDefines.push_back("ET_IRIS_ANISO_PROBES " + std::to_string(int(anisotropy)));
+  // Programs whose maps they filter themselves (TextureBinding::shaderFiltered: eye.frag's polar
+  // iris maps, textureAniso) take that many probes, and those maps no hardware anisotropy.
+  std::vector<std::string> probeDefines = shadowDefines;
+  probeDefines.push_back("ET_IRIS_ANISO_PROBES " + std::to_string(int(anisotropy)));
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   ShaderProgram* current = nullptr;
   bool overlays = false;
@@ -113,9 +114,9 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       if (add) glBlendFunc(GL_ONE, GL_ONE);
       else glBlendFunc(GL_ZERO, GL_SRC_COLOR);  // dst * src
     }
-    const bool eyeShader = o.fragmentShader == "eye.frag";
+    const bool probes = std::any_of(o.textures.begin(), o.textures.end(), [](const TextureBinding& b) { return b.shaderFiltered; });
     ShaderProgram& prog = baseline ? shaders.get({"surface.vert", "surface_baseline.frag", {}})
-                                   : shaders.get({"surface.vert", o.fragmentShader, eyeShader ? eyeDefines : shadowDefines});
+                                   : shaders.get({"surface.vert", o.fragmentShader, probes ? probeDefines : shadowDefines});
     if (&prog != current) {
       current = &prog;
       glUseProgram(prog.id());
@@ -160,8 +161,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     for (const TextureBinding& b : o.textures) {
       glBindTextureUnit(GLuint(b.unit), b.texture);
       // Every material texture filters as the look asks (GL ignores a value it already has).
-      const bool irisMap = eyeShader && (b.unit == ET_TEX_IRIS || b.unit == ET_TEX_IRIS_NORMAL);
-      glTextureParameterf(b.texture, GL_TEXTURE_MAX_ANISOTROPY, irisMap ? 1.0f : anisotropy);
+      glTextureParameterf(b.texture, GL_TEXTURE_MAX_ANISOTROPY, b.shaderFiltered ? 1.0f : anisotropy);
       if (b.unit >= ET_TEX_NORMAL_DIFFUSE_R && b.unit <= ET_TEX_SPECULAR_ALBEDO)
         maps |= 1 << (b.unit - ET_TEX_NORMAL_DIFFUSE_R);
     }

@@ -188,7 +188,7 @@ Scene SceneAssets::build(const Look& look) {
     o.castsShadow = info.blend == BlendMode::Opaque && info.castsShadow;
     if (p.eye >= 0) {
       o.eye = &sp.eyes[size_t(p.eye)];
-      o.textures = {{ET_TEX_IRIS, iris_.id()}, {ET_TEX_SCLERA, sclera_.id()}};
+      o.textures = {{ET_TEX_IRIS, iris_.id(), true}, {ET_TEX_SCLERA, sclera_.id()}};  // the polar iris: eye.frag filters it
     }
     if (p.dentition >= 0) o.dentition = &sp.dentitions[size_t(p.dentition)];
     for (const auto& [slotName, ref] : p.textures) {
@@ -208,7 +208,7 @@ Scene SceneAssets::build(const Look& look) {
         t = textures_.emplace(key, std::move(gt)).first;
       }
       if (!t->second.warning.empty()) textureWarnings_.push_back("part " + p.name + ": " + t->second.warning);
-      o.textures.push_back({slot->unit, t->second.tex.id()});
+      o.textures.push_back({slot->unit, t->second.tex.id(), slot->shaderFiltered});
     }
     scene.objects.push_back(std::move(o));
   }

@@ -23,6 +23,7 @@ class Look;
 struct TextureBinding {
   int unit;     // ET_TEX_*
   GLuint texture;
+  bool shaderFiltered = false;  // TextureSlot::shaderFiltered: no hardware anisotropy
 };
 
 struct SceneObject {
