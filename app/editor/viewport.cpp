@@ -213,6 +213,14 @@ void writeScreenshot(EditorState& s, ViewportRenderers& r) {
   }
 }
 
+// Copies `src` into what the viewport shows (r.shownA).
+void showCopy(ViewportRenderers& r, const Texture2D& src) {
+  if (r.shownA.width() != src.width() || r.shownA.height() != src.height() || r.shownA.format() != src.format())
+    r.shownA = Texture2D(src.format(), src.width(), src.height());
+  glCopyImageSubData(src.id(), GL_TEXTURE_2D, 0, 0, 0, 0, r.shownA.id(), GL_TEXTURE_2D, 0, 0, 0, 0, src.width(),
+                     src.height(), 1);
+}
+
 }  // namespace
 
 // `interacting`: an interaction frame (render/core/interaction.h): its look, and its time
@@ -249,8 +257,14 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       // Once, before the first full frame: an interaction frame, so the programs of its look
       // (shadow.quality = fast variants, render/core/interaction.h) compile at startup and not
       // as a stall when the first drag begins.
+      // It is also the first image up (the viewport scales it) while the first full frame
+      // refines, and its time sets the first drag's size (InteractionScale::settle).
       const InteractionFrame f = r.interaction.frame(w, h);
+      const auto w0 = Clock::now();
       r.a.render(interactionLook(lookA), f.width, f.height);
+      showCopy(r, r.a.displayTexture());
+      glFinish();
+      r.interaction.settle(std::chrono::duration<double, std::milli>(Clock::now() - w0).count(), f.divisor);
       r.interactionWarm = true;
     }
     // At rest (not comparing, no screenshot): the frame in steps over several UI frames, begun
@@ -270,11 +284,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     }
     if (complete) {
       // What the viewport shows: a copy, so that a frame in steps never shows half-drawn.
-      const Texture2D& src = r.a.displayTexture();
-      if (r.shownA.width() != src.width() || r.shownA.height() != src.height() || r.shownA.format() != src.format())
-        r.shownA = Texture2D(src.format(), src.width(), src.height());
-      glCopyImageSubData(src.id(), GL_TEXTURE_2D, 0, 0, 0, 0, r.shownA.id(), GL_TEXTURE_2D, 0, 0, 0, 0, src.width(),
-                         src.height(), 1);
+      showCopy(r, r.a.displayTexture());
       r.envA = r.a.environment().generation();
       r.lastA = lookA;
       r.aw = w;

@@ -1,6 +1,7 @@
 #include "render/core/interaction.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "render/core/params.h"
 
@@ -31,6 +32,13 @@ void InteractionScale::record(double frameMs) {
     const double d = divisor_, finer = frameMs * (d * d) / ((d - 1.0) * (d - 1.0));
     if (finer <= 0.7 * kInteractionBudgetMs) --divisor_;
   }
+}
+
+void InteractionScale::settle(double frameMs, int atDivisor) {
+  if (!(frameMs >= 0.0) || atDivisor < 1) return;
+  // t(d) = frameMs (atDivisor / d)^2 <= budget  <=>  d >= atDivisor sqrt(frameMs / budget).
+  const double d = double(atDivisor) * std::sqrt(frameMs / kInteractionBudgetMs);
+  divisor_ = std::clamp(int(std::ceil(d - 1e-9)), kInteractionMinDivisor, kInteractionMaxDivisor);
 }
 
 }  // namespace eyetooth

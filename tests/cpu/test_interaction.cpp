@@ -69,6 +69,26 @@ TEST(Interaction, FastFramesRefineOnlyWhenTheFinerFrameFitsTheBudget) {
   EXPECT_EQ(s.frame(1280, 720).width, 1280);
 }
 
+TEST(Interaction, SettleJumpsToTheDivisorTheMeasuredFramePredicts) {
+  InteractionScale s;
+  // 150 ms at divisor 2: divisor d takes 150 (2/d)^2 ms; 33.3 ms needs d >= 2 sqrt(4.5) = 4.24.
+  s.settle(150.0, 2);
+  EXPECT_EQ(s.divisor(), 5);
+  EXPECT_EQ(s.frame(1280, 720).width, 256);
+  // A frame on budget at divisor 3 stays at 3; a GPU's 1 ms frame at 4 goes to full size.
+  s.settle(kInteractionBudgetMs, 3);
+  EXPECT_EQ(s.divisor(), 3);
+  s.settle(1.0, 4);
+  EXPECT_EQ(s.divisor(), kInteractionMinDivisor);
+  // A frame that includes a shader compile's second: the coarsest divisor, not beyond.
+  s.settle(2000.0, 2);
+  EXPECT_EQ(s.divisor(), kInteractionMaxDivisor);
+  s.settle(std::nan(""), 2);
+  s.settle(-1.0, 2);
+  s.settle(10.0, 0);
+  EXPECT_EQ(s.divisor(), kInteractionMaxDivisor) << "not a measurement: unchanged";
+}
+
 TEST(Interaction, WithinTheBudgetButNoRoomToRefineStays) {
   InteractionScale s;
   s.record(kInteractionBudgetMs);  // exactly on budget: not a miss

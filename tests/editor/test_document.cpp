@@ -18,8 +18,11 @@ ParamValue floatValue(float x) {
   v.v.x = x;
   return v;
 }
+// One folder per test: ctest runs the tests as parallel processes.
 fs::path tempDir() {
-  fs::path d = fs::path(EYETOOTH_TEST_OUTPUT_DIR) / "editor-document";
+  const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path d = fs::path(EYETOOTH_TEST_OUTPUT_DIR) / "editor-document" /
+               (t ? std::string(t->test_suite_name()) + "." + t->name() : std::string("shared"));
   fs::create_directories(d);
   return d;
 }

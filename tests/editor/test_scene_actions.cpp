@@ -19,8 +19,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// One folder per test: ctest runs each test as its own process, in parallel, and a mesh file
+// rewritten by one while another maps it kills the reader (SIGBUS).
 fs::path tempDir() {
-  fs::path d = fs::path(EYETOOTH_TEST_OUTPUT_DIR) / "editor-scene";
+  const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path d = fs::path(EYETOOTH_TEST_OUTPUT_DIR) / "editor-scene" /
+               (t ? std::string(t->test_suite_name()) + "." + t->name() : std::string("shared"));
   fs::create_directories(d);
   return d;
 }
