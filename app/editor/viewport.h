@@ -43,7 +43,8 @@ struct ViewportRenderers {
   int aw = 0, ah = 0, bw = 0, bh = 0;
   bool validA = false, validB = false;
   unsigned envA = 0, envB = 0;  // the environment generation a and b last rendered with
-  Texture2D shownA;            // a copy of A's last complete frame (before the first: the warm-up interaction frame): what the viewport shows
+  Texture2D shownA;            // what the viewport shows: a copy of A's last complete frame
+                               // (before the first: the warm-up interaction frame)
   std::string renderError;   // why the last frame could not render ("" when fine)
   double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
   InteractionScale interaction;  // the interaction frames' divisor, adapted to their times

@@ -38,6 +38,7 @@ void InteractionScale::settle(double frameMs, int atDivisor) {
   if (!(frameMs >= 0.0) || atDivisor < 1) return;
   // t(d) = frameMs (atDivisor / d)^2 <= budget  <=>  d >= atDivisor sqrt(frameMs / budget).
   const double d = double(atDivisor) * std::sqrt(frameMs / kInteractionBudgetMs);
+  // 1e-9: a prediction on the budget up to sqrt's rounding keeps its divisor.
   divisor_ = std::clamp(int(std::ceil(d - 1e-9)), kInteractionMinDivisor, kInteractionMaxDivisor);
 }
 

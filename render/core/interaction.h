@@ -37,10 +37,11 @@ class InteractionScale {
 public:
   InteractionFrame frame(int width, int height) const;  // the size to render (at least 1x1)
   void record(double frameMs);                            // an interaction frame's render time
-  // Jumps straight to the coarsest-needed divisor a frame of `frameMs` at divisor `atDivisor`
-  // predicts (time in proportion to the pixels, the budget met), in one step instead of one
-  // per frame: the editor's warm-up frame at startup, so the first drag starts near the size it
-  // settles to. Only ever coarser or finer by what the measurement says; NaN/negative: ignored.
+  // Sets the divisor at once to the smallest one that a frame of `frameMs` at divisor
+  // `atDivisor` predicts within kInteractionBudgetMs (time in proportion to the pixels),
+  // clamped to kInteraction{Min,Max}Divisor, instead of one step per frame as record(): the
+  // editor's warm-up frame at startup, so the first drag starts near the size it settles to.
+  // NaN or negative times and divisors below 1 are ignored.
   void settle(double frameMs, int atDivisor);
   int divisor() const { return divisor_; }
 

@@ -7,6 +7,7 @@
 
 #include "app/editor/document.h"
 #include "render/core/preset.h"
+#include "tests/test_files.h"
 
 using namespace eyetooth;
 using namespace eyetooth::editor;
@@ -18,13 +19,12 @@ ParamValue floatValue(float x) {
   v.v.x = x;
   return v;
 }
-// One folder per test: ctest runs the tests as parallel processes.
+// A folder of this process's own, removed at exit: ctest runs each test as a process of its
+// own, two at a time, and a mesh or preset rewritten by one while another reads (maps) it
+// fails the reader (once a SIGBUS).
 fs::path tempDir() {
-  const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path d = fs::path(EYETOOTH_TEST_OUTPUT_DIR) / "editor-document" /
-               (t ? std::string(t->test_suite_name()) + "." + t->name() : std::string("shared"));
-  fs::create_directories(d);
-  return d;
+  static const eyetooth::testing::TempDir dir("editor-document");
+  return dir.dir;
 }
 }  // namespace
 

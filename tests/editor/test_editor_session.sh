@@ -237,6 +237,18 @@ if command -v ffmpeg >/dev/null; then [[ -s $T/tt.mp4 ]] && ok || bad "the dialo
 ls -a "$T" | grep -q '\.tmp' && bad "export left temporary files" || ok
 
 # Sliders drag relative to where they are grabbed: a click leaves the value, a drag moves it.
+# The first UI frames show the warm-up interaction frame while the first full frame refines
+# in steps (app/editor/viewport.cpp), not an empty viewport: the window after one frame.
+cat > "$T/first.txt" <<SCRIPT
+wait 1
+window-screenshot $T/first.png
+quit
+SCRIPT
+out=$(edit "$START" --no-config --script "$T/first.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "first-frame session exited $rc: $out"
+oiiotool "$T/first.png" --cut 300x300+250+200 -o "$T/first_face.png" >/dev/null 2>&1
+read -r r _ _ <<<"$(stat_of "$T/first_face.png" Avg)"
+awk -v r="$r" 'BEGIN { exit !(r > 80) }' && ok || bad "the viewport's first frames are empty (mean red $r of 255 on the face)"
 # The resolution gate changes what the window shows.
 cat > "$T/slider.txt" <<SCRIPT
 set post.exposure 2

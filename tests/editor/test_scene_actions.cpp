@@ -12,6 +12,7 @@
 #include "app/editor/scene_actions.h"
 #include "render/core/camera.h"
 #include "render/core/preset.h"
+#include "tests/test_files.h"
 
 using namespace eyetooth;
 using namespace eyetooth::editor;
@@ -19,14 +20,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One folder per test: ctest runs each test as its own process, in parallel, and a mesh file
-// rewritten by one while another maps it kills the reader (SIGBUS).
+// A folder of this process's own, removed at exit: ctest runs each test as a process of its
+// own, two at a time, and a mesh or preset rewritten by one while another reads (maps) it
+// fails the reader (once a SIGBUS).
 fs::path tempDir() {
-  const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path d = fs::path(EYETOOTH_TEST_OUTPUT_DIR) / "editor-scene" /
-               (t ? std::string(t->test_suite_name()) + "." + t->name() : std::string("shared"));
-  fs::create_directories(d);
-  return d;
+  static const eyetooth::testing::TempDir dir("editor-scene");
+  return dir.dir;
 }
 
 // A 24 cm curved "face" grid (material M_Face) and a small arc of "teeth" (M_Teeth) in front of it.
