@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -18,12 +19,14 @@
 
 #include "render/gl/gl_context.h"
 #include "tests/gl_test.h"
+#include "tests/test_files.h"
 
 namespace eyetooth::test {
 
 namespace {
 std::unique_ptr<GlContext> gContext;
 std::unique_ptr<ShaderLibrary> gShaders;
+std::unique_ptr<testing::TempDir> gCacheDir;
 
 // ASan builds (scripts/test-sanitize.sh): eglTerminate unloads Mesa's driver (swrast_dri.so),
 // and LeakSanitizer, which checks at exit, then reports the driver's own allocations, whose
@@ -51,6 +54,11 @@ ShaderLibrary& GlTest::shaders() {
 class GlEnvironment : public ::testing::Environment {
 public:
   void SetUp() override {
+    // The disk caches (prefiltered environments, generated textures) of this process only: an
+    // entry a developer's earlier build left in ~/.cache would hide a change to the code that
+    // makes it (the key covers shader sources, not C++). Tests of the cache set their own.
+    gCacheDir = std::make_unique<testing::TempDir>("gl-cache");
+    setenv("EYETOOTH_CACHE_DIR", gCacheDir->dir.c_str(), 1);
     HeadlessOptions o;
     o.debug = true;
     gContext = createHeadlessContext(o);
@@ -63,6 +71,7 @@ public:
   void TearDown() override {
     gShaders.reset();
     gContext.reset();
+    gCacheDir.reset();
   }
 };
 

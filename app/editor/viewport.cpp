@@ -441,8 +441,17 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 160), "refining...");
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
-  if (r.environmentPending()) {
-    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "prefiltering the environment...");
+  if (r.environmentPending()) {  // the file is read on a worker, then prefiltered in steps
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220),
+                r.environmentLoading() ? "loading the environment..." : "prefiltering the environment...");
+    y -= ImGui::GetTextLineHeight() + 6.0f;
+  }
+  // A map that failed to load (the previous one stays up), or one whose NaN/Inf texels were replaced.
+  for (const std::string* e : {&r.a.environment().error(), &r.a.environment().warning()}) {
+    if (e->empty()) continue;
+    const std::string line = (e == &r.a.environment().error() ? "environment (previous map kept): " : "environment: ") + *e;
+    overlayText(dl, ImVec2(origin.x + 10, y), e == &r.a.environment().error() ? IM_COL32(255, 120, 110, 255)
+                                                                              : IM_COL32(255, 210, 120, 255), line.c_str());
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (!r.shaders.lastError().empty()) {

@@ -34,6 +34,7 @@ struct ViewportRenderers {
   static constexpr double kBandMs = 40.0;
   bool refining() const { return a.framePending(); }
   bool environmentPending() const { return a.environment().pending() || b.environment().pending(); }
+  bool environmentLoading() const { return a.environment().loading() || b.environment().loading(); }
   ShaderLibrary& shaders;
   Renderer a, b;
   ComparePass compare;

@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
+#include <optional>
 #include <stdexcept>
 
+#include "render/core/background_job.h"
 #include "render/core/environment.h"
 #include "render/core/environment_cache.h"
 #include "render/gl/gl_context.h"
@@ -74,22 +77,38 @@ struct EnvironmentGpu::Textures {
   GlTexture specular{GL_TEXTURE_CUBE_MAP_ARRAY};// RGBA32F, ET_ENV_SPEC_LAYERS x ET_ENV_SPEC_MIPS
 };
 
+// The CPU half of a new environment, made on the loader's worker in the editor
+// (setStepBudgetMs) or inline: the map, its dominant light, and the disk cache's levels when an
+// earlier run stored them for the same map, programs and device.
+struct EnvironmentGpu::Prepared {
+  std::string key;   // environmentKey() of the request
+  EnvironmentMap map;  // on a cache hit: its source and nonFiniteTexels only
+  DominantLight dominant;
+  std::string cacheKey;
+  int sourceSize = 0, specSize = 0;
+  std::shared_ptr<PrefilteredEnvironment> cached;  // null: a miss, the levels are computed
+  std::string error;  // the worker's failure (one line naming the file), else ""
+};
 
-bool EnvironmentGpu::valid() const { return tex_ != nullptr; }
-int EnvironmentGpu::sourceFaceSize() const { return tex_ ? tex_->sourceSize : 0; }
+// The prefilter's programs, built on the GL thread before any load (a shader error leaves the
+// current environment untouched). The library keeps them alive.
+struct EnvironmentGpu::Programs {
+  ShaderProgram* toCube = nullptr;
+  ShaderProgram* brute = nullptr;
+  ShaderProgram* grid = nullptr;
+};
 
 // A prefilter in steps (EnvironmentGpu::setStepBudgetMs): the new textures, the state the steps
 // share, and the steps themselves in order. Each step sets all the GL state it uses, so the
 // renderer may draw frames with the previous environment between two steps.
 struct EnvironmentGpu::Job {
   std::unique_ptr<Textures> tex;
-  Texture2D equirect;  // the map (not made on a cache hit)
+  Prepared prepared;   // the map (freed once uploaded) or the cache's levels (freed once uploaded)
+  Texture2D equirect;  // the map on the GPU (not made on a cache hit)
   GLuint faces = 0;    // the source cube's faces as a 2D array (brute-force reads)
   GLuint fbo = 0;
   EnvironmentTiming timing;
   std::vector<float> diffuseTexels;
-  DominantLight dominant;
-  std::string sourceName;
   std::vector<std::function<void(Job&)>> steps;
   size_t next = 0;
   ~Job() {
@@ -98,58 +117,87 @@ struct EnvironmentGpu::Job {
   }
 };
 
-EnvironmentGpu::EnvironmentGpu() = default;
-EnvironmentGpu::~EnvironmentGpu() = default;
+namespace {
 
-void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
-  job_ = startJob(shaders, map);
-  runSteps(0.0);
+// Face size of the specular chain's mip 0 for a source cube of `sourceSize`: no more texels than
+// the source has (maps up to 256 wide give 64^2).
+int specSizeFor(int sourceSize) { return std::min(ET_ENV_SPEC_SIZE, sourceSize); }
+
+// What the disk cache's key holds besides the map: the device and the prefilter programs'
+// sources (read on the GL thread; the key itself is hashed on the worker).
+std::string cacheContext(ShaderLibrary& shaders, std::initializer_list<const ShaderProgram*> programs) {
+  const GlInfo device = queryGlInfo();
+  std::string context = device.renderer + "|" + device.version;
+  for (const ShaderProgram* prog : programs)
+    for (const std::string& f : prog->files()) context += "|" + f + "\n" + shaders.sources().read(f).value_or("");
+  return context;
 }
 
-std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(ShaderLibrary& shaders, const EnvironmentMap& map) {
+std::string nonFiniteWarning(const std::string& key, size_t texels) {
+  return texels ? "'" + key + "': " + std::to_string(texels) + " NaN/Inf values replaced by 0" : "";
+}
+
+// Rows per step of a brute-force face (each output texel reads every texel of 6 source faces):
+// a 32^2 face from 32^2 source faces costs ~35 ms on llvmpipe (2 cores), so it is drawn in
+// halves under a scissor, each below the editor's step budget. The output is the same.
+int bruteBands(int size) { return size >= 32 ? 2 : 1; }
+
+}  // namespace
+
+EnvironmentGpu::EnvironmentGpu()
+    : loader_(std::make_unique<BackgroundJob<Prepared>>()),
+      cacheWriter_(std::make_unique<BackgroundJob<bool>>()),
+      mapLoader_(loadLookEnvironment) {}
+EnvironmentGpu::~EnvironmentGpu() = default;
+
+bool EnvironmentGpu::valid() const { return tex_ != nullptr; }
+int EnvironmentGpu::sourceFaceSize() const { return tex_ ? tex_->sourceSize : 0; }
+
+EnvironmentGpu::Prepared EnvironmentGpu::prepare(std::string key, EnvironmentMap map, const std::string& context) {
   const Image& img = map.equirect;
   if (img.width < 1 || img.height < 1 || img.channels != 4)
     throw std::runtime_error("'" + map.source + "': environment image is empty");
-  // Build every program first: a shader error leaves the current environment untouched.
-  ShaderProgram& toCube = shaders.get({"post_fullscreen.vert", "env_equirect_to_cube.frag", {}});
-  ShaderProgram& brute = shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {"ET_PREFILTER_BRUTE_FORCE"}});
-  ShaderProgram& grid = shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {}});
+  Prepared p;
+  p.key = std::move(key);
+  p.dominant = dominantLight(map);
+  p.sourceSize = sourceSizeFor(img.width);
+  p.specSize = specSizeFor(p.sourceSize);
+  // The disk cache (render/core/environment_cache.h): the prefilter's output depends on the
+  // map, the programs' sources and the device.
+  p.cacheKey = environmentCacheKey(map, context);
+  auto cached = std::make_shared<PrefilteredEnvironment>();
+  if (readCachedEnvironment(p.cacheKey, *cached) && cached->sourceSize == p.sourceSize && cached->specSize == p.specSize &&
+      int(cached->source.size()) == mipCount(p.sourceSize) && int(cached->specular.size()) == ET_ENV_SPEC_MIPS) {
+    p.cached = std::move(cached);  // a hit needs the levels, not the map's texels
+    p.map.source = map.source;
+    p.map.nonFiniteTexels = map.nonFiniteTexels;
+  } else {
+    p.map = std::move(map);
+  }
+  return p;
+}
 
+void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
+  const Programs progs{&shaders.get({"post_fullscreen.vert", "env_equirect_to_cube.frag", {}}),
+                       &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {"ET_PREFILTER_BRUTE_FORCE"}}),
+                       &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {}})};
+  job_ = startJob(prepare(map.source, map, cacheContext(shaders, {progs.toCube, progs.brute, progs.grid})), progs, nullptr);
+  runSteps(0.0);
+}
+
+// The GL half: the new textures' storage, then the steps that fill them (the map's upload first).
+std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(Prepared prepared, const Programs& progs,
+                                                              BackgroundJob<bool>* writer) {
   auto job = std::make_unique<Job>();
   job->tex = std::make_unique<Textures>();
-  job->dominant = dominantLight(map);
-  job->sourceName = map.source;
+  job->prepared = std::move(prepared);
   Textures& t = *job->tex;
-  t.sourceSize = sourceSizeFor(img.width);
-  const int S = t.sourceSize;
-  // The chain's mip 0 needs no more texels than the source has (maps up to 256 wide: 64^2).
-  const int specSize = std::min(ET_ENV_SPEC_SIZE, S);
+  t.sourceSize = job->prepared.sourceSize;
+  const int S = t.sourceSize, specSize = job->prepared.specSize;
   static_assert(ET_ENV_SPEC_LAYERS == ET_ENV_SPEC_LEVELS - ET_ENV_SPEC_LEVELS_PER_MIP * (ET_ENV_SPEC_MIPS - 1));
   const int specMips = ET_ENV_SPEC_MIPS, sourceMips = mipCount(S);
 
-  // The disk cache (render/core/environment_cache.h): the prefilter's output depends on the
-  // map, these programs' sources and the device.
-  const GlInfo device = queryGlInfo();
-  std::string context = device.renderer + "|" + device.version;
-  for (ShaderProgram* prog : {&toCube, &brute, &grid})
-    for (const std::string& f : prog->files()) context += "|" + f + "\n" + shaders.sources().read(f).value_or("");
-  const std::string cacheKey = environmentCacheKey(map, context);
-  auto cached = std::make_shared<PrefilteredEnvironment>();
-  const bool hit = readCachedEnvironment(cacheKey, *cached) && cached->sourceSize == S && cached->specSize == specSize &&
-                   int(cached->source.size()) == sourceMips && int(cached->specular.size()) == specMips;
-
-  Stopwatch clock;
-  // Rows go up in the order of the image (row 0 = +y at t = 0): common_cubemap.glsl's
-  // equirectUv reads t = v directly. Float32: suns in real maps exceed half's 65504.
-  if (!hit) {
-    job->equirect = Texture2D(GL_RGBA32F, img.width, img.height);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(job->equirect.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, img.pixels.data());
-    glTextureParameteri(job->equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-    job->timing.uploadMs = clock.lapMs();
-  }
-
-  glTextureStorage2D(t.source.id, mipCount(S), GL_RGBA32F, S, S);
+  glTextureStorage2D(t.source.id, sourceMips, GL_RGBA32F, S, S);
   glTextureParameteri(t.source.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTextureParameteri(t.source.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureStorage2D(t.diffuse.id, 1, GL_RGBA32F, ET_ENV_DIFFUSE_SIZE, ET_ENV_DIFFUSE_SIZE);
@@ -160,21 +208,23 @@ std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(ShaderLibrary& sha
   glTextureParameteri(t.specular.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(t.specular.id, GL_TEXTURE_MAX_LEVEL, specMips - 1);
 
-  if (hit) {
+  if (job->prepared.cached) {  // a hit: the stored levels, in one step
     job->steps.push_back([=](Job& j) {
       Stopwatch c;
+      const PrefilteredEnvironment& cached = *j.prepared.cached;
       for (int m = 0; m < sourceMips; ++m) {
         const int size = std::max(1, S >> m);
-        glTextureSubImage3D(j.tex->source.id, m, 0, 0, 0, size, size, 6, GL_RGBA, GL_FLOAT, cached->source[size_t(m)].data());
+        glTextureSubImage3D(j.tex->source.id, m, 0, 0, 0, size, size, 6, GL_RGBA, GL_FLOAT, cached.source[size_t(m)].data());
       }
       glTextureSubImage3D(j.tex->diffuse.id, 0, 0, 0, 0, ET_ENV_DIFFUSE_SIZE, ET_ENV_DIFFUSE_SIZE, 6, GL_RGBA, GL_FLOAT,
-                          cached->diffuse.data());
+                          cached.diffuse.data());
       for (int m = 0; m < specMips; ++m) {
         const int size = std::max(1, specSize >> m);
         glTextureSubImage3D(j.tex->specular.id, m, 0, 0, 0, size, size, 6 * ET_ENV_SPEC_LAYERS, GL_RGBA, GL_FLOAT,
-                            cached->specular[size_t(m)].data());
+                            cached.specular[size_t(m)].data());
       }
-      j.diffuseTexels = std::move(cached->diffuse);
+      j.diffuseTexels = cached.diffuse;
+      j.prepared.cached.reset();
       j.timing.cacheMs = c.lapMs();
       j.timing.fromCache = true;
     });
@@ -182,20 +232,30 @@ std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(ShaderLibrary& sha
   }
 
   glCreateFramebuffers(1, &job->fbo);
-  // The GL state every step starts from: no depth, culling or blending, seamless cube filtering,
-  // the step's framebuffer.
+  // The GL state every step starts from: no depth, culling, blending or scissor, seamless cube
+  // filtering, the step's framebuffer.
   auto begin = [](Job& j) {
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     glBindFramebuffer(GL_FRAMEBUFFER, j.fbo);
   };
-  auto end = [] { glBindFramebuffer(GL_FRAMEBUFFER, 0); };
-  // One cube face of `tex` (level, layer base) with `prog` (its uniforms set by the caller).
-  auto renderFace = [](Job& j, ShaderProgram& prog, GLuint tex, int level, int layerBase, int size, int face) {
+  auto end = [] {
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  };
+  // One cube face of `tex` (level, layer base) with `prog` (its uniforms set by the caller);
+  // rows [y0, y1) of it under a scissor when that is not the whole face.
+  auto renderFace = [](Job& j, ShaderProgram& prog, GLuint tex, int level, int layerBase, int size, int face, int y0,
+                       int y1) {
     glUniform1f(prog.uniform("u_size"), float(size));
     glViewport(0, 0, size, size);
+    if (y0 > 0 || y1 < size) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(0, y0, size, y1 - y0);
+    }
     glNamedFramebufferTextureLayer(j.fbo, GL_COLOR_ATTACHMENT0, tex, level, layerBase + face);
     if (glCheckNamedFramebufferStatus(j.fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("environment prefilter: incomplete framebuffer");
@@ -203,28 +263,43 @@ std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(ShaderLibrary& sha
     drawFullscreenTriangle();
   };
 
+  // The map's upload. Rows go up in the order of the image (row 0 = +y at t = 0):
+  // common_cubemap.glsl's equirectUv reads t = v directly. Float32: suns in real maps exceed
+  // half's 65504.
+  job->steps.push_back([](Job& j) {
+    Stopwatch c;
+    const Image& img = j.prepared.map.equirect;
+    j.equirect = Texture2D(GL_RGBA32F, img.width, img.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(j.equirect.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, img.pixels.data());
+    glTextureParameteri(j.equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    j.prepared.map.equirect = Image();  // the GPU has its copy
+    j.timing.uploadMs = c.lapMs();
+  });
   // The source cube from the equirect map, and its mips.
-  ShaderProgram* pToCube = &toCube;
-  const int samples = img.width > 4 * S ? 4 : 2;
+  ShaderProgram* pToCube = progs.toCube;
+  const int samples = job->prepared.map.equirect.width > 4 * S ? 4 : 2;
   job->steps.push_back([=](Job& j) {
     Stopwatch c;
     begin(j);
-    glUseProgram(pToCube->id());
-    glUniform1i(pToCube->uniform("u_samples"), samples);
+    ShaderProgram& toCube = *pToCube;
+    glUseProgram(toCube.id());
+    glUniform1i(toCube.uniform("u_samples"), samples);
     glBindTextureUnit(ET_TEX_SOURCE, j.equirect.id());
-    for (int face = 0; face < 6; ++face) renderFace(j, *pToCube, j.tex->source.id, 0, 0, S, face);
+    for (int face = 0; face < 6; ++face) renderFace(j, toCube, j.tex->source.id, 0, 0, S, face, 0, S);
     glGenerateTextureMipmap(j.tex->source.id);
     // Brute force reads exact texels of one mip: texelFetch from the cube's faces as a 2D array.
     glGenTextures(1, &j.faces);
-    glTextureView(j.faces, GL_TEXTURE_2D_ARRAY, j.tex->source.id, GL_RGBA32F, 0, GLuint(mipCount(S)), 0, 6);
+    glTextureView(j.faces, GL_TEXTURE_2D_ARRAY, j.tex->source.id, GL_RGBA32F, 0, GLuint(sourceMips), 0, 6);
     end();
     j.equirect = Texture2D();
     j.timing.cubeMs += c.lapMs();
   });
-  // A brute-force face, or a grid-quadrature face, of one target level.
-  ShaderProgram* pBrute = &brute;
-  ShaderProgram* pGrid = &grid;
-  auto bruteFace = [=](Job& j, GLuint tex, int level, int layerBase, int size, float exponent, int sourceFace, int face) {
+  // Rows [y0, y1) of a brute-force face of one target level.
+  ShaderProgram* pBrute = progs.brute;
+  ShaderProgram* pGrid = progs.grid;
+  auto bruteFace = [=](Job& j, GLuint tex, int level, int layerBase, int size, float exponent, int sourceFace, int face,
+                       int y0, int y1) {
     begin(j);
     glBindTextureUnit(ET_TEX_SOURCE, j.faces);
     glBindTextureUnit(ET_TEX_ENV_SOURCE, j.tex->source.id);
@@ -232,41 +307,51 @@ std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(ShaderLibrary& sha
     glUniform1f(pBrute->uniform("u_exponent"), exponent);
     glUniform1f(pBrute->uniform("u_sourceSize"), float(sourceFace));
     glUniform1f(pBrute->uniform("u_sourceLod"), std::log2(float(S) / float(sourceFace)));
-    renderFace(j, *pBrute, tex, level, layerBase, size, face);
+    renderFace(j, *pBrute, tex, level, layerBase, size, face, y0, y1);
     end();
   };
   // E_d: the cosine lobe (n = 1, normalised to 1/pi), from 32^2 source faces (2.8 deg texels: a
-  // sun moves by at most 1.4 deg, which matters only near its terminator). One step per face.
+  // sun moves by at most 1.4 deg, which matters only near its terminator). One step per band of
+  // a face.
+  const int dBands = bruteBands(ET_ENV_DIFFUSE_SIZE);
   for (int face = 0; face < 6; ++face)
-    job->steps.push_back([=](Job& j) {
-      Stopwatch c;
-      bruteFace(j, j.tex->diffuse.id, 0, 0, ET_ENV_DIFFUSE_SIZE, 1.0f, std::min(32, S), face);
-      j.timing.diffuseMs += c.lapMs();
-    });
-  // E_k: one step per level and face.
+    for (int b = 0; b < dBands; ++b)
+      job->steps.push_back([=](Job& j) {
+        Stopwatch c;
+        const int n = ET_ENV_DIFFUSE_SIZE;
+        bruteFace(j, j.tex->diffuse.id, 0, 0, n, 1.0f, std::min(32, S), face, n * b / dBands, n * (b + 1) / dBands);
+        j.timing.diffuseMs += c.lapMs();
+      });
+  // E_k: one step per level and face (per band of a brute-force face).
   for (int lv = 0; lv < ET_ENV_SPEC_LEVELS; ++lv) {
     const int mip = std::min(lv / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1);
     const int layer = lv - ET_ENV_SPEC_LEVELS_PER_MIP * mip, size = std::max(1, specSize >> mip);
     const float exponent = float(ET_ENV_K_MAX / std::exp2(0.5 * lv) / 4.0);
     const LevelPlan plan = planFor(lv);
+    const int bands = plan.bruteForce ? bruteBands(size) : 1;
     for (int face = 0; face < 6; ++face)
-      job->steps.push_back([=](Job& j) {
-        Stopwatch c;
-        if (plan.bruteForce) {
-          bruteFace(j, j.tex->specular.id, mip, 6 * layer, size, exponent, std::min(plan.sourceFace, S), face);
-        } else {
-          begin(j);
-          glBindTextureUnit(ET_TEX_ENV_SOURCE, j.tex->source.id);
-          glUseProgram(pGrid->id());
-          glUniform1f(pGrid->uniform("u_exponent"), exponent);
-          glUniform1f(pGrid->uniform("u_sourceSize"), float(S));
-          renderFace(j, *pGrid, j.tex->specular.id, mip, 6 * layer, size, face);
-          end();
-        }
-        j.timing.specularMs += c.lapMs();
-      });
+      for (int b = 0; b < bands; ++b)
+        job->steps.push_back([=](Job& j) {
+          Stopwatch c;
+          if (plan.bruteForce) {
+            bruteFace(j, j.tex->specular.id, mip, 6 * layer, size, exponent, std::min(plan.sourceFace, S), face,
+                      size * b / bands, size * (b + 1) / bands);
+          } else {
+            begin(j);
+            glBindTextureUnit(ET_TEX_ENV_SOURCE, j.tex->source.id);
+            glUseProgram(pGrid->id());
+            glUniform1f(pGrid->uniform("u_exponent"), exponent);
+            glUniform1f(pGrid->uniform("u_sourceSize"), float(S));
+            renderFace(j, *pGrid, j.tex->specular.id, mip, 6 * layer, size, face, 0, size);
+            end();
+          }
+          j.timing.specularMs += c.lapMs();
+        });
   }
-  // Store every level for the next process (raw floats: a cached environment renders bit for bit alike).
+  // Store every level for the next process (raw floats: a cached environment renders bit for
+  // bit alike). The readback (~30 ms for a 2k map) is GL; the file's write (~120 ms) goes to
+  // `writer` when there is one.
+  const std::string cacheKey = job->prepared.cacheKey;
   job->steps.push_back([=](Job& j) {
     Stopwatch c;
     auto levelTexels = [](GLuint tex, int level, int size, int faces) {
@@ -274,15 +359,21 @@ std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(ShaderLibrary& sha
       glGetTextureImage(tex, level, GL_RGBA, GL_FLOAT, GLsizei(v.size() * sizeof(float)), v.data());
       return v;
     };
-    PrefilteredEnvironment out;
-    out.sourceSize = S;
-    out.specSize = specSize;
-    for (int m = 0; m < sourceMips; ++m) out.source.push_back(levelTexels(j.tex->source.id, m, std::max(1, S >> m), 6));
-    out.diffuse = levelTexels(j.tex->diffuse.id, 0, ET_ENV_DIFFUSE_SIZE, 6);
+    auto out = std::make_shared<PrefilteredEnvironment>();
+    out->sourceSize = S;
+    out->specSize = specSize;
+    for (int m = 0; m < sourceMips; ++m) out->source.push_back(levelTexels(j.tex->source.id, m, std::max(1, S >> m), 6));
+    out->diffuse = levelTexels(j.tex->diffuse.id, 0, ET_ENV_DIFFUSE_SIZE, 6);
     for (int m = 0; m < specMips; ++m)
-      out.specular.push_back(levelTexels(j.tex->specular.id, m, std::max(1, specSize >> m), 6 * ET_ENV_SPEC_LAYERS));
-    writeCachedEnvironment(cacheKey, out);
-    j.diffuseTexels = std::move(out.diffuse);
+      out->specular.push_back(levelTexels(j.tex->specular.id, m, std::max(1, specSize >> m), 6 * ET_ENV_SPEC_LAYERS));
+    j.diffuseTexels = out->diffuse;
+    if (writer)
+      writer->request(cacheKey, [cacheKey, out] {
+        writeCachedEnvironment(cacheKey, *out);
+        return true;
+      });
+    else
+      writeCachedEnvironment(cacheKey, *out);
     j.timing.cacheMs = c.lapMs();
   });
   return job;
@@ -290,16 +381,22 @@ std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(ShaderLibrary& sha
 
 bool EnvironmentGpu::runSteps(double budgetMs) {
   if (!job_) return false;
-  const auto t0 = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto sinceMs = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   try {
+    // One step at least; then the next only while the budget has room for another as long as the
+    // last (steps of one kind come in a row), so a call overruns its budget by little.
+    double lastMs = 0.0;
     do {
+      const auto s0 = Clock::now();
       job_->steps[job_->next](*job_);
       ++job_->next;
-    } while (job_->next < job_->steps.size() &&
-             (budgetMs <= 0.0 ||
-              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() < budgetMs));
+      lastMs = sinceMs(s0);  // the steps glFinish() (Stopwatch): this is their GPU time too
+    } while (job_->next < job_->steps.size() && (budgetMs <= 0.0 || sinceMs(t0) + lastMs <= budgetMs));
   } catch (...) {
     job_.reset();  // the previous environment stays
+    glDisable(GL_SCISSOR_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     throw;
   }
@@ -307,16 +404,37 @@ bool EnvironmentGpu::runSteps(double budgetMs) {
   Job& j = *job_;
   diffuseTexels_ = std::move(j.diffuseTexels);
   tex_ = std::move(j.tex);
-  dominant_ = j.dominant;
-  sourceName_ = j.sourceName;
+  dominant_ = j.prepared.dominant;
+  sourceName_ = j.prepared.map.source;
+  boundKey_ = j.prepared.key;
   timing_ = j.timing;
   ++generation_;
   job_.reset();
   return true;
 }
 
+bool EnvironmentGpu::pending() const { return job_ != nullptr || loader_->pending() || loader_->ready(); }
+bool EnvironmentGpu::loading() const { return loader_->pending(); }
+
+bool EnvironmentGpu::startLoaded() {
+  std::optional<Prepared> p = loader_->take();
+  if (!p) return false;
+  if (!p->error.empty()) {
+    error_ = p->error;  // the previous environment stays
+    return false;
+  }
+  warning_ = nonFiniteWarning(p->key, p->map.nonFiniteTexels);
+  try {
+    job_ = startJob(std::move(*p), *loaderPrograms_, cacheWriter_.get());
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    return false;
+  }
+  return true;
+}
+
 bool EnvironmentGpu::advance() {
-  if (!job_) return false;
+  if (!job_ && !startLoaded()) return false;
   try {
     return runSteps(valid() ? stepBudgetMs_ : 0.0);
   } catch (const std::exception& e) {
@@ -326,7 +444,8 @@ bool EnvironmentGpu::advance() {
 }
 
 bool EnvironmentGpu::finish() {
-  if (!job_) return false;
+  if (!pending()) return false;
+  loader_->wait();
   const double budget = stepBudgetMs_;
   stepBudgetMs_ = 0.0;
   advance();
@@ -344,13 +463,32 @@ void EnvironmentGpu::update(ShaderLibrary& shaders, const Look& look) {
   hasRequest_ = true;
   error_.clear();
   warning_.clear();
-  job_.reset();  // a newer request replaces a pending one: its result is never shown
+  job_.reset();       // a newer request replaces a pending one: its result is never shown
+  loader_->cancel();  // (a load in flight ends on its thread, dropped)
+  if (valid() && key == boundKey_) return;  // back to the map shown
   try {
-    const EnvironmentMap map = loadLookEnvironment(look);
-    if (map.nonFiniteTexels)
-      warning_ = "'" + key + "': " + std::to_string(map.nonFiniteTexels) + " NaN/Inf values replaced by 0";
-    job_ = startJob(shaders, map);
-    runSteps(valid() ? stepBudgetMs_ : 0.0);  // the first environment is made whole: nothing to show before
+    const Programs progs{&shaders.get({"post_fullscreen.vert", "env_equirect_to_cube.frag", {}}),
+                         &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {"ET_PREFILTER_BRUTE_FORCE"}}),
+                         &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {}})};
+    std::string context = cacheContext(shaders, {progs.toCube, progs.brute, progs.grid});
+    if (valid() && stepBudgetMs_ > 0.0) {  // the editor: the load on the worker, frames go on
+      loaderPrograms_ = std::make_unique<Programs>(progs);
+      loader_->request(key, [mapLoader = mapLoader_, look, key, context = std::move(context)] {
+        try {
+          return prepare(key, mapLoader(look), context);
+        } catch (const std::exception& e) {  // a result, so pending() covers it until advance() reports it
+          Prepared failed;
+          failed.key = key;
+          failed.error = e.what();
+          return failed;
+        }
+      });
+      return;
+    }
+    Prepared p = prepare(key, mapLoader_(look), context);
+    warning_ = nonFiniteWarning(key, p.map.nonFiniteTexels);
+    job_ = startJob(std::move(p), progs, nullptr);
+    runSteps(0.0);  // the first environment is made whole: nothing to show before
   } catch (const std::exception& e) {
     error_ = e.what();
     if (!valid()) upload(shaders, makeStudioEnvironment());

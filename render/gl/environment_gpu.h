@@ -3,6 +3,7 @@
 // once per map by fragment shaders (shaders/env_*.frag). Any material program reads them
 // through shaders/common_env.glsl after bind(). Lobes, sizes, limits: docs/ENVIRONMENT.md.
 #pragma once
+#include <functional>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@ namespace eyetooth {
 class Look;
 class ShaderLibrary;
 class ShaderProgram;
+template <class T> class BackgroundJob;
 
 struct EnvironmentTiming {
   double uploadMs = 0;    // equirect texture upload
@@ -34,23 +36,32 @@ public:
   // keeps the previous environment in use (the studio when there was none); the same path
   // is not retried until it changes or requestReload() is called.
   void update(ShaderLibrary& shaders, const Look& look);
-  void requestReload() { requested_.clear(); hasRequest_ = false; }
-  // Prefilter in steps (the editor, issue 14): with a budget > 0, update() starts a new map's
-  // prefilter and runs about this many ms of it (one cube face of one level at least), each
-  // advance() call the next ones, while the previous environment stays bound; 0 (default): all
-  // at once (CLI, tests, exports).
+  void requestReload() { requested_.clear(); boundKey_.clear(); hasRequest_ = false; }
+  // Prefilter in steps (the editor, issue 14): with a budget > 0 and an environment already
+  // bound, update() hands the new map's load to a worker thread (the file's decode, its dominant
+  // light, the disk cache's read: ~200 ms for an EXR) and returns; advance() then starts the
+  // prefilter once the map is loaded and runs about this many ms of it per call (one cube face of
+  // one level at least), while the previous environment stays bound. 0 (default): all at once,
+  // on the calling thread (CLI, tests, exports).
   // The first environment is always made whole. The disk cache's hits load in one step.
+  // A request for the map already bound drops a pending one.
   void setStepBudgetMs(double ms) { stepBudgetMs_ = ms; }
-  // A prefilter in steps is under way (its environment is not shown yet).
-  bool pending() const { return job_ != nullptr; }
+  // A new map is loading or prefiltering in steps (it is not shown yet).
+  bool pending() const;
+  // The new map is still being read on the worker (part of pending()).
+  bool loading() const;
+  // Where maps come from: loadLookEnvironment (render/core/environment.h) unless set. It runs on
+  // the worker in steps; a test replaces it to hold a load back and look at the frames meanwhile.
+  using MapLoader = std::function<EnvironmentMap(const Look&)>;
+  void setMapLoader(MapLoader loader) { mapLoader_ = std::move(loader); }
   // Counts the environments bound so far: it changes whenever new textures replace the old
   // ones, through whichever call finished them (render again when it differs from a frame's).
   unsigned generation() const { return generation_; }
   // Runs the pending prefilter's next steps within the budget; true when it just finished (the
   // new environment is bound from now on: render again).
   bool advance();
-  // Runs the pending prefilter to its end (a screenshot must show the current look); true when
-  // one was pending.
+  // Waits for a loading map and runs the pending prefilter to its end (a screenshot must show
+  // the current look); true when one was pending.
   bool finish();
   // The last load's failure (one line naming the file), or "".
   const std::string& error() const { return error_; }
@@ -89,17 +100,30 @@ public:
 private:
   struct Textures;
   struct Job;
-  std::unique_ptr<Job> startJob(ShaderLibrary& shaders, const EnvironmentMap& map);
+  struct Prepared;
+  struct Programs;
+  // `writer`: where the disk cache's entry is written on a miss (null: inline, before the job ends).
+  std::unique_ptr<Job> startJob(Prepared prepared, const Programs& programs, BackgroundJob<bool>* writer);
+  // The CPU half of a new environment, on any thread (no GL).
+  static Prepared prepare(std::string key, EnvironmentMap map, const std::string& context);
+  bool startLoaded();              // a map the worker loaded becomes job_; true when it did
   bool runSteps(double budgetMs);  // true when the job finished and its textures are bound
   std::unique_ptr<Textures> tex_;
   std::unique_ptr<Job> job_;
+  std::unique_ptr<BackgroundJob<Prepared>> loader_;
+  std::unique_ptr<Programs> loaderPrograms_;  // the programs the loading map's prefilter uses
+  // Writes a stepped prefilter's disk cache entry (~120 ms for a 2k map) off the UI thread; its
+  // destructor waits for the writes.
+  std::unique_ptr<BackgroundJob<bool>> cacheWriter_;
+  MapLoader mapLoader_;
   double stepBudgetMs_ = 0.0;
   unsigned generation_ = 0;
   std::string sourceName_;
   EnvironmentTiming timing_;
-  std::vector<float> diffuseTexels_;
-  DominantLight dominant_;  // RGBA, 6 faces of ET_ENV_DIFFUSE_SIZE^2
+  std::vector<float> diffuseTexels_;  // RGBA, 6 faces of ET_ENV_DIFFUSE_SIZE^2
+  DominantLight dominant_;
   std::string requested_, error_, warning_;
+  std::string boundKey_;  // environmentKey() of the bound map
   bool hasRequest_ = false;
 };
 

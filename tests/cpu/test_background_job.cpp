@@ -71,3 +71,55 @@ TEST(BackgroundImageJob, SameKeyIsNotStartedTwiceAndErrorsComeBack) {
   EXPECT_FALSE(job.take().has_value());
   EXPECT_EQ(job.error(), "no memory");
 }
+
+// cancel(): what the environment does when the request goes back to the map already shown. The
+// cancelled result never comes back, and the same key may be requested again at once.
+TEST(BackgroundImageJob, CancelledRequestNeverReturnsAndTheSameKeyStartsAgain) {
+  BackgroundImageJob job;
+  std::promise<void> release;
+  std::shared_future<void> r = release.get_future().share();
+  std::atomic<bool> made{false};
+  job.request("K", [r, &made] {
+    r.wait();
+    made = true;
+    return tagged(4.0f);
+  });
+  job.cancel();
+  EXPECT_FALSE(job.pending());
+  EXPECT_EQ(job.pendingKey(), "");
+  release.set_value();
+  while (!made) std::this_thread::yield();
+  job.wait();
+  EXPECT_FALSE(job.ready());
+  EXPECT_FALSE(job.take().has_value()) << "a cancelled request's result came back";
+  std::atomic<int> runs{0};
+  job.request("K", [&runs] {
+    ++runs;
+    return tagged(5.0f);
+  });
+  job.wait();
+  EXPECT_EQ(runs.load(), 1) << "the same key after cancel() did not start again";
+  const std::optional<Image> img = job.take();
+  ASSERT_TRUE(img.has_value());
+  EXPECT_EQ(img->pixels[0], 5.0f);
+}
+
+// wait(): blocks until the latest request is done (what a screenshot does with a map loading),
+// and returns at once when nothing runs. Works for any result type.
+TEST(BackgroundJob, WaitReturnsOnceTheLatestRequestIsDone) {
+  BackgroundJob<std::string> job;
+  job.wait();  // nothing running: returns
+  std::promise<void> release;
+  std::shared_future<void> r = release.get_future().share();
+  job.request("S", [r] {
+    r.wait();
+    return std::string("loaded");
+  });
+  std::thread releaser([&release] { release.set_value(); });
+  job.wait();
+  releaser.join();
+  EXPECT_FALSE(job.pending());
+  const std::optional<std::string> s = job.take();
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(*s, "loaded");
+}

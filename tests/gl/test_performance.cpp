@@ -8,9 +8,15 @@
 #include <cmath>
 #include <stdlib.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
+#include <mutex>
 #include <string>
+#include <thread>
 
+#include "render/core/environment.h"
 #include "render/core/interaction.h"
 #include "render/core/params.h"
 #include "tests/gl_test.h"
@@ -273,6 +279,10 @@ TEST_F(PerformanceGl, SteppedEnvironmentPrefilterShowsTheOldMapUntilDone) {
   EXPECT_FALSE(stepped.environment().pending());
   render(stepped, sky, 64, 48);
   const unsigned shown = stepped.environment().generation();  // the viewport renders again when it moves
+  for (int i = 0; stepped.environment().loading(); ++i) {  // the map is made on the worker
+    ASSERT_LT(i, 20000) << "the worker never finished loading the sky";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   int steps = 1;
   while (stepped.environment().pending()) {
     const bool finished = stepped.environment().advance();
@@ -294,6 +304,62 @@ TEST_F(PerformanceGl, SteppedEnvironmentPrefilterShowsTheOldMapUntilDone) {
   EXPECT_TRUE(shot.environment().finish());
   EXPECT_FALSE(shot.environment().pending());
   EXPECT_TRUE(samePixels(render(shot, sky, 64, 48), skyWhole));
+}
+
+// The load of a new map (an EXR's decode: ~200 ms) runs on a worker in the editor: while the
+// loader is held back, update() and advance() return and frames show the previous map; a
+// failed load reports its error and keeps the map; finish() waits for the load. The loader is
+// replaced by one that waits for the test's signal, so the order is forced, not timed.
+TEST_F(PerformanceGl, SteppedEnvironmentLoadsOnAWorkerWhileFramesGoOn) {
+  TempCacheDir cache;
+  Look studio;
+  studio.setI(P::scene_model, 0);
+  studio.setI(P::shadow_enabled, 0);
+  Look sky = studio;
+  sky.setI(P::env_builtin, 1);
+  Renderer whole(shaders());
+  const Image studioWhole = render(whole, studio, 64, 48);
+  const Image skyWhole = render(whole, sky, 64, 48);
+
+  Renderer stepped(shaders());
+  EnvironmentGpu& env = stepped.environment();
+  env.setStepBudgetMs(1e-6);
+  std::mutex mu;
+  std::condition_variable cv;
+  bool release = false;
+  std::atomic<int> loads{0};
+  env.setMapLoader([&](const Look& l) {
+    ++loads;
+    std::unique_lock<std::mutex> lock(mu);
+    // The sky waits for the test (10 s at most: a load on the calling thread fails the checks below, not hangs).
+    if (l.i(P::env_builtin) == 1) cv.wait_for(lock, std::chrono::seconds(10), [&] { return release; });
+    return loadLookEnvironment(l);
+  });
+  ASSERT_TRUE(samePixels(render(stepped, studio, 64, 48), studioWhole));  // the first map: inline
+  EXPECT_TRUE(samePixels(render(stepped, sky, 64, 48), studioWhole)) << "update() waited for the held-back load";
+  EXPECT_TRUE(env.loading());
+  EXPECT_TRUE(env.pending());
+  EXPECT_FALSE(env.advance()) << "advance() finished a map still loading";
+  EXPECT_TRUE(samePixels(render(stepped, sky, 64, 48), studioWhole));
+  EXPECT_EQ(loads.load(), 2) << "the same request was loaded twice";
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    release = true;
+  }
+  cv.notify_all();
+  EXPECT_TRUE(env.finish()) << "finish() had nothing pending";
+  EXPECT_FALSE(env.pending());
+  EXPECT_TRUE(samePixels(render(stepped, sky, 64, 48), skyWhole)) << "the map loaded on the worker differs";
+
+  // A load that fails on the worker: the error names it, the sky stays up.
+  env.setMapLoader([](const Look&) -> EnvironmentMap { throw std::runtime_error("'missing.exr': cannot open"); });
+  Look broken = sky;
+  broken[P::env_path].path = "missing.exr";
+  render(stepped, broken, 64, 48);
+  env.finish();
+  EXPECT_FALSE(env.pending());
+  EXPECT_EQ(env.error(), "'missing.exr': cannot open");
+  EXPECT_TRUE(samePixels(render(stepped, broken, 64, 48), skyWhole)) << "a failed load replaced the map shown";
 }
 
 TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {
