@@ -15,9 +15,10 @@ constexpr int kAoResolutionHalf = 1;  // ao.resolution's options "full|half" (lo
 }  // namespace
 
 void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projection, const glm::mat4& view,
-               FrameTargets& t, PassTimer* timer) {
-  if (timer) timer->begin("ao");
+               FrameTargets& t, PassTimer* timer, AoStage stage) {
+  if (stage != AoStage::Blur && timer) timer->begin("ao");
   if (!look.b(P::ao_enabled)) {
+    if (stage == AoStage::Blur) return;
     const float one[4] = {1, 1, 1, 1};
     glClearNamedFramebufferfv(t.aoFbo.id(), GL_COLOR, 0, one);
     return;
@@ -25,7 +26,7 @@ void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projec
   const glm::mat4 invProj = glm::inverse(projection);
   const int scale = look.i(P::ao_resolution) == kAoResolutionHalf ? 2 : 1;
   t.ensureAoScale(scale);
-  {
+  if (stage != AoStage::Blur) {
     t.aoRawFbo.bind(t.aoRaw.width(), t.aoRaw.height());
     ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "post_ao.frag", {}});
     glUseProgram(prog.id());
@@ -38,7 +39,7 @@ void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projec
     glBindTextureUnit(ET_TEX_NORMAL_MATERIAL, t.normalMaterial.id());
     drawFullscreenTriangle();
   }
-  {
+  if (stage != AoStage::Estimate) {
     if (timer) timer->begin("blur");
     t.aoFbo.bind(t.width, t.height);
     ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "post_ao_blur.frag", {}});

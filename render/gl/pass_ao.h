@@ -12,8 +12,13 @@ class Look;
 class PassTimer;
 class ShaderLibrary;
 
-// `timer` (may be null) times the estimate as "ao" and the blur as "blur".
+// Which half of the pass runs: both, or one (a frame in steps runs them as two steps, the
+// estimate first; Renderer::beginFrame).
+enum class AoStage { Both, Estimate, Blur };
+
+// `timer` (may be null) times the estimate as "ao" and the blur as "blur". With ao.enabled
+// off, the estimate sets ::ao to 1 and the blur does nothing.
 void runAoPass(ShaderLibrary& shaders, const Look& look, const glm::mat4& projection, const glm::mat4& view,
-               FrameTargets& targets, PassTimer* timer = nullptr);
+               FrameTargets& targets, PassTimer* timer = nullptr, AoStage stage = AoStage::Both);
 
 }  // namespace eyetooth

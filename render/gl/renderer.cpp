@@ -138,7 +138,15 @@ bool Renderer::stepFrame() {
         noAo.setI(P::ao_enabled, 0);
       }
       runAoPass(shaders_, baseline ? noAo : look, f.camera.projection(float(f.width) / float(f.height)),
-                f.camera.view(), targets_, timer);
+                f.camera.view(), targets_, timer, AoStage::Estimate);
+    } else if (f.next == f.bands + 2) {
+      Look noAo;
+      if (baseline) {
+        noAo = look;
+        noAo.setI(P::ao_enabled, 0);
+      }
+      runAoPass(shaders_, baseline ? noAo : look, f.camera.projection(float(f.width) / float(f.height)),
+                f.camera.view(), targets_, timer, AoStage::Blur);
     } else {
       pass("composite");
       runCompositePass(shaders_, look, targets_);

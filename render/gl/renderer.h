@@ -56,7 +56,7 @@ public:
   // The same frame in steps (the editor's refined frame at rest, issue 14: no UI frame longer
   // than ~100 ms on a CPU rasterizer): the scene, environment and shadow maps; the surface pass
   // in `surfaceBands` horizontal bands (scissored: its clears and draws touch one band each);
-  // background and AO; composite and tone map. Each stepFrame() runs one step and returns true
+  // background and the AO estimate; the AO blur; composite and tone map. Each stepFrame() runs one step and returns true
   // when the frame is complete (bit for bit the frame render() makes). Until then the frame
   // targets hold a partial frame: show a copy of the last display texture meanwhile. render()
   // or a new beginFrame() drops a pending frame; a step that throws drops it and rethrows.
@@ -75,7 +75,7 @@ public:
   // All the steps' time of the last frame advanceFrame() completed, ms (0: none yet).
   double steppedFrameMs() const { return steppedFrameMs_; }
   // Steps of a frame of `surfaceBands` bands (beginFrame).
-  static int frameSteps(int surfaceBands) { return surfaceBands + 3; }
+  static int frameSteps(int surfaceBands) { return surfaceBands + 4; }
   void setOptions(const RenderOptions& options) {
     options_ = options;
     assets_.setBackgroundTextures(options.backgroundTextures);
