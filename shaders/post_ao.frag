@@ -9,6 +9,10 @@
 // At ao.resolution = half each output texel stands for the 2x2 block of full-size
 // pixels whose top-left pixel it shades (post_ao_blur.frag upsamples it); the march
 // still steps through the full-size depth buffer.
+// Output: the estimate beside what post_ao_blur.frag weighs each texel by, so that each of its
+// taps is one fetch (it was three, and a depth's reconstruction): R = AO (float bits), G = view
+// depth of the texel's full-size pixel (float bits), B, A = its normalMaterial as stored
+// (RGBA16F: two packHalf2x16, exact).
 in vec2 vUv;
 layout(binding = ET_TEX_DEPTH) uniform sampler2D u_depth;
 layout(binding = ET_TEX_NORMAL_MATERIAL) uniform sampler2D u_normalMaterial;
@@ -16,7 +20,7 @@ uniform mat4 u_projection;
 uniform mat4 u_invProjection;
 uniform mat4 u_view;
 uniform int u_aoScale;  // full-size pixels per output texel along each axis (1 or 2)
-layout(location = 0) out vec4 outAo;
+layout(location = 0) out uvec4 outAo;
 
 vec3 viewPosition(ivec2 px) {
   vec2 size = vec2(textureSize(u_depth, 0));
@@ -29,18 +33,24 @@ vec3 viewPosition(ivec2 px) {
 // Interleaved gradient noise (Jimenez 2014): a per-pixel rotation, stable per frame.
 float ign(vec2 p) { return fract(52.9829189 * fract(dot(p, vec2(0.06711056, 0.00583715)))); }
 
+// The output: AO `a` of the texel whose full-size pixel has normalMaterial `nm`, window depth `depth`.
+void emit(float a, vec4 nm, float depth) {
+  vec4 v = u_invProjection * vec4(0.0, 0.0, depth * 2.0 - 1.0, 1.0);
+  outAo = uvec4(floatBitsToUint(a), floatBitsToUint(-v.z / v.w), packHalf2x16(nm.xy), packHalf2x16(nm.zw));
+}
+
 void main() {
   ivec2 size = textureSize(u_depth, 0);
   ivec2 px = min(ivec2(gl_FragCoord.xy) * u_aoScale, size - 1);
   vec4 nm = texelFetch(u_normalMaterial, px, 0);
   float depth = texelFetch(u_depth, px, 0).r;
-  if (depth >= 1.0 || nm.w < 0.5) { outAo = vec4(1.0); return; }
+  if (depth >= 1.0 || nm.w < 0.5) { emit(1.0, nm, depth); return; }
   vec3 p = viewPosition(px);
   vec3 n = normalize(mat3(u_view) * nm.xyz);
   // the search radius in pixels at this depth
   float radiusPx = ao.radius * u_projection[1][1] * 0.5 * float(size.y) / max(-p.z, 1e-6);
   radiusPx = min(radiusPx, 0.25 * float(size.y));
-  if (radiusPx < 1.0) { outAo = vec4(1.0); return; }
+  if (radiusPx < 1.0) { emit(1.0, nm, depth); return; }
   float rotation = ign(gl_FragCoord.xy) * 2.0 * ET_PI;
   float jitter = ign(gl_FragCoord.yx + 17.0);
   float occlusion = 0.0;
@@ -64,5 +74,5 @@ void main() {
     occlusion += best;
   }
   occlusion /= float(ao.directions);
-  outAo = vec4(max(0.0, 1.0 - ao.intensity * occlusion));
+  emit(max(0.0, 1.0 - ao.intensity * occlusion), nm, depth);
 }

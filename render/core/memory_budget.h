@@ -8,9 +8,9 @@
 namespace eyetooth {
 
 // GPU frame targets a rendered pixel (render/gl/frame_targets.cpp): linear, diffuse, specular,
-// normalMaterial, composited RGBA16F (5 × 8 B), depth+stencil 32F_8 (8 B), aoRaw + ao R16F
-// (2 × 2 B), display RGBA8 (4 B).
-constexpr size_t kTargetBytesPerPixel = 56;
+// normalMaterial, composited RGBA16F (5 × 8 B), depth+stencil 32F_8 (8 B), aoRaw RGBA32UI at
+// full size (16 B, the AO and its blur's guide), ao R16F (2 B), display RGBA8 (4 B).
+constexpr size_t kTargetBytesPerPixel = 70;
 // Raw readback of every target a rendered pixel (render/gl/readback_convert.cpp): linear,
 // diffuse, specular, normalMaterial as half RGBA (4 × 8 B), display RGBA8 (4 B), depth float
 // (4 B), ao half (2 B).

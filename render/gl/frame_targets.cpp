@@ -5,7 +5,7 @@ namespace eyetooth {
 void FrameTargets::ensureAoScale(int scale) {
   if (scale == aoScale) return;
   aoScale = scale;
-  aoRaw = Texture2D(GL_R16F, (width + aoScale - 1) / aoScale, (height + aoScale - 1) / aoScale);
+  aoRaw = Texture2D(GL_RGBA32UI, (width + aoScale - 1) / aoScale, (height + aoScale - 1) / aoScale);
   glTextureParameteri(aoRaw.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(aoRaw.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   aoRawFbo.attach({&aoRaw}, nullptr);
@@ -20,7 +20,7 @@ void FrameTargets::ensure(int w, int h) {
   specular = Texture2D(GL_RGBA16F, w, h);
   normalMaterial = Texture2D(GL_RGBA16F, w, h);
   depth = Texture2D(GL_DEPTH32F_STENCIL8, w, h);  // stencil: which pixels show an eyeball (overlays)
-  aoRaw = Texture2D(GL_R16F, (w + aoScale - 1) / aoScale, (h + aoScale - 1) / aoScale);
+  aoRaw = Texture2D(GL_RGBA32UI, (w + aoScale - 1) / aoScale, (h + aoScale - 1) / aoScale);
   ao = Texture2D(GL_R16F, w, h);
   composited = Texture2D(GL_RGBA16F, w, h);
   display = Texture2D(GL_RGBA8, w, h);

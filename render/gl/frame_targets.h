@@ -17,7 +17,8 @@ struct FrameTargets {
   Texture2D specular;        // RGBA16F: the S terms (AOV)
   Texture2D normalMaterial;  // RGBA16F: world normal, material id (ET_MATERIAL_*, 0 = background)
   Texture2D depth;           // DEPTH32F_STENCIL8; stencil 1 where an eyeball part is the nearest surface
-  Texture2D aoRaw;           // R16F ambient occlusion estimate, 1 = unoccluded; aoScale times smaller
+  Texture2D aoRaw;           // RGBA32UI ambient occlusion estimate (1 = unoccluded) and the blur's guide
+                             // (shaders/post_ao.frag); aoScale times smaller
   Texture2D ao;              // R16F ambient occlusion factor at full size (blurred, upsampled)
   int aoScale = 1;           // full-size pixels per aoRaw texel along each axis (1 or 2)
   Texture2D composited;      // RGBA16F: linear with AO applied
