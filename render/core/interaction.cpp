@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "render/core/params.h"
 
@@ -40,6 +41,44 @@ void InteractionScale::settle(double frameMs, int atDivisor) {
   const double d = double(atDivisor) * std::sqrt(frameMs / kInteractionBudgetMs);
   // 1e-9: a prediction on the budget up to sqrt's rounding keeps its divisor.
   divisor_ = std::clamp(int(std::ceil(d - 1e-9)), kInteractionMinDivisor, kInteractionMaxDivisor);
+}
+
+std::vector<int> equalCostBands(const std::vector<int>& rows, const std::vector<double>& ms, int height, int bands) {
+  height = std::max(height, 1);
+  bands = std::clamp(bands, 1, height);
+  std::vector<int> out(size_t(bands) + 1);
+  for (int i = 0; i <= bands; ++i) out[size_t(i)] = int(int64_t(height) * i / bands);
+  // The measurement: boundaries from 0 to height, increasing, one time per band, finite and >= 0.
+  const size_t m = ms.size();
+  if (m == 0 || rows.size() != m + 1 || rows.front() != 0 || rows.back() != height) return out;
+  double total = 0.0;
+  for (size_t b = 0; b < m; ++b) {
+    if (rows[b + 1] <= rows[b] || !std::isfinite(ms[b]) || ms[b] < 0.0) return out;
+    total += ms[b];
+  }
+  if (!(total > 0.0)) return out;
+  // Cost per row, with a floor of 1 % of the mean so that an empty band still gets rows.
+  const double floor = 0.01 * total / height;
+  std::vector<double> density(m);
+  double sum = 0.0;
+  for (size_t b = 0; b < m; ++b) {
+    density[b] = ms[b] / (rows[b + 1] - rows[b]) + floor;
+    sum += density[b] * (rows[b + 1] - rows[b]);
+  }
+  // Walk the cumulative cost; boundary i sits where it reaches sum * i / bands.
+  size_t b = 0;
+  double before = 0.0;  // cost below rows[b]
+  for (int i = 1; i < bands; ++i) {
+    const double target = sum * i / bands;
+    while (b + 1 < m && before + density[b] * (rows[b + 1] - rows[b]) < target) {
+      before += density[b] * (rows[b + 1] - rows[b]);
+      ++b;
+    }
+    const int y = int(std::lround(rows[b] + (target - before) / density[b]));
+    // At least one row per band, below and above.
+    out[size_t(i)] = std::clamp(y, out[size_t(i) - 1] + 1, height - (bands - i));
+  }
+  return out;
 }
 
 }  // namespace eyetooth

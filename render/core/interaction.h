@@ -7,6 +7,7 @@
 // taps, noisier penumbrae). Once refined, the viewport shows the same image as a full render of
 // the look.
 #pragma once
+#include <vector>
 
 namespace eyetooth {
 
@@ -48,5 +49,14 @@ public:
 private:
   int divisor_ = kInteractionStartDivisor;
 };
+
+// The refined frame's surface pass in bands (Renderer::beginFrame): row boundaries, bottom up
+// (bands + 1 values from 0 to height, strictly increasing), for `bands` bands of about equal
+// cost, from the last frame's bands of the same height: their boundaries `rows` (m + 1 values)
+// and times `ms` (m values, each spread evenly over its band's rows). The eyes and the mouth
+// cost several times the forehead per row, so bands equal in rows are not equal in time, and
+// the dearest one was the editor's longest UI frame at rest. Equal rows when the measurement
+// does not fit (another height, no time, wrong counts). `bands` is clamped to 1..height.
+std::vector<int> equalCostBands(const std::vector<int>& rows, const std::vector<double>& ms, int height, int bands);
 
 }  // namespace eyetooth

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "render/core/camera.h"
+#include "render/core/interaction.h"
 #include "render/core/params.h"
 #include "render/gl/pass_background.h"
 #include "render/gl/pass_ao.h"
@@ -23,7 +24,9 @@ namespace eyetooth {
 struct Renderer::Frame {
   Look look;
   int width = 0, height = 0, bands = 1;
-  int next = 0;  // the next step: 0 scene + shadows, 1..bands surface bands, then background + AO, then composite + tone map
+  int next = 0;  // the next step: 0 scene + shadows, 1..bands surface bands, then background + AO estimate, AO blur, composite + tone map
+  std::vector<int> rows;        // the bands' row boundaries (bands + 1, bottom up: equalCostBands)
+  std::vector<double> bandMs;   // each band's time as advanceFrame measured it (< 0: not measured)
   Camera camera;
   Scene scene;
   float pupilMm = 0.0f;       // the pupil of the whole frame (it may move between steps)
@@ -50,11 +53,17 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   f->width = width;
   f->height = height;
   f->bands = std::clamp(surfaceBands, 1, height);
+  // Bands of about equal cost, from the last frame of this height whose bands were all timed.
+  f->rows = equalCostBands(bandHeight_ == height ? bandRows_ : std::vector<int>{},
+                           bandHeight_ == height ? bandMs_ : std::vector<double>{}, height, f->bands);
+  f->bandMs.assign(size_t(f->bands), -1.0);
   if (f->bands != stepBands_) stepMs_.assign(size_t(frameSteps(f->bands)), 0.0);  // steps mean other work now
   stepBands_ = f->bands;
   pendingMs_ = 0.0;
   frame_ = std::move(f);
 }
+
+std::vector<int> Renderer::pendingBandRows() const { return frame_ ? frame_->rows : std::vector<int>{}; }
 
 bool Renderer::framePendingFor(const Look& look, int width, int height) const {
   return frame_ && frame_->width == width && frame_->height == height && frame_->look == look;
@@ -77,6 +86,17 @@ bool Renderer::advanceFrame(double budgetMs) {
     if (done) {
       steppedFrameMs_ = pendingMs_;
       return true;
+    }
+    // A band just ran (a frame begun again from its first step times its bands again).
+    Frame& f = *frame_;
+    if (step >= 1 && step <= size_t(f.bands) && f.next == int(step) + 1) {
+      f.bandMs[step - 1] = stepMs_[step];
+      if (step == size_t(f.bands) &&
+          std::all_of(f.bandMs.begin(), f.bandMs.end(), [](double ms) { return ms >= 0.0; })) {
+        bandRows_ = f.rows;
+        bandMs_ = f.bandMs;
+        bandHeight_ = f.height;
+      }
     }
   }
   return true;
@@ -116,10 +136,10 @@ bool Renderer::stepFrame() {
         runShadowPass(shaders_, f.scene, look, &env_, *shadows_);
       }
     } else if (f.next <= f.bands) {
-      // Band b of the surface pass: rows [h b / n, h (b + 1) / n) (GL rows, bottom up).
+      // Band b of the surface pass: rows [rows[b], rows[b + 1]) (GL rows, bottom up).
       const int b = f.next - 1;
       if (f.bands > 1) {
-        const int y0 = f.height * b / f.bands, y1 = f.height * (b + 1) / f.bands;
+        const int y0 = f.rows[size_t(b)], y1 = f.rows[size_t(b) + 1];
         glEnable(GL_SCISSOR_TEST);
         glScissor(0, y0, f.width, y1 - y0);
       }

@@ -55,7 +55,9 @@ public:
   void render(const Look& look, int width, int height);
   // The same frame in steps (the editor's refined frame at rest, issue 14: no UI frame longer
   // than ~100 ms on a CPU rasterizer): the scene, environment and shadow maps; the surface pass
-  // in `surfaceBands` horizontal bands (scissored: its clears and draws touch one band each);
+  // in `surfaceBands` horizontal bands (scissored: its clears and draws touch one band each; of
+  // about equal cost, after the last frame of the height that advanceFrame timed:
+  // equalCostBands);
   // background and the AO estimate; the AO blur; composite and tone map. Each stepFrame() runs one step and returns true
   // when the frame is complete (bit for bit the frame render() makes). Until then the frame
   // targets hold a partial frame: show a copy of the last display texture meanwhile. render()
@@ -67,6 +69,8 @@ public:
   void beginFrame(const Look& look, int width, int height, int surfaceBands);
   bool stepFrame();
   bool framePending() const { return frame_ != nullptr; }
+  // The pending frame's band boundaries (bands + 1 rows, bottom up), empty when none is pending.
+  std::vector<int> pendingBandRows() const;
   // A frame of this look and size is pending (go on with advanceFrame rather than begin again).
   bool framePendingFor(const Look& look, int width, int height) const;
   // Runs the pending frame's steps, each glFinish()ed, while the next one (as long as the same
@@ -133,6 +137,10 @@ private:
   std::unique_ptr<Frame> frame_;  // the frame in steps (beginFrame), or null
   std::vector<double> stepMs_;    // advanceFrame: each step's last time, ms (for the bands of stepBands_)
   int stepBands_ = 0;
+  // The last frame whose bands advanceFrame timed all: their boundaries, times and the height.
+  std::vector<int> bandRows_;
+  std::vector<double> bandMs_;
+  int bandHeight_ = 0;
   double pendingMs_ = 0.0, steppedFrameMs_ = 0.0;
 };
 

@@ -98,5 +98,36 @@ TEST(Interaction, WithinTheBudgetButNoRoomToRefineStays) {
   EXPECT_EQ(s.divisor(), 2);
 }
 
+
+// equalCostBands: the refined frame's bands, cut where the last frame's cost accumulates evenly.
+TEST(Interaction, BandsOfEqualCostFollowTheMeasuredCostPerRow) {
+  // No measurement, or one that does not fit: equal rows.
+  EXPECT_EQ(equalCostBands({}, {}, 100, 4), (std::vector<int>{0, 25, 50, 75, 100}));
+  EXPECT_EQ(equalCostBands({0, 50, 90}, {1.0, 1.0}, 100, 2), (std::vector<int>{0, 50, 100})) << "rows end short";
+  EXPECT_EQ(equalCostBands({0, 50, 100}, {1.0}, 100, 2), (std::vector<int>{0, 50, 100})) << "one time for two bands";
+  EXPECT_EQ(equalCostBands({0, 50, 100}, {0.0, 0.0}, 100, 2), (std::vector<int>{0, 50, 100})) << "no time";
+  EXPECT_EQ(equalCostBands({0, 50, 100}, {NAN, 1.0}, 100, 2), (std::vector<int>{0, 50, 100}));
+  EXPECT_EQ(equalCostBands({0, 60, 60, 100}, {1.0, 1.0, 1.0}, 100, 2), (std::vector<int>{0, 50, 100})) << "empty band";
+  // Uniform cost: equal rows again.
+  EXPECT_EQ(equalCostBands({0, 50, 100}, {10.0, 10.0}, 100, 4), (std::vector<int>{0, 25, 50, 75, 100}));
+  // The top half costs 3x the bottom per row (the eyes): of 4 bands the top half gets 3, the
+  // bottom one band of 50 rows (1 % floor aside: 48.5).
+  const std::vector<int> b = equalCostBands({0, 50, 100}, {10.0, 30.0}, 100, 4);
+  ASSERT_EQ(b.size(), 5u);
+  EXPECT_EQ(b.front(), 0);
+  EXPECT_EQ(b.back(), 100);
+  EXPECT_NEAR(b[1], 50, 2);
+  EXPECT_NEAR(b[2], 67, 2);
+  EXPECT_NEAR(b[3], 83, 2);
+  // One dear row among cheap ones: it gets a band of its own, and every band keeps a row.
+  const std::vector<int> c = equalCostBands({0, 10, 11, 20}, {0.0, 100.0, 0.0}, 20, 3);
+  ASSERT_EQ(c.size(), 4u);
+  for (size_t i = 1; i < c.size(); ++i) EXPECT_GT(c[i], c[i - 1]) << "band " << i - 1 << " has no row";
+  EXPECT_LE(c[1], 10);
+  EXPECT_GE(c[2], 11);
+  // More bands than rows: one row each.
+  EXPECT_EQ(equalCostBands({0, 3}, {5.0}, 3, 8), (std::vector<int>{0, 1, 2, 3}));
+}
+
 }  // namespace
 }  // namespace eyetooth

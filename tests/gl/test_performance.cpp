@@ -199,6 +199,18 @@ TEST_F(PerformanceGl, AFrameInStepsIsTheWholeFrame) {
   EXPECT_EQ(calls, Renderer::frameSteps(4));
   EXPECT_GT(stepped.steppedFrameMs(), 0.0);
   EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame advanced step by step differs";
+  // The next frame of this height cuts its bands by the cost advanceFrame measured
+  // (equalCostBands): wherever the cuts fall, the frame is the same.
+  stepped.render(other, 96, 64);
+  stepped.beginFrame(look, 96, 64, 4);
+  const std::vector<int> rows = stepped.pendingBandRows();
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows.front(), 0);
+  EXPECT_EQ(rows.back(), 64);
+  for (size_t i = 1; i < rows.size(); ++i) EXPECT_GT(rows[i], rows[i - 1]);
+  while (!stepped.advanceFrame(0.0)) {
+  }
+  EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame in bands of equal cost differs";
 }
 
 // The iris filters its polar maps with shading.texture_anisotropy probes of its own (eye.frag,
