@@ -249,10 +249,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   }
   // A texture made in the background is done, or a new environment finished its prefilter
   // steps (~30 ms of them per frame, the last image up meanwhile): render again to show it.
-  const auto e0 = Clock::now();
   r.a.environment().advance();
-  // The refined frame's step below gets what the environment's step left of the UI frame.
-  const double envMs = std::chrono::duration<double, std::milli>(Clock::now() - e0).count();
   const bool texturesArrived = r.a.texturesReady() || r.a.environment().generation() != r.envA;
   if (!r.validA || r.aw != w || r.ah != h || r.lastA != lookA || pupilMoving || texturesArrived) {
     r.validA = false;
@@ -281,7 +278,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
         const int bands = last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
         r.a.beginFrame(lookA, w, h, bands);
       }
-      complete = r.a.advanceFrame(std::max(ViewportRenderers::kFrameStepMs - envMs, 1.0));
+      // What the UI frame has left after the scene's rebuild and the environment's step.
+      const double spentMs = std::chrono::duration<double, std::milli>(Clock::now() - r.uiFrameStart).count();
+      complete = r.a.advanceFrame(std::max(ViewportRenderers::kFrameStepMs - spentMs, 1.0));
     } else {
       r.a.render(lookA, w, h);
     }
@@ -356,6 +355,7 @@ void syncScene(EditorState& s, ViewportRenderers& r) {
 }
 
 void drawViewport(EditorState& s, ViewportRenderers& r) {
+  r.uiFrameStart = std::chrono::steady_clock::now();
   toolbar(s);
   if (referenceIsB(s.compare)) drawReferenceToolbar(s);
   sceneToolbar(s);

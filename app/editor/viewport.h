@@ -2,6 +2,7 @@
 // `eyetooth render`) at the viewport's pixel size, mouse navigation, and the
 // A/B split / difference view with a second Renderer sharing the shaders.
 #pragma once
+#include <chrono>
 #include <functional>
 #include <string>
 
@@ -28,7 +29,8 @@ struct ViewportRenderers {
   }
   static constexpr double kEnvironmentStepMs = 30.0;
   // The refined frame at rest renders in steps (Renderer::beginFrame: the surface pass in bands)
-  // of about this many ms per UI frame, the last complete image (shownA) up meanwhile; a band
+  // of about this many ms per UI frame (less what the scene rebuild and the environment took of
+  // it), the last complete image (shownA) up meanwhile; a band
   // aims at kBandMs. Interaction frames, the A/B views and screenshots render whole.
   static constexpr double kFrameStepMs = 50.0;
   static constexpr double kBandMs = 40.0;
@@ -52,6 +54,9 @@ struct ViewportRenderers {
   bool interactionWarm = false;  // an interaction frame was rendered once (its programs exist)
   int width = 0, height = 0; // viewport image size in pixels
   double lastPupilUpdate = -1.0;  // seconds (steady clock) of the last pupil update; < 0: settle next
+  // When this UI frame's viewport work began (drawViewport): the refined frame's step gets
+  // kFrameStepMs less what the scene's rebuild and the environment's step took of it.
+  std::chrono::steady_clock::time_point uiFrameStart = std::chrono::steady_clock::now();
   void invalidate() { validA = validB = false; }
 };
 

@@ -56,7 +56,8 @@ private:
 // and times `ms` (m values, each spread evenly over its band's rows). The eyes and the mouth
 // cost several times the forehead per row, so bands equal in rows are not equal in time, and
 // the dearest one was the editor's longest UI frame at rest. Equal rows when the measurement
-// does not fit (another height, no time, wrong counts). `bands` is clamped to 1..height.
+// does not fit (another height, no time, wrong counts). No band has more than twice the rows of
+// equal bands (a stale measurement costs at most that). `bands` is clamped to 1..height.
 std::vector<int> equalCostBands(const std::vector<int>& rows, const std::vector<double>& ms, int height, int bands);
 
 }  // namespace eyetooth

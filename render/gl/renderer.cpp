@@ -57,7 +57,19 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   f->rows = equalCostBands(bandHeight_ == height ? bandRows_ : std::vector<int>{},
                            bandHeight_ == height ? bandMs_ : std::vector<double>{}, height, f->bands);
   f->bandMs.assign(size_t(f->bands), -1.0);
-  if (f->bands != stepBands_) stepMs_.assign(size_t(frameSteps(f->bands)), 0.0);  // steps mean other work now
+  if (f->bands != stepBands_) {
+    // The bands are other work now: each is predicted at the old bands' total over the new
+    // count (unknown: 0, it runs), the steps around them keep their times.
+    std::vector<double> ms(size_t(frameSteps(f->bands)), 0.0);
+    if (stepBands_ > 0 && stepMs_.size() == size_t(frameSteps(stepBands_))) {
+      double bandsMs = 0.0;
+      for (int b = 1; b <= stepBands_; ++b) bandsMs += stepMs_[size_t(b)];
+      for (int b = 1; b <= f->bands; ++b) ms[size_t(b)] = bandsMs / f->bands;
+      ms.front() = stepMs_.front();
+      for (int k = 1; k <= 3; ++k) ms[ms.size() - size_t(k)] = stepMs_[stepMs_.size() - size_t(k)];
+    }
+    stepMs_ = std::move(ms);
+  }
   stepBands_ = f->bands;
   pendingMs_ = 0.0;
   frame_ = std::move(f);

@@ -125,6 +125,15 @@ TEST(Interaction, BandsOfEqualCostFollowTheMeasuredCostPerRow) {
   for (size_t i = 1; i < c.size(); ++i) EXPECT_GT(c[i], c[i - 1]) << "band " << i - 1 << " has no row";
   EXPECT_LE(c[1], 10);
   EXPECT_GE(c[2], 11);
+  // A measurement with all the cost in the bottom rows (another scene): the top band would take
+  // nearly every row, but none takes more than twice the equal rows.
+  const std::vector<int> d = equalCostBands({0, 10, 100}, {100.0, 0.0}, 100, 5);
+  ASSERT_EQ(d.size(), 6u);
+  EXPECT_EQ(d.back(), 100);
+  for (size_t i = 1; i < d.size(); ++i) {
+    EXPECT_GT(d[i], d[i - 1]);
+    EXPECT_LE(d[i] - d[i - 1], 40) << "band " << i - 1;
+  }
   // More bands than rows: one row each.
   EXPECT_EQ(equalCostBands({0, 3}, {5.0}, 3, 8), (std::vector<int>{0, 1, 2, 3}));
 }
