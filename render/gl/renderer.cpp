@@ -103,6 +103,8 @@ bool Renderer::advanceFrame(double budgetMs) {
     Frame& f = *frame_;
     if (step >= 1 && step <= size_t(f.bands) && f.next == int(step) + 1) {
       f.bandMs[step - 1] = stepMs_[step];
+      // A measurement of another scene or view: the bands not drawn yet in equal rows.
+      if (bandHeight_ == f.height) recutStaleBands(f.rows, int(step) - 1, stepMs_[step], bandRows_, bandMs_);
       if (step == size_t(f.bands) &&
           std::all_of(f.bandMs.begin(), f.bandMs.end(), [](double ms) { return ms >= 0.0; })) {
         bandRows_ = f.rows;
