@@ -129,7 +129,8 @@ bool Renderer::stepFrame() {
     // The scene as of this step (others may have built it since: its parts' addresses may have
     // moved, and a finished texture may have replaced one); a frame whose environment or
     // generated textures changed since its first step begins again.
-    f.scene = assets_.build(look);
+    // Finished background textures are taken at the first step only (their upload starts a frame).
+    f.scene = assets_.build(look, f.next == 0);
     if (f.next > 0 && (env_.generation() != f.environment || assets_.textureGeneration() != f.textures)) f.next = 0;
     if (f.next == 0) {
       targets_.ensure(f.width, f.height);
@@ -208,7 +209,7 @@ void Renderer::invalidateShadows() {
 int Renderer::shadowRedraws() const { return shadows_ ? shadows_->redraws : 0; }
 
 const SceneParts& Renderer::sceneParts(const Look& look) {
-  assets_.build(look);
+  assets_.build(look, false);  // parts only: a finished texture waits for a frame's first step
   return assets_.parts();
 }
 
@@ -220,7 +221,7 @@ std::vector<std::string> Renderer::sceneWarnings() const {
 }
 
 double Renderer::adaptingRadiance(const Look& look) {
-  const Scene scene = assets_.build(look);
+  const Scene scene = assets_.build(look, false);
   if (scene.pupilProbes.empty()) return 0.0;
   double sum = 0.0;
   for (const glm::vec3& probe : scene.pupilProbes) {

@@ -122,7 +122,7 @@ glm::vec4 uvBounds(const MeshData& m) {
 SceneAssets::SceneAssets() = default;
 SceneAssets::~SceneAssets() = default;
 
-Scene SceneAssets::build(const Look& look) {
+Scene SceneAssets::build(const Look& look, bool takeTextures) {
   const SceneParts& sp = builder_.build(look);
   parts_ = &sp;
   Scene scene;
@@ -146,6 +146,7 @@ Scene SceneAssets::build(const Look& look) {
         return;
       }
       job.request(key, std::move(make));
+      if (!takeTextures) return;
       if (std::optional<Image> img = job.take()) {  // the latest request's: always `key`
         tex = uploadTexture(*img, wrap);
         current = key;

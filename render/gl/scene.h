@@ -62,7 +62,10 @@ public:
   ~SceneAssets();
   // Throws (MeshImportError, std::runtime_error) when the look's mesh cannot be loaded;
   // the previous scene's data stays valid then.
-  Scene build(const Look& look);
+  // `takeTextures` false: a generated texture finished in the background stays waiting (the
+  // steps of a frame after its first: the upload, ~30-70 ms for a 1024^2 map on llvmpipe, goes
+  // to the next frame's first step instead of lengthening a band).
+  Scene build(const Look& look, bool takeTextures = true);
   const SceneParts& parts() const { return *parts_; }  // after a successful build()
   bool hasParts() const { return parts_ != nullptr; }
   // Generated eye textures made off the calling thread (the editor, issue 14): while the
