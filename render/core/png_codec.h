@@ -8,9 +8,10 @@
 
 namespace eyetooth {
 
-// zlib level of every PNG eyetooth writes: 0 (none) .. 9 (smallest). 6 is libpng's and OIIO's
-// default; docs/PERFORMANCE.md has what the others cost and save on a turntable frame.
-constexpr int kPngCompressionLevel = 6;
+// zlib level of every PNG eyetooth writes: 0 (none) .. 9 (smallest). 4, as OpenEXR 3.1.3 chose
+// for its zip: on a 1280x720 turntable frame zlib takes 20 ms at 4 and 65 ms at 6 (libpng's and
+// OIIO's default) for a file 5 % larger (docs/PERFORMANCE.md).
+constexpr int kPngCompressionLevel = 4;
 
 // Encodes the first `channels` (1..4; 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA) of `image` as an
 // 8-bit PNG tagged sRGB (sRGB, gAMA and cHRM chunks). Values are display-encoded [0,1]; each
