@@ -121,9 +121,20 @@ nt.links.new(mapping.outputs["Vector"], env.inputs["Vector"])
 nt.links.new(env.outputs["Color"], nt.nodes["Background"].inputs["Color"])
 
 scene = bpy.context.scene
-scene.render.engine = "CYCLES"
-scene.cycles.samples = int(samples)
-scene.cycles.use_denoising = bool(int(os.environ.get("ET_DENOISE", "1")))
+# ET_ENGINE=eevee: EEVEE at SAMPLES TAA samples instead (issue 14's speed comparison; needs a
+# display: run under Xvfb), with soft shadows, subsurface and screen-space reflections as a
+# look developer would leave them on.
+engine = os.environ.get("ET_ENGINE", "cycles")
+if engine == "eevee":
+    scene.render.engine = "BLENDER_EEVEE"
+    scene.eevee.taa_render_samples = int(samples)
+    scene.eevee.use_soft_shadows = True
+    scene.eevee.use_ssr = True
+    scene.eevee.use_gtao = True
+else:
+    scene.render.engine = "CYCLES"
+    scene.cycles.samples = int(samples)
+    scene.cycles.use_denoising = bool(int(os.environ.get("ET_DENOISE", "1")))
 scene.render.resolution_x = int(width)
 scene.render.resolution_y = int(height)
 scene.render.resolution_percentage = 100
@@ -132,4 +143,24 @@ scene.view_settings.view_transform = "Standard"
 scene.render.image_settings.file_format = "OPEN_EXR"
 scene.render.image_settings.color_depth = "16"
 scene.render.filepath = out
-bpy.ops.render.render(write_still=True)
+# ET_FRAMES=N: a turntable of N frames (the head turning about the vertical axis, 360/N deg a
+# frame, as `eyetooth turntable`), each frame's render and write timed ("frame K: S s"); frame 1
+# includes EEVEE's shader compiles.
+frames = int(os.environ.get("ET_FRAMES", "0"))
+if frames <= 0:
+    bpy.ops.render.render(write_still=True)
+else:
+    import time
+    parts = [o for o in scene.objects if o.type == "MESH"]
+    pivot = bpy.data.objects.new("turntable", None)
+    scene.collection.objects.link(pivot)
+    for o in parts:
+        if o.parent is None:
+            o.parent = pivot
+    base, ext = os.path.splitext(out)
+    for k in range(frames):
+        pivot.rotation_euler = (0.0, 0.0, 2.0 * math.pi * k / frames)
+        scene.render.filepath = "%s_%04d%s" % (base, k + 1, ext)
+        t0 = time.time()
+        bpy.ops.render.render(write_still=True)
+        print("frame %d: %.3f s" % (k + 1, time.time() - t0), flush=True)
