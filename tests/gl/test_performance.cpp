@@ -427,3 +427,39 @@ TEST_F(PerformanceGl, SupersededBackgroundTextureNeverShows) {
   EXPECT_TRUE(samePixels(done, greenImage));
   EXPECT_FALSE(samePixels(done, brownImage));
 }
+
+// A generated texture that finishes while a frame is in steps waits for the next frame's first
+// step (SceneAssets::build(look, takeTextures)): the frame in flight completes in its steps with
+// the texture it began with, neither restarted nor lengthened by the upload, and neither the
+// parts query nor the pupil's between steps take it; the next frame shows the new texture.
+TEST_F(PerformanceGl, AFinishedTextureWaitsForTheNextFramesFirstStep) {
+  TempCacheDir cache;  // nothing cached: the blue iris is generated
+  Look brown = eyesLook(), blue = brown;
+  blue.setI(P::iris_color, 1);
+  Renderer reference(shaders());
+  const Image blueImage = render(reference, blue, 64, 48);
+
+  Renderer editor(shaders());
+  RenderOptions o;
+  o.backgroundTextures = true;
+  editor.setOptions(o);
+  const Image brownImage = render(editor, brown, 64, 48);  // the first texture is made inline
+  ASSERT_FALSE(samePixels(brownImage, blueImage));
+  editor.updatePupil(blue, -1.0);
+  editor.beginFrame(blue, 64, 48, 3);
+  EXPECT_FALSE(editor.stepFrame());  // the first step asks for blue in the background
+  for (int i = 0; !editor.texturesReady(); ++i) {
+    ASSERT_TRUE(editor.texturesPending()) << "the blue iris was never asked for";
+    ASSERT_LT(i, 60000) << "the blue iris never finished";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  editor.sceneParts(blue);            // what the editor asks between steps
+  editor.adaptingRadiance(blue);
+  int steps = 2;  // the first step above, and the one that completes the frame
+  while (!editor.stepFrame()) ++steps;
+  EXPECT_EQ(steps, Renderer::frameSteps(3)) << "the frame began again for the texture";
+  EXPECT_TRUE(samePixels(editor.readLinear(blue), brownImage)) << "the texture was taken after the first step";
+  EXPECT_TRUE(editor.texturesReady()) << "something took the texture between steps";
+  EXPECT_TRUE(samePixels(render(editor, blue, 64, 48), blueImage)) << "the next frame did not show it";
+  EXPECT_FALSE(editor.texturesReady());
+}
