@@ -162,8 +162,10 @@ bool Renderer::stepFrame() {
       runSurfacePass(shaders_, f.scene, f.camera, look, targets_,
                      baseline ? SurfaceShading::Baseline : SurfaceShading::Look, timer);
       glDisable(GL_SCISSOR_TEST);
-    } else if (f.next == f.bands + 1) {
-      if (!baseline) {
+    } else if (f.next <= f.bands + 2) {
+      // The AO's estimate (after the background), then its blur: two steps. The baseline has none.
+      const bool estimate = f.next == f.bands + 1;
+      if (estimate && !baseline) {
         pass("background");
         runBackgroundPass(shaders_, f.camera, look, &env_, targets_);
       }
@@ -173,15 +175,7 @@ bool Renderer::stepFrame() {
         noAo.setI(P::ao_enabled, 0);
       }
       runAoPass(shaders_, baseline ? noAo : look, f.camera.projection(float(f.width) / float(f.height)),
-                f.camera.view(), targets_, timer, AoStage::Estimate);
-    } else if (f.next == f.bands + 2) {
-      Look noAo;
-      if (baseline) {
-        noAo = look;
-        noAo.setI(P::ao_enabled, 0);
-      }
-      runAoPass(shaders_, baseline ? noAo : look, f.camera.projection(float(f.width) / float(f.height)),
-                f.camera.view(), targets_, timer, AoStage::Blur);
+                f.camera.view(), targets_, timer, estimate ? AoStage::Estimate : AoStage::Blur);
     } else {
       pass("composite");
       runCompositePass(shaders_, look, targets_);

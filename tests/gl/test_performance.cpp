@@ -265,20 +265,35 @@ TEST_F(PerformanceGl, FastShadowsChangeOnlyPenumbrae) {
   EXPECT_LT(c.relative, 0.02) << "fast shadows changed more than penumbrae";
 }
 
+// The sphere under the studio and under the sky (the environment is all that differs), each
+// rendered whole by `r`: what the stepped environment tests compare against.
+namespace {
+struct TwoMaps {
+  Look studio, sky;
+  Image studioWhole, skyWhole;
+};
+TwoMaps twoMaps(Renderer& r) {
+  TwoMaps m;
+  m.studio.setI(P::scene_model, 0);
+  m.studio.setI(P::shadow_enabled, 0);
+  m.sky = m.studio;
+  m.sky.setI(P::env_builtin, 1);
+  m.studioWhole = render(r, m.studio, 64, 48);
+  m.skyWhole = render(r, m.sky, 64, 48);
+  EXPECT_FALSE(samePixels(m.studioWhole, m.skyWhole));
+  return m;
+}
+}  // namespace
+
 // The editor's environment prefilter in steps (EnvironmentGpu::setStepBudgetMs): while a new
 // map is prefiltered, frames show the previous environment; a newer request replaces a pending
 // one, whose result is never shown; once done, the frame is the one a whole prefilter gives.
 TEST_F(PerformanceGl, SteppedEnvironmentPrefilterShowsTheOldMapUntilDone) {
   TempCacheDir cache;  // computed, not read from the disk cache (which loads in one step)
-  Look studio;
-  studio.setI(P::scene_model, 0);  // the sphere: the environment is all that changes
-  studio.setI(P::shadow_enabled, 0);
-  Look sky = studio;
-  sky.setI(P::env_builtin, 1);
   Renderer whole(shaders());
-  const Image studioWhole = render(whole, studio, 64, 48);
-  const Image skyWhole = render(whole, sky, 64, 48);
-  ASSERT_FALSE(samePixels(studioWhole, skyWhole));
+  const TwoMaps maps = twoMaps(whole);
+  const Look &studio = maps.studio, &sky = maps.sky;
+  const Image &studioWhole = maps.studioWhole, &skyWhole = maps.skyWhole;
 
   TempCacheDir fresh;  // the stepped renderer computes both maps too
   Renderer stepped(shaders());
@@ -324,14 +339,10 @@ TEST_F(PerformanceGl, SteppedEnvironmentPrefilterShowsTheOldMapUntilDone) {
 // replaced by one that waits for the test's signal, so the order is forced, not timed.
 TEST_F(PerformanceGl, SteppedEnvironmentLoadsOnAWorkerWhileFramesGoOn) {
   TempCacheDir cache;
-  Look studio;
-  studio.setI(P::scene_model, 0);
-  studio.setI(P::shadow_enabled, 0);
-  Look sky = studio;
-  sky.setI(P::env_builtin, 1);
   Renderer whole(shaders());
-  const Image studioWhole = render(whole, studio, 64, 48);
-  const Image skyWhole = render(whole, sky, 64, 48);
+  const TwoMaps maps = twoMaps(whole);
+  const Look &studio = maps.studio, &sky = maps.sky;
+  const Image &studioWhole = maps.studioWhole, &skyWhole = maps.skyWhole;
 
   Renderer stepped(shaders());
   EnvironmentGpu& env = stepped.environment();
