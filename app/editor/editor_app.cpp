@@ -188,6 +188,7 @@ int runEditor(const EditorOptions& opt) {
         const bool scripting = scriptPos < opt.script.size() || s.input.busy();
         // A new environment prefilters in steps, one per frame (viewport.cpp): keep the frames coming.
         const bool busy = scripting || ImGui::IsAnyItemActive() || s.bakeJob.running || renderers.environmentPending() || renderers.refining() ||
+                          !s.scene.loadingMesh.empty() ||
                           std::chrono::duration<double>(Clock::now() - lastEvent).count() < kBusyAfterEvent;
         // A script waiting for the reference leaves the CPU to it, as an idle window does.
         const bool jobWait = s.scriptWaitsForJob;
@@ -225,7 +226,9 @@ int runEditor(const EditorOptions& opt) {
 
         if (waitFrames > 0) {
           --waitFrames;
-        } else if (scriptPos < opt.script.size() && !s.input.busy() && ImGui::GetTime() >= s.scriptResumeTime) {
+        } else if (scriptPos < opt.script.size() && !s.input.busy() && s.scene.loadingMesh.empty() &&
+                   ImGui::GetTime() >= s.scriptResumeTime) {
+          // A script waits for a mesh being imported (as a person would), then goes on.
           const ScriptAction& a = opt.script[scriptPos++];
           std::string err;
           switch (runScriptAction(s, a, waitFrames, err)) {

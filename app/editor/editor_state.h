@@ -115,6 +115,7 @@ struct SceneState {
   bool frameKeepsClean = false;  // ... without making the document dirty (`eyetooth edit F.obj`)
   bool frameAmends = false;    // ... as part of the open's undo step (false: the open changed nothing)
   std::string opening;         // the mesh or preset being opened, for messages
+  std::string loadingMesh;     // the mesh file being imported on the worker ("" none): syncScene
   std::optional<Document> fallback;  // restored when the next build fails (a preset opened)
   std::string error;           // the last build failure, one line ("" after a good build)
   bool pickMode = false;       // a plain click in the viewport selects the part under it

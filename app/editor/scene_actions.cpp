@@ -167,6 +167,48 @@ void sceneFailed(EditorState& s, const std::string& error) {
   showMessage(s, what + ": " + error + " (the scene was kept)", true);
 }
 
+void syncScene(EditorState& s, BackgroundJob<LoadedSceneAsset>& imports, const SceneBuildHooks& h) {
+  SceneState& sc = s.scene;
+  // A failure takes the look back; the look it goes back to builds (the builder keeps its
+  // cache on failure), but never try more than a few times.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const Look& look = s.doc.look();
+    if (sc.checkedAny && sameSceneInputs(sc.checked, look) && !sc.fallback && !sc.frameOnLoad) {
+      sc.loadingMesh.clear();
+      return;
+    }
+    const SceneAssetRequest req = sceneAssetRequest(look);
+    if (!req.key.empty() && !h.hasAsset(req.key)) {
+      auto load = h.load ? h.load : loadSceneAsset;
+      imports.request(req.key, [load, req] { return load(req); });
+      std::optional<LoadedSceneAsset> loaded = imports.take();  // the latest request's: `req`
+      if (!loaded && imports.pending()) {
+        sc.loadingMesh = req.path;  // the last image stays up
+        return;
+      }
+      sc.loadingMesh.clear();
+      sc.checked = look;
+      sc.checkedAny = true;
+      if (!loaded) {
+        const std::string error = imports.error().empty() ? "the import failed" : imports.error();
+        imports.cancel();  // the same file may be asked for again after a fix
+        sceneFailed(s, error);
+        continue;
+      }
+      h.adoptAsset(std::move(*loaded));
+    }
+    sc.loadingMesh.clear();
+    sc.checked = look;
+    sc.checkedAny = true;
+    try {
+      sceneBuilt(s, h.build(look), h.warnings ? h.warnings() : std::vector<std::string>{});
+      return;
+    } catch (const std::exception& e) {
+      sceneFailed(s, e.what());
+    }
+  }
+}
+
 int findPart(const SceneState& sc, const std::string& name) {
   for (size_t i = 0; i < sc.parts.parts.size(); ++i)
     if (sc.parts.parts[i].name == name) return int(i);

@@ -4,12 +4,15 @@
 // builds the scene (Renderer::sceneParts) and reports each build here, so CPU tests
 // drive these with a SceneBuilder or a hand-made SceneParts.
 #pragma once
+#include <functional>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
 
 #include "app/editor/editor_state.h"
+#include "render/core/background_job.h"
+#include "render/core/scene_parts.h"
 
 namespace eyetooth::editor {
 
@@ -38,6 +41,23 @@ void sceneBuilt(EditorState& s, const SceneParts& parts, const std::vector<std::
 // back), an edit of scene.* is taken back (its undo step dropped when it changed nothing
 // else). Without a previous scene (the first build), scene.* goes back to its defaults.
 void sceneFailed(EditorState& s, const std::string& error);
+
+// What syncScene builds with: the viewport's Renderer (viewport.cpp), or a SceneBuilder in tests.
+struct SceneBuildHooks {
+  std::function<bool(const std::string& key)> hasAsset;        // SceneBuilder::hasAsset
+  std::function<void(LoadedSceneAsset)> adoptAsset;             // SceneBuilder::adoptAsset
+  std::function<const SceneParts&(const Look&)> build;          // throws on a bad mesh
+  std::function<std::vector<std::string>()> warnings;           // the build's, and its textures'
+  // Runs on the worker: loadSceneAsset unless set (a test holds an import back with it).
+  std::function<LoadedSceneAsset(const SceneAssetRequest&)> load;
+};
+
+// Once per frame, before the viewport renders: when the look's scene inputs changed, builds the
+// scene and reports it (sceneBuilt, or sceneFailed, which takes the change back and builds
+// again). A mesh file the builder has not loaded is imported on `imports`' worker first (issue
+// 14: opening a mesh never freezes the window): meanwhile s.scene.loadingMesh names it and the
+// viewport keeps its last image; a failed import is a failed build.
+void syncScene(EditorState& s, BackgroundJob<LoadedSceneAsset>& imports, const SceneBuildHooks& hooks);
 
 // Index of the part named `name` in the last built scene, or -1.
 int findPart(const SceneState& sc, const std::string& name);

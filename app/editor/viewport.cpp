@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -336,21 +337,15 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
 }
 
 void syncScene(EditorState& s, ViewportRenderers& r) {
-  SceneState& sc = s.scene;
-  // A failure takes the look back; the look it goes back to builds (the builder keeps its
-  // cache on failure), but never try more than a few times.
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    const Look& look = s.doc.look();
-    if (sc.checkedAny && sameSceneInputs(sc.checked, look) && !sc.fallback && !sc.frameOnLoad) return;
-    sc.checked = look;
-    sc.checkedAny = true;
-    try {
-      const SceneParts& parts = r.a.sceneParts(look);
-      sceneBuilt(s, parts, r.a.sceneWarnings());
-      return;
-    } catch (const std::exception& e) {
-      sceneFailed(s, e.what());
-    }
+  SceneBuildHooks h;
+  h.hasAsset = [&r](const std::string& key) { return r.a.hasSceneAsset(key); };
+  h.adoptAsset = [&r](LoadedSceneAsset l) { r.a.adoptSceneAsset(std::move(l)); };
+  h.build = [&r](const Look& look) -> const SceneParts& { return r.a.sceneParts(look); };
+  h.warnings = [&r] { return r.a.sceneWarnings(); };
+  syncScene(s, r.meshImports, h);
+  if (!s.screenshotPath.empty() && !s.scene.loadingMesh.empty()) {  // a screenshot shows the current look
+    r.meshImports.wait();
+    syncScene(s, r.meshImports, h);
   }
 }
 
@@ -387,13 +382,20 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
 
   const Texture2D* tex = nullptr;
-  try {
-    tex = &renderViewport(s, r, w, h, interacting);
-    r.renderError.clear();
-  } catch (const std::exception& e) {
-    r.renderError = e.what();
+  if (!s.scene.loadingMesh.empty()) {
+    // A mesh file is being imported on the worker (syncScene): the last image stays up.
+    if (r.validA) tex = &r.shownA;
+  } else {
+    try {
+      tex = &renderViewport(s, r, w, h, interacting);
+      r.renderError.clear();
+    } catch (const std::exception& e) {
+      r.renderError = e.what();
+    }
   }
   if (tex) dl->AddImage(texId(*tex), origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
+  else if (!s.scene.loadingMesh.empty())  // the first scene's file is still being imported
+    dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(28, 28, 30, 255));
   else dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(40, 10, 10, 255));
 
   if (s.resolutionGate) drawGate(s, dl, origin, size);
@@ -442,6 +444,11 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   }
   if (r.refining()) {  // the last image stays up meanwhile
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 160), "refining...");
+    y -= ImGui::GetTextLineHeight() + 6.0f;
+  }
+  if (!s.scene.loadingMesh.empty()) {
+    const std::string line = "loading " + std::filesystem::path(s.scene.loadingMesh).filename().string() + "...";
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), line.c_str());
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (r.environmentPending()) {  // the file is read on a worker, then prefiltered in steps

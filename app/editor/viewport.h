@@ -41,6 +41,7 @@ struct ViewportRenderers {
   Renderer a, b;
   ComparePass compare;
   ReferenceDisplay reference;  // B when it is the path-traced reference
+  BackgroundJob<LoadedSceneAsset> meshImports;  // a mesh file imported off the UI thread (syncScene)
   // What a and b last rendered, so an unchanged look is not rendered again.
   Look lastA, lastB;
   int aw = 0, ah = 0, bw = 0, bh = 0;

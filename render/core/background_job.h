@@ -37,12 +37,12 @@ public:
   BackgroundJob(const BackgroundJob&) = delete;
   BackgroundJob& operator=(const BackgroundJob&) = delete;
 
-  // Starts `make` for `key` unless `key` is already the latest request (running or done and
-  // not yet taken).
+  // Starts `make` for `key` unless `key` is already the latest request: running, done and not
+  // yet taken, or failed (a failure is not retried every frame: cancel() or another key first).
   void request(const std::string& key, std::function<T()> make) {
     std::lock_guard<std::mutex> lock(mu_);
     reapFinished();
-    if (key == latestKey_ && (running_ || result_)) return;
+    if (key == latestKey_ && (running_ || result_ || !error_.empty())) return;
     latestKey_ = key;
     const uint64_t seq = ++latest_;
     running_ = true;

@@ -161,6 +161,41 @@ std::string sceneKey(const Look& look) {
 
 }  // namespace
 
+SceneAssetRequest sceneAssetRequest(const Look& look) {
+  SceneAssetRequest r;
+  const std::string meshPath = resolveLookPath(look, look.path(P::scene_mesh));
+  if (meshPath.empty() && look.i(P::scene_model) != kHead) return r;
+  r.path = meshPath.empty() ? defaultHeadPath() : meshPath;
+  r.options.units = MeshUnits(look.i(P::scene_units));
+  r.options.subdivisionLevels = look.i(P::scene_subdivision);
+  r.options.blendshapeDir = resolveLookPath(look, look.path(P::scene_blendshape_dir));
+  r.key = r.path + "|" + std::to_string(int(r.options.units)) + "|" + std::to_string(r.options.subdivisionLevels) +
+          "|" + r.options.blendshapeDir;
+  return r;
+}
+
+LoadedSceneAsset loadSceneAsset(const SceneAssetRequest& request) {
+  LoadedSceneAsset l;
+  auto asset = std::make_shared<ImportedAsset>(importMesh(request.path, request.options));
+  for (const ImportedPart& p : asset->parts) l.baseMeshes.push_back(std::make_shared<MeshData>(p.mesh));
+  l.asset = std::move(asset);
+  l.key = request.key;
+  return l;
+}
+
+bool SceneBuilder::hasAsset(const std::string& key) const { return !key.empty() && cache_->assetKey == key; }
+
+void SceneBuilder::adoptAsset(LoadedSceneAsset loaded) {
+  Cache& c = *cache_;
+  if (!loaded.asset || loaded.key.empty()) return;
+  c.baseMeshes = std::move(loaded.baseMeshes);
+  c.morphedMeshes = c.baseMeshes;
+  c.morphWeights.assign(loaded.asset->morphNames.size(), 0.0f);
+  c.asset = std::move(loaded.asset);
+  c.assetKey = std::move(loaded.key);
+  c.hasScene = false;  // the last scene's parts came from the file before
+}
+
 const SceneParts& SceneBuilder::build(const Look& look) {
   Cache& c = *cache_;
   const std::string key = sceneKey(look);
@@ -173,25 +208,12 @@ const SceneParts& SceneBuilder::build(const Look& look) {
 
   const std::string meshPath = resolveLookPath(look, look.path(P::scene_mesh));
   const int model = look.i(P::scene_model);
-  const bool loaded = !meshPath.empty() || model == kHead;
+  const SceneAssetRequest request = sceneAssetRequest(look);
+  const bool loaded = !request.key.empty();
   if (loaded) {
     // ---- a loaded head ----
-    const std::string path = meshPath.empty() ? defaultHeadPath() : meshPath;
-    MeshImportOptions opt;
-    opt.units = MeshUnits(look.i(P::scene_units));
-    opt.subdivisionLevels = look.i(P::scene_subdivision);
-    opt.blendshapeDir = resolveLookPath(look, look.path(P::scene_blendshape_dir));
-    const std::string key = path + "|" + std::to_string(int(opt.units)) + "|" +
-                            std::to_string(opt.subdivisionLevels) + "|" + opt.blendshapeDir;
-    if (key != c.assetKey) {
-      auto asset = std::make_shared<ImportedAsset>(importMesh(path, opt));  // throws: the cache stays as it was
-      c.baseMeshes.clear();
-      for (const ImportedPart& p : asset->parts) c.baseMeshes.push_back(std::make_shared<MeshData>(p.mesh));
-      c.morphedMeshes = c.baseMeshes;
-      c.morphWeights.assign(asset->morphNames.size(), 0.0f);
-      c.asset = asset;
-      c.assetKey = key;
-    }
+    const std::string& path = request.path;
+    if (request.key != c.assetKey) adoptAsset(loadSceneAsset(request));  // throws: the cache stays as it was
     const ImportedAsset& a = *c.asset;
     s.source = meshPath.empty() ? "ICT-FaceKit head (" + path + ")" : path;
     s.blendshapes = a.morphNames;

@@ -86,6 +86,26 @@ struct SceneParts {
 // The shipped default head, resolved against the executable's install or source tree.
 std::string defaultHeadPath();
 
+// The file a look's scene loads: scene.mesh, or the shipped head for scene.model = head, with
+// the import options scene.units, scene.subdivision and scene.blendshape_dir give, and the key
+// SceneBuilder caches it under ("" and no path: the look loads no file).
+struct SceneAssetRequest {
+  std::string key, path;
+  MeshImportOptions options;
+};
+SceneAssetRequest sceneAssetRequest(const Look& look);
+
+// A loaded file as SceneBuilder keeps it: the import and one mesh per part (what blendshapes
+// morph from).
+struct LoadedSceneAsset {
+  std::string key;
+  std::shared_ptr<const ImportedAsset> asset;
+  std::vector<std::shared_ptr<const MeshData>> baseMeshes;
+};
+// Imports the request's file: the slow part of a build (the ICT head ~0.1 s, a 1M-triangle OBJ
+// ~0.5 s), GL-free and on any thread, so the editor runs it on a worker. Throws MeshImportError.
+LoadedSceneAsset loadSceneAsset(const SceneAssetRequest& request);
+
 // Builds the parts of a look; caches loaded files and generated meshes between calls
 // (rebuilding only what the changed parameters touch). Throws MeshImportError (or
 // std::runtime_error) when the look's mesh cannot be loaded: callers keep their
@@ -95,6 +115,12 @@ public:
   SceneBuilder();
   ~SceneBuilder();
   const SceneParts& build(const Look& look);
+  // Whether the file of `key` (SceneAssetRequest::key) is the one loaded: a build of a look
+  // with that key imports nothing.
+  bool hasAsset(const std::string& key) const;
+  // A file loaded elsewhere (loadSceneAsset on the editor's worker) becomes the loaded one: the
+  // next build of a look with its key uses it instead of importing.
+  void adoptAsset(LoadedSceneAsset loaded);
   struct Cache;  // loaded file, blendshape state, generated meshes (scene_parts.cpp)
 
 private:

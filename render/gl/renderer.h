@@ -116,6 +116,10 @@ public:
   // The parts of the last frame's scene (what `eyetooth scene show` and the editor list).
   // Builds the scene for `look` first (throws like render() when its mesh cannot be loaded).
   const SceneParts& sceneParts(const Look& look);
+  // The scene's loaded file (SceneBuilder::hasAsset, adoptAsset): the editor imports a mesh on a
+  // worker and hands it over, so the build on the GL thread imports nothing.
+  bool hasSceneAsset(const std::string& key) const { return assets_.hasAsset(key); }
+  void adoptSceneAsset(LoadedSceneAsset loaded) { assets_.adoptAsset(std::move(loaded)); }
   // Warnings of the last frame's scene: unknown blendshape and part names, missing textures.
   std::vector<std::string> sceneWarnings() const;
   // A generated texture is being made off the thread (backgroundTextures), or is done and

@@ -67,6 +67,9 @@ public:
   // to the next frame's first step instead of lengthening a band).
   Scene build(const Look& look, bool takeTextures = true);
   const SceneParts& parts() const { return *parts_; }  // after a successful build()
+  // The builder's loaded file (SceneBuilder::hasAsset, adoptAsset): the editor imports on a worker.
+  bool hasAsset(const std::string& key) const { return builder_.hasAsset(key); }
+  void adoptAsset(LoadedSceneAsset loaded) { builder_.adoptAsset(std::move(loaded)); }
   bool hasParts() const { return parts_ != nullptr; }
   // Generated eye textures made off the calling thread (the editor, issue 14): while the
   // iris or sclera of new parameters is made, the previous texture stays bound, and a

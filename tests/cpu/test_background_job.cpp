@@ -70,6 +70,22 @@ TEST(BackgroundImageJob, SameKeyIsNotStartedTwiceAndErrorsComeBack) {
   while (job.pending()) std::this_thread::yield();
   EXPECT_FALSE(job.take().has_value());
   EXPECT_EQ(job.error(), "no memory");
+  // A failed key is not started again by the next frame's request, only after cancel().
+  std::atomic<int> failures{0};
+  auto failing = [&failures]() -> Image {
+    ++failures;
+    throw std::runtime_error("no memory");
+  };
+  job.request("worse", failing);
+  job.wait();
+  job.request("worse", failing);
+  job.wait();
+  EXPECT_EQ(failures.load(), 1) << "a failed request was retried";
+  EXPECT_EQ(job.error(), "no memory");
+  job.cancel();
+  job.request("worse", failing);
+  job.wait();
+  EXPECT_EQ(failures.load(), 2);
 }
 
 // cancel(): what the environment does when the request goes back to the map already shown. The

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <filesystem>
 #include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,6 +16,7 @@
 #include "render/core/preset.h"
 #include "render/core/scene_parts.h"
 #include "render/core/shading_models.h"
+#include "tests/test_files.h"
 
 namespace eyetooth {
 namespace {
@@ -235,6 +237,50 @@ TEST(ShippedPresets, DefaultIsExactlyTheDefaultsAndOthersNameTheirScene) {
     loadPresetFile(std::string(EYETOOTH_SOURCE_DIR) + "/presets/" + name + ".json", l);
     EXPECT_NE(l.i(P::scene_model), Look().i(P::scene_model)) << name << " must say which scene it shows";
   }
+}
+
+}  // namespace
+}  // namespace eyetooth
+
+namespace eyetooth {
+namespace {
+
+// The editor imports a mesh on a worker (loadSceneAsset) and hands it to the builder
+// (adoptAsset): the build then imports nothing. The file is gone by the time of the build, so
+// an import there would fail; the parts are those of building from the file.
+TEST(SceneBuilder, AnAdoptedAssetIsBuiltWithoutImporting) {
+  testing::TempDir dir("scene-adopt");
+  const std::string obj = dir / "head.obj";
+  {
+    std::ofstream f(obj);
+    f << "v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nusemtl M_Face\nf 1 2 3\nf 1 3 4\nusemtl M_Teeth\nf 1 2 4\n";
+  }
+  Look look;
+  look[P::scene_mesh].path = obj;
+  const SceneAssetRequest req = sceneAssetRequest(look);
+  ASSERT_FALSE(req.key.empty());
+  EXPECT_EQ(req.path, obj);
+  SceneBuilder fromFile;
+  const size_t parts = fromFile.build(look).parts.size();
+  EXPECT_TRUE(fromFile.hasAsset(req.key));
+  LoadedSceneAsset loaded = loadSceneAsset(req);
+  std::filesystem::remove(obj);
+  SceneBuilder adopted;
+  EXPECT_FALSE(adopted.hasAsset(req.key));
+  adopted.adoptAsset(std::move(loaded));
+  EXPECT_TRUE(adopted.hasAsset(req.key));
+  const SceneParts& s = adopted.build(look);  // would throw: the file is gone
+  EXPECT_EQ(s.parts.size(), parts);
+  EXPECT_NE(s.source.find("head.obj"), std::string::npos);
+  // Generated scenes load no file; another file is another key.
+  Look eyes;
+  eyes.setI(P::scene_model, 1);
+  EXPECT_TRUE(sceneAssetRequest(eyes).key.empty());
+  Look other = look;
+  other[P::scene_mesh].path = dir / "other.obj";
+  EXPECT_NE(sceneAssetRequest(other).key, req.key);
+  EXPECT_FALSE(adopted.hasAsset(sceneAssetRequest(other).key));
+  EXPECT_THROW(adopted.build(other), std::exception) << "a missing file still fails a build";
 }
 
 }  // namespace

@@ -4,9 +4,13 @@
 // opening meshes and what a mesh that cannot be loaded leaves behind.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <thread>
 
 #include "app/editor/editor_actions.h"
 #include "app/editor/scene_actions.h"
@@ -59,15 +63,25 @@ std::string writeTwoPartObj() {
   return obj.string();
 }
 
-// What the viewport does each frame (viewport.cpp syncScene), with the GL-free builder.
+// What the viewport does (syncScene, viewport.cpp's hooks on its Renderer) with the GL-free
+// builder: `load` replaces the worker's import when set.
+SceneBuildHooks hooksFor(SceneBuilder& b) {
+  SceneBuildHooks h;
+  h.hasAsset = [&b](const std::string& key) { return b.hasAsset(key); };
+  h.adoptAsset = [&b](LoadedSceneAsset l) { b.adoptAsset(std::move(l)); };
+  h.build = [&b](const Look& look) -> const SceneParts& { return b.build(look); };
+  return h;
+}
+
+// Frames until the scene is built: an import runs on the worker meanwhile.
 void sync(EditorState& s, SceneBuilder& b) {
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    try {
-      sceneBuilt(s, b.build(s.doc.look()), {});
-      return;
-    } catch (const std::exception& e) {
-      sceneFailed(s, e.what());
-    }
+  BackgroundJob<LoadedSceneAsset> imports;
+  const SceneBuildHooks h = hooksFor(b);
+  for (int frame = 0;; ++frame) {
+    syncScene(s, imports, h);
+    if (s.scene.loadingMesh.empty()) return;
+    ASSERT_LT(frame, 60000) << "the import never finished";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }
 
@@ -267,6 +281,48 @@ TEST_F(SceneActions, OpeningAnotherMeshAndItsFramingAreOneStep) {
   EXPECT_NE(s.scene.parts.source.find("copy.obj"), std::string::npos);
   ASSERT_TRUE(s.doc.undo());
   EXPECT_EQ(s.doc.look(), before);
+}
+
+// Opening a mesh imports it on the worker (issue 14: the window never freezes on a mesh): the
+// frames meanwhile keep the scene that was built, say which file is loading and ask for it
+// once; the import that arrives is built then. The import is held back by the test, so the
+// order is forced, not timed.
+TEST_F(SceneActions, OpeningAMeshImportsItOnAWorkerWhileTheSceneStays) {
+  const fs::path copy = tempDir() / "held.obj";
+  fs::copy_file(obj, copy, fs::copy_options::overwrite_existing);
+  std::mutex mu;
+  std::condition_variable cv;
+  bool release = false;
+  int loads = 0;
+  SceneBuildHooks h = hooksFor(builder);
+  h.load = [&](const SceneAssetRequest& r) {
+    std::unique_lock<std::mutex> lock(mu);
+    ++loads;
+    cv.notify_all();
+    cv.wait_for(lock, std::chrono::seconds(10), [&] { return release; });  // an inline import fails the checks below
+    return loadSceneAsset(r);
+  };
+  BackgroundJob<LoadedSceneAsset> imports;
+  const std::string before = s.scene.parts.source;
+  openMesh(s, copy.string());
+  syncScene(s, imports, h);
+  EXPECT_EQ(s.scene.loadingMesh, fs::absolute(copy).string()) << "the frame did not return while importing";
+  EXPECT_EQ(s.scene.parts.source, before) << "the scene changed before its file was imported";
+  syncScene(s, imports, h);  // the next frame: still loading, not asked again
+  EXPECT_FALSE(s.scene.loadingMesh.empty());
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait_for(lock, std::chrono::seconds(10), [&] { return loads > 0; });  // the worker has begun
+    release = true;
+  }
+  cv.notify_all();
+  imports.wait();
+  EXPECT_EQ(loads, 1) << "the file was asked for twice";
+  syncScene(s, imports, h);
+  EXPECT_TRUE(s.scene.loadingMesh.empty());
+  EXPECT_NE(s.scene.parts.source.find("held.obj"), std::string::npos) << s.scene.parts.source;
+  EXPECT_TRUE(builder.hasAsset(sceneAssetRequest(s.doc.look()).key));
+  EXPECT_TRUE(s.scene.error.empty()) << s.scene.error;
 }
 
 TEST(SceneActionsStart, AMissingMeshOnTheCommandLineLeavesTheDefaults) {
