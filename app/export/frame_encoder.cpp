@@ -271,10 +271,13 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
 
   EncodedFrame done;
   done.frame = job.frame;
+  std::vector<std::string> paths;
   size_t exrLeft = 0;  // the last EXR output takes the beauty without a copy
-  for (const FramePattern& pattern : es.outputs) exrLeft += imageFileKindFor(pattern.expand(job.frame)) == ImageFileKind::Exr;
   for (const FramePattern& pattern : es.outputs) {
-    const std::string path = pattern.expand(job.frame);
+    paths.push_back(pattern.expand(job.frame));
+    exrLeft += imageFileKindFor(paths.back()) == ImageFileKind::Exr;
+  }
+  for (const std::string& path : paths) {
     const ImageFileKind kind = imageFileKindFor(path);
     if (kind == ImageFileKind::Exr) {
       FrameExrOptions o;
