@@ -24,7 +24,13 @@ Camera Camera::fromLook(const Look& look) {
 glm::mat4 Camera::view() const { return glm::lookAt(position, target, up); }
 
 glm::mat4 Camera::projection(float aspect) const {
-  return glm::perspective(glm::radians(fovYDeg), aspect, nearPlane, farPlane);
+  const glm::mat4 p = glm::perspective(glm::radians(fovYDeg), aspect, nearPlane, farPlane);
+  if (jitterNdc == glm::vec2(0.0f)) return p;
+  // ndc' = ndc + jitter: clip' = clip + jitter * clip.w.
+  glm::mat4 t(1.0f);
+  t[3][0] = jitterNdc.x;
+  t[3][1] = jitterNdc.y;
+  return t * p;
 }
 
 void Camera::primaryRay(double px, double py, int w, int h, glm::dvec3& origin, glm::dvec3& dir) const {

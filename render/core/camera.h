@@ -12,6 +12,9 @@ struct Camera {
   glm::vec3 up{0, 1, 0};
   float fovYDeg = 30.0f;      // vertical field of view
   float nearPlane = 0.01f, farPlane = 1000.0f;
+  // A sub-pixel offset of the image, in NDC (2 px / size per pixel): projection() moves every
+  // point by it. The editor's viewport at rest accumulates frames jittered by it (antialiasing).
+  glm::vec2 jitterNdc{0.0f};
 
   static Camera fromLook(const Look& look);
   glm::mat4 view() const;

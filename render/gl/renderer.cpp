@@ -27,6 +27,7 @@ struct Renderer::Frame {
   int next = 0;  // the next step: 0 scene + shadows, 1..bands surface bands, then background + AO estimate, AO blur, composite + tone map
   std::vector<int> rows;        // the bands' row boundaries (bands + 1, bottom up: equalCostBands)
   std::vector<double> bandMs;   // each band's time as advanceFrame measured it (< 0: not measured)
+  glm::vec2 jitterPx{0.0f};     // the image's sub-pixel offset (beginFrame)
   Camera camera;
   Scene scene;
   float pupilMm = 0.0f;       // the pupil of the whole frame (it may move between steps)
@@ -43,7 +44,7 @@ void Renderer::render(const Look& look, int width, int height) {
   }
 }
 
-void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBands) {
+void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBands, glm::vec2 jitterPx) {
   frame_.reset();
   if (width < 1 || height < 1 || width > kMaxImageDim || height > kMaxImageDim)
     throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -53,6 +54,7 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   f->width = width;
   f->height = height;
   f->bands = std::clamp(surfaceBands, 1, height);
+  f->jitterPx = jitterPx;
   // Bands of about equal cost, from the last frame of this height whose bands were all timed.
   f->rows = equalCostBands(bandHeight_ == height ? bandRows_ : std::vector<int>{},
                            bandHeight_ == height ? bandMs_ : std::vector<double>{}, height, f->bands);
@@ -77,8 +79,9 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
 
 std::vector<int> Renderer::pendingBandRows() const { return frame_ ? frame_->rows : std::vector<int>{}; }
 
-bool Renderer::framePendingFor(const Look& look, int width, int height) const {
-  return frame_ && frame_->width == width && frame_->height == height && frame_->look == look;
+bool Renderer::framePendingFor(const Look& look, int width, int height, glm::vec2 jitterPx) const {
+  return frame_ && frame_->width == width && frame_->height == height && frame_->look == look &&
+         frame_->jitterPx == jitterPx;
 }
 
 bool Renderer::advanceFrame(double budgetMs) {
@@ -136,6 +139,7 @@ bool Renderer::stepFrame() {
       targets_.ensure(f.width, f.height);
       glDisable(GL_SCISSOR_TEST);
       f.camera = Camera::fromLook(look);
+      f.camera.jitterNdc = 2.0f * f.jitterPx / glm::vec2(float(f.width), float(f.height));
       f.pupilMm = float(pupil_.diameter());
       env_.update(shaders_, look);
       f.environment = env_.generation();

@@ -66,13 +66,15 @@ public:
   // scene between steps: the pupil's probes, the editor's parts list); the frame begins again
   // from its first step when the environment or a generated texture was replaced meanwhile.
   // After an edit, begin again.
-  void beginFrame(const Look& look, int width, int height, int surfaceBands);
+  // `jitterPx`: the whole image moved by this sub-pixel offset (x right, y up, pixels; Camera::
+  // jitterNdc), for the viewport's accumulated antialiasing at rest; shadow maps do not change.
+  void beginFrame(const Look& look, int width, int height, int surfaceBands, glm::vec2 jitterPx = glm::vec2(0.0f));
   bool stepFrame();
   bool framePending() const { return frame_ != nullptr; }
   // The pending frame's band boundaries (bands + 1 rows, bottom up), empty when none is pending.
   std::vector<int> pendingBandRows() const;
   // A frame of this look and size is pending (go on with advanceFrame rather than begin again).
-  bool framePendingFor(const Look& look, int width, int height) const;
+  bool framePendingFor(const Look& look, int width, int height, glm::vec2 jitterPx = glm::vec2(0.0f)) const;
   // Runs the pending frame's steps, each glFinish()ed, while the next one (as long as the same
   // step took last time) fits `budgetMs`; at least one. True when the frame is complete.
   bool advanceFrame(double budgetMs);

@@ -18,6 +18,7 @@
 
 #include "render/core/environment.h"
 #include "render/core/interaction.h"
+#include "render/gl/pass_accumulate.h"
 #include "render/core/params.h"
 #include "tests/gl_test.h"
 
@@ -473,4 +474,70 @@ TEST_F(PerformanceGl, AFinishedTextureWaitsForTheNextFramesFirstStep) {
   EXPECT_TRUE(editor.texturesReady()) << "something took the texture between steps";
   EXPECT_TRUE(samePixels(render(editor, blue, 64, 48), blueImage)) << "the next frame did not show it";
   EXPECT_FALSE(editor.texturesReady());
+}
+
+// The viewport's antialiasing at rest: frames jittered by a sub-pixel offset
+// (Renderer::beginFrame's jitterPx, Camera::jitterNdc) averaged by AccumulatePass.
+TEST_F(PerformanceGl, JitteredFramesMoveTheImageAndAccumulateToTheirMean) {
+  // The offsets: none for the first sample, then spread over the pixel.
+  EXPECT_EQ(accumulationJitter(0), glm::vec2(0.0f));
+  for (int k = 1; k < 16; ++k) {
+    const glm::vec2 j = accumulationJitter(k);
+    EXPECT_GE(j.x, -0.5f);
+    EXPECT_LT(j.x, 0.5f);
+    EXPECT_GE(j.y, -0.5f);
+    EXPECT_LT(j.y, 0.5f);
+    for (int m = 0; m < k; ++m) EXPECT_NE(accumulationJitter(m), j) << k << " repeats " << m;
+  }
+  // A jitter of one whole pixel is the image moved by one pixel (no shadows and no AO, whose
+  // noise follows the screen: the rest moves with the geometry).
+  Look look = eyesLook();
+  look.setI(P::shadow_enabled, 0);
+  look.setI(P::ao_enabled, 0);
+  const int w = 64, h = 48;
+  Renderer r(shaders());
+  r.updatePupil(look, -1.0);
+  const Image still = render(r, look, w, h);
+  r.beginFrame(look, w, h, 1, glm::vec2(1.0f, 0.0f));
+  EXPECT_TRUE(r.framePendingFor(look, w, h, glm::vec2(1.0f, 0.0f)));
+  EXPECT_FALSE(r.framePendingFor(look, w, h)) << "a jittered frame is not the plain one";
+  while (!r.stepFrame()) {
+  }
+  const Image moved = r.readLinear(look);
+  double right = 0.0, none = 0.0, left = 0.0;  // mean |difference| against the still moved so
+  for (int y = 0; y < h; ++y)
+    for (int x = 1; x + 1 < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        right += std::abs(moved.at(x, y)[c] - still.at(x - 1, y)[c]);
+        none += std::abs(moved.at(x, y)[c] - still.at(x, y)[c]);
+        left += std::abs(moved.at(x, y)[c] - still.at(x + 1, y)[c]);
+      }
+  std::printf("1 px jitter: |moved - still| moved right %.5f, not moved %.5f, moved left %.5f (sums)\n", right, none,
+              left);
+  // Measured 0.0008 / 0.0042 per value (the rest: the eyes' lashes and overlays are not exactly
+  // shift-invariant at 64x48); 3x leaves room for other rasterizers.
+  EXPECT_LT(right * 3.0, none) << "a 1 px jitter is not a 1 px move to the right";
+  EXPECT_LT(right * 3.0, left);
+  // The mean: sample 0 replaces, sample n weighs 1 / (n + 1).
+  auto constant = [](float v) {
+    Texture2D t(GL_RGBA8, 4, 4);
+    std::vector<unsigned char> px(4 * 4 * 4, (unsigned char)std::lround(v * 255.0f));
+    glTextureSubImage2D(t.id(), 0, 0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    return t;
+  };
+  const Texture2D a = constant(0.2f), b = constant(0.6f), c = constant(1.0f);
+  AccumulatePass acc;
+  auto meanAt = [&acc] {
+    float px[4];
+    glGetTextureSubImage(acc.mean().id(), 0, 1, 1, 0, 1, 1, 1, GL_RGBA, GL_FLOAT, sizeof px, px);
+    return px[0];
+  };
+  acc.add(shaders(), b, 5);  // a new size starts at 0 whatever the count
+  EXPECT_NEAR(meanAt(), 0.6f, 2e-3f);
+  acc.add(shaders(), a, 0);
+  EXPECT_NEAR(meanAt(), 0.2f, 2e-3f);
+  acc.add(shaders(), b, 1);
+  EXPECT_NEAR(meanAt(), 0.4f, 2e-3f);
+  acc.add(shaders(), c, 2);
+  EXPECT_NEAR(meanAt(), 0.6f, 2e-3f);
 }
