@@ -187,7 +187,7 @@ int runEditor(const EditorOptions& opt) {
       while (!s.quit) {
         const bool scripting = scriptPos < opt.script.size() || s.input.busy();
         // A new environment prefilters in steps, one per frame (viewport.cpp): keep the frames coming.
-        const bool busy = scripting || ImGui::IsAnyItemActive() || s.bakeJob.running || renderers.environmentPending() || renderers.refining() ||
+        const bool busy = scripting || ImGui::IsAnyItemActive() || s.bakeJob.running || renderers.environmentPending() || renderers.refining() || renderers.antialiasing() ||
                           !s.scene.loadingMesh.empty() ||
                           std::chrono::duration<double>(Clock::now() - lastEvent).count() < kBusyAfterEvent;
         // A script waiting for the reference leaves the CPU to it, as an idle window does.

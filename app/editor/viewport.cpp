@@ -252,6 +252,21 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // steps (~30 ms of them per frame, the last image up meanwhile): render again to show it.
   r.a.environment().advance();
   const bool texturesArrived = r.a.texturesReady() || r.a.environment().generation() != r.envA;
+  // At rest (not comparing, no screenshot): frames in steps over several UI frames, begun again
+  // for another look or size (the Renderer begins one again itself for a new environment or
+  // texture), then the antialiasing's.
+  const bool atRest = !interacting && !comparing(s) && s.screenshotPath.empty();
+  auto refinedBands = [](ViewportRenderers& vr) {
+    const double last = vr.a.steppedFrameMs();  // ~0.7 of a frame is its surface pass
+    return last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
+  };
+  // What the UI frame has left after the scene's rebuild and the environment's step.
+  auto stepBudget = [&r] {
+    const double spentMs = std::chrono::duration<double, std::milli>(Clock::now() - r.uiFrameStart).count();
+    return std::max(ViewportRenderers::kFrameStepMs - spentMs, 1.0);
+  };
+  // A screenshot is the plain frame, as `eyetooth render` makes it: not the last jittered one.
+  if (!s.screenshotPath.empty() && r.aaSamples > 1) r.validA = false;
   if (!r.validA || r.aw != w || r.ah != h || r.lastA != lookA || pupilMoving || texturesArrived) {
     r.validA = false;
     if (!r.interactionWarm && !interacting) {
@@ -267,21 +282,12 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       glFinish();
       r.interaction.settle(std::chrono::duration<double, std::milli>(Clock::now() - w0).count(), f.divisor);
       r.interactionWarm = true;
+      r.shaders.get({"post_fullscreen.vert", "post_accumulate.frag", {}});  // the antialiasing's, compiled now too
     }
-    // At rest (not comparing, no screenshot): the frame in steps over several UI frames, begun
-    // again for another look or size (the Renderer begins it again itself for a new environment
-    // or texture).
-    const bool stepped = !interacting && !comparing(s) && s.screenshotPath.empty();
     bool complete = true;
-    if (stepped) {
-      if (!r.a.framePendingFor(lookA, w, h)) {
-        const double last = r.a.steppedFrameMs();  // ~0.7 of a frame is its surface pass
-        const int bands = last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
-        r.a.beginFrame(lookA, w, h, bands);
-      }
-      // What the UI frame has left after the scene's rebuild and the environment's step.
-      const double spentMs = std::chrono::duration<double, std::milli>(Clock::now() - r.uiFrameStart).count();
-      complete = r.a.advanceFrame(std::max(ViewportRenderers::kFrameStepMs - spentMs, 1.0));
+    if (atRest) {
+      if (!r.a.framePendingFor(lookA, w, h)) r.a.beginFrame(lookA, w, h, refinedBands(r));
+      complete = r.a.advanceFrame(stepBudget());
     } else {
       r.a.render(lookA, w, h);
     }
@@ -293,6 +299,18 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.aw = w;
       r.ah = h;
       r.validA = rendered = true;
+      // The refined frame is the antialiasing's first sample; other frames have none.
+      r.aaSamples = atRest ? 1 : 0;
+      if (atRest) r.accumulate.add(r.shaders, r.a.displayTexture(), 0);
+    }
+  } else if (atRest && r.antialiasing()) {
+    // Shown and at rest: antialiasing, one frame jittered by a sub-pixel offset after another
+    // (in steps, as the refined frame), each averaged into the image shown.
+    const glm::vec2 jitter = accumulationJitter(r.aaSamples);
+    if (!r.a.framePendingFor(lookA, w, h, jitter)) r.a.beginFrame(lookA, w, h, refinedBands(r), jitter);
+    if (r.a.advanceFrame(stepBudget())) {
+      r.accumulate.add(r.shaders, r.a.displayTexture(), r.aaSamples++);
+      showCopy(r, r.accumulate.mean());
     }
   }
   if (!comparing(s)) {

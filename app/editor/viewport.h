@@ -10,6 +10,7 @@
 #include "app/editor/editor_state.h"
 #include "app/editor/reference_view.h"
 #include "render/core/interaction.h"
+#include "render/gl/pass_accumulate.h"
 #include "render/gl/renderer.h"
 
 namespace eyetooth::editor {
@@ -35,6 +36,13 @@ struct ViewportRenderers {
   static constexpr double kFrameStepMs = 50.0;
   static constexpr double kBandMs = 40.0;
   bool refining() const { return a.framePending(); }
+  // The viewport at rest averages this many frames, each jittered by a sub-pixel offset
+  // (accumulationJitter), into the image shown: antialiased edges ~kAaSamples frames after the
+  // refined one (the first sample). A change starts again from the refined frame.
+  static constexpr int kAaSamples = 8;
+  int aaSamples = 0;  // samples in `accumulate` (0: none, e.g. after an interaction frame)
+  bool antialiasing() const { return aaSamples > 0 && aaSamples < kAaSamples; }
+  AccumulatePass accumulate;
   bool environmentPending() const { return a.environment().pending() || b.environment().pending(); }
   bool environmentLoading() const { return a.environment().loading() || b.environment().loading(); }
   ShaderLibrary& shaders;
