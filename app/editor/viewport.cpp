@@ -303,9 +303,10 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.aaSamples = atRest ? 1 : 0;
       if (atRest) r.accumulate.add(r.shaders, r.a.displayTexture(), 0);
     }
-  } else if (atRest && r.antialiasing()) {
+  } else if (atRest && r.antialiasing() && !r.a.texturesPending() && !r.environmentPending() && !s.bakeJob.running) {
     // Shown and at rest: antialiasing, one frame jittered by a sub-pixel offset after another
-    // (in steps, as the refined frame), each averaged into the image shown.
+    // (in steps, as the refined frame), each averaged into the image shown. The lowest priority:
+    // it waits while textures, an environment or a bake are made on the two cores.
     const glm::vec2 jitter = accumulationJitter(r.aaSamples);
     if (!r.a.framePendingFor(lookA, w, h, jitter)) r.a.beginFrame(lookA, w, h, refinedBands(r), jitter);
     if (r.a.advanceFrame(stepBudget())) {

@@ -21,6 +21,20 @@
 namespace eyetooth {
 
 // The frame's state between its steps.
+namespace {
+
+// Whether two looks put the same things at the same pixels (the scene's and camera's
+// parameters, parts and blendshapes): the surface pass's cost per row is then the same.
+bool sameFraming(const Look& a, const Look& b) {
+  for (int i = 0; i < kParamCount; ++i) {
+    const std::string& g = paramTable()[i].group;
+    if ((g == "scene" || g == "camera") && !(a[P(i)] == b[P(i)])) return false;
+  }
+  return a.parts == b.parts && a.blendshapes == b.blendshapes;
+}
+
+}  // namespace
+
 struct Renderer::Frame {
   Look look;
   int width = 0, height = 0, bands = 1;
@@ -56,8 +70,11 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   f->bands = std::clamp(surfaceBands, 1, height);
   f->jitterPx = jitterPx;
   // Bands of about equal cost, from the last frame of this height whose bands were all timed.
-  f->rows = equalCostBands(bandHeight_ == height ? bandRows_ : std::vector<int>{},
-                           bandHeight_ == height ? bandMs_ : std::vector<double>{}, height, f->bands);
+  // A measurement of another framing (scene, camera, parts, blendshapes: what moves the
+  // costly pixels) is not used: equal rows, as without one.
+  const bool measured = bandHeight_ == height && bandLook_ && sameFraming(*bandLook_, look);
+  f->rows = equalCostBands(measured ? bandRows_ : std::vector<int>{}, measured ? bandMs_ : std::vector<double>{},
+                           height, f->bands);
   f->bandMs.assign(size_t(f->bands), -1.0);
   if (f->bands != stepBands_) {
     // The bands are other work now: each is predicted at the old bands' total over the new
@@ -107,12 +124,14 @@ bool Renderer::advanceFrame(double budgetMs) {
     if (step >= 1 && step <= size_t(f.bands) && f.next == int(step) + 1) {
       f.bandMs[step - 1] = stepMs_[step];
       // A measurement of another scene or view: the bands not drawn yet in equal rows.
-      if (bandHeight_ == f.height) recutStaleBands(f.rows, int(step) - 1, stepMs_[step], bandRows_, bandMs_);
+      if (bandHeight_ == f.height && bandLook_ && sameFraming(*bandLook_, f.look))
+        recutStaleBands(f.rows, int(step) - 1, stepMs_[step], bandRows_, bandMs_);
       if (step == size_t(f.bands) &&
           std::all_of(f.bandMs.begin(), f.bandMs.end(), [](double ms) { return ms >= 0.0; })) {
         bandRows_ = f.rows;
         bandMs_ = f.bandMs;
         bandHeight_ = f.height;
+        bandLook_ = std::make_unique<Look>(f.look);
       }
     }
   }

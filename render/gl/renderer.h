@@ -147,6 +147,7 @@ private:
   std::vector<int> bandRows_;
   std::vector<double> bandMs_;
   int bandHeight_ = 0;
+  std::unique_ptr<Look> bandLook_;  // its look: a measurement of another framing is not used
   double pendingMs_ = 0.0, steppedFrameMs_ = 0.0;
 };
 

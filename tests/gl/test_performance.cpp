@@ -212,6 +212,10 @@ TEST_F(PerformanceGl, AFrameInStepsIsTheWholeFrame) {
   while (!stepped.advanceFrame(0.0)) {
   }
   EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame in bands of equal cost differs";
+  // Another framing (here the head turned) has other costs per row: equal rows, whatever was measured.
+  stepped.beginFrame(other, 96, 64, 4);
+  EXPECT_EQ(stepped.pendingBandRows(), (std::vector<int>{0, 16, 32, 48, 64}));
+  stepped.render(look, 96, 64);
 }
 
 // The iris filters its polar maps with shading.texture_anisotropy probes of its own (eye.frag,
