@@ -256,9 +256,12 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // for another look or size (the Renderer begins one again itself for a new environment or
   // texture), then the antialiasing's.
   const bool atRest = !interacting && !comparing(s) && s.screenshotPath.empty();
-  auto refinedBands = [](ViewportRenderers& vr) {
+  auto refinedBands = [&](ViewportRenderers& vr) {
     const double last = vr.a.steppedFrameMs();  // ~0.7 of a frame is its surface pass
-    return last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
+    const int bands = last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
+    // Bands equal in rows (another framing: nothing measured) twice as many, so the one through
+    // the eyes stays near the budget too; the next frame cuts them by cost.
+    return vr.a.hasBandMeasurement(lookA, h) ? bands : std::min(2 * bands, 24);
   };
   // What the UI frame has left after the scene's rebuild and the environment's step.
   auto stepBudget = [&r] {

@@ -72,7 +72,7 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   // Bands of about equal cost, from the last frame of this height whose bands were all timed.
   // A measurement of another framing (scene, camera, parts, blendshapes: what moves the
   // costly pixels) is not used: equal rows, as without one.
-  const bool measured = bandHeight_ == height && bandLook_ && sameFraming(*bandLook_, look);
+  const bool measured = hasBandMeasurement(look, height);
   f->rows = equalCostBands(measured ? bandRows_ : std::vector<int>{}, measured ? bandMs_ : std::vector<double>{},
                            height, f->bands);
   f->bandMs.assign(size_t(f->bands), -1.0);
@@ -92,6 +92,10 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   stepBands_ = f->bands;
   pendingMs_ = 0.0;
   frame_ = std::move(f);
+}
+
+bool Renderer::hasBandMeasurement(const Look& look, int height) const {
+  return bandHeight_ == height && bandLook_ && sameFraming(*bandLook_, look);
 }
 
 std::vector<int> Renderer::pendingBandRows() const { return frame_ ? frame_->rows : std::vector<int>{}; }

@@ -71,6 +71,10 @@ public:
   void beginFrame(const Look& look, int width, int height, int surfaceBands, glm::vec2 jitterPx = glm::vec2(0.0f));
   bool stepFrame();
   bool framePending() const { return frame_ != nullptr; }
+  // Whether a frame of `look` at this height would cut its bands by a measurement (the last timed
+  // frame had the same height and framing); without one they are equal in rows, and the band
+  // through the eyes costs several times the others: the editor asks for more bands then.
+  bool hasBandMeasurement(const Look& look, int height) const;
   // The pending frame's band boundaries (bands + 1 rows, bottom up), empty when none is pending.
   std::vector<int> pendingBandRows() const;
   // A frame of this look and size is pending (go on with advanceFrame rather than begin again).

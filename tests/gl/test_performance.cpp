@@ -213,6 +213,9 @@ TEST_F(PerformanceGl, AFrameInStepsIsTheWholeFrame) {
   }
   EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame in bands of equal cost differs";
   // Another framing (here the head turned) has other costs per row: equal rows, whatever was measured.
+  EXPECT_TRUE(stepped.hasBandMeasurement(look, 64));
+  EXPECT_FALSE(stepped.hasBandMeasurement(other, 64));
+  EXPECT_FALSE(stepped.hasBandMeasurement(look, 48)) << "another height";
   stepped.beginFrame(other, 96, 64, 4);
   EXPECT_EQ(stepped.pendingBandRows(), (std::vector<int>{0, 16, 32, 48, 64}));
   stepped.render(look, 96, 64);
