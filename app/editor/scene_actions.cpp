@@ -186,12 +186,12 @@ void syncScene(EditorState& s, BackgroundJob<LoadedSceneAsset>& imports, const S
         sc.loadingMesh = req.path;  // the last image stays up
         return;
       }
-      sc.loadingMesh.clear();
-      sc.checked = look;
-      sc.checkedAny = true;
       if (!loaded) {
         const std::string error = imports.error().empty() ? "the import failed" : imports.error();
         imports.cancel();  // the same file may be asked for again after a fix
+        sc.loadingMesh.clear();
+        sc.checked = look;
+        sc.checkedAny = true;
         sceneFailed(s, error);
         continue;
       }

@@ -256,12 +256,12 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // for another look or size (the Renderer begins one again itself for a new environment or
   // texture), then the antialiasing's.
   const bool atRest = !interacting && !comparing(s) && s.screenshotPath.empty();
-  auto refinedBands = [&](ViewportRenderers& vr) {
-    const double last = vr.a.steppedFrameMs();  // ~0.7 of a frame is its surface pass
+  auto refinedBands = [&] {
+    const double last = r.a.steppedFrameMs();  // ~0.7 of a frame is its surface pass
     const int bands = last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
     // Bands equal in rows (another framing: nothing measured) twice as many, so the one through
     // the eyes stays near the budget too; the next frame cuts them by cost.
-    return vr.a.hasBandMeasurement(lookA, h) ? bands : std::min(2 * bands, 24);
+    return r.a.hasBandMeasurement(lookA, h) ? bands : std::min(2 * bands, 24);
   };
   // What the UI frame has left after the scene's rebuild and the environment's step.
   auto stepBudget = [&r] {
@@ -289,7 +289,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     }
     bool complete = true;
     if (atRest) {
-      if (!r.a.framePendingFor(lookA, w, h)) r.a.beginFrame(lookA, w, h, refinedBands(r));
+      if (!r.a.framePendingFor(lookA, w, h)) r.a.beginFrame(lookA, w, h, refinedBands());
       complete = r.a.advanceFrame(stepBudget());
     } else {
       r.a.render(lookA, w, h);
@@ -311,7 +311,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     // (in steps, as the refined frame), each averaged into the image shown. The lowest priority:
     // it waits while textures, an environment or a bake are made on the two cores.
     const glm::vec2 jitter = accumulationJitter(r.aaSamples);
-    if (!r.a.framePendingFor(lookA, w, h, jitter)) r.a.beginFrame(lookA, w, h, refinedBands(r), jitter);
+    if (!r.a.framePendingFor(lookA, w, h, jitter)) r.a.beginFrame(lookA, w, h, refinedBands(), jitter);
     if (r.a.advanceFrame(stepBudget())) {
       r.accumulate.add(r.shaders, r.a.displayTexture(), r.aaSamples++);
       showCopy(r, r.accumulate.mean());
@@ -479,13 +479,13 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   // A map that failed to load (the previous one stays up), or one whose NaN/Inf texels were replaced.
-  for (const std::string* e : {&r.a.environment().error(), &r.a.environment().warning()}) {
-    if (e->empty()) continue;
-    const std::string line = (e == &r.a.environment().error() ? "environment (previous map kept): " : "environment: ") + *e;
-    overlayText(dl, ImVec2(origin.x + 10, y), e == &r.a.environment().error() ? IM_COL32(255, 120, 110, 255)
-                                                                              : IM_COL32(255, 210, 120, 255), line.c_str());
+  auto environmentLine = [&](const std::string& text, const char* prefix, ImU32 colour) {
+    if (text.empty()) return;
+    overlayText(dl, ImVec2(origin.x + 10, y), colour, (prefix + text).c_str());
     y -= ImGui::GetTextLineHeight() + 6.0f;
-  }
+  };
+  environmentLine(r.a.environment().error(), "environment (previous map kept): ", IM_COL32(255, 120, 110, 255));
+  environmentLine(r.a.environment().warning(), "environment: ", IM_COL32(255, 210, 120, 255));
   if (!r.shaders.lastError().empty()) {
     const std::string& e = r.shaders.lastError();
     const std::string first = "shader error (last good program shown): " + e.substr(0, e.find('\n'));

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 
@@ -123,15 +122,25 @@ namespace {
 // the source has (maps up to 256 wide give 64^2).
 int specSizeFor(int sourceSize) { return std::min(ET_ENV_SPEC_SIZE, sourceSize); }
 
-// What the disk cache's key holds besides the map: the device and the prefilter programs'
-// sources (read on the GL thread; the key itself is hashed on the worker).
-std::string cacheContext(ShaderLibrary& shaders, std::initializer_list<const ShaderProgram*> programs) {
+}  // namespace
+
+EnvironmentGpu::Programs EnvironmentGpu::prefilterPrograms(ShaderLibrary& shaders) {
+  return {&shaders.get({"post_fullscreen.vert", "env_equirect_to_cube.frag", {}}),
+          &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {"ET_PREFILTER_BRUTE_FORCE"}}),
+          &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {}})};
+}
+
+// The device and the prefilter programs' sources (read on the GL thread; the key itself is
+// hashed on the worker).
+std::string EnvironmentGpu::cacheContext(ShaderLibrary& shaders, const Programs& progs) {
   const GlInfo device = queryGlInfo();
   std::string context = device.renderer + "|" + device.version;
-  for (const ShaderProgram* prog : programs)
+  for (const ShaderProgram* prog : {progs.toCube, progs.brute, progs.grid})
     for (const std::string& f : prog->files()) context += "|" + f + "\n" + shaders.sources().read(f).value_or("");
   return context;
 }
+
+namespace {
 
 std::string nonFiniteWarning(const std::string& key, size_t texels) {
   return texels ? "'" + key + "': " + std::to_string(texels) + " NaN/Inf values replaced by 0" : "";
@@ -178,10 +187,8 @@ EnvironmentGpu::Prepared EnvironmentGpu::prepare(std::string key, EnvironmentMap
 }
 
 void EnvironmentGpu::upload(ShaderLibrary& shaders, const EnvironmentMap& map) {
-  const Programs progs{&shaders.get({"post_fullscreen.vert", "env_equirect_to_cube.frag", {}}),
-                       &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {"ET_PREFILTER_BRUTE_FORCE"}}),
-                       &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {}})};
-  job_ = startJob(prepare(map.source, map, cacheContext(shaders, {progs.toCube, progs.brute, progs.grid})), progs, nullptr);
+  const Programs progs = prefilterPrograms(shaders);
+  job_ = startJob(prepare(map.source, map, cacheContext(shaders, progs)), progs, nullptr);
   runSteps(0.0);
 }
 
@@ -467,10 +474,8 @@ void EnvironmentGpu::update(ShaderLibrary& shaders, const Look& look) {
   loader_->cancel();  // (a load in flight ends on its thread, dropped)
   if (valid() && key == boundKey_) return;  // back to the map shown
   try {
-    const Programs progs{&shaders.get({"post_fullscreen.vert", "env_equirect_to_cube.frag", {}}),
-                         &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {"ET_PREFILTER_BRUTE_FORCE"}}),
-                         &shaders.get({"post_fullscreen.vert", "env_prefilter.frag", {}})};
-    std::string context = cacheContext(shaders, {progs.toCube, progs.brute, progs.grid});
+    const Programs progs = prefilterPrograms(shaders);
+    std::string context = cacheContext(shaders, progs);
     if (valid() && stepBudgetMs_ > 0.0) {  // the editor: the load on the worker, frames go on
       loaderPrograms_ = std::make_unique<Programs>(progs);
       loader_->request(key, [mapLoader = mapLoader_, look, key, context = std::move(context)] {

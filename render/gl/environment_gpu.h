@@ -104,6 +104,10 @@ private:
   struct Programs;
   // `writer`: where the disk cache's entry is written on a miss (null: inline, before the job ends).
   std::unique_ptr<Job> startJob(Prepared prepared, const Programs& programs, BackgroundJob<bool>* writer);
+  // The prefilter's programs, and what the disk cache's key holds besides the map (the device
+  // and those programs' sources); GL thread.
+  static Programs prefilterPrograms(ShaderLibrary& shaders);
+  static std::string cacheContext(ShaderLibrary& shaders, const Programs& programs);
   // The CPU half of a new environment, on any thread (no GL).
   static Prepared prepare(std::string key, EnvironmentMap map, const std::string& context);
   bool startLoaded();              // a map the worker loaded becomes job_; true when it did

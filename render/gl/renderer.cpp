@@ -20,7 +20,6 @@
 
 namespace eyetooth {
 
-// The frame's state between its steps.
 namespace {
 
 // Whether two looks put the same things at the same pixels (the scene's and camera's
@@ -35,12 +34,14 @@ bool sameFraming(const Look& a, const Look& b) {
 
 }  // namespace
 
+// The frame's state between its steps.
 struct Renderer::Frame {
   Look look;
   int width = 0, height = 0, bands = 1;
   int next = 0;  // the next step: 0 scene + shadows, 1..bands surface bands, then background + AO estimate, AO blur, composite + tone map
   std::vector<int> rows;        // the bands' row boundaries (bands + 1, bottom up: equalCostBands)
   std::vector<double> bandMs;   // each band's time as advanceFrame measured it (< 0: not measured)
+  bool measured = false;        // the rows came from a measurement of this framing (hasBandMeasurement)
   glm::vec2 jitterPx{0.0f};     // the image's sub-pixel offset (beginFrame)
   Camera camera;
   Scene scene;
@@ -72,9 +73,9 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   // Bands of about equal cost, from the last frame of this height whose bands were all timed.
   // A measurement of another framing (scene, camera, parts, blendshapes: what moves the
   // costly pixels) is not used: equal rows, as without one.
-  const bool measured = hasBandMeasurement(look, height);
-  f->rows = equalCostBands(measured ? bandRows_ : std::vector<int>{}, measured ? bandMs_ : std::vector<double>{},
-                           height, f->bands);
+  f->measured = hasBandMeasurement(look, height);
+  f->rows = equalCostBands(f->measured ? bandRows_ : std::vector<int>{},
+                           f->measured ? bandMs_ : std::vector<double>{}, height, f->bands);
   f->bandMs.assign(size_t(f->bands), -1.0);
   if (f->bands != stepBands_) {
     // The bands are other work now: each is predicted at the old bands' total over the new
@@ -128,8 +129,7 @@ bool Renderer::advanceFrame(double budgetMs) {
     if (step >= 1 && step <= size_t(f.bands) && f.next == int(step) + 1) {
       f.bandMs[step - 1] = stepMs_[step];
       // A measurement of another scene or view: the bands not drawn yet in equal rows.
-      if (bandHeight_ == f.height && bandLook_ && sameFraming(*bandLook_, f.look))
-        recutStaleBands(f.rows, int(step) - 1, stepMs_[step], bandRows_, bandMs_);
+      if (f.measured) recutStaleBands(f.rows, int(step) - 1, stepMs_[step], bandRows_, bandMs_);
       if (step == size_t(f.bands) &&
           std::all_of(f.bandMs.begin(), f.bandMs.end(), [](double ms) { return ms >= 0.0; })) {
         bandRows_ = f.rows;
