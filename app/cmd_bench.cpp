@@ -45,7 +45,7 @@ namespace {
 using Clock = SteadyClock;
 
 // The passes in frame order: the table's rows and the JSON's passes_ms keys.
-const char* const kPasses[] = {"shadow", "surface", "background", "ao", "blur", "composite", "tonemap", "readback"};
+const char* const kPasses[] = {"shadow", "shadow_mask", "surface", "background", "ao", "blur", "composite", "tonemap", "readback"};
 
 struct SizeResult {
   int width = 0, height = 0;

@@ -52,6 +52,7 @@
 #define ET_TEX_SHADOW_DEPTH 19    // the same texture, raw depth (blocker search)
 #define ET_TEX_SHADOW_ENV 20      // the environment's map (2D, shadow.resolution / 4): compare sampler
 #define ET_TEX_SHADOW_ENV_DEPTH 21 // the same, raw depth
+#define ET_TEX_SHADOW_MASK 22     // skin's shadow mask (render/gl/pass_shadow_mask.h): RGBA32UI, the maps' visibilities and distance
 #define ET_SHADOW_MAPS 5          // ET_MAX_LIGHTS + 1
 #define ET_SHADOW_ENV 4           // the environment's layer
 #define ET_SHADOW_BLOCKER_TAPS 12 // PCSS blocker search samples

@@ -124,3 +124,73 @@ void beginShadows(vec3 p, vec3 ng) {
     g_visibility[i] = ((ET_SHADOW_MAPS_ON >> i) & 1) != 0 && u_shadowFrame[i].x > 0.5 ? shadowVisibility(i, p, ng, rot) : 1.0;
   g_envVisibility = g_visibility[ET_SHADOW_ENV];
 }
+
+// shadow.skin_resolution = half (render/gl/pass_shadow_mask.h): the mask pass draws the skin at
+// half size and stores, per texel, what beginShadows() found there and what the upsample compares:
+// the distance to the camera (scene units) and the geometric normal. Visibilities as 16-bit
+// unorms (maps 0-1, 2-3, 4), the normal octahedral in 2 × 8 bits beside map 4's.
+vec2 octEncode(vec3 n) {
+  n /= abs(n.x) + abs(n.y) + abs(n.z);
+  vec2 o = n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  return 0.5 + 0.5 * o;
+}
+
+vec3 octDecode(vec2 e) {
+  vec2 o = 2.0 * e - 1.0;
+  vec3 n = vec3(o, 1.0 - abs(o.x) - abs(o.y));
+  float t = max(-n.z, 0.0);
+  n.xy += vec2(n.x >= 0.0 ? -t : t, n.y >= 0.0 ? -t : t);
+  return normalize(n);
+}
+
+uvec4 shadowMaskTexel(float dist, vec3 ng) {
+  uint oct = packUnorm4x8(vec4(octEncode(normalize(ng)), 0.0, 0.0)) & 0xFFFFu;
+  return uvec4(packUnorm2x16(vec2(g_visibility[0], g_visibility[1])),
+               packUnorm2x16(vec2(g_visibility[2], g_visibility[3])),
+               (packUnorm2x16(vec2(g_visibility[4], 0.0)) & 0xFFFFu) | (oct << 16), floatBitsToUint(dist));
+}
+
+#ifdef ET_SHADOW_MASK
+layout(binding = ET_TEX_SHADOW_MASK) uniform usampler2D u_shadowMask;
+
+// Instead of beginShadows(), for skin.frag's ET_SHADOW_MASK variant: the visibilities of this
+// pixel from the four mask texels around it (texel (i, j) was drawn at the full-size point
+// (2i + 1, 2j + 1): a bilinear upsample), each weighted by how close its distance to the camera
+// is to this pixel's `dist` (relative, exp(-200 |dz| / z): 0.5 % of the distance, 2.4 mm at the
+// default 470 mm, divides the weight by e, as the AO's upsample) and by its geometric normal's
+// agreement with `ng` (max(0, n.n')^8: 45 degrees apart weigh 0.06), so a pixel on the nose
+// never takes the cheek's shadow behind it, nor a lid's rim the fold's beside it. No texel of
+// this surface near (a sliver of skin thinner than a texel; the mask's clear: distance 0): the
+// closest texel, lit when none is a surface at all.
+void beginShadowsFromMask(float dist, vec3 ng) {
+  ng = normalize(ng);
+  vec2 t = gl_FragCoord.xy * 0.5 - 0.5;
+  ivec2 base = ivec2(floor(t));
+  vec2 f = t - vec2(base);
+  ivec2 last = textureSize(u_shadowMask, 0) - 1;
+  vec2 sum01 = vec2(0.0), sum23 = vec2(0.0), best01 = vec2(1.0), best23 = vec2(1.0);
+  float sum4 = 0.0, best4 = 1.0, weight = 0.0, bestWeight = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    ivec2 o = ivec2(k & 1, k >> 1);
+    uvec4 g = texelFetch(u_shadowMask, clamp(base + o, ivec2(0), last), 0);
+    vec2 b = mix(1.0 - f, f, vec2(o));
+    float c = max(dot(octDecode(unpackUnorm4x8(g.z >> 16).xy), ng), 0.0);
+    c *= c;
+    c *= c;
+    float wg = exp(-200.0 * abs(uintBitsToFloat(g.w) - dist) / max(dist, 1e-6)) * c * c;
+    float w = b.x * b.y * wg;
+    vec2 v01 = unpackUnorm2x16(g.x), v23 = unpackUnorm2x16(g.y);
+    float v4 = unpackUnorm2x16(g.z & 0xFFFFu).x;
+    sum01 += w * v01;
+    sum23 += w * v23;
+    sum4 += w * v4;
+    weight += w;
+    if (wg > bestWeight) { bestWeight = wg; best01 = v01; best23 = v23; best4 = v4; }
+  }
+  bool blend = weight > 1e-3;
+  vec2 v01 = blend ? sum01 / weight : best01, v23 = blend ? sum23 / weight : best23;
+  float v4 = blend ? sum4 / weight : best4;
+  g_visibility = float[ET_SHADOW_MAPS](v01.x, v01.y, v23.x, v23.y, v4);
+  g_envVisibility = g_visibility[ET_SHADOW_ENV];
+}
+#endif

@@ -80,7 +80,11 @@ void shadeEnvironment(mat3 nd, vec3 ns, vec3 v, vec3 albedo, float specAlbedo, i
 }
 
 void main() {
+#ifdef ET_SHADOW_MASK
+  beginShadowsFromMask(distance(u_cameraPos, vWorldPos), vNormal);  // shadow.skin_resolution = half
+#else
   beginShadows(vWorldPos, vNormal);
+#endif
   vec3 ng = normalize(vNormal);
   vec3 v = normalize(u_cameraPos - vWorldPos);
   mat3 nd;

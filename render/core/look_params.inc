@@ -199,6 +199,7 @@ ET_FLOAT(shadow, normal_offset, 1.5, 0.0, 20.0, "texels", "The lookup moves this
 ET_FLOAT(shadow, environment, 0.6, 0.0, 1.0, "", "How much the environment's dominant direction is shadowed: its share of env diffuse and specular towards it that the shadow removes")
 ET_FLOAT(shadow, environment_softness, 20.0, 0.0, 45.0, "deg", "Angular diameter of the environment's dominant light (penumbra of its shadow)")
 ET_ENUM (shadow, quality, 0, "full|fast", "PCSS taps per map and fragment: full = 12 blocker-search + 24 filter taps, fast = 6 + 8 (noisier penumbrae, about a third of the skin's shadow cost on llvmpipe). The editor uses fast while a slider or the camera moves")
+ET_ENUM (shadow, skin_resolution, 1, "full|half", "Where skin's shadow visibility (the PCSS of every map) is computed: at every pixel, or at one in four (2x2) in a shadow mask drawn before the surface pass and upsampled by distance to the camera (a pixel takes only texels of its own surface; penumbrae about a pixel softer, docs/SHADOWS.md). Half costs about a quarter of full on llvmpipe")
 ET_FLOAT(shadow, eyelash_opacity, 0.5, 0.0, 1.0, "", "Lashes cast their strands' coverage times this: a faint shadow on the eye (0: none)")
 
 // ---- env: image-based lighting (spec 1.1, 1.2.1, 1.3.1; docs/ENVIRONMENT.md) ---------------

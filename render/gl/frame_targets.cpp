@@ -11,6 +11,16 @@ void FrameTargets::ensureAoScale(int scale) {
   aoRawFbo.attach({&aoRaw}, nullptr);
 }
 
+void FrameTargets::ensureShadowMask() {
+  const int w = (width + 1) / 2, h = (height + 1) / 2;
+  if (shadowMask.id() && shadowMask.width() == w && shadowMask.height() == h) return;
+  shadowMask = Texture2D(GL_RGBA32UI, w, h);
+  glTextureParameteri(shadowMask.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(shadowMask.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  shadowMaskDepth = Texture2D(GL_DEPTH_COMPONENT32F, w, h);
+  shadowMaskFbo.attach({&shadowMask}, &shadowMaskDepth);
+}
+
 void FrameTargets::ensure(int w, int h) {
   if (w == width && h == height) return;
   width = w;

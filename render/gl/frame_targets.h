@@ -1,6 +1,7 @@
 // The frame's render targets, one set per output size. Inputs and outputs of
 // every pass are named here:
-//   surface pass    -> linear, diffuse, specular, normalMaterial, depth
+//   shadow mask     -> shadowMask (half size; shadow.skin_resolution = half)  inputs: scene, shadow maps
+//   surface pass    -> linear, diffuse, specular, normalMaterial, depth      inputs: scene, shadowMask
 //   background pass -> linear (where depth = 1)
 //   AO pass         -> aoRaw (full or half size) -> ao (edge-aware blur + upsample)  inputs: depth, normalMaterial
 //   composite pass  -> composited = linear × AO (masked) inputs: linear, ao, normalMaterial
@@ -21,16 +22,22 @@ struct FrameTargets {
                              // (shaders/post_ao.frag); aoScale times smaller
   Texture2D ao;              // R16F ambient occlusion factor at full size (blurred, upsampled)
   int aoScale = 1;           // full-size pixels per aoRaw texel along each axis (1 or 2)
+  Texture2D shadowMask;      // RGBA32UI skin's shadow visibilities and camera distance (shaders/shadow_mask.frag),
+                             // ceil(w / 2) × ceil(h / 2); allocated by ensureShadowMask, empty until then
+  Texture2D shadowMaskDepth; // DEPTH32F of the mask pass
   Texture2D composited;      // RGBA16F: linear with AO applied
   Texture2D display;         // RGBA8, exposure + tone map + sRGB encoding
   Framebuffer surfaceFbo;    // linear, diffuse, specular, normalMaterial + depth
   Framebuffer backgroundFbo; // linear + depth
-  Framebuffer aoRawFbo, aoFbo, compositeFbo, displayFbo;
+  Framebuffer aoRawFbo, aoFbo, compositeFbo, displayFbo, shadowMaskFbo;
 
   // (Re)allocates when the size changed (aoRaw: ceil(w / aoScale) × ceil(h / aoScale)).
   void ensure(int w, int h);
   // (Re)allocates aoRaw when its scale (1 or 2) changed.
   void ensureAoScale(int scale);
+  // Allocates shadowMask at this size the first time a frame needs it (a frame at the largest
+  // size without the mask spares its memory).
+  void ensureShadowMask();
 };
 
 }  // namespace eyetooth

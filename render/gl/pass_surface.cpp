@@ -9,6 +9,7 @@
 #include "render/core/skin_color.h"
 #include "render/gl/environment_gpu.h"
 #include "render/gl/pass_shadow.h"
+#include "render/gl/pass_shadow_mask.h"
 #include "render/gl/pass_timer.h"
 #include "render/gl/frame_targets.h"
 #include "render/core/params.h"
@@ -86,6 +87,10 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   // iris maps, textureAniso) take that many probes, and those maps no hardware anisotropy.
   std::vector<std::string> probeDefines = shadowDefines;
   probeDefines.push_back("ET_IRIS_ANISO_PROBES " + std::to_string(int(anisotropy)));
+  // Skin with a mask (shadow.skin_resolution = half) takes its visibilities from it.
+  std::vector<std::string> maskDefines = shadowDefines;
+  maskDefines.push_back("ET_SHADOW_MASK");
+  if (scene.shadowMask && !baseline) glBindTextureUnit(ET_TEX_SHADOW_MASK, scene.shadowMask->id());
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   ShaderProgram* current = nullptr;
   bool overlays = false;
@@ -116,7 +121,10 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     }
     const bool probes = std::any_of(o.textures.begin(), o.textures.end(), [](const TextureBinding& b) { return b.shaderFiltered; });
     ShaderProgram& prog = baseline ? shaders.get({"surface.vert", "surface_baseline.frag", {}})
-                                   : shaders.get({"surface.vert", o.fragmentShader, probes ? probeDefines : shadowDefines});
+                                   : shaders.get({"surface.vert", o.fragmentShader,
+                                                  probes                                  ? probeDefines
+                                                  : scene.shadowMask && readsShadowMask(o) ? maskDefines
+                                                                                           : shadowDefines});
     if (&prog != current) {
       current = &prog;
       glUseProgram(prog.id());

@@ -12,6 +12,7 @@
 #include "render/gl/pass_ao.h"
 #include "render/gl/pass_composite.h"
 #include "render/gl/pass_shadow.h"
+#include "render/gl/pass_shadow_mask.h"
 #include "render/gl/pass_surface.h"
 #include "render/gl/pass_timer.h"
 #include "render/gl/pass_tonemap.h"
@@ -38,7 +39,10 @@ bool sameFraming(const Look& a, const Look& b) {
 struct Renderer::Frame {
   Look look;
   int width = 0, height = 0, bands = 1;
-  int next = 0;  // the next step: 0 scene + shadows, 1..bands surface bands, then background + AO estimate, AO blur, composite + tone map
+  // The next step: 0 scene + shadow maps, 1 skin's shadow mask, kFirstBand.. surface bands, then
+  // background + AO estimate, AO blur, composite + tone map.
+  int next = 0;
+  bool shadowMask = false;      // the mask step drew skin's shadow mask (shadowMaskWanted)
   std::vector<int> rows;        // the bands' row boundaries (bands + 1, bottom up: equalCostBands)
   std::vector<double> bandMs;   // each band's time as advanceFrame measured it (< 0: not measured)
   bool measured = false;        // the rows came from a measurement of this framing (hasBandMeasurement)
@@ -83,9 +87,9 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
     std::vector<double> ms(size_t(frameSteps(f->bands)), 0.0);
     if (stepBands_ > 0 && stepMs_.size() == size_t(frameSteps(stepBands_))) {
       double bandsMs = 0.0;
-      for (int b = 1; b <= stepBands_; ++b) bandsMs += stepMs_[size_t(b)];
-      for (int b = 1; b <= f->bands; ++b) ms[size_t(b)] = bandsMs / f->bands;
-      ms.front() = stepMs_.front();
+      for (int b = 0; b < stepBands_; ++b) bandsMs += stepMs_[size_t(kFirstBandStep + b)];
+      for (int b = 0; b < f->bands; ++b) ms[size_t(kFirstBandStep + b)] = bandsMs / f->bands;
+      for (int k = 0; k < kFirstBandStep; ++k) ms[size_t(k)] = stepMs_[size_t(k)];
       for (int k = 1; k <= 3; ++k) ms[ms.size() - size_t(k)] = stepMs_[stepMs_.size() - size_t(k)];
     }
     stepMs_ = std::move(ms);
@@ -126,11 +130,12 @@ bool Renderer::advanceFrame(double budgetMs) {
     }
     // A band just ran (a frame begun again from its first step times its bands again).
     Frame& f = *frame_;
-    if (step >= 1 && step <= size_t(f.bands) && f.next == int(step) + 1) {
-      f.bandMs[step - 1] = stepMs_[step];
+    const int band = int(step) - kFirstBandStep;
+    if (band >= 0 && band < f.bands && f.next == int(step) + 1) {
+      f.bandMs[size_t(band)] = stepMs_[step];
       // A measurement of another scene or view: the bands not drawn yet in equal rows.
-      if (f.measured) recutStaleBands(f.rows, int(step) - 1, stepMs_[step], bandRows_, bandMs_);
-      if (step == size_t(f.bands) &&
+      if (f.measured) recutStaleBands(f.rows, band, stepMs_[step], bandRows_, bandMs_);
+      if (band == f.bands - 1 &&
           std::all_of(f.bandMs.begin(), f.bandMs.end(), [](double ms) { return ms >= 0.0; })) {
         bandRows_ = f.rows;
         bandMs_ = f.bandMs;
@@ -172,14 +177,21 @@ bool Renderer::stepFrame() {
     f.scene.pupilDiameterMm = f.pupilMm;
     f.scene.environment = &env_;
     if (!baseline) f.scene.shadows = shadows_.get();  // the shadow pass draws them, the later passes read them
+    if (f.next > 1 && f.shadowMask) f.scene.shadowMask = &targets_.shadowMask;
     if (f.next == 0) {
       if (!baseline) {
         pass("shadow");
         runShadowPass(shaders_, f.scene, look, &env_, *shadows_);
       }
-    } else if (f.next <= f.bands) {
+    } else if (f.next == 1) {
+      f.shadowMask = !baseline && shadowMaskWanted(f.scene, look);
+      if (f.shadowMask) {
+        pass("shadow_mask");
+        runShadowMaskPass(shaders_, f.scene, f.camera, look, targets_);
+      }
+    } else if (f.next < kFirstBandStep + f.bands) {
       // Band b of the surface pass: rows [rows[b], rows[b + 1]) (GL rows, bottom up).
-      const int b = f.next - 1;
+      const int b = f.next - kFirstBandStep;
       if (f.bands > 1) {
         const int y0 = f.rows[size_t(b)], y1 = f.rows[size_t(b) + 1];
         glEnable(GL_SCISSOR_TEST);
@@ -189,9 +201,9 @@ bool Renderer::stepFrame() {
       runSurfacePass(shaders_, f.scene, f.camera, look, targets_,
                      baseline ? SurfaceShading::Baseline : SurfaceShading::Look, timer);
       glDisable(GL_SCISSOR_TEST);
-    } else if (f.next <= f.bands + 2) {
+    } else if (f.next < kFirstBandStep + f.bands + 2) {
       // The AO's estimate (after the background), then its blur: two steps. The baseline has none.
-      const bool estimate = f.next == f.bands + 1;
+      const bool estimate = f.next == kFirstBandStep + f.bands;
       if (estimate && !baseline) {
         pass("background");
         runBackgroundPass(shaders_, f.camera, look, &env_, targets_);

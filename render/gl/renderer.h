@@ -54,7 +54,8 @@ public:
   // beginFrame(look, w, h, 1) and every step.
   void render(const Look& look, int width, int height);
   // The same frame in steps (the editor's refined frame at rest, issue 14: no UI frame longer
-  // than ~100 ms on a CPU rasterizer): the scene, environment and shadow maps; the surface pass
+  // than ~100 ms on a CPU rasterizer): the scene, environment and shadow maps; skin's shadow
+  // mask (render/gl/pass_shadow_mask.h, when the look asks for one); the surface pass
   // in `surfaceBands` horizontal bands (scissored: its clears and draws touch one band each; of
   // about equal cost, after the last frame of the height that advanceFrame timed:
   // equalCostBands);
@@ -85,7 +86,8 @@ public:
   // All the steps' time of the last frame advanceFrame() completed, ms (0: none yet).
   double steppedFrameMs() const { return steppedFrameMs_; }
   // Steps of a frame of `surfaceBands` bands (beginFrame).
-  static int frameSteps(int surfaceBands) { return surfaceBands + 4; }
+  static int frameSteps(int surfaceBands) { return kFirstBandStep + surfaceBands + 3; }
+  static constexpr int kFirstBandStep = 2;  // the surface pass's first band (after shadow maps and mask)
   void setOptions(const RenderOptions& options) {
     options_ = options;
     assets_.setBackgroundTextures(options.backgroundTextures);

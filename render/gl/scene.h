@@ -53,6 +53,9 @@ struct Scene {
   const EnvironmentGpu* environment = nullptr;
   // The shadow maps, bound for every material program by the surface pass (null: unshadowed).
   const ShadowMaps* shadows = nullptr;
+  // Skin's shadow mask of this frame (render/gl/pass_shadow_mask.h), read by the skin programs
+  // (their ET_SHADOW_MASK variant) instead of filtering the maps per pixel (null: per pixel).
+  const Texture2D* shadowMask = nullptr;
   const SceneParts* parts = nullptr;  // the CPU description the objects came from
 };
 

@@ -18,7 +18,7 @@ for s in sizes:
     for k in ["passes_ms", "full_ms", "baseline_ms", "full_over_baseline", "interactive_ms", "still_total_ms",
               "export_over_render"]:
         assert k in s, k
-    for p in ["shadow", "surface", "background", "ao", "blur", "composite", "tonemap", "readback"]:
+    for p in ["shadow", "shadow_mask", "surface", "background", "ao", "blur", "composite", "tonemap", "readback"]:
         assert p in s["passes_ms"] and s["passes_ms"][p] >= 0, p
     assert s["still_total_ms"] > 0 and s["full_ms"] > 0 and s["baseline_ms"] > 0
     # The surface pass by material shader adds up to the clocked surface pass.
