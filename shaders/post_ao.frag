@@ -6,6 +6,8 @@
 // attenuated by 1 − (d/R)². occlusion = mean over directions of
 // max(0, sin h − ao.bias) / (1 − ao.bias); AO = max(0, 1 − intensity · occlusion).
 // A flat open surface gives AO = 1; a crease gives less, and less as it narrows.
+// Materials that receive no AO (skin, the background: receivesAo, the composite's mask) are
+// never marched: 1 (llvmpipe skips whole blocks of them, most of a face's pixels).
 // At ao.resolution = half each output texel stands for the 2x2 block of full-size
 // pixels whose top-left pixel it shades (post_ao_blur.frag upsamples it); the march
 // still steps through the full-size depth buffer.
@@ -44,7 +46,7 @@ void main() {
   ivec2 px = min(ivec2(gl_FragCoord.xy) * u_aoScale, size - 1);
   vec4 nm = texelFetch(u_normalMaterial, px, 0);
   float depth = texelFetch(u_depth, px, 0).r;
-  if (depth >= 1.0 || nm.w < 0.5) { emit(1.0, nm, depth); return; }
+  if (depth >= 1.0 || !receivesAo(int(nm.w + 0.5))) { emit(1.0, nm, depth); return; }
   vec3 p = viewPosition(px);
   vec3 n = normalize(mat3(u_view) * nm.xyz);
   // the search radius in pixels at this depth

@@ -5,6 +5,7 @@
 // (post_ao.frag), only within the same material, with a Gaussian in screen distance.
 // Full size: the 5x5 neighbourhood. Half size: the 3x3 texels around the pixel's own (a
 // 6x6 pixel footprint). Without ao.blur the best-matching texel is taken, unblended.
+// Pixels of materials that receive no AO (receivesAo) are 1, unfiltered.
 // Each texel carries its guide (post_ao.frag): AO, view depth, normalMaterial, in one fetch.
 in vec2 vUv;
 layout(binding = ET_TEX_SOURCE) uniform usampler2D u_source;
@@ -27,6 +28,7 @@ void main() {
   ivec2 own = min(px / u_aoScale, aoSize - 1);
   if (u_aoScale == 1 && !ao.blur) { outAo = vec4(uintBitsToFloat(texelFetch(u_source, own, 0).r)); return; }
   vec4 nm = texelFetch(u_normalMaterial, px, 0);
+  if (!receivesAo(int(nm.w + 0.5))) { outAo = vec4(1.0); return; }
   float z = viewDepth(px);
   int reach = u_aoScale == 1 ? 2 : 1;
   float sum = 0.0, weight = 0.0, bestWeight = 0.0, best = 1.0;

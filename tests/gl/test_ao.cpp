@@ -147,3 +147,20 @@ TEST_F(AoGl, HalfResolutionMatchesFullResolution) {
   open.fill([](float, float& z, float& slope) { z = -60.0f; slope = 0.0f; }, ET_MATERIAL_TEETH);
   for (float a : open.ao(shaders(), half)) ASSERT_NEAR(a, 1.0f, 0.01f);
 }
+
+TEST_F(AoGl, TheAoPassesSkipWhatReceivesNoAo) {
+  // Skin never receives AO (the composite's mask): the estimate and the blur return 1 for its
+  // pixels without marching or filtering (llvmpipe then skips whole blocks of them: on the head
+  // at 1280x720, ao 17 -> 5 ms, blur 35 -> 11 ms). The same crease as teeth is occluded.
+  for (int resolution : {0, 1}) {
+    SCOPED_TRACE(resolution);
+    Look look;
+    look.setI(P::ao_resolution, resolution);
+    Synthetic s;
+    auto crease = [](float x, float& z, float& slope) { z = -60.0f + 2.0f * std::abs(x); slope = x >= 0 ? 2.0f : -2.0f; };
+    s.fill(crease, ET_MATERIAL_SKIN);
+    for (float a : s.ao(shaders(), look)) ASSERT_EQ(a, 1.0f);
+    s.fill(crease, ET_MATERIAL_TEETH);
+    EXPECT_LT(centreColumnMean(s.ao(shaders(), look)), 0.9f);
+  }
+}
