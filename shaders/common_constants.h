@@ -59,6 +59,7 @@
 #define ET_SHADOW_FILTER_TAPS 24  // PCF samples (the first ET_SHADOW_BLOCKER_TAPS also search)
 #define ET_SHADOW_FAST_BLOCKER_TAPS 6  // shadow.quality = fast: the first taps of the same disk
 #define ET_SHADOW_FAST_FILTER_TAPS 8
+#define ET_SHADOW_MASK_FILTER_TAPS 12  // skin's shadow mask at shadow.quality = full (common_shadow.glsl)
 // Values of the per-material normal_space enums (surface.normal_space).
 #define ET_NORMAL_SPACE_TANGENT 0
 #define ET_NORMAL_SPACE_OBJECT 1

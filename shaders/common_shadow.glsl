@@ -34,6 +34,12 @@ uniform vec4 u_shadowSource[ET_SHADOW_MAPS]; // x: ortho half-extent | tan(half 
 #ifdef ET_SHADOW_FAST
 const int kShadowBlockerTaps = ET_SHADOW_FAST_BLOCKER_TAPS;
 const int kShadowFilterTaps = ET_SHADOW_FAST_FILTER_TAPS;
+#elif defined(ET_SHADOW_MASK_TEXELS)
+// Skin's shadow mask (shadow_mask.frag): half the filter's taps per texel. Each pixel blends
+// about 2.6 texels' worth of the mask (1 / sum of the squared bilinear weights, its rotations
+// differing), so its penumbra averages ~30 taps against the per-pixel filter's 24.
+const int kShadowBlockerTaps = ET_SHADOW_BLOCKER_TAPS;
+const int kShadowFilterTaps = ET_SHADOW_MASK_FILTER_TAPS;
 #else
 const int kShadowBlockerTaps = ET_SHADOW_BLOCKER_TAPS;
 const int kShadowFilterTaps = ET_SHADOW_FILTER_TAPS;

@@ -1,5 +1,6 @@
 // Background pass (render/gl/pass_background.cpp): what is seen behind the scene, written
-// where the depth buffer is still 1. background.mode: the environment, the blurred
+// where the depth buffer is still 1 (the triangle lies at depth 1: post_fullscreen.vert's
+// ET_FULLSCREEN_FAR, depth-tested LEQUAL, so covered pixels never run this shader). background.mode: the environment, the blurred
 // environment (E_k at ET_BACKGROUND_BLUR_K), or background.color; background.color also
 // when env.enabled is off. Alpha 0 marks background pixels.
 #include "common_env.glsl"
@@ -16,6 +17,5 @@ void main() {
   vec3 c = background.color;
   if (env.enabled && background.mode == BACKGROUND_MODE_ENVIRONMENT) c = envRadiance(dir);
   if (env.enabled && background.mode == BACKGROUND_MODE_BLURRED) c = envSpecular(dir, ET_BACKGROUND_BLUR_K);
-  gl_FragDepth = 1.0;
   outLinear = vec4(c, 0.0);
 }

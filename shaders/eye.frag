@@ -160,13 +160,14 @@ void main() {
     vec3 t2 = cross(dir, t1);
     float delta = 1.0 / float(textureSize(u_sclera, 0).x);  // about one texel, in radians · (1/π) scale
     float stepRad = delta * ET_PI * 2.0;
-    float h0 = scleraHeight(dir);
+    vec4 s0 = texture(u_sclera, scleraUv(dir));  // albedo and height here: one fetch
+    float h0 = s0.a;
     float h1 = scleraHeight(normalize(dir + t1 * stepRad));
     float h2 = scleraHeight(normalize(dir + t2 * stepRad));
     float stepMm = stepRad * (u_eyeShape.z > 0.0 ? u_eyeShape.z : eye.sclera_radius);
     vec3 nsL = normalize(dir - sclera.bump_strength * kBumpDepthMm * ((h1 - h0) / stepMm * t1 + (h2 - h0) / stepMm * t2));
     vec3 ns = toWorldDir(nsL);
-    vec3 albedo = texture(u_sclera, scleraUv(dir)).rgb * sclera.tint;
+    vec3 albedo = s0.rgb * sclera.tint;
     dS = shadeLights(vWorldPos, nd, ns, ng, v, albedo, sclera.specular_albedo, sclera.specular_exponent,
                           sclera.ior, sS);
     dS += albedo * envDiffuse(nd);

@@ -14,7 +14,7 @@ namespace eyetooth {
 void runBackgroundPass(ShaderLibrary& shaders, const Camera& camera, const Look& look, const EnvironmentGpu* env,
                        FrameTargets& t) {
   t.backgroundFbo.bind(t.width, t.height);  // linear only: the AOV targets keep their cleared background
-  ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "env_background.frag", {}});
+  ShaderProgram& prog = shaders.get({"post_fullscreen.vert", "env_background.frag", {"ET_FULLSCREEN_FAR"}});
   glUseProgram(prog.id());
   if (env && env->valid()) {
     prog.uploadLook(look);
@@ -27,7 +27,8 @@ void runBackgroundPass(ShaderLibrary& shaders, const Camera& camera, const Look&
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   const glm::mat4 inv = glm::inverse(viewProj);
   glUniformMatrix4fv(prog.uniform("u_invViewProj"), 1, GL_FALSE, glm::value_ptr(inv));
-  // The shader writes depth 1: it lands exactly where nothing was drawn.
+  // The triangle lies at depth 1 (ET_FULLSCREEN_FAR): it lands exactly where nothing was drawn,
+  // and the early depth test spares the covered pixels the shader.
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);

@@ -39,9 +39,10 @@ void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera&
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
-  // The skin programs' variant of shadow maps and quality (pass_surface.cpp).
+  // The skin programs' variant of shadow maps and quality (pass_surface.cpp); at full quality
+  // the mask's own number of filter taps (common_shadow.glsl ET_SHADOW_MASK_TEXELS).
   std::vector<std::string> defines = {"ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows->activeMask())};
-  if (look.i(P::shadow_quality) == 1) defines.push_back("ET_SHADOW_FAST");
+  defines.push_back(look.i(P::shadow_quality) == 1 ? "ET_SHADOW_FAST" : "ET_SHADOW_MASK_TEXELS");
   ShaderProgram& prog = shaders.get({"surface.vert", "shadow_mask.frag", defines});
   glUseProgram(prog.id());
   prog.uploadLook(look);
