@@ -49,6 +49,11 @@ struct TextureSlot {
   // The model's shader filters this map anisotropically itself (eye.frag's textureAniso for the
   // polar iris maps): the surface pass leaves the hardware's anisotropy off for it.
   bool shaderFiltered = false;
+  // A smooth map (the diffuse normals: subsurface scattering blurs them, spec 1.2.2, Ma et al.
+  // 2007), filtered trilinearly whatever shading.texture_anisotropy says: anisotropy changes
+  // nothing visible in it, and llvmpipe's anisotropic path costs ~12 ms a map at 1280x720
+  // (docs/PERFORMANCE.md).
+  bool isotropic = false;
 };
 
 struct ShadingModelInfo {

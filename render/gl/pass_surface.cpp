@@ -169,7 +169,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     for (const TextureBinding& b : o.textures) {
       glBindTextureUnit(GLuint(b.unit), b.texture);
       // Every material texture filters as the look asks (GL ignores a value it already has).
-      glTextureParameterf(b.texture, GL_TEXTURE_MAX_ANISOTROPY, b.shaderFiltered ? 1.0f : anisotropy);
+      glTextureParameterf(b.texture, GL_TEXTURE_MAX_ANISOTROPY, b.shaderFiltered || b.isotropic ? 1.0f : anisotropy);
       if (b.unit >= ET_TEX_NORMAL_DIFFUSE_R && b.unit <= ET_TEX_SPECULAR_ALBEDO)
         maps |= 1 << (b.unit - ET_TEX_NORMAL_DIFFUSE_R);
     }

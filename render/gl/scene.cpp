@@ -209,7 +209,7 @@ Scene SceneAssets::build(const Look& look, bool takeTextures) {
         t = textures_.emplace(key, std::move(gt)).first;
       }
       if (!t->second.warning.empty()) textureWarnings_.push_back("part " + p.name + ": " + t->second.warning);
-      o.textures.push_back({slot->unit, t->second.tex.id(), slot->shaderFiltered});
+      o.textures.push_back({slot->unit, t->second.tex.id(), slot->shaderFiltered, slot->isotropic});
     }
     scene.objects.push_back(std::move(o));
   }

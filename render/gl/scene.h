@@ -24,6 +24,7 @@ struct TextureBinding {
   int unit;     // ET_TEX_*
   GLuint texture;
   bool shaderFiltered = false;  // TextureSlot::shaderFiltered: no hardware anisotropy
+  bool isotropic = false;       // TextureSlot::isotropic: no hardware anisotropy either
 };
 
 struct SceneObject {
