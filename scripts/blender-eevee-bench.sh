@@ -21,7 +21,7 @@ ET_ENGINE=eevee ET_FRAMES=$FRAMES xvfb-run -a -s "-screen 0 1600x900x24" blender
   assets/ict-facekit/ict-head.glb "$OUT/studio.exr" "$OUT/eevee.exr" "$W" "$H" 1 >"$OUT/blender.log" 2>&1
 echo "EEVEE, 1 sample, ${W}x${H} (frame 1 compiles its shaders):"
 grep '^frame ' "$OUT/blender.log"
-for what in "PNG only:--aovs none -o $OUT/et_png/f_####.png" "EXR with every AOV + PNG:-o $OUT/et_exr/f_####.exr -o $OUT/et_exr/f_####.png"; do
+for what in "EXR beauty only (as EEVEE writes):--aovs none -o $OUT/et_exrb/f_####.exr" "PNG only:--aovs none -o $OUT/et_png/f_####.png" "EXR with every AOV + PNG:-o $OUT/et_exr/f_####.exr -o $OUT/et_exr/f_####.png"; do
   label=${what%%:*}
   # shellcheck disable=SC2086
   "$ET" turntable --frames "$FRAMES" --size "$SIZE" ${what#*:} --overwrite >/dev/null 2>&1

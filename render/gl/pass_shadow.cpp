@@ -186,7 +186,13 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
 
   ShaderProgram& plain = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {}});
   ShaderProgram& lashes = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {"ET_SHADOW_LASHES"}});
+  // Directional maps: the projection's depth is the linear depth (shadow_caster.frag ET_SHADOW_ORTHO).
+  ShaderProgram& plainOrtho = shaders.get({"shadow_caster.vert", "shadow_caster.frag", {"ET_SHADOW_ORTHO"}});
+  ShaderProgram& lashesOrtho =
+      shaders.get({"shadow_caster.vert", "shadow_caster.frag", {"ET_SHADOW_LASHES", "ET_SHADOW_ORTHO"}});
   std::string contents = shadowContents(maps, scene, look, plain, lashes);
+  append(contents, plainOrtho.id());
+  append(contents, lashesOrtho.id());
   if (contents == maps.contents) return;  // the maps already show this
   maps.contents.clear();  // until every map is drawn (a throw below leaves them invalid)
   glEnable(GL_DEPTH_TEST);
@@ -209,8 +215,12 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
     glViewport(0, 0, size, size);
     const float one = 1.0f;
     glClearNamedFramebufferfv(maps.framebuffer(), GL_DEPTH, 0, &one);
-    drawCasters(plain, lashes, scene, look, *v);
+    // Depth clamped, not clipped, at the map's near and far: what gl_FragDepth's clamp gives.
+    if (v->perspective) glDisable(GL_DEPTH_CLAMP);
+    else glEnable(GL_DEPTH_CLAMP);
+    drawCasters(v->perspective ? plain : plainOrtho, v->perspective ? lashes : lashesOrtho, scene, look, *v);
   }
+  glDisable(GL_DEPTH_CLAMP);
   glDisable(GL_DEPTH_TEST);
   maps.contents = std::move(contents);
   ++maps.redraws;
