@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "app/editor/worker_priority.h"
 #include "render/core/baked_maps.h"
 #include "render/core/scene_parts.h"
 #include "render/offline/bake_output.h"
@@ -28,6 +29,7 @@ struct Worker {
 std::unique_ptr<Worker> g_worker;
 
 void run(Worker& w, Look look, std::vector<std::string> wanted) {
+  lowerThisThreadsPriority();  // below the UI thread; the bake's row threads and Embree's inherit it
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](const std::string& msg, bool err) {
     std::lock_guard<std::mutex> lock(w.mutex);

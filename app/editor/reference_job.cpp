@@ -5,12 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
-
+#include "app/editor/worker_priority.h"
 #include "render/core/scene_parts.h"
 
 namespace eyetooth::editor {
@@ -141,11 +136,7 @@ ReferenceProgress ReferenceJob::progress() const {
 }
 
 void ReferenceJob::run() {
-#ifdef __linux__
-  // Below the UI thread, which must stay interactive; the tracer's pool threads, created from
-  // this one, inherit the nice value (Linux keeps it per thread).
-  setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
-#endif
+  lowerThisThreadsPriority();  // below the UI thread; the tracer's pool threads inherit it
   using Clock = std::chrono::steady_clock;
   SceneBuilder builder;  // the worker's own: the UI thread's builder is never shared
   std::unique_ptr<PathTracer> tracer;
