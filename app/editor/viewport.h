@@ -34,7 +34,7 @@ struct ViewportRenderers {
   // it), the last complete image (shownA) up meanwhile; a band
   // aims at kBandMs. Interaction frames, the A/B views and screenshots render whole.
   static constexpr double kFrameStepMs = 50.0;
-  static constexpr double kBandMs = 40.0;
+  static constexpr double kBandMs = 30.0;
   bool refining() const { return a.framePending(); }
   // The viewport at rest averages this many frames, each jittered by a sub-pixel offset
   // (accumulationJitter), into the image shown: antialiased edges ~kAaSamples frames after the

@@ -110,6 +110,7 @@ struct EnvironmentGpu::Job {
   std::vector<float> diffuseTexels;
   std::vector<std::function<void(Job&)>> steps;
   size_t next = 0;
+  size_t soloSteps = 0;  // the first steps run one per call (the storage's: their cost varies)
   ~Job() {
     if (faces) glDeleteTextures(1, &faces);
     if (fbo) glDeleteFramebuffers(1, &fbo);
@@ -204,16 +205,25 @@ std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(Prepared prepared,
   static_assert(ET_ENV_SPEC_LAYERS == ET_ENV_SPEC_LEVELS - ET_ENV_SPEC_LEVELS_PER_MIP * (ET_ENV_SPEC_MIPS - 1));
   const int specMips = ET_ENV_SPEC_MIPS, sourceMips = mipCount(S);
 
-  glTextureStorage2D(t.source.id, sourceMips, GL_RGBA32F, S, S);
-  glTextureParameteri(t.source.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTextureParameteri(t.source.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureStorage2D(t.diffuse.id, 1, GL_RGBA32F, ET_ENV_DIFFUSE_SIZE, ET_ENV_DIFFUSE_SIZE);
-  glTextureParameteri(t.diffuse.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t.diffuse.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureStorage3D(t.specular.id, specMips, GL_RGBA32F, specSize, specSize, 6 * ET_ENV_SPEC_LAYERS);
-  glTextureParameteri(t.specular.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
-  glTextureParameteri(t.specular.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(t.specular.id, GL_TEXTURE_MAX_LEVEL, specMips - 1);
+  // The textures' storage, two steps of their own (llvmpipe zero-fills it: ~35 ms for a 2k map's,
+  // which in one UI frame with a refined frame's step went past 100 ms).
+  job->steps.push_back([=](Job& j) {
+    glTextureStorage2D(j.tex->source.id, sourceMips, GL_RGBA32F, S, S);
+    glTextureParameteri(j.tex->source.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(j.tex->source.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureStorage2D(j.tex->diffuse.id, 1, GL_RGBA32F, ET_ENV_DIFFUSE_SIZE, ET_ENV_DIFFUSE_SIZE);
+    glTextureParameteri(j.tex->diffuse.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(j.tex->diffuse.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glFinish();
+  });
+  job->steps.push_back([=](Job& j) {
+    glTextureStorage3D(j.tex->specular.id, specMips, GL_RGBA32F, specSize, specSize, 6 * ET_ENV_SPEC_LAYERS);
+    glTextureParameteri(j.tex->specular.id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    glTextureParameteri(j.tex->specular.id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(j.tex->specular.id, GL_TEXTURE_MAX_LEVEL, specMips - 1);
+    glFinish();  // the zero-fill is this step's time
+  });
+  job->soloSteps = job->steps.size();
 
   if (job->prepared.cached) {  // a hit: the stored levels, in one step
     job->steps.push_back([=](Job& j) {
@@ -286,14 +296,22 @@ std::unique_ptr<EnvironmentGpu::Job> EnvironmentGpu::startJob(Prepared prepared,
   // The source cube from the equirect map, and its mips.
   ShaderProgram* pToCube = progs.toCube;
   const int samples = job->prepared.map.equirect.width > 4 * S ? 4 : 2;
+  // One step per face (the six were ~60 ms of one UI frame for a 2k map), then the mips.
+  for (int face = 0; face < 6; ++face)
+    job->steps.push_back([=](Job& j) {
+      Stopwatch c;
+      begin(j);
+      ShaderProgram& toCube = *pToCube;
+      glUseProgram(toCube.id());
+      glUniform1i(toCube.uniform("u_samples"), samples);
+      glBindTextureUnit(ET_TEX_SOURCE, j.equirect.id());
+      renderFace(j, toCube, j.tex->source.id, 0, 0, S, face, 0, S);
+      end();
+      j.timing.cubeMs += c.lapMs();
+    });
   job->steps.push_back([=](Job& j) {
     Stopwatch c;
     begin(j);
-    ShaderProgram& toCube = *pToCube;
-    glUseProgram(toCube.id());
-    glUniform1i(toCube.uniform("u_samples"), samples);
-    glBindTextureUnit(ET_TEX_SOURCE, j.equirect.id());
-    for (int face = 0; face < 6; ++face) renderFace(j, toCube, j.tex->source.id, 0, 0, S, face, 0, S);
     glGenerateTextureMipmap(j.tex->source.id);
     // Brute force reads exact texels of one mip: texelFetch from the cube's faces as a 2D array.
     glGenTextures(1, &j.faces);
@@ -400,7 +418,8 @@ bool EnvironmentGpu::runSteps(double budgetMs) {
       job_->steps[job_->next](*job_);
       ++job_->next;
       lastMs = sinceMs(s0);  // the steps glFinish() (Stopwatch): this is their GPU time too
-    } while (job_->next < job_->steps.size() && (budgetMs <= 0.0 || sinceMs(t0) + lastMs <= budgetMs));
+    } while (job_->next < job_->steps.size() &&
+             (budgetMs <= 0.0 || (job_->next > job_->soloSteps && sinceMs(t0) + lastMs <= budgetMs)));
   } catch (...) {
     job_.reset();  // the previous environment stays
     glDisable(GL_SCISSOR_TEST);
@@ -440,8 +459,23 @@ bool EnvironmentGpu::startLoaded() {
   return true;
 }
 
+void EnvironmentGpu::setStepBudgetMs(double ms) {
+  stepBudgetMs_ = ms;
+  static bool warmed = false;  // per process: Mesa keeps the compiled blit
+  if (ms <= 0.0 || warmed) return;
+  warmed = true;
+  GLuint cube = 0;
+  glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &cube);
+  glTextureStorage2D(cube, 3, GL_RGBA32F, 4, 4);
+  glGenerateTextureMipmap(cube);
+  glFinish();
+  glDeleteTextures(1, &cube);
+}
+
 bool EnvironmentGpu::advance() {
-  if (!job_ && !startLoaded()) return false;
+  // A job just started (its textures' storage, ~35 ms for a 2k map on llvmpipe) takes its
+  // steps from the next call on, so the two never add up in one UI frame.
+  if (!job_) return startLoaded() && stepBudgetMs_ <= 0.0 && runSteps(0.0);
   try {
     return runSteps(valid() ? stepBudgetMs_ : 0.0);
   } catch (const std::exception& e) {

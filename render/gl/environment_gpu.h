@@ -43,9 +43,13 @@ public:
   // prefilter once the map is loaded and runs about this many ms of it per call (one cube face of
   // one level at least), while the previous environment stays bound. 0 (default): all at once,
   // on the calling thread (CLI, tests, exports).
-  // The first environment is always made whole. The disk cache's hits load in one step.
+  // The first environment is always made whole. The disk cache's hits load in one step after
+  // the textures' storage (two steps). A job's start is a call of its own.
   // A request for the map already bound drops a pending one.
-  void setStepBudgetMs(double ms) { stepBudgetMs_ = ms; }
+  // A budget > 0 also generates the mips of a tiny float cube once, now: llvmpipe compiles its
+  // mipmap blit per format on first use (~50-70 ms), which would otherwise fall in the UI frame of
+  // the first uncached map's mips.
+  void setStepBudgetMs(double ms);
   // A new map is loading or prefiltering in steps (it is not shown yet).
   bool pending() const;
   // The new map is still being read on the worker (part of pending()).
