@@ -21,6 +21,7 @@ struct ViewportRenderers {
       : shaders(shaders), a(shaders), b(shaders), reference(std::move(wake)) {
     RenderOptions o;
     o.backgroundTextures = true;  // new iris/sclera textures are made off the UI thread
+    o.shadowTrianglesPerStep = kShadowTrianglesPerStep;
     a.setOptions(o);
     b.setOptions(o);
     // A new environment map prefilters in steps of about this long between frames, the previous
@@ -29,6 +30,9 @@ struct ViewportRenderers {
     b.environment().setStepBudgetMs(kEnvironmentStepMs);
   }
   static constexpr double kEnvironmentStepMs = 30.0;
+  // Shadow-map triangles per step of a refined frame: ~5k triangles/ms into the default maps on
+  // llvmpipe (a 500k-triangle head's two maps were 186 ms in one step), so about 30 ms.
+  static constexpr size_t kShadowTrianglesPerStep = 150000;
   // The refined frame at rest renders in steps (Renderer::beginFrame: the surface pass in bands)
   // of about this many ms per UI frame (less what the scene rebuild and the environment took of
   // it), the last complete image (shownA) up meanwhile; a band

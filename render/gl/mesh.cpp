@@ -1,5 +1,7 @@
 #include "render/gl/mesh.h"
 
+#include <algorithm>
+
 #include <atomic>
 #include <cmath>
 
@@ -66,6 +68,15 @@ void GpuMesh::release() {
 void GpuMesh::draw() const {
   glBindVertexArray(vao_);
   glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+}
+
+void GpuMesh::drawTriangles(size_t first, size_t count) const {
+  const size_t n = triangleCount();
+  if (first >= n) return;
+  count = std::min(count, n - first);
+  glBindVertexArray(vao_);
+  glDrawElements(GL_TRIANGLES, GLsizei(3 * count), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(3 * first * sizeof(uint32_t)));
 }
 
 }  // namespace eyetooth

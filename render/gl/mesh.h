@@ -19,6 +19,9 @@ public:
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;
   void draw() const;
+  // Triangles [first, first + count) of the index buffer (count clipped to the end).
+  void drawTriangles(size_t first, size_t count) const;
+  size_t triangleCount() const { return size_t(indexCount_) / 3; }
   // Unique per upload in this process (moves keep it): what a cache of derived GPU data
   // (the shadow maps) compares, since a freed mesh's address or GL names can be reused.
   uint64_t generation() const { return generation_; }

@@ -1,8 +1,11 @@
 #include "render/gl/pass_shadow.h"
 
+#include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "render/core/params.h"
 #include "render/core/scene_parts.h"
@@ -95,29 +98,38 @@ void bindNoShadows(ShaderProgram& prog) {
 
 namespace {
 
-// The casters' depth through view v into the bound framebuffer's depth attachment: opaque
-// parts with `plain`, lash cards (alpha tested strands) with `lashes`.
-void drawCasters(ShaderProgram& plain, ShaderProgram& lashes, const Scene& scene, const Look& look,
-                 const ShadowView& v) {
+// What a map draws, in order: the opaque casters with `plain`, then the lash cards (alpha-tested
+// strands) with `lashes` when their shadow is on.
+struct Caster {
+  ShaderProgram* prog;
+  const SceneObject* object;
+};
+std::vector<Caster> casters(ShaderProgram& plain, ShaderProgram& lashes, const Scene& scene, const Look& look) {
+  std::vector<Caster> c;
   for (ShaderProgram* prog : {&plain, &lashes}) {
     const bool lashPass = prog == &lashes;
     if (lashPass && !(look.f(P::shadow_eyelash_opacity) > 0.0f)) continue;
-    glUseProgram(prog->id());
-    if (lashPass) prog->uploadLook(look);
-    glUniformMatrix4fv(prog->uniform("u_lightViewProj"), 1, GL_FALSE, glm::value_ptr(v.viewProj));
-    glUniformMatrix4fv(prog->uniform("u_lightView"), 1, GL_FALSE, glm::value_ptr(v.view));
-    glUniform2f(prog->uniform("u_depthRange"), v.nearPlane, v.farPlane);
-    for (const SceneObject& o : scene.objects) {
-      if (!o.castsShadow || (o.material == ET_MATERIAL_EYELASHES) != lashPass) continue;
-      glUniformMatrix4fv(prog->uniform("u_model"), 1, GL_FALSE, glm::value_ptr(o.model));
-      if (lashPass) {
-        int albedoMap = 0;
-        for (const TextureBinding& b : o.textures)
-          if (b.unit == ET_TEX_ALBEDO) glBindTextureUnit(GLuint(b.unit), b.texture), albedoMap = 1;
-        glUniform1i(prog->uniform("u_colorMapMask"), albedoMap);
-      }
-      o.mesh->draw();
-    }
+    for (const SceneObject& o : scene.objects)
+      if (o.castsShadow && (o.material == ET_MATERIAL_EYELASHES) == lashPass) c.push_back({prog, &o});
+  }
+  return c;
+}
+
+// Caster c's program and uniforms for view v.
+void bindCaster(const Caster& c, ShaderProgram& lashes, const Look& look, const ShadowView& v) {
+  ShaderProgram& prog = *c.prog;
+  glUseProgram(prog.id());
+  const bool lashPass = &prog == &lashes;
+  if (lashPass) prog.uploadLook(look);
+  glUniformMatrix4fv(prog.uniform("u_lightViewProj"), 1, GL_FALSE, glm::value_ptr(v.viewProj));
+  glUniformMatrix4fv(prog.uniform("u_lightView"), 1, GL_FALSE, glm::value_ptr(v.view));
+  glUniform2f(prog.uniform("u_depthRange"), v.nearPlane, v.farPlane);
+  glUniformMatrix4fv(prog.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(c.object->model));
+  if (lashPass) {
+    int albedoMap = 0;
+    for (const TextureBinding& b : c.object->textures)
+      if (b.unit == ET_TEX_ALBEDO) glBindTextureUnit(GLuint(b.unit), b.texture), albedoMap = 1;
+    glUniform1i(prog.uniform("u_colorMapMask"), albedoMap);
   }
 }
 
@@ -154,13 +166,19 @@ std::string shadowContents(const ShadowMaps& maps, const Scene& scene, const Loo
 
 }  // namespace
 
-void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
-                   ShadowMaps& maps) {
+bool runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
+                   ShadowMaps& maps, size_t trianglesPerCall) {
   for (auto& v : maps.views) v.reset();
-  if (!look.b(P::shadow_enabled) || !scene.parts) return;
+  if (!look.b(P::shadow_enabled) || !scene.parts) {
+    maps.drawing = false;
+    return true;
+  }
   // The frusta enclose every drawn part (computed once per scene build).
   const glm::vec3 lo = scene.parts->extentMin, hi = scene.parts->extentMax;
-  if (!(hi.x > lo.x || hi.y > lo.y || hi.z > lo.z)) return;
+  if (!(hi.x > lo.x || hi.y > lo.y || hi.z > lo.z)) {
+    maps.drawing = false;
+    return true;
+  }
   const glm::vec3 centre = 0.5f * (lo + hi);
   const float radius = 0.5f * glm::length(hi - lo);
 
@@ -193,8 +211,17 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
   std::string contents = shadowContents(maps, scene, look, plain, lashes);
   append(contents, plainOrtho.id());
   append(contents, lashesOrtho.id());
-  if (contents == maps.contents) return;  // the maps already show this
-  maps.contents.clear();  // until every map is drawn (a throw below leaves them invalid)
+  if (maps.drawing ? contents != maps.pendingContents : contents != maps.contents) {
+    // A redraw (again, when what the maps show changed during one in steps).
+    maps.contents.clear();  // until every map is drawn (a throw below leaves them invalid)
+    maps.pendingContents = std::move(contents);
+    maps.drawing = true;
+    maps.cursorMap = 0;
+    maps.cursorCaster = maps.cursorTriangle = 0;
+  } else if (!maps.drawing) {
+    return true;  // the maps already show this
+  }
+  size_t budget = trianglesPerCall > 0 ? trianglesPerCall : std::numeric_limits<size_t>::max();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -202,28 +229,50 @@ void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
   glDisable(GL_BLEND);
   glNamedFramebufferDrawBuffer(maps.framebuffer(), GL_NONE);
   glNamedFramebufferReadBuffer(maps.framebuffer(), GL_NONE);
-  for (int i = 0; i < ET_SHADOW_MAPS; ++i) {
-    const auto& v = maps.views[size_t(i)];
+  auto pause = [] {
+    glDisable(GL_DEPTH_CLAMP);
+    glDisable(GL_DEPTH_TEST);
+    return false;
+  };
+  for (; maps.cursorMap < ET_SHADOW_MAPS; ++maps.cursorMap, maps.cursorCaster = maps.cursorTriangle = 0) {
+    const auto& v = maps.views[size_t(maps.cursorMap)];
     if (!v) continue;
-    const bool isEnv = i == ET_SHADOW_ENV;
+    const bool isEnv = maps.cursorMap == ET_SHADOW_ENV;
     if (isEnv) glNamedFramebufferTexture(maps.framebuffer(), GL_DEPTH_ATTACHMENT, maps.envTexture(), 0);
-    else glNamedFramebufferTextureLayer(maps.framebuffer(), GL_DEPTH_ATTACHMENT, maps.lightTexture(), 0, i);
+    else glNamedFramebufferTextureLayer(maps.framebuffer(), GL_DEPTH_ATTACHMENT, maps.lightTexture(), 0, maps.cursorMap);
     if (glCheckNamedFramebufferStatus(maps.framebuffer(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("shadow map framebuffer incomplete");
     glBindFramebuffer(GL_FRAMEBUFFER, maps.framebuffer());
     const int size = isEnv ? maps.envResolution() : maps.lightResolution();
     glViewport(0, 0, size, size);
-    const float one = 1.0f;
-    glClearNamedFramebufferfv(maps.framebuffer(), GL_DEPTH, 0, &one);
+    if (maps.cursorCaster == 0 && maps.cursorTriangle == 0) {
+      const float one = 1.0f;
+      glClearNamedFramebufferfv(maps.framebuffer(), GL_DEPTH, 0, &one);
+    }
     // Depth clamped, not clipped, at the map's near and far: what gl_FragDepth's clamp gives.
     if (v->perspective) glDisable(GL_DEPTH_CLAMP);
     else glEnable(GL_DEPTH_CLAMP);
-    drawCasters(v->perspective ? plain : plainOrtho, v->perspective ? lashes : lashesOrtho, scene, look, *v);
+    ShaderProgram& lashProg = v->perspective ? lashes : lashesOrtho;
+    const std::vector<Caster> list = casters(v->perspective ? plain : plainOrtho, lashProg, scene, look);
+    for (; maps.cursorCaster < list.size(); ++maps.cursorCaster, maps.cursorTriangle = 0) {
+      if (budget == 0) return pause();
+      const Caster& c = list[maps.cursorCaster];
+      bindCaster(c, lashProg, look, *v);
+      const size_t n = c.object->mesh->triangleCount();
+      const size_t take = std::min(n - std::min(maps.cursorTriangle, n), budget);
+      c.object->mesh->drawTriangles(maps.cursorTriangle, take);
+      maps.cursorTriangle += take;
+      budget -= take;
+      if (maps.cursorTriangle < n) return pause();
+    }
   }
   glDisable(GL_DEPTH_CLAMP);
   glDisable(GL_DEPTH_TEST);
-  maps.contents = std::move(contents);
+  maps.contents = std::move(maps.pendingContents);
+  maps.pendingContents.clear();
+  maps.drawing = false;
   ++maps.redraws;
+  return true;
 }
 
 }  // namespace eyetooth

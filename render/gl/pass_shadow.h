@@ -54,6 +54,12 @@ public:
   // frames redrew them (tests and the bench check that a camera move does not).
   std::string contents;
   int redraws = 0;
+  // A redraw in steps (runShadowPass's triangle budget): what the maps will hold, and where the
+  // drawing stands (map, caster, triangle); `drawing` false when no redraw is under way.
+  std::string pendingContents;
+  bool drawing = false;
+  int cursorMap = 0;
+  size_t cursorCaster = 0, cursorTriangle = 0;
 
 private:
   GLuint lights_ = 0, env_ = 0, fbo_ = 0, compareSampler_ = 0, depthSampler_ = 0;
@@ -64,7 +70,11 @@ private:
 // program keeps its uniforms, so it would otherwise shadow with the last scene's maps.
 void bindNoShadows(ShaderProgram& program);
 
-void runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
-                   ShadowMaps& maps);
+// True when the maps show the scene (already, or drawn now). `trianglesPerCall` > 0: a redraw
+// draws at most about that many triangles per call and returns false until it is complete (the
+// editor's refined frame: a 500k-triangle head's two maps took 186 ms in one UI frame); the
+// maps then equal a redraw in one call. A call whose scene or look changed starts over.
+bool runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
+                   ShadowMaps& maps, size_t trianglesPerCall = 0);
 
 }  // namespace eyetooth

@@ -179,9 +179,13 @@ bool Renderer::stepFrame() {
     if (!baseline) f.scene.shadows = shadows_.get();  // the shadow pass draws them, the later passes read them
     if (f.next > 1 && f.shadowMask) f.scene.shadowMask = &targets_.shadowMask;
     if (f.next == 0) {
+      // The shadow maps, in several calls of this step when a triangle budget is set (a big mesh).
       if (!baseline) {
         pass("shadow");
-        runShadowPass(shaders_, f.scene, look, &env_, *shadows_);
+        if (!runShadowPass(shaders_, f.scene, look, &env_, *shadows_, options_.shadowTrianglesPerStep)) {
+          glBindFramebuffer(GL_FRAMEBUFFER, 0);
+          return false;  // this step again
+        }
       }
     } else if (f.next == 1) {
       f.shadowMask = !baseline && shadowMaskWanted(f.scene, look);
@@ -236,7 +240,10 @@ bool Renderer::stepFrame() {
 }
 
 void Renderer::invalidateShadows() {
-  if (shadows_) shadows_->contents.clear();
+  if (shadows_) {
+    shadows_->contents.clear();
+    shadows_->drawing = false;
+  }
 }
 
 int Renderer::shadowRedraws() const { return shadows_ ? shadows_->redraws : 0; }

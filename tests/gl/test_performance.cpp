@@ -160,6 +160,37 @@ TEST_F(PerformanceGl, TextureAnisotropyFollowsTheLook) {
   EXPECT_GT(switchBackAndForth(r, trilinear, anisotropic).changed, 0u) << "anisotropic filtering changed no pixel";
 }
 
+// The shadow maps redrawn in steps of a triangle budget (RenderOptions::shadowTrianglesPerStep,
+// the editor's, so that a big mesh's maps never hold a UI frame long): the frame's first step
+// repeats until the maps are done, and the frame is bit for bit the one drawn in one call; an
+// edit between two of those steps starts the maps over, still right.
+TEST_F(PerformanceGl, ShadowMapsInStepsAreTheMapsOfOneCall) {
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);  // the head (~28k triangles and the lashes) into two maps
+  look.setI(P::shadow_resolution, 512);
+  Renderer whole(shaders());
+  const Image expected = render(whole, look, 96, 64);
+
+  Renderer stepped(shaders());
+  RenderOptions o;
+  o.shadowTrianglesPerStep = 5000;
+  stepped.setOptions(o);
+  stepped.updatePupil(look, -1.0);
+  Look other = look;
+  other.setF(P::scene_rotation_y, 25.0f);  // other maps
+  stepped.beginFrame(other, 96, 64, 2);
+  EXPECT_FALSE(stepped.stepFrame());  // its maps half drawn, then dropped for `look`
+  stepped.beginFrame(look, 96, 64, 2);
+  int steps = 1;
+  while (!stepped.stepFrame()) ++steps;
+  EXPECT_GT(steps, Renderer::frameSteps(2) + 5) << "the maps were drawn in one step";
+  EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the maps drawn in steps differ";
+  // The same through render(), which runs every step.
+  stepped.render(other, 96, 64);
+  stepped.render(look, 96, 64);
+  EXPECT_TRUE(samePixels(expected, stepped.readLinear(look)));
+}
+
 // The editor's refined frame in steps (Renderer::beginFrame/stepFrame): the surface pass in
 // scissored bands, then the screen-space passes. Bit for bit the frame render() makes, in
 // frameSteps(bands) steps; a frame dropped half-way (a new edit) leaves nothing behind.
