@@ -475,8 +475,8 @@ void EnvironmentGpu::setStepBudgetMs(double ms) {
 bool EnvironmentGpu::advance() {
   // A job just started (its textures' storage, ~35 ms for a 2k map on llvmpipe) takes its
   // steps from the next call on, so the two never add up in one UI frame.
-  if (!job_) return startLoaded() && stepBudgetMs_ <= 0.0 && runSteps(0.0);
   try {
+    if (!job_) return startLoaded() && stepBudgetMs_ <= 0.0 && runSteps(0.0);
     return runSteps(valid() ? stepBudgetMs_ : 0.0);
   } catch (const std::exception& e) {
     error_ = e.what();  // the previous environment stays
@@ -487,10 +487,14 @@ bool EnvironmentGpu::advance() {
 bool EnvironmentGpu::finish() {
   if (!pending()) return false;
   loader_->wait();
-  const double budget = stepBudgetMs_;
+  // All remaining steps at once; the budget comes back however advance() ends.
+  struct Restore {
+    double& budget;
+    double kept;
+    ~Restore() { budget = kept; }
+  } restore{stepBudgetMs_, stepBudgetMs_};
   stepBudgetMs_ = 0.0;
   advance();
-  stepBudgetMs_ = budget;
   return true;
 }
 

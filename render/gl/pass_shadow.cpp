@@ -240,8 +240,10 @@ bool runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
     const bool isEnv = maps.cursorMap == ET_SHADOW_ENV;
     if (isEnv) glNamedFramebufferTexture(maps.framebuffer(), GL_DEPTH_ATTACHMENT, maps.envTexture(), 0);
     else glNamedFramebufferTextureLayer(maps.framebuffer(), GL_DEPTH_ATTACHMENT, maps.lightTexture(), 0, maps.cursorMap);
-    if (glCheckNamedFramebufferStatus(maps.framebuffer(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    if (glCheckNamedFramebufferStatus(maps.framebuffer(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      pause();  // no depth test or clamp left on for the passes after
       throw std::runtime_error("shadow map framebuffer incomplete");
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, maps.framebuffer());
     const int size = isEnv ? maps.envResolution() : maps.lightResolution();
     glViewport(0, 0, size, size);

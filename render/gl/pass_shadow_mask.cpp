@@ -28,9 +28,19 @@ bool shadowMaskWanted(const Scene& scene, const Look& look) {
 
 void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
                        FrameTargets& t) {
+  // The skin programs' variant of shadow maps and quality (pass_surface.cpp); at full quality
+  // the mask's own number of filter taps (common_shadow.glsl ET_SHADOW_MASK_TEXELS). First: a
+  // compile error throws before any state changes.
+  std::vector<std::string> defines = {"ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows->activeMask())};
+  defines.push_back(look.i(P::shadow_quality) == 1 ? "ET_SHADOW_FAST" : "ET_SHADOW_MASK_TEXELS");
+  ShaderProgram& prog = shaders.get({"surface.vert", "shadow_mask.frag", defines});
   t.ensureShadowMask();
   glBindFramebuffer(GL_FRAMEBUFFER, t.shadowMaskFbo.id());
-  // Half the frame's size exactly (also for odd sizes): texel centres at the full size's (2i + 1, 2j + 1).
+  glDisable(GL_SCISSOR_TEST);
+  // Half the frame's size exactly (also for odd sizes): texel centres at the full size's
+  // (2i + 1, 2j + 1). At an odd size the last column's (row's) centre lies on the viewport's
+  // right (top) edge, which rasterization excludes: it stays cleared, and the pixels beside it
+  // take the texels before it (beginShadowsFromMask's weights).
   glViewportIndexedf(0, 0.0f, 0.0f, 0.5f * float(t.width), 0.5f * float(t.height));
   const GLuint clearMask[4] = {0, 0, 0, 0};  // distance 0: no surface, never matched
   glClearNamedFramebufferuiv(t.shadowMaskFbo.id(), GL_COLOR, 0, clearMask);
@@ -39,11 +49,6 @@ void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera&
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
-  // The skin programs' variant of shadow maps and quality (pass_surface.cpp); at full quality
-  // the mask's own number of filter taps (common_shadow.glsl ET_SHADOW_MASK_TEXELS).
-  std::vector<std::string> defines = {"ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows->activeMask())};
-  defines.push_back(look.i(P::shadow_quality) == 1 ? "ET_SHADOW_FAST" : "ET_SHADOW_MASK_TEXELS");
-  ShaderProgram& prog = shaders.get({"surface.vert", "shadow_mask.frag", defines});
   glUseProgram(prog.id());
   prog.uploadLook(look);
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();

@@ -188,7 +188,8 @@ bool Renderer::stepFrame() {
         }
       }
     } else if (f.next == 1) {
-      f.shadowMask = !baseline && shadowMaskWanted(f.scene, look);
+      // Not for frames of a few pixels (a 1-pixel-wide frame's mask would be all cleared: lit).
+      f.shadowMask = !baseline && f.width >= 4 && f.height >= 4 && shadowMaskWanted(f.scene, look);
       if (f.shadowMask) {
         pass("shadow_mask");
         runShadowMaskPass(shaders_, f.scene, f.camera, look, targets_);
@@ -231,6 +232,8 @@ bool Renderer::stepFrame() {
     }
   } catch (...) {
     glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_DEPTH_CLAMP);
+    glDisable(GL_DEPTH_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     frame_.reset();
     throw;
