@@ -271,14 +271,15 @@ EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
 
   EncodedFrame done;
   done.frame = job.frame;
-  std::vector<std::string> paths;
+  std::vector<std::pair<std::string, ImageFileKind>> outputs;  // each path and its kind, once
   size_t exrLeft = 0;  // the last EXR output takes the beauty without a copy
   for (const FramePattern& pattern : es.outputs) {
-    paths.push_back(pattern.expand(job.frame));
-    exrLeft += imageFileKindFor(paths.back()) == ImageFileKind::Exr;
-  }
-  for (const std::string& path : paths) {
+    std::string path = pattern.expand(job.frame);
     const ImageFileKind kind = imageFileKindFor(path);
+    outputs.emplace_back(std::move(path), kind);
+    exrLeft += kind == ImageFileKind::Exr;
+  }
+  for (const auto& [path, kind] : outputs) {
     if (kind == ImageFileKind::Exr) {
       FrameExrOptions o;
       o.transparent = es.transparent;

@@ -13,9 +13,9 @@ const std::vector<TextureSlot>& hybridSlots() {
   static const std::vector<TextureSlot> s = {
       {"albedo", ET_TEX_ALBEDO, "diffuse albedo (sRGB colour map), multiplies the group's diffuse_albedo"},
       {"specular", ET_TEX_SPECULAR_ALBEDO, "specular albedo map (its red channel), multiplies specular_albedo"},
-      {"normal_diffuse_r", ET_TEX_NORMAL_DIFFUSE_R, "diffuse normal of the red channel (spec 1.2.2)", false, true},
-      {"normal_diffuse_g", ET_TEX_NORMAL_DIFFUSE_G, "diffuse normal of the green channel", false, true},
-      {"normal_diffuse_b", ET_TEX_NORMAL_DIFFUSE_B, "diffuse normal of the blue channel", false, true},
+      {"normal_diffuse_r", ET_TEX_NORMAL_DIFFUSE_R, "diffuse normal of the red channel (spec 1.2.2)", TextureFilter::Trilinear},
+      {"normal_diffuse_g", ET_TEX_NORMAL_DIFFUSE_G, "diffuse normal of the green channel", TextureFilter::Trilinear},
+      {"normal_diffuse_b", ET_TEX_NORMAL_DIFFUSE_B, "diffuse normal of the blue channel", TextureFilter::Trilinear},
       {"normal_specular", ET_TEX_NORMAL_SPECULAR, "specular normal (spec 1.2.2)"},
   };
   return s;
@@ -40,7 +40,7 @@ std::vector<TextureSlot> irisSlots() {
   return {{"normal_iris", ET_TEX_IRIS_NORMAL,
            "the iris's diffuse normal seen through the cornea (Virtual Light Stage, spec 1.5 and 2), eye frame, polar "
            "layout u = angle, t = pupil to limbus; the caustic blend then moves it towards the concave normal",
-           true}};
+           TextureFilter::Shader}};
 }
 
 std::vector<ShadingModelInfo> makeRegistry() {

@@ -41,19 +41,22 @@ enum class BlendMode {
   None,      // never drawn
 };
 
+// How a slot's texture is filtered.
+enum class TextureFilter {
+  Look,       // trilinear with the hardware's anisotropy at shading.texture_anisotropy
+  Trilinear,  // a smooth map (the diffuse normals: subsurface scattering blurs them, spec 1.2.2,
+              // Ma et al. 2007): anisotropy changes nothing visible in it, and llvmpipe's
+              // anisotropic path costs ~9 ms a map at 1280x720 (docs/PERFORMANCE.md)
+  Shader,     // the model's shader filters it anisotropically itself (eye.frag's textureAniso for
+              // the polar iris maps, ET_IRIS_ANISO_PROBES): no hardware anisotropy
+};
+
 // A texture a part of this model can take: its name in presets and the editor, and its unit.
 struct TextureSlot {
   const char* name;  // "albedo", "normal_diffuse_r", ...
   int unit;          // ET_TEX_*
   const char* help;
-  // The model's shader filters this map anisotropically itself (eye.frag's textureAniso for the
-  // polar iris maps): the surface pass leaves the hardware's anisotropy off for it.
-  bool shaderFiltered = false;
-  // A smooth map (the diffuse normals: subsurface scattering blurs them, spec 1.2.2, Ma et al.
-  // 2007), filtered trilinearly whatever shading.texture_anisotropy says: anisotropy changes
-  // nothing visible in it, and llvmpipe's anisotropic path costs ~12 ms a map at 1280x720
-  // (docs/PERFORMANCE.md).
-  bool isotropic = false;
+  TextureFilter filter = TextureFilter::Look;
 };
 
 struct ShadingModelInfo {

@@ -96,6 +96,12 @@ void bindNoShadows(ShaderProgram& prog) {
   glUniform4fv(prog.uniform("u_shadowFrame"), ET_SHADOW_MAPS, glm::value_ptr(frame[0]));
 }
 
+std::vector<std::string> shadowProgramDefines(const ShadowMaps* maps, const Look& look) {
+  std::vector<std::string> d = {"ET_SHADOW_MAPS_ON " + std::to_string(maps ? maps->activeMask() : 0)};
+  if (look.i(P::shadow_quality) == 1) d.push_back("ET_SHADOW_FAST");
+  return d;
+}
+
 namespace {
 
 // What a map draws, in order: the opaque casters with `plain`, then the lash cards (alpha-tested
@@ -115,15 +121,20 @@ std::vector<Caster> casters(ShaderProgram& plain, ShaderProgram& lashes, const S
   return c;
 }
 
-// Caster c's program and uniforms for view v.
-void bindCaster(const Caster& c, ShaderProgram& lashes, const Look& look, const ShadowView& v) {
+// Caster c's program and uniforms for view v; the program's own (the view, the look) only when
+// it is not `bound` already, which it becomes.
+void bindCaster(const Caster& c, ShaderProgram& lashes, const Look& look, const ShadowView& v,
+                const ShaderProgram*& bound) {
   ShaderProgram& prog = *c.prog;
-  glUseProgram(prog.id());
   const bool lashPass = &prog == &lashes;
-  if (lashPass) prog.uploadLook(look);
-  glUniformMatrix4fv(prog.uniform("u_lightViewProj"), 1, GL_FALSE, glm::value_ptr(v.viewProj));
-  glUniformMatrix4fv(prog.uniform("u_lightView"), 1, GL_FALSE, glm::value_ptr(v.view));
-  glUniform2f(prog.uniform("u_depthRange"), v.nearPlane, v.farPlane);
+  if (&prog != bound) {
+    bound = &prog;
+    glUseProgram(prog.id());
+    if (lashPass) prog.uploadLook(look);
+    glUniformMatrix4fv(prog.uniform("u_lightViewProj"), 1, GL_FALSE, glm::value_ptr(v.viewProj));
+    glUniformMatrix4fv(prog.uniform("u_lightView"), 1, GL_FALSE, glm::value_ptr(v.view));
+    glUniform2f(prog.uniform("u_depthRange"), v.nearPlane, v.farPlane);
+  }
   glUniformMatrix4fv(prog.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(c.object->model));
   if (lashPass) {
     int albedoMap = 0;
@@ -256,10 +267,11 @@ bool runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
     else glEnable(GL_DEPTH_CLAMP);
     ShaderProgram& lashProg = v->perspective ? lashes : lashesOrtho;
     const std::vector<Caster> list = casters(v->perspective ? plain : plainOrtho, lashProg, scene, look);
+    const ShaderProgram* bound = nullptr;  // per map: its view's uniforms
     for (; maps.cursorCaster < list.size(); ++maps.cursorCaster, maps.cursorTriangle = 0) {
       if (budget == 0) return pause();
       const Caster& c = list[maps.cursorCaster];
-      bindCaster(c, lashProg, look, *v);
+      bindCaster(c, lashProg, look, *v, bound);
       const size_t n = c.object->mesh->triangleCount();
       const size_t take = std::min(n - std::min(maps.cursorTriangle, n), budget);
       c.object->mesh->drawTriangles(maps.cursorTriangle, take);

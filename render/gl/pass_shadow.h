@@ -11,6 +11,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/core/shadow_view.h"
 #include "render/gl/gl.h"
@@ -65,6 +66,10 @@ private:
   GLuint lights_ = 0, env_ = 0, fbo_ = 0, compareSampler_ = 0, depthSampler_ = 0;
   int lightRes_ = 0, envRes_ = 0, lightLayers_ = 0;
 };
+
+// The defines of a program that reads the maps (common_shadow.glsl): one variant per set of maps
+// in use (ET_SHADOW_MAPS_ON, `maps` null: none) and per shadow.quality (ET_SHADOW_FAST).
+std::vector<std::string> shadowProgramDefines(const ShadowMaps* maps, const Look& look);
 
 // Sets every map of common_shadow.glsl off on `program`, for a scene without shadow maps: a
 // program keeps its uniforms, so it would otherwise shadow with the last scene's maps.

@@ -28,11 +28,11 @@ bool shadowMaskWanted(const Scene& scene, const Look& look) {
 
 void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
                        FrameTargets& t) {
-  // The skin programs' variant of shadow maps and quality (pass_surface.cpp); at full quality
-  // the mask's own number of filter taps (common_shadow.glsl ET_SHADOW_MASK_TEXELS). First: a
-  // compile error throws before any state changes.
-  std::vector<std::string> defines = {"ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows->activeMask())};
-  defines.push_back(look.i(P::shadow_quality) == 1 ? "ET_SHADOW_FAST" : "ET_SHADOW_MASK_TEXELS");
+  // The skin programs' variant of shadow maps and quality; at full quality the mask's own number
+  // of filter taps (common_shadow.glsl ET_SHADOW_MASK_TEXELS). First: a compile error throws
+  // before any state changes.
+  std::vector<std::string> defines = shadowProgramDefines(scene.shadows, look);
+  if (look.i(P::shadow_quality) != 1) defines.push_back("ET_SHADOW_MASK_TEXELS");
   ShaderProgram& prog = shaders.get({"surface.vert", "shadow_mask.frag", defines});
   t.ensureShadowMask();
   glBindFramebuffer(GL_FRAMEBUFFER, t.shadowMaskFbo.id());
@@ -57,13 +57,7 @@ void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera&
   scene.shadows->bind(prog);
   for (const SceneObject& o : scene.objects) {
     if (!readsShadowMask(o)) continue;
-    if (o.twoSided) glDisable(GL_CULL_FACE);
-    else glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(glm::determinant(glm::mat3(o.model)) < 0.0f ? GL_CW : GL_CCW);  // mirrored transforms
-    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.model)));
-    glUniformMatrix4fv(prog.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(o.model));
-    glUniformMatrix3fv(prog.uniform("u_normalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    bindObjectTransform(prog, o);
     o.mesh->draw();
   }
   glFrontFace(GL_CCW);

@@ -78,12 +78,8 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   glDisable(GL_BLEND);
 
   const float anisotropy = float(look.i(P::shading_texture_anisotropy));
-  // One variant of each material program per set of shadow maps in use and per shadow.quality
-  // (common_shadow.glsl).
-  std::vector<std::string> shadowDefines = {
-      "ET_SHADOW_MAPS_ON " + std::to_string(scene.shadows ? scene.shadows->activeMask() : 0)};
-  if (look.i(P::shadow_quality) == 1) shadowDefines.push_back("ET_SHADOW_FAST");
-  // Programs whose maps they filter themselves (TextureBinding::shaderFiltered: eye.frag's polar
+  const std::vector<std::string> shadowDefines = shadowProgramDefines(scene.shadows, look);
+  // Programs whose maps they filter themselves (TextureFilter::Shader: eye.frag's polar
   // iris maps, textureAniso) take that many probes, and those maps no hardware anisotropy.
   std::vector<std::string> probeDefines = shadowDefines;
   probeDefines.push_back("ET_IRIS_ANISO_PROBES " + std::to_string(int(anisotropy)));
@@ -119,7 +115,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       if (add) glBlendFunc(GL_ONE, GL_ONE);
       else glBlendFunc(GL_ZERO, GL_SRC_COLOR);  // dst * src
     }
-    const bool probes = std::any_of(o.textures.begin(), o.textures.end(), [](const TextureBinding& b) { return b.shaderFiltered; });
+    const bool probes = std::any_of(o.textures.begin(), o.textures.end(), [](const TextureBinding& b) { return b.filter == TextureFilter::Shader; });
     ShaderProgram& prog = baseline ? shaders.get({"surface.vert", "surface_baseline.frag", {}})
                                    : shaders.get({"surface.vert", o.fragmentShader,
                                                   probes                                  ? probeDefines
@@ -137,16 +133,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       if (scene.shadows) scene.shadows->bind(prog);
       else bindNoShadows(prog);
     }
-    if (o.twoSided) glDisable(GL_CULL_FACE);
-    else glEnable(GL_CULL_FACE);
-    // Mirrored transforms (the left eye) flip the winding.
-    const bool mirrored = glm::determinant(glm::mat3(o.model)) < 0.0f;
-    glFrontFace(mirrored ? GL_CW : GL_CCW);
-    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.model)));
-    const glm::mat4 modelInverse = glm::inverse(o.model);
-    glUniformMatrix4fv(prog.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(o.model));
-    glUniformMatrix4fv(prog.uniform("u_modelInverse"), 1, GL_FALSE, glm::value_ptr(modelInverse));
-    glUniformMatrix3fv(prog.uniform("u_normalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    bindObjectTransform(prog, o);
     glUniform1i(prog.uniform("u_material"), o.material);
     glUniform4fv(prog.uniform("u_uvRect"), 1, glm::value_ptr(o.uvRect));
     setMaterialConstants(prog, look, o.group);
@@ -169,7 +156,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     for (const TextureBinding& b : o.textures) {
       glBindTextureUnit(GLuint(b.unit), b.texture);
       // Every material texture filters as the look asks (GL ignores a value it already has).
-      glTextureParameterf(b.texture, GL_TEXTURE_MAX_ANISOTROPY, b.shaderFiltered || b.isotropic ? 1.0f : anisotropy);
+      glTextureParameterf(b.texture, GL_TEXTURE_MAX_ANISOTROPY, b.filter == TextureFilter::Look ? anisotropy : 1.0f);
       if (b.unit >= ET_TEX_NORMAL_DIFFUSE_R && b.unit <= ET_TEX_SPECULAR_ALBEDO)
         maps |= 1 << (b.unit - ET_TEX_NORMAL_DIFFUSE_R);
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <glm/gtc/type_ptr.hpp>
 #include <memory>
 #include <vector>
 
@@ -10,9 +11,22 @@
 
 #include "render/core/eye_textures.h"
 #include "render/core/params.h"
+#include "render/gl/shader_program.h"
 #include "shaders/common_constants.h"
 
 namespace eyetooth {
+
+void bindObjectTransform(ShaderProgram& prog, const SceneObject& o) {
+  if (o.twoSided) glDisable(GL_CULL_FACE);
+  else glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(glm::determinant(glm::mat3(o.model)) < 0.0f ? GL_CW : GL_CCW);
+  const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.model)));
+  const glm::mat4 modelInverse = glm::inverse(o.model);
+  glUniformMatrix4fv(prog.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(o.model));
+  glUniformMatrix4fv(prog.uniform("u_modelInverse"), 1, GL_FALSE, glm::value_ptr(modelInverse));
+  glUniformMatrix3fv(prog.uniform("u_normalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
+}
 
 namespace {
 
@@ -189,7 +203,7 @@ Scene SceneAssets::build(const Look& look, bool takeTextures) {
     o.castsShadow = info.blend == BlendMode::Opaque && info.castsShadow;
     if (p.eye >= 0) {
       o.eye = &sp.eyes[size_t(p.eye)];
-      o.textures = {{ET_TEX_IRIS, iris_.id(), true}, {ET_TEX_SCLERA, sclera_.id()}};  // the polar iris: eye.frag filters it
+      o.textures = {{ET_TEX_IRIS, iris_.id(), TextureFilter::Shader}, {ET_TEX_SCLERA, sclera_.id()}};  // the polar iris: eye.frag filters it
     }
     if (p.dentition >= 0) o.dentition = &sp.dentitions[size_t(p.dentition)];
     for (const auto& [slotName, ref] : p.textures) {
@@ -209,7 +223,7 @@ Scene SceneAssets::build(const Look& look, bool takeTextures) {
         t = textures_.emplace(key, std::move(gt)).first;
       }
       if (!t->second.warning.empty()) textureWarnings_.push_back("part " + p.name + ": " + t->second.warning);
-      o.textures.push_back({slot->unit, t->second.tex.id(), slot->shaderFiltered, slot->isotropic});
+      o.textures.push_back({slot->unit, t->second.tex.id(), slot->filter});
     }
     scene.objects.push_back(std::move(o));
   }

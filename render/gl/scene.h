@@ -23,8 +23,7 @@ class Look;
 struct TextureBinding {
   int unit;     // ET_TEX_*
   GLuint texture;
-  bool shaderFiltered = false;  // TextureSlot::shaderFiltered: no hardware anisotropy
-  bool isotropic = false;       // TextureSlot::isotropic: no hardware anisotropy either
+  TextureFilter filter = TextureFilter::Look;  // the slot's (TextureSlot::filter)
 };
 
 struct SceneObject {
@@ -43,6 +42,12 @@ struct SceneObject {
   bool twoSided = false;                      // cards and films seen from either side: no back-face culling
   bool castsShadow = true;                    // drawn into the shadow maps (render/gl/pass_shadow.h)
 };
+
+class ShaderProgram;
+// Object o's transform on `prog` (u_model, u_modelInverse, u_normalMatrix: surface.vert and the
+// material shaders) and its face culling: back faces culled unless two-sided, the winding flipped
+// for a mirrored transform (the left eye). The surface pass and skin's shadow mask draw alike.
+void bindObjectTransform(ShaderProgram& prog, const SceneObject& o);
 
 struct Scene {
   std::vector<SceneObject> objects;

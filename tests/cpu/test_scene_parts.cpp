@@ -53,19 +53,19 @@ TEST(ShadingModels, SkinNeverReceivesAoAndTheMouthAndEyesDo) {
   EXPECT_EQ(glsl.find("material == " + std::to_string(ET_MATERIAL_SKIN) + " ||"), std::string::npos);
 }
 
-// Only the smooth diffuse normal maps skip the hardware's anisotropy (TextureSlot::isotropic:
+// Only the smooth diffuse normal maps skip the hardware's anisotropy (TextureFilter::Trilinear:
 // a quarter of the skin's cost on llvmpipe); the specular normal, which carries the pores, and
 // the colour maps keep shading.texture_anisotropy.
 TEST(ShadingModels, OnlyTheDiffuseNormalMapsAreFilteredIsotropically) {
   for (const char* slot : {"normal_diffuse_r", "normal_diffuse_g", "normal_diffuse_b"}) {
     const TextureSlot* t = findTextureSlot(ShadingModel::Skin, slot);
     ASSERT_NE(t, nullptr) << slot;
-    EXPECT_TRUE(t->isotropic) << slot;
+    EXPECT_EQ(t->filter, TextureFilter::Trilinear) << slot;
   }
   for (const char* slot : {"normal_specular", "albedo", "specular"}) {
     const TextureSlot* t = findTextureSlot(ShadingModel::Skin, slot);
     ASSERT_NE(t, nullptr) << slot;
-    EXPECT_FALSE(t->isotropic) << slot;
+    EXPECT_EQ(t->filter, TextureFilter::Look) << slot;
   }
 }
 
