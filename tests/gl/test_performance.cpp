@@ -499,7 +499,8 @@ TEST_F(PerformanceGl, AFinishedTextureWaitsForTheNextFramesFirstStep) {
   editor.beginFrame(blue, 64, 48, 3);
   EXPECT_FALSE(editor.stepFrame());  // the first step asks for blue in the background
   for (int i = 0; !editor.texturesReady(); ++i) {
-    ASSERT_TRUE(editor.texturesPending()) << "the blue iris was never asked for";
+    // Ready may come between the two reads (a slow run, the sanitizers'): then it is not pending.
+    ASSERT_TRUE(editor.texturesPending() || editor.texturesReady()) << "the blue iris was never asked for";
     ASSERT_LT(i, 60000) << "the blue iris never finished";
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
