@@ -237,6 +237,8 @@ if command -v ffmpeg >/dev/null; then [[ -s $T/tt.mp4 ]] && ok || bad "the dialo
 ls -a "$T" | grep -q '\.tmp' && bad "export left temporary files" || ok
 
 # Sliders drag relative to where they are grabbed: a click leaves the value, a drag moves it.
+# The drag waits out ImGui's double-click time (0.3 s) after the click: with fast frames its press
+# came within it, a double-click, which turns the slider into a text field (seen once in CI).
 # The first UI frames show the warm-up interaction frame while the first full frame refines
 # in steps (app/editor/viewport.cpp), not an empty viewport: the window after one frame.
 cat > "$T/first.txt" <<SCRIPT
@@ -254,6 +256,7 @@ cat > "$T/slider.txt" <<SCRIPT
 set post.exposure 2
 click post.exposure
 expect post.exposure 2
+sleep 0.5
 drag post.exposure 30 0
 expect-not post.exposure 2
 window-screenshot $T/gate_off.png
