@@ -19,6 +19,9 @@ eyetooth_require_pkg(OIIO OpenImageIO libopenimageio-dev)
 eyetooth_require_pkg(OPENEXR OpenEXR libopenexr-dev)
 eyetooth_require_pkg(PNG libpng libpng-dev)
 eyetooth_require_pkg(LZMA liblzma liblzma-dev)
+# The EXR writer's zip (render/core/exr_zip.cpp): libdeflate compresses a frame's blocks ~1.7x
+# faster than zlib at the same size (docs/PERFORMANCE.md).
+eyetooth_require_pkg(DEFLATE libdeflate libdeflate-dev)
 find_package(Threads REQUIRED)
 
 # Mesh loading and subdivision (render/core/mesh_import.*): CMake configs of Debian's packages.

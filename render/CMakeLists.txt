@@ -10,7 +10,7 @@ target_compile_definitions(eyetooth_core
   PRIVATE EYETOOTH_VERSION="${PROJECT_VERSION}" EYETOOTH_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(eyetooth_core PUBLIC
   PkgConfig::GLM PkgConfig::NLOHMANN PkgConfig::OPENEXR Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE tinyobjloader::tinyobjloader tinygltf eyetooth_opensubdiv PkgConfig::LZMA PkgConfig::PNG)
+  PRIVATE tinyobjloader::tinyobjloader tinygltf eyetooth_opensubdiv PkgConfig::LZMA PkgConfig::PNG PkgConfig::DEFLATE)
 
 # The image module (render/core/image_module.h): OpenImageIO behind dlopen, for JPEG and HDR.
 # Nothing links it: eyetooth_core loads it on first use, so a process that reads and writes

@@ -13,6 +13,7 @@ required=(
   openimageio-tools     # oiiotool/iinfo (used by scripts and for inspection)
   libopenexr-dev        # OpenEXR 3.1
   libpng-dev            # libpng 1.6: PNG read and write without loading OIIO (render/core/png_codec.cpp)
+  libdeflate-dev        # libdeflate 1.14: the EXR writer's zip blocks (render/core/exr_zip.cpp)
   nlohmann-json3-dev    # nlohmann-json 3.11
   libgtest-dev          # GoogleTest
   libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri  # EGL/GL + Mesa llvmpipe

@@ -3,6 +3,9 @@
 #include "render/gl/readback_convert.h"
 
 
+#include <Imath/half.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -11,7 +14,9 @@
 #include "render/core/camera.h"
 #include "render/core/cryptomatte.h"
 #include "render/core/shading_models.h"
+#include "render/core/atomic_file.h"
 #include "render/core/exr_writer.h"
+#include "render/core/png_codec.h"
 #include "render/core/image_filter.h"
 #include "render/core/shading.h"
 
@@ -178,6 +183,28 @@ Image downsampleDisplay(Image src, int w, int h) {
   return out;
 }
 
+namespace {
+
+// A frame's header: compression, Cryptomatte's manifest, Software, the frame's attributes, the
+// camera's matrices.
+ExrWriteOptions frameWriteOptions(const Look& look, int w, int h, const FrameExrOptions& options) {
+  ExrWriteOptions o;
+  o.compression = options.compression;
+  if (options.cryptomatte) {
+    std::vector<std::string> names;
+    for (const ShadingModelInfo& m : shadingModels()) names.push_back(m.name);
+    for (auto& kv : cryptomatteAttributes(kCryptoLayer, names)) o.attributes.push_back(kv);
+  }
+  o.attributes.push_back({"Software", options.software.empty() ? std::string("eyetooth ") + EYETOOTH_VERSION : options.software});
+  for (auto& kv : options.attributes) o.attributes.push_back(kv);
+  const Camera cam = Camera::fromLook(look);
+  o.worldToCamera = cam.view();
+  o.worldToNDC = cam.projection(float(w) / float(h)) * cam.view();
+  return o;
+}
+
+}  // namespace
+
 void writeFrameExr(const std::string& path, Image beauty, const std::vector<std::pair<Aov, Image>>& aovs,
                    const Look& look, const FrameExrOptions& options) {
   if (beauty.channels != 4) throw std::runtime_error("'" + path + "': the beauty image needs RGBA");
@@ -223,23 +250,171 @@ void writeFrameExr(const std::string& path, Image beauty, const std::vector<std:
       layers.push_back({std::string(kCryptoLayer) + "0" + std::to_string(l), &crypto, {"R", "G", "B", "A"},
                         {4 * l, 4 * l + 1, 4 * l + 2, 4 * l + 3}, true});
   }
-  ExrWriteOptions o;
-  o.compression = options.compression;
-  if (options.cryptomatte) {
-    std::vector<std::string> names;
-    for (const ShadingModelInfo& m : shadingModels()) names.push_back(m.name);
-    for (auto& kv : cryptomatteAttributes(kCryptoLayer, names)) o.attributes.push_back(kv);
-  }
-  o.attributes.push_back({"Software", options.software.empty() ? std::string("eyetooth ") + EYETOOTH_VERSION : options.software});
-  for (auto& kv : options.attributes) o.attributes.push_back(kv);
-  const Camera cam = Camera::fromLook(look);
-  o.worldToCamera = cam.view();
-  o.worldToNDC = cam.projection(float(rgba.width) / float(rgba.height)) * cam.view();
-  writeExrLayers(path, layers, o);
+  writeExrLayers(path, layers, frameWriteOptions(look, rgba.width, rgba.height, options));
 }
+
+namespace {
+
+// Half bits -> the bits the Image path writes for them: non-finite values 0, × scale (in float),
+// clamped to ±65504, rounded to half (sanitizeAndExpose, then writeExrLayers).
+std::vector<uint16_t> halfMap(float scale) {
+  std::vector<uint16_t> m(65536);
+  for (uint32_t b = 0; b < 65536; ++b) {
+    Imath::half h;
+    h.setBits(uint16_t(b));
+    float x = float(h);
+    if (!std::isfinite(x)) x = 0.0f;
+    x *= scale;
+    if (!std::isfinite(x)) x = 0.0f;
+    m[b] = Imath::half(std::clamp(x, -65504.0f, 65504.0f)).bits();
+  }
+  return m;
+}
+
+bool isHalfSource(const ReadbackSource& s, GLenum format) { return s.type == GL_HALF_FLOAT && s.format == format; }
+
+// Whether encodeRawFrame can write this frame: no filter, no Cryptomatte, every image in raw
+// buffers of the formats the renderer's targets have, EXR and opaque PNG outputs only.
+bool rawEncodable(const FrameJob& job, const EncodeSettings& es) {
+  if (es.supersample != 1 || es.cryptomatte || !job.plan.syncAovs.empty() || !job.aovs.empty()) return false;
+  if (job.raw.size() != job.plan.sources.size()) return false;
+  for (const FramePattern& p : es.outputs) {
+    const ImageFileKind kind = imageFileKindFor(p.expand(job.frame));
+    if (kind != ImageFileKind::Exr && !(kind == ImageFileKind::Png && !es.transparent)) return false;
+  }
+  for (const RawItem& it : job.plan.items) {
+    const ReadbackSource& src = job.plan.sources.at(size_t(it.buffer));
+    if (src.width != job.renderWidth || src.height != job.renderHeight) return false;
+    if (job.raw.at(size_t(it.buffer)).size() != src.bytes()) return false;
+    bool ok = false;
+    if (it.kind == RawKind::Linear) ok = isHalfSource(src, GL_RGBA);
+    else if (it.kind == RawKind::Display) ok = src.type == GL_UNSIGNED_BYTE && src.format == GL_RGBA;
+    else if (it.aov == Aov::Ao) ok = isHalfSource(src, GL_RED);
+    else if (it.aov == Aov::Depth) ok = src.type == GL_FLOAT && src.format == GL_DEPTH_COMPONENT;
+    else ok = isHalfSource(src, GL_RGBA);
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// The frame's files straight from the raw readback (GL's rows, bottom-up): each buffer made
+// what the Image path writes in place (the same arithmetic, so the files are byte-identical:
+// tests/cli/test_turntable.sh compares this path with --no-async), then handed to the EXR and
+// PNG encoders as strided channels. No float image of the frame is made: at 1280x720 with
+// every AOV that was ~110 ms a frame of conversions and fresh pages (docs/PERFORMANCE.md).
+EncodedFrame encodeRawFrame(FrameJob& job, const EncodeSettings& es, std::chrono::steady_clock::time_point t0) {
+  const int w = job.renderWidth, h = job.renderHeight;
+  const std::vector<uint16_t> exposed = halfMap(std::exp2(job.look.f(P::post_exposure))), plain = halfMap(1.0f);
+  auto top = [&](int buffer, size_t pixelBytes) {  // the image's top row: the last in memory
+    return job.raw[size_t(buffer)].data() + size_t(h - 1) * size_t(w) * pixelBytes;
+  };
+  const std::ptrdiff_t up8 = -std::ptrdiff_t(w) * 8;
+  std::vector<ExrChannel> channels;
+  std::vector<bool> sanitized(job.raw.size(), false);
+  auto halves = [&](int buffer) { return reinterpret_cast<uint16_t*>(job.raw[size_t(buffer)].data()); };
+  const size_t n = size_t(w) * size_t(h);
+  static const uint16_t kOne = Imath::half(1.0f).bits();
+  int display = -1;
+  for (const RawItem& it : job.plan.items) {
+    if (it.kind == RawKind::Display) {
+      display = it.buffer;
+      continue;
+    }
+    uint16_t* px = halves(it.buffer);
+    if (it.kind == RawKind::Linear) {  // readLinear + writeFrameExr's alpha
+      for (size_t p = 0; p < n; ++p) {
+        uint16_t* q = px + 4 * p;
+        q[0] = exposed[q[0]], q[1] = exposed[q[1]], q[2] = exposed[q[2]], q[3] = plain[q[3]];
+        Imath::half a;
+        a.setBits(q[3]);
+        if (es.transparent && !(float(a) > 0.0f)) q[0] = q[1] = q[2] = q[3] = 0;
+      }
+      const unsigned char* t = top(it.buffer, 8);
+      for (int c = 0; c < 3; ++c) channels.push_back({std::string(1, "RGB"[c]), ExrPixel::Half, ExrPixel::Half, t + 2 * c, 8, up8});
+      if (es.transparent) channels.push_back({"A", ExrPixel::Half, ExrPixel::Half, t + 6, 8, up8});
+      else channels.push_back({"A", ExrPixel::Half, ExrPixel::Half, &kOne, 0, 0});
+      continue;
+    }
+    if (std::find(job.aovOrder.begin(), job.aovOrder.end(), it.aov) == job.aovOrder.end()) continue;
+    const AovLayout l = aovLayout(it.aov);
+    const std::string layer = aovName(it.aov);
+    const ExrPixel fileType = l.isFloat ? ExrPixel::Float : ExrPixel::Half;
+    switch (it.aov) {
+      case Aov::Diffuse:
+      case Aov::Specular: {
+        for (size_t p = 0; p < n * 4; ++p) px[p] = exposed[px[p]];
+        const unsigned char* t = top(it.buffer, 8);
+        for (size_t c = 0; c < l.channels.size(); ++c)
+          channels.push_back({layer + "." + l.channels[c], fileType, ExrPixel::Half, t + 2 * l.source[c], 8, up8});
+        break;
+      }
+      case Aov::Ao: {
+        for (size_t p = 0; p < n; ++p) px[p] = plain[px[p]];
+        channels.push_back({layer + "." + l.channels[0], fileType, ExrPixel::Half, top(it.buffer, 2), 2,
+                            -std::ptrdiff_t(w) * 2});
+        break;
+      }
+      case Aov::Normal:
+      case Aov::MaterialId: {  // one buffer: the normal in RGB, the material id in A
+        if (!sanitized[size_t(it.buffer)])
+          for (size_t p = 0; p < n * 4; ++p) px[p] = plain[px[p]];
+        sanitized[size_t(it.buffer)] = true;
+        const unsigned char* t = top(it.buffer, 8);
+        if (it.aov == Aov::Normal)
+          for (size_t c = 0; c < l.channels.size(); ++c)
+            channels.push_back({layer + "." + l.channels[c], fileType, ExrPixel::Half, t + 2 * l.source[c], 8, up8});
+        else
+          channels.push_back({layer + "." + l.channels[0], fileType, ExrPixel::Half, t + 6, 8, up8});
+        break;
+      }
+      case Aov::Depth: {  // readAov(Depth) + writeFrameExr's +inf behind the scene, in place
+        auto* z = reinterpret_cast<float*>(job.raw[size_t(it.buffer)].data());
+        const Camera cam = Camera::fromLook(job.look);
+        for (size_t p = 0; p < n; ++p) {
+          float v = z[p] >= 1.0f ? std::numeric_limits<float>::infinity()
+                                 : viewDistanceFromWindowDepth(z[p], cam.nearPlane, cam.farPlane);
+          if (std::isnan(v) || v == -std::numeric_limits<float>::infinity()) v = 0.0f;
+          z[p] = v;
+        }
+        channels.push_back({layer + "." + l.channels[0], ExrPixel::Float, ExrPixel::Float, top(it.buffer, 4), 4,
+                            -std::ptrdiff_t(w) * 4});
+        break;
+      }
+    }
+  }
+
+  EncodedFrame done;
+  done.frame = job.frame;
+  FrameExrOptions fo;
+  fo.transparent = es.transparent;
+  fo.compression = es.compression;
+  fo.software = es.software;
+  fo.attributes = {{"eyetooth:frame", std::to_string(job.frame)}};
+  for (const FramePattern& pattern : es.outputs) {
+    const std::string path = pattern.expand(job.frame);
+    if (imageFileKindFor(path) == ImageFileKind::Exr) {
+      writeExrChannels(path, w, h, channels, frameWriteOptions(job.look, w, h, fo));
+    } else {  // an opaque PNG: the tone map's RGBA8, its alpha dropped
+      if (display < 0) throw std::runtime_error("'" + path + "': the display image was not read back");
+      if (auto e = checkWritableImagePath(path); !e.empty()) throw std::runtime_error(e);
+      std::vector<const unsigned char*> rows(static_cast<size_t>(h));
+      for (int y = 0; y < h; ++y) rows[size_t(y)] = job.raw[size_t(display)].data() + size_t(h - 1 - y) * size_t(w) * 4;
+      std::vector<unsigned char> bytes;
+      if (auto e = encodePng8(rows.data(), w, h, 4, 3, bytes); !e.empty()) throw std::runtime_error("'" + path + "': " + e);
+      writeFileAtomically(path, bytes.data(), bytes.size());
+    }
+    done.files.push_back(path);
+  }
+  job.raw.clear();
+  done.encodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return done;
+}
+
+}  // namespace
 
 EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& es) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (rawEncodable(job, es)) return encodeRawFrame(job, es, t0);
   convertRaw(job);
   const int w = es.width, h = es.height, s = es.supersample;
   // The read-back images are moved through the filters: without supersampling nothing is copied.

@@ -1,6 +1,7 @@
 #include "render/core/exr_writer.h"
 
 #include "render/core/atomic_file.h"
+#include "render/core/exr_zip.h"
 #include "render/core/image_read.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -74,17 +75,17 @@ Imath::M44f toImath(const glm::mat4& m) {
 
 }  // namespace
 
-void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers, const ExrWriteOptions& options) {
-  if (layers.empty() || !layers[0].image) throw std::runtime_error("'" + path + "': no layers to write");
+void writeExrChannels(const std::string& path, int w, int h, const std::vector<ExrChannel>& channels,
+                      const ExrWriteOptions& options) {
   if (auto e = checkWritableImagePath(path); !e.empty()) throw std::runtime_error(e);
   if (imageFileKindFor(path) != ImageFileKind::Exr) throw std::runtime_error("'" + path + "': not an .exr name");
   if (!isExrCompression(options.compression))
     throw std::runtime_error("'" + path + "': unknown EXR compression '" + options.compression + "'");
-  const int w = layers[0].image->width, h = layers[0].image->height;
   if (w < 1 || h < 1) throw std::runtime_error("'" + path + "': empty image");
+  if (channels.empty()) throw std::runtime_error("'" + path + "': no channels to write");
 
-  // Written with OpenEXR itself (not OpenImageIO, which stamps capDate with the clock): the
-  // header holds exactly what is asked, so the same frame gives the same bytes.
+  // The header holds exactly what is asked (not OpenImageIO's writer, which stamps capDate with
+  // the clock), so the same frame gives the same bytes.
   Imf::Header header(w, h);
   const std::string base = options.compression.substr(0, options.compression.find(':'));
   header.compression() = compressionFor(base);
@@ -102,63 +103,88 @@ void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers
   if (options.worldToCamera) Imf::addWorldToCamera(header, toImath(*options.worldToCamera));
   if (options.worldToNDC) Imf::addWorldToNDC(header, toImath(*options.worldToNDC));
   for (auto& [k, v] : options.attributes) header.insert(k, Imf::StringAttribute(v));
+  for (const ExrChannel& c : channels) {
+    if (c.name.empty() || header.channels().findChannel(c.name))
+      throw std::runtime_error("'" + path + "': channel '" + c.name + "' is " + (c.name.empty() ? "unnamed" : "given twice"));
+    if (!c.base) throw std::runtime_error("'" + path + "': channel '" + c.name + "' has no pixels");
+    header.channels().insert(c.name, Imf::Channel(c.file == ExrPixel::Float ? Imf::FLOAT : Imf::HALF));
+  }
+  // The file stores its channels sorted by name: the memory in that order.
+  std::vector<const ExrChannel*> inFileOrder;
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it)
+    for (const ExrChannel& c : channels)
+      if (c.name == it.name()) inFileOrder.push_back(&c);
 
-  std::vector<std::string> names;
+  std::vector<char> bytes;
+  try {
+    if (exrOwnEncoderLines(header.compression()) > 0) {
+      bytes = encodeScanlineExr(header, inFileOrder, header.zipCompressionLevel());
+    } else {
+      // OpenEXR's own encoders (piz, dwaa, ...) from planes in the file's types, top row first.
+      std::vector<std::vector<unsigned char>> planes(inFileOrder.size());
+      Imf::FrameBuffer fb;
+      for (size_t k = 0; k < inFileOrder.size(); ++k) {
+        const ExrChannel& c = *inFileOrder[k];
+        gatherExrBlock({&c}, w, 0, h, planes[k]);
+        const size_t size = c.file == ExrPixel::Float ? 4 : 2;
+        fb.insert(c.name, Imf::Slice(c.file == ExrPixel::Float ? Imf::FLOAT : Imf::HALF,
+                                     reinterpret_cast<char*>(planes[k].data()), size, size * size_t(w)));
+      }
+      MemoryStream stream;
+      Imf::OutputFile file(stream, header, /*numThreads*/ 0);
+      file.setFrameBuffer(fb);
+      file.writePixels(h);
+      bytes = std::move(stream.bytes);
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error("'" + path + "': write failed: " + e.what());
+  }
+  writeFileAtomically(path, bytes.data(), bytes.size());
+}
+
+void writeExrLayers(const std::string& path, const std::vector<ExrLayer>& layers, const ExrWriteOptions& options) {
+  if (layers.empty() || !layers[0].image) throw std::runtime_error("'" + path + "': no layers to write");
+  const int w = layers[0].image->width, h = layers[0].image->height;
+  if (w < 1 || h < 1) throw std::runtime_error("'" + path + "': empty image");
+  // One plane per channel in the file's own type, its values made safe: the channels then go
+  // to the file as they are.
+  const size_t n = size_t(w) * h;
+  // Uninitialized (new T[n], not vector(n)): every value is written below, and zero-filling
+  // ~15 planes of a 1280x720 frame was a tenth of a turntable's CPU time (perf: memset).
+  std::vector<std::unique_ptr<float[]>> floats;
+  std::vector<std::unique_ptr<Imath::half[]>> halves;
+  std::vector<ExrChannel> channels;
   for (const ExrLayer& l : layers) {
     if (!l.image || l.image->width != w || l.image->height != h || l.channels.size() != l.source.size())
       throw std::runtime_error("'" + path + "': layer '" + l.name + "' does not match the image size or channels");
     for (size_t c = 0; c < l.channels.size(); ++c) {
       if (l.source[c] < 0 || l.source[c] >= l.image->channels)
         throw std::runtime_error("'" + path + "': layer '" + l.name + "' reads a missing channel");
-      const std::string n = l.name.empty() ? l.channels[c] : l.name + "." + l.channels[c];
-      if (std::find(names.begin(), names.end(), n) != names.end())
-        throw std::runtime_error("'" + path + "': channel '" + n + "' is given twice");
-      names.push_back(n);
-      header.channels().insert(n, Imf::Channel(l.isFloat ? Imf::FLOAT : Imf::HALF));
-    }
-  }
-
-  // One plane per channel in the file's own type (OpenEXR converts pixel types when reading,
-  // not when writing).
-  const size_t n = size_t(w) * h;
-  // Uninitialized (new T[n], not vector(n)): every value is written below, and zero-filling
-  // ~15 planes of a 1280x720 frame was a tenth of a turntable's CPU time (perf: memset).
-  std::vector<std::unique_ptr<float[]>> floats;
-  std::vector<std::unique_ptr<Imath::half[]>> halves;
-  floats.reserve(names.size());
-  halves.reserve(names.size());
-  Imf::FrameBuffer fb;
-  size_t name = 0;
-  for (const ExrLayer& l : layers)
-    for (size_t c = 0; c < l.channels.size(); ++c, ++name) {
       const int src = l.source[c], stride = l.image->channels;
       auto value = [&](size_t p) {
         float x = l.image->pixels[p * size_t(stride) + size_t(src)];
         if (std::isnan(x) || (!std::isfinite(x) && !(l.allowInfinity && x > 0))) x = 0.0f;  // never NaN, -inf
         return l.isFloat ? x : std::clamp(x, -65504.0f, 65504.0f);
       };
+      ExrChannel ch;
+      ch.name = l.name.empty() ? l.channels[c] : l.name + "." + l.channels[c];
+      ch.file = ch.memory = l.isFloat ? ExrPixel::Float : ExrPixel::Half;
       if (l.isFloat) {
         float* plane = floats.emplace_back(new float[n]).get();
         for (size_t p = 0; p < n; ++p) plane[p] = value(p);
-        fb.insert(names[name], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(plane), sizeof(float),
-                                          sizeof(float) * size_t(w)));
+        ch.base = plane;
+        ch.xStride = sizeof(float);
       } else {
         Imath::half* plane = halves.emplace_back(new Imath::half[n]).get();
         for (size_t p = 0; p < n; ++p) plane[p] = Imath::half(value(p));
-        fb.insert(names[name], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane), sizeof(Imath::half),
-                                          sizeof(Imath::half) * size_t(w)));
+        ch.base = plane;
+        ch.xStride = sizeof(Imath::half);
       }
+      ch.yStride = ch.xStride * w;
+      channels.push_back(std::move(ch));
     }
-
-  MemoryStream stream;
-  try {
-    Imf::OutputFile file(stream, header, /*numThreads*/ 0);
-    file.setFrameBuffer(fb);
-    file.writePixels(h);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("'" + path + "': write failed: " + e.what());
   }
-  writeFileAtomically(path, stream.bytes.data(), stream.bytes.size());
+  writeExrChannels(path, w, h, channels, options);
 }
 
 std::string validateImageFile(const std::string& path, int w, int h, const std::vector<std::string>& channels,

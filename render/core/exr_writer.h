@@ -3,6 +3,7 @@
 // Writes are atomic like writeImage(): a temporary file in the same directory,
 // renamed over the final name only when complete.
 #pragma once
+#include <cstddef>
 #include <optional>
 #include <set>
 #include <string>
@@ -40,6 +41,26 @@ struct ExrWriteOptions {
 
 // The compression names OpenEXR accepts (without a ":level" suffix).
 bool isExrCompression(const std::string& name);
+
+// One file channel read straight from memory: pixel (x, y), y = 0 the top row, is the value of
+// type `memory` at base + x * xStride + y * yStride (bytes). A negative yStride reads rows
+// bottom-up, as GL's readbacks hold them (base then points at the last row in memory); xStride =
+// yStride = 0 gives every pixel the one value at base. Half memory may be stored as float (exact).
+enum class ExrPixel { Half, Float };
+struct ExrChannel {
+  std::string name;                  // as stored: "R", "depth.Z"
+  ExrPixel file = ExrPixel::Half;    // the file's type
+  ExrPixel memory = ExrPixel::Half;  // the type at base
+  const void* base = nullptr;
+  std::ptrdiff_t xStride = 0, yStride = 0;
+};
+
+// Writes a w×h scanline EXR of `channels` (their values as they are: no clamping or NaN
+// filtering), atomically. zip, zips and none are encoded here (render/core/exr_zip.h:
+// libdeflate for the zip blocks), the other compressions by OpenEXR. Throws std::runtime_error
+// naming the file.
+void writeExrChannels(const std::string& path, int w, int h, const std::vector<ExrChannel>& channels,
+                      const ExrWriteOptions& options = {});
 
 // Writes all layers into one scanline EXR, atomically. Non-finite values are written as 0;
 // +inf stays only in layers that allow it; half channels are clamped to ±65504. Throws std::runtime_error naming the file.

@@ -167,14 +167,17 @@ void writeBytes(png_structp png, png_bytep data, png_size_t n) {
 }
 void flushBytes(png_structp) {}
 
-// The libpng calls of encodePng, after every buffer is made (see the top of the file).
-bool encodeRows(png_structp png, png_infop info, int w, int h, int type, int level, png_bytep* rows) {
+// The libpng calls of encodePng8, after every buffer is made (see the top of the file).
+// stripFiller: each input pixel has a fourth byte that the file (RGB) does not keep.
+bool encodeRows(png_structp png, png_infop info, int w, int h, int type, int level, bool stripFiller,
+                png_bytep* rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_set_compression_level(png, level);
   png_write_info(png, info);
+  if (stripFiller) png_set_filler(png, 0, PNG_FILLER_AFTER);
   png_write_image(png, rows);
   png_write_end(png, info);
   return true;
@@ -193,23 +196,17 @@ std::string openPng(const std::string& path, const unsigned char* memory, size_t
 
 }  // namespace imageio
 
-std::string encodePng(const Image& image, int channels, std::vector<unsigned char>& bytes, int level) {
+std::string encodePng8(const unsigned char* const* rows, int w, int h, int inChannels, int channels,
+                       std::vector<unsigned char>& bytes, int level) {
   if (channels < 1 || channels > 4) return "a PNG holds 1 to 4 channels";
-  if (image.width <= 0 || image.height <= 0) return "image has no pixels";
+  if (inChannels != channels && !(inChannels == 4 && channels == 3)) return "rows of this many channels do not make this PNG";
+  if (w <= 0 || h <= 0) return "image has no pixels";
   static const int kTypes[4] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
                                 PNG_COLOR_TYPE_RGB_ALPHA};
-  const size_t w = size_t(image.width), h = size_t(image.height), nc = size_t(channels);
-  std::vector<unsigned char> px(w * h * nc);
-  std::vector<png_bytep> rows(h);
-  for (size_t p = 0; p < w * h; ++p)
-    for (size_t c = 0; c < nc; ++c) {
-      const float x = c < size_t(image.channels) ? image.pixels[p * size_t(image.channels) + c] : 1.0f;
-      // !(x > 0) also takes NaN to 0; nearest of 256 levels.
-      px[p * nc + c] = !(x > 0.0f) ? 0 : x >= 1.0f ? 255 : (unsigned char)(x * 255.0f + 0.5f);
-    }
-  for (size_t y = 0; y < h; ++y) rows[y] = px.data() + y * w * nc;
+  std::vector<png_bytep> rowPointers(static_cast<size_t>(h));
+  for (int y = 0; y < h; ++y) rowPointers[size_t(y)] = const_cast<png_bytep>(rows[y]);  // libpng only reads them
   bytes.clear();
-  bytes.reserve(w * h * nc / 2);
+  bytes.reserve(size_t(w) * size_t(h) * size_t(channels) / 2);
   ErrorSink sink;
   Sink out{&bytes};
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, onError, onWarning);
@@ -219,11 +216,27 @@ std::string encodePng(const Image& image, int channels, std::vector<unsigned cha
     return "out of memory";
   }
   png_set_write_fn(png, &out, writeBytes, flushBytes);
-  const bool ok = encodeRows(png, info, image.width, image.height, kTypes[channels - 1],
-                             std::clamp(level, 0, 9), rows.data());
+  const bool ok = encodeRows(png, info, w, h, kTypes[channels - 1], std::clamp(level, 0, 9), inChannels != channels,
+                             rowPointers.data());
   png_destroy_write_struct(&png, &info);
   if (!ok) return std::string("PNG encoding failed: ") + sink.message;
   return "";
+}
+
+std::string encodePng(const Image& image, int channels, std::vector<unsigned char>& bytes, int level) {
+  if (channels < 1 || channels > 4) return "a PNG holds 1 to 4 channels";
+  if (image.width <= 0 || image.height <= 0) return "image has no pixels";
+  const size_t w = size_t(image.width), h = size_t(image.height), nc = size_t(channels);
+  std::vector<unsigned char> px(w * h * nc);
+  std::vector<const unsigned char*> rows(h);
+  for (size_t p = 0; p < w * h; ++p)
+    for (size_t c = 0; c < nc; ++c) {
+      const float x = c < size_t(image.channels) ? image.pixels[p * size_t(image.channels) + c] : 1.0f;
+      // !(x > 0) also takes NaN to 0; nearest of 256 levels.
+      px[p * nc + c] = !(x > 0.0f) ? 0 : x >= 1.0f ? 255 : (unsigned char)(x * 255.0f + 0.5f);
+    }
+  for (size_t y = 0; y < h; ++y) rows[y] = px.data() + y * w * nc;
+  return encodePng8(rows.data(), image.width, image.height, channels, channels, bytes, level);
 }
 
 }  // namespace eyetooth

@@ -20,4 +20,10 @@ constexpr int kPngCompressionLevel = 4;
 std::string encodePng(const Image& image, int channels, std::vector<unsigned char>& bytes,
                       int level = kPngCompressionLevel);
 
+// The same PNG from 8-bit rows as they are (`rows`: h pointers, the top row first, each w
+// pixels of `inChannels` bytes). `inChannels` is `channels`, or 4 for an RGB file: the fourth
+// byte of each pixel is dropped (GL's RGBA8 readback written as RGB without a copy).
+std::string encodePng8(const unsigned char* const* rows, int w, int h, int inChannels, int channels,
+                       std::vector<unsigned char>& bytes, int level = kPngCompressionLevel);
+
 }  // namespace eyetooth

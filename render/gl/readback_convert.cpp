@@ -118,8 +118,7 @@ Image depthFromRaw(const std::vector<unsigned char>& raw, int w, int h, const Lo
       const float d = z[size_t(h - 1 - y) * w + x];
       float* px = img.at(x, y);
       if (d >= 1.0f) continue;
-      const double ndc = 2.0 * d - 1.0;
-      px[0] = float(2.0 * n * f / (f + n - ndc * (f - n)));
+      px[0] = viewDistanceFromWindowDepth(d, n, f);
       px[3] = 1.0f;
     }
   return img;
@@ -127,6 +126,11 @@ Image depthFromRaw(const std::vector<unsigned char>& raw, int w, int h, const Lo
 
 
 }  // namespace
+
+float viewDistanceFromWindowDepth(float d, double n, double f) {
+  const double ndc = 2.0 * d - 1.0;
+  return float(2.0 * n * f / (f + n - ndc * (f - n)));
+}
 
 ReadbackSource floatReadbackSource(const Texture2D& tex) {
   ReadbackSource s;

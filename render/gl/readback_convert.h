@@ -20,6 +20,10 @@ ReadbackSource floatReadbackSource(const Texture2D& tex);
 ReadbackSource aovReadbackSource(Aov aov, const FrameTargets& targets);
 ReadbackSource displayReadbackSource(const FrameTargets& targets);
 
+// A window depth d (0..1, the depth buffer's) as the camera-space distance along the view axis
+// for planes n and f (the depth AOV's value where d < 1).
+float viewDistanceFromWindowDepth(float d, double n, double f);
+
 // Reads `src` synchronously (glGetTextureImage, pack alignment 1).
 std::vector<unsigned char> readTextureBytes(const ReadbackSource& src);
 

@@ -81,6 +81,15 @@ for f in 1 2 3 4; do
   for x in exr png; do cmp -s "$T/a/f_000$f.$x" "$T/b/f_000$f.$x" && ok || bad "async and sync differ: frame $f .$x"; done
 done
 cmp -s "$T/b/f_0001.png" "$T/b/f_0005.png" && ok || bad "frame 5 of a 4-frame 360° turn differs from frame 1 (png)"
+# 2b. The same with an exposure and a transparent background (EXR only: the asynchronous path
+# writes it from the raw readback, exposing and clearing the background in half floats).
+mkdir -p "$T/ta" "$T/ts"
+for mode in ta ts; do
+  extra=(); [[ $mode == ts ]] && extra=(--no-async)
+  "$ET" turntable "${LOOK[@]}" --range 1-2 --transparent --set post.exposure=1.5 --quiet "${extra[@]}" \
+    --out "$T/$mode/f_####.exr" >/dev/null && ok || bad "turntable $mode"
+done
+for f in 1 2; do cmp -s "$T/ta/f_000$f.exr" "$T/ts/f_000$f.exr" && ok || bad "async and sync differ: transparent exposed frame $f"; done
 if command -v idiff >/dev/null; then  # EXR headers differ (eyetooth:frame): compare pixels
   idiff -q -a "$T/b/f_0001.exr" "$T/b/f_0005.exr" >/dev/null && ok || bad "frame 5 differs from frame 1 (exr)"
 fi
