@@ -337,15 +337,24 @@ int cmdBench(const std::vector<std::string>& argv) {
         renderer.updatePupil(l, -1.0);
         renderer.render(l, w, h);
       });
+      // A steady frame of a turntable, as a long one runs: the export of 2N frames less that
+      // of N, over N (the pipeline's start and its last frames' encode, which nothing overlaps,
+      // cancel out; scripts/blender-eevee-bench.sh measures EEVEE and eyetooth the same way).
       for (bool async : {false, true}) {
-        TurntableSettings e = s;
-        e.async = async;
-        const std::string tag = sizeName(w, h) + (async ? "_async" : "_sync");
-        e.outputs = {(fs::path(dir) / (tag + "_####.exr")).string(), (fs::path(dir) / (tag + "_####.png")).string()};
-        TurntableExporter ex(renderer, look, e);
-        const auto t = Clock::now();
-        if (auto err = ex.run(nullptr, nullptr); !err.empty()) throw std::runtime_error(err);
-        (async ? r.exportMs : r.exportSyncMs) = msSince(t) / frames;
+        double ms[2] = {0.0, 0.0};
+        for (int k = 1; k <= 2; ++k) {
+          TurntableSettings e = s;
+          e.async = async;
+          e.frames = k * frames;
+          e.range = {1, k * frames};
+          const std::string tag = sizeName(w, h) + (async ? "_async" : "_sync") + std::to_string(k);
+          e.outputs = {(fs::path(dir) / (tag + "_####.exr")).string(), (fs::path(dir) / (tag + "_####.png")).string()};
+          TurntableExporter ex(renderer, look, e);
+          const auto t = Clock::now();
+          if (auto err = ex.run(nullptr, nullptr); !err.empty()) throw std::runtime_error(err);
+          ms[k - 1] = msSince(t);
+        }
+        (async ? r.exportMs : r.exportSyncMs) = std::max(ms[1] - ms[0], 0.0) / frames;
       }
       renderer.updatePupil(look, -1.0);
 

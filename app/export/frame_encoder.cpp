@@ -107,7 +107,6 @@ void convertRaw(FrameJob& job) {
       job.aovs.emplace_back(it.aov, aovFromRaw(it.aov, raw, src, job.look));
     }
   }
-  job.raw.clear();
 }
 
 Image* findAov(FrameJob& job, Aov a) {
@@ -405,7 +404,6 @@ EncodedFrame encodeRawFrame(FrameJob& job, const EncodeSettings& es, std::chrono
     }
     done.files.push_back(path);
   }
-  job.raw.clear();
   done.encodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return done;
 }

@@ -113,7 +113,8 @@ struct EncodedFrame {
 
 // Converts raw buffers (the same arithmetic as Renderer::readLinear/readDisplay/readAov,
 // so both paths write identical files), filters, writes every output atomically.
-// Throws std::runtime_error naming the file.
+// Throws std::runtime_error naming the file. `job.raw` is left allocated (its contents
+// changed): the exporter hands the buffers to the next frame's readback.
 EncodedFrame encodeFrame(FrameJob& job, const EncodeSettings& settings);
 
 // Supersample filtering, exposed for tests. Colour: a separable Blackman-Harris filter

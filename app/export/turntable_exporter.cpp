@@ -209,6 +209,7 @@ void TurntableExporter::startWriters() {
   const PipelineShape shape = pipelineShape(s_);
   const int writers = shape.writers;
   queueCapacity_ = shape.queue;
+  spareCap_ = size_t(writers);  // a writer's buffers, counted in the memory estimate as it encodes
   readback_ = std::make_unique<AsyncReadback>(shape.slots);
   stopping_ = false;
   for (int i = 0; i < writers; ++i)
@@ -241,6 +242,7 @@ void TurntableExporter::startWriters() {
         }
         {
           std::lock_guard<std::mutex> lock(mu_);
+          if (spareRaw_.size() < spareCap_) spareRaw_.push_back(std::move(job->raw));
           if (!error.empty()) {
             if (writerError_.empty()) writerError_ = error;
           } else {
@@ -275,7 +277,15 @@ void TurntableExporter::submitToWriters(std::unique_ptr<FrameJob> job) {
 
 void TurntableExporter::collectOne() {
   const auto t0 = Clock::now();
-  ReadbackFrame rf = readback_->collect();
+  std::vector<std::vector<unsigned char>> reuse;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (!spareRaw_.empty()) {
+      reuse = std::move(spareRaw_.back());
+      spareRaw_.pop_back();
+    }
+  }
+  ReadbackFrame rf = readback_->collect(std::move(reuse));
   std::unique_ptr<FrameJob> job = std::move(inReadback_.front());
   inReadback_.pop_front();
   job->raw = std::move(rf.data);

@@ -144,6 +144,9 @@ private:
   int busy_ = 0;
   bool stopping_ = false;
   std::vector<FrameRecord> finished_;
+  // Raw buffers of encoded frames, filled again by the next collect() (at most one per writer).
+  std::vector<std::vector<std::vector<unsigned char>>> spareRaw_;
+  size_t spareCap_ = 1;
   std::string writerError_;
 };
 

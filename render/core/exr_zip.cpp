@@ -123,21 +123,17 @@ size_t zipExrBlock(const std::vector<unsigned char>& data, int level, std::vecto
   const size_t n = data.size();
   if (n < 2) return 0;
   if (scratch.size() < n) scratch.resize(n);
-  // Even bytes to the first half, odd bytes to the second (OpenEXR's ZipCompressor).
-  unsigned char* t1 = scratch.data();
-  unsigned char* t2 = scratch.data() + (n + 1) / 2;
-  for (size_t i = 0; i + 1 < n; i += 2) {
-    *t1++ = data[i];
-    *t2++ = data[i + 1];
-  }
-  if (n % 2) *t1 = data[n - 1];
-  // The predictor: each byte as its difference from the one before, + 128, modulo 256.
-  unsigned char prev = scratch[0];
-  for (size_t i = 1; i < n; ++i) {
-    const unsigned char cur = scratch[i];
-    scratch[i] = (unsigned char)(int(cur) - int(prev) + 128);
-    prev = cur;
-  }
+  // OpenEXR's ZipCompressor: the even bytes to the first half and the odd bytes to the second,
+  // then each byte replaced by its difference from the one before it, + 128. In one pass from
+  // the data: the byte before an even byte 2k (k > 0) in the split is 2k - 2, the byte before
+  // odd byte 2k + 1 is 2k - 1, and the second half's first byte follows the first half's last.
+  const size_t half1 = (n + 1) / 2;
+  const unsigned char* d = data.data();
+  unsigned char* t = scratch.data();
+  t[0] = d[0];
+  for (size_t k = 1; k < half1; ++k) t[k] = (unsigned char)(d[2 * k] - d[2 * k - 2] + 128);
+  t[half1] = (unsigned char)(d[1] - d[2 * (half1 - 1)] + 128);
+  for (size_t k = 1; half1 + k < n; ++k) t[half1 + k] = (unsigned char)(d[2 * k + 1] - d[2 * k - 1] + 128);
   if (out.size() < n) out.resize(n);
   // Room for one byte less than the data: a stream that is not smaller does not fit, and the
   // chunk keeps the data (the reader tells the two apart by the size).

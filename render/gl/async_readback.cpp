@@ -47,7 +47,7 @@ void AsyncReadback::submit(int64_t tag, const std::vector<ReadbackSource>& sourc
   ++count_;
 }
 
-ReadbackFrame AsyncReadback::collect() {
+ReadbackFrame AsyncReadback::collect(std::vector<std::vector<unsigned char>> reuse) {
   if (empty()) throw std::logic_error("AsyncReadback::collect: nothing in flight");
   Slot& s = slots_[size_t(head_)];
   head_ = (head_ + 1) % int(slots_.size());
@@ -62,12 +62,17 @@ ReadbackFrame AsyncReadback::collect() {
     throw std::runtime_error("GPU readback did not finish (glClientWaitSync " + std::to_string(r) + ")");
   ReadbackFrame out;
   out.tag = s.tag;
+  out.data = std::move(reuse);
   out.data.resize(s.used.size());
   for (size_t i = 0; i < s.used.size(); ++i) {
-    if (s.used[i] == 0) continue;
+    if (s.used[i] == 0) {
+      out.data[i].clear();
+      continue;
+    }
     const void* p = glMapNamedBufferRange(s.buffers[i], 0, GLsizeiptr(s.used[i]), GL_MAP_READ_BIT);
     if (!p) throw std::runtime_error("cannot map the readback buffer");
-    // assign, not resize + memcpy: one pass over the frame's bytes instead of a zero-fill first.
+    // assign, not resize + memcpy: one pass over the frame's bytes instead of a zero-fill first
+    // (into the reused buffer's memory when it is large enough).
     const auto* bytes = static_cast<const unsigned char*>(p);
     out.data[i].assign(bytes, bytes + s.used[i]);
     glUnmapNamedBuffer(s.buffers[i]);

@@ -48,8 +48,10 @@ public:
   // Starts the copies of one frame. Throws std::logic_error when full().
   void submit(int64_t tag, const std::vector<ReadbackSource>& sources);
   // Waits for and returns the oldest submitted frame. Throws std::logic_error when empty(),
-  // std::runtime_error when the wait or the mapping fails.
-  ReadbackFrame collect();
+  // std::runtime_error when the wait or the mapping fails. `reuse`: the buffers of a frame
+  // already encoded, filled again instead of fresh ones (a turntable's frame at 1280x720 is
+  // ~40 MB; new memory costs its page faults every frame).
+  ReadbackFrame collect(std::vector<std::vector<unsigned char>> reuse = {});
 
 private:
   struct Slot {

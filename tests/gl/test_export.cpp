@@ -33,10 +33,17 @@ TEST_F(ExportGl, ReadbackRingReturnsFramesInOrderWithTheirPixels) {
   const std::vector<ReadbackSource> src = {{tex.id(), GL_RGBA, GL_FLOAT, w, h, 16},
                                            {tex.id(), GL_RGBA, GL_HALF_FLOAT, w, h, 8}};
   int collected = 0;
+  std::vector<std::vector<unsigned char>> spare;  // the last frame's buffers, filled again
   for (int frame = 0; frame < 5; ++frame) {
     if (ring.full()) {
-      const ReadbackFrame f = ring.collect();
+      const std::vector<const unsigned char*> reused = {spare.empty() ? nullptr : spare[0].data(),
+                                                         spare.empty() ? nullptr : spare[1].data()};
+      ReadbackFrame f = ring.collect(std::move(spare));
       EXPECT_EQ(f.tag, collected);
+      if (reused[0]) {
+        EXPECT_EQ(f.data.at(0).data(), reused[0]) << "the given buffer was not reused";
+        EXPECT_EQ(f.data.at(1).data(), reused[1]);
+      }
       ASSERT_EQ(f.data.size(), 2u);
       const float* px = reinterpret_cast<const float*>(f.data[0].data());
       const auto* hx = reinterpret_cast<const uint16_t*>(f.data[1].data());
@@ -47,6 +54,7 @@ TEST_F(ExportGl, ReadbackRingReturnsFramesInOrderWithTheirPixels) {
         ASSERT_EQ(float(v), texel(int(f.tag), i));
       }
       ++collected;
+      spare = std::move(f.data);
     }
     upload(frame);  // overwrites the texture: the ring must already hold the earlier frames
     ring.submit(frame, src);
