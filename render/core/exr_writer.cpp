@@ -125,10 +125,15 @@ void writeExrChannels(const std::string& path, int w, int h, const std::vector<E
       Imf::FrameBuffer fb;
       for (size_t k = 0; k < inFileOrder.size(); ++k) {
         const ExrChannel& c = *inFileOrder[k];
-        gatherExrBlock({&c}, w, 0, h, planes[k]);
         const size_t size = c.file == ExrPixel::Float ? 4 : 2;
-        fb.insert(c.name, Imf::Slice(c.file == ExrPixel::Float ? Imf::FLOAT : Imf::HALF,
-                                     reinterpret_cast<char*>(planes[k].data()), size, size * size_t(w)));
+        const char* base = static_cast<const char*>(c.base);
+        // A plane already in the file's type, top row first, is used as it is.
+        if (c.memory != c.file || c.xStride != std::ptrdiff_t(size) || c.yStride != std::ptrdiff_t(size) * w) {
+          gatherExrBlock({&c}, w, 0, h, planes[k]);
+          base = reinterpret_cast<const char*>(planes[k].data());
+        }
+        fb.insert(c.name, Imf::Slice(c.file == ExrPixel::Float ? Imf::FLOAT : Imf::HALF, const_cast<char*>(base), size,
+                                     size * size_t(w)));
       }
       MemoryStream stream;
       Imf::OutputFile file(stream, header, /*numThreads*/ 0);

@@ -1,6 +1,7 @@
 #include "render/gl/pass_shadow_mask.h"
 
 #include <algorithm>
+#include <limits>
 #include <glm/gtc/type_ptr.hpp>
 #include <string>
 #include <vector>
@@ -26,8 +27,11 @@ bool shadowMaskWanted(const Scene& scene, const Look& look) {
          std::any_of(scene.objects.begin(), scene.objects.end(), readsShadowMask);
 }
 
-void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
-                       FrameTargets& t) {
+bool runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
+                       FrameTargets& t, size_t trianglesPerCall, ShadowMaskCursor* cursor) {
+  ShadowMaskCursor whole;
+  ShadowMaskCursor& at = cursor ? *cursor : whole;
+  size_t budget = cursor && trianglesPerCall > 0 ? trianglesPerCall : std::numeric_limits<size_t>::max();
   // The skin programs' variant of shadow maps and quality; at full quality the mask's own number
   // of filter taps (common_shadow.glsl ET_SHADOW_MASK_TEXELS). First: a compile error throws
   // before any state changes.
@@ -42,10 +46,14 @@ void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera&
   // right (top) edge, which rasterization excludes: it stays cleared, and the pixels beside it
   // take the texels before it (beginShadowsFromMask's weights).
   glViewportIndexedf(0, 0.0f, 0.0f, 0.5f * float(t.width), 0.5f * float(t.height));
-  const GLuint clearMask[4] = {0, 0, 0, 0};  // distance 0: no surface, never matched
-  glClearNamedFramebufferuiv(t.shadowMaskFbo.id(), GL_COLOR, 0, clearMask);
-  const float clearDepth = 1.0f;
-  glClearNamedFramebufferfv(t.shadowMaskFbo.id(), GL_DEPTH, 0, &clearDepth);
+  if (!at.started) {
+    const GLuint clearMask[4] = {0, 0, 0, 0};  // distance 0: no surface, never matched
+    glClearNamedFramebufferuiv(t.shadowMaskFbo.id(), GL_COLOR, 0, clearMask);
+    const float clearDepth = 1.0f;
+    glClearNamedFramebufferfv(t.shadowMaskFbo.id(), GL_DEPTH, 0, &clearDepth);
+    at = ShadowMaskCursor();
+    at.started = true;
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
@@ -55,14 +63,30 @@ void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera&
   glUniformMatrix4fv(prog.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
   glUniform3fv(prog.uniform("u_cameraPos"), 1, glm::value_ptr(camera.position));
   scene.shadows->bind(prog);
-  for (const SceneObject& o : scene.objects) {
+  bool done = true;
+  for (; at.object < scene.objects.size(); ++at.object, at.triangle = 0) {
+    const SceneObject& o = scene.objects[at.object];
     if (!readsShadowMask(o)) continue;
+    if (budget == 0) {
+      done = false;
+      break;
+    }
     bindObjectTransform(prog, o);
-    o.mesh->draw();
+    const size_t n = o.mesh->triangleCount();
+    const size_t take = std::min(n - std::min(at.triangle, n), budget);
+    if (at.triangle == 0 && take == n) o.mesh->draw();
+    else o.mesh->drawTriangles(at.triangle, take);
+    at.triangle += take;
+    budget -= take;
+    if (at.triangle < n) {
+      done = false;
+      break;
+    }
   }
   glFrontFace(GL_CCW);
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
+  return done;
 }
 
 }  // namespace eyetooth

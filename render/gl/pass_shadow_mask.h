@@ -7,6 +7,7 @@
 // (common_shadow.glsl beginShadowsFromMask), instead of filtering the maps itself.
 // Inputs: scene (its skin objects and shadow maps), camera, look. Output: FrameTargets::shadowMask.
 #pragma once
+#include <cstddef>
 
 namespace eyetooth {
 
@@ -23,7 +24,18 @@ bool shadowMaskWanted(const Scene& scene, const Look& look);
 // The parts that read the mask (and the mask pass draws): the opaque skin.frag ones.
 bool readsShadowMask(const SceneObject& object);
 
-void runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
-                       FrameTargets& targets);
+// Where a mask drawn over several calls stands: the next part (an index into scene.objects)
+// and triangle. The parts' order is the scene's, so the mask is the same as one call's (each
+// texel keeps the nearest fragment, ties the first drawn).
+struct ShadowMaskCursor {
+  bool started = false;  // cleared, some triangles drawn
+  size_t object = 0, triangle = 0;
+};
+
+// Draws the mask. With trianglesPerCall > 0 and a cursor, at most that many triangles a call
+// (a big mesh in the editor's steps): false while triangles are left (call again with the same
+// scene, camera, look and cursor), true once the mask is complete.
+bool runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
+                       FrameTargets& targets, size_t trianglesPerCall = 0, ShadowMaskCursor* cursor = nullptr);
 
 }  // namespace eyetooth

@@ -43,6 +43,7 @@ struct Renderer::Frame {
   // background + AO estimate, AO blur, composite + tone map.
   int next = 0;
   bool shadowMask = false;      // the mask step drew skin's shadow mask (shadowMaskWanted)
+  ShadowMaskCursor maskCursor;  // the mask's progress over its step's calls (a big mesh)
   std::vector<int> rows;        // the bands' row boundaries (bands + 1, bottom up: equalCostBands)
   std::vector<double> bandMs;   // each band's time as advanceFrame measured it (< 0: not measured)
   bool measured = false;        // the rows came from a measurement of this framing (hasBandMeasurement)
@@ -164,6 +165,7 @@ bool Renderer::stepFrame() {
     f.scene = assets_.build(look, f.next == 0);
     if (f.next > 0 && (env_.generation() != f.environment || assets_.textureGeneration() != f.textures)) f.next = 0;
     if (f.next == 0) {
+      f.maskCursor = ShadowMaskCursor();  // (again, for a frame begun again)
       targets_.ensure(f.width, f.height);
       glDisable(GL_SCISSOR_TEST);
       f.camera = Camera::fromLook(look);
@@ -189,10 +191,17 @@ bool Renderer::stepFrame() {
       }
     } else if (f.next == 1) {
       // Not for frames of a few pixels (a 1-pixel-wide frame's mask would be all cleared: lit).
-      f.shadowMask = !baseline && f.width >= 4 && f.height >= 4 && shadowMaskWanted(f.scene, look);
+      // Decided at the step's first call; like the shadow maps, in several calls of this step
+      // when a triangle budget is set.
+      if (!f.maskCursor.started)
+        f.shadowMask = !baseline && f.width >= 4 && f.height >= 4 && shadowMaskWanted(f.scene, look);
       if (f.shadowMask) {
         pass("shadow_mask");
-        runShadowMaskPass(shaders_, f.scene, f.camera, look, targets_);
+        if (!runShadowMaskPass(shaders_, f.scene, f.camera, look, targets_, options_.shadowTrianglesPerStep,
+                               &f.maskCursor)) {
+          glBindFramebuffer(GL_FRAMEBUFFER, 0);
+          return false;  // this step again
+        }
       }
     } else if (f.next < kFirstBandStep + f.bands) {
       // Band b of the surface pass: rows [rows[b], rows[b + 1]) (GL rows, bottom up).

@@ -43,9 +43,10 @@ struct RenderOptions {
   // Generated textures of new parameters made off this thread, the old ones shown meanwhile
   // (SceneAssets::setBackgroundTextures; the editor).
   bool backgroundTextures = false;
-  // Shadow maps redrawn in steps of about this many triangles (runShadowPass; the refined
-  // frame's first step repeats until they are done), 0: in one. The editor sets it, so that a
-  // big mesh's maps never hold one UI frame for long; a whole render() is the same either way.
+  // Shadow maps and skin's shadow mask drawn in steps of about this many triangles
+  // (runShadowPass, runShadowMaskPass; the refined frame's first and second steps repeat until
+  // they are done), 0: in one. The editor sets it, so that a big mesh's maps and mask never hold
+  // one UI frame for long; a whole render() is the same either way.
   size_t shadowTrianglesPerStep = 0;
 };
 

@@ -100,7 +100,8 @@ TEST(ExrOwnEncoder, FilesReadBackExactlyThroughOpenExrAndOiio) {
   TempDir dir("exr-zip");
   // 37×41: blocks of 16 rows end in a partial one; odd widths exercise the byte split.
   const Frame f(37, 41);
-  for (const char* comp : {"zip", "zips", "none", "zip:1", "zip:0", "zip:9"}) {
+  // piz: OpenEXR's own encoder, from the same strided memory.
+  for (const char* comp : {"zip", "zips", "none", "zip:1", "zip:0", "zip:9", "piz"}) {
     SCOPED_TRACE(comp);
     const std::string path = dir / (std::string("f_") + (comp[3] == ':' ? "zipl" + std::string(comp + 4) : comp) + ".exr");
     ExrWriteOptions o;
@@ -130,9 +131,11 @@ TEST(ExrOwnEncoder, FilesReadBackExactlyThroughOpenExrAndOiio) {
     EXPECT_TRUE(Imf::hasChromaticities(file.header()));
     ASSERT_TRUE(Imf::hasWorldToCamera(file.header()));
     EXPECT_EQ(Imf::worldToCamera(file.header())[1][1], 2.0f);
-    EXPECT_EQ(file.header().compression(), std::string(comp).rfind("zips", 0) == 0 ? Imf::ZIPS_COMPRESSION
-                                           : std::string(comp) == "none"           ? Imf::NO_COMPRESSION
-                                                                                   : Imf::ZIP_COMPRESSION);
+    const std::string c(comp);
+    EXPECT_EQ(file.header().compression(), c == "zips"   ? Imf::ZIPS_COMPRESSION
+                                           : c == "none" ? Imf::NO_COMPRESSION
+                                           : c == "piz"  ? Imf::PIZ_COMPRESSION
+                                                         : Imf::ZIP_COMPRESSION);
 
     // OpenImageIO, the independent reader the other tests use.
     auto in = OIIO::ImageInput::open(path);

@@ -191,6 +191,34 @@ TEST_F(PerformanceGl, ShadowMapsInStepsAreTheMapsOfOneCall) {
   EXPECT_TRUE(samePixels(expected, stepped.readLinear(look)));
 }
 
+// Skin's shadow mask (shadow.skin_resolution = half) drawn in steps of the same budget: the
+// frame's second step repeats, about once per 5000 of the head's skin triangles more than
+// without a mask, and the frame is bit for bit the one drawn in one call.
+TEST_F(PerformanceGl, SkinsShadowMaskInStepsIsTheMaskOfOneCall) {
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);
+  look.setI(P::shadow_resolution, 512);
+  RenderOptions o;
+  o.shadowTrianglesPerStep = 5000;
+  auto steppedFrame = [&](const Look& l, int& steps) {
+    Renderer r(shaders());
+    r.setOptions(o);
+    r.updatePupil(l, -1.0);
+    r.beginFrame(l, 96, 64, 2);
+    steps = 1;
+    while (!r.stepFrame()) ++steps;
+    return r.readLinear(l);
+  };
+  Look full = look;
+  full.setI(P::shadow_skin_resolution, 0);
+  int withMask = 0, without = 0;
+  steppedFrame(full, without);
+  Renderer whole(shaders());
+  const Image expected = render(whole, look, 96, 64);
+  EXPECT_TRUE(samePixels(expected, steppedFrame(look, withMask))) << "the mask drawn in steps differs";
+  EXPECT_GE(withMask - without, 4) << "the mask was not drawn in steps: " << withMask << " vs " << without;
+}
+
 // The editor's refined frame in steps (Renderer::beginFrame/stepFrame): the surface pass in
 // scissored bands, then the screen-space passes. Bit for bit the frame render() makes, in
 // frameSteps(bands) steps; a frame dropped half-way (a new edit) leaves nothing behind.
