@@ -431,7 +431,9 @@ TEST_F(PerformanceGl, SteppedEnvironmentLoadsOnAWorkerWhileFramesGoOn) {
   EXPECT_TRUE(env.pending());
   EXPECT_FALSE(env.advance()) << "advance() finished a map still loading";
   EXPECT_TRUE(samePixels(render(stepped, sky, 64, 48), studioWhole));
-  EXPECT_EQ(loads.load(), 2) << "the same request was loaded twice";
+  // The worker may not have reached the loader yet (seen once on a loaded machine): at most the
+  // studio's and the sky's loads so far, exactly those once the load is done.
+  EXPECT_LE(loads.load(), 2) << "the same request was loaded twice";
   {
     std::lock_guard<std::mutex> lock(mu);
     release = true;
@@ -439,6 +441,7 @@ TEST_F(PerformanceGl, SteppedEnvironmentLoadsOnAWorkerWhileFramesGoOn) {
   cv.notify_all();
   EXPECT_TRUE(env.finish()) << "finish() had nothing pending";
   EXPECT_FALSE(env.pending());
+  EXPECT_EQ(loads.load(), 2) << "the sky was not loaded exactly once";
   EXPECT_TRUE(samePixels(render(stepped, sky, 64, 48), skyWhole)) << "the map loaded on the worker differs";
 
   // A load that fails on the worker: the error names it, the sky stays up.
