@@ -37,23 +37,6 @@ bool isExrCompression(const std::string& name) {
 
 namespace {
 
-// Imf output into memory: the bytes then go through the one atomic-write helper.
-class MemoryStream : public Imf::OStream {
-public:
-  MemoryStream() : Imf::OStream("memory") {}
-  void write(const char c[], int n) override {
-    if (pos_ + uint64_t(n) > bytes.size()) bytes.resize(size_t(pos_) + size_t(n));
-    std::memcpy(bytes.data() + pos_, c, size_t(n));
-    pos_ += uint64_t(n);
-  }
-  uint64_t tellp() override { return pos_; }
-  void seekp(uint64_t pos) override { pos_ = pos; }
-  std::vector<char> bytes;
-
-private:
-  uint64_t pos_ = 0;
-};
-
 Imf::Compression compressionFor(const std::string& base) {
   static const std::pair<const char*, Imf::Compression> kMap[] = {
       {"none", Imf::NO_COMPRESSION}, {"rle", Imf::RLE_COMPRESSION},     {"zip", Imf::ZIP_COMPRESSION},
@@ -135,7 +118,7 @@ void writeExrChannels(const std::string& path, int w, int h, const std::vector<E
         fb.insert(c.name, Imf::Slice(c.file == ExrPixel::Float ? Imf::FLOAT : Imf::HALF, const_cast<char*>(base), size,
                                      size * size_t(w)));
       }
-      MemoryStream stream;
+      ExrMemoryStream stream;
       Imf::OutputFile file(stream, header, /*numThreads*/ 0);
       file.setFrameBuffer(fb);
       file.writePixels(h);

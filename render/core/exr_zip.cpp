@@ -21,23 +21,6 @@ static_assert(sizeof(Imath::half) == 2, "half is 16 bits");
 
 namespace {
 
-// The header's bytes (Imf::Header::writeTo writes through an Imf::OStream).
-class HeaderStream : public Imf::OStream {
-public:
-  explicit HeaderStream(std::vector<char>& bytes) : Imf::OStream("header"), bytes_(bytes) {}
-  void write(const char c[], int n) override {
-    if (pos_ + uint64_t(n) > bytes_.size()) bytes_.resize(size_t(pos_) + size_t(n));
-    std::memcpy(bytes_.data() + pos_, c, size_t(n));
-    pos_ += uint64_t(n);
-  }
-  uint64_t tellp() override { return pos_; }
-  void seekp(uint64_t pos) override { pos_ = pos; }
-
-private:
-  std::vector<char>& bytes_;
-  uint64_t pos_ = 0;
-};
-
 template <typename T>
 void append(std::vector<char>& out, T v) {
   const char* p = reinterpret_cast<const char*>(&v);
@@ -98,6 +81,12 @@ unsigned char* gatherRow(const ExrChannel& c, int w, int y, unsigned char* out) 
 }
 
 }  // namespace
+
+void ExrMemoryStream::write(const char c[], int n) {
+  if (pos_ + uint64_t(n) > bytes.size()) bytes.resize(size_t(pos_) + size_t(n));
+  std::memcpy(bytes.data() + pos_, c, size_t(n));
+  pos_ += uint64_t(n);
+}
 
 int exrOwnEncoderLines(Imf::Compression c) {
   switch (c) {
@@ -163,10 +152,9 @@ std::vector<char> encodeScanlineExr(const Imf::Header& header, const std::vector
   append<int32_t>(out, Imf::MAGIC);
   append<int32_t>(out, Imf::EXR_VERSION | (longNames ? Imf::LONG_NAMES_FLAG : 0));
   {
-    std::vector<char> hb;
-    HeaderStream hs(hb);
+    ExrMemoryStream hs;
     header.writeTo(hs, false);
-    out.insert(out.end(), hb.begin(), hb.end());
+    out.insert(out.end(), hs.bytes.begin(), hs.bytes.end());
   }
   const size_t table = out.size();
   out.resize(table + size_t(chunks) * sizeof(uint64_t));

@@ -15,13 +15,29 @@
 // Used by writeExrChannels (render/core/exr_writer.h); no GL.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
 
 #include "render/core/exr_writer.h"
 
 namespace eyetooth {
+
+// OpenEXR's output into memory (a header, or OpenEXR's own encoders' whole file): the bytes then
+// go through the one atomic-write helper (render/core/atomic_file.h).
+class ExrMemoryStream : public Imf::OStream {
+public:
+  ExrMemoryStream() : Imf::OStream("memory") {}
+  void write(const char c[], int n) override;
+  uint64_t tellp() override { return pos_; }
+  void seekp(uint64_t pos) override { pos_ = pos; }
+  std::vector<char> bytes;
+
+private:
+  uint64_t pos_ = 0;
+};
 
 // Scanlines per block of a compression this encoder writes, 0 for one it does not.
 int exrOwnEncoderLines(Imf::Compression c);
