@@ -66,6 +66,8 @@
 
 // Face regions of the procedural skin variation (render/core/skin_color.cpp skinRegions()).
 #define ET_SKIN_REGIONS 10
+// ... as skin.frag evaluates them: mirrored pairs folded into one slot (skinRegionSlots()).
+#define ET_SKIN_REGION_SLOTS 6
 // Specular prefilter chain: level j holds the Blinn-Phong exponent k_j = ET_ENV_K_MAX / 2^(j/2),
 // j = 0 .. ET_ENV_SPEC_LEVELS-1 (k from 2048 down to 1, a factor sqrt(2) apart), stored in one
 // cube-map array at mip m = min(j / ET_ENV_SPEC_LEVELS_PER_MIP, ET_ENV_SPEC_MIPS - 1), layer

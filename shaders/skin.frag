@@ -24,11 +24,12 @@ uniform float u_specularExponent2;  // sharp lobe k_2
 uniform float u_specularMix;        // weight of the sharp lobe
 uniform float u_ior;
 uniform int u_normalSpace;
-// Face regions (skinRegions()): ellipse (centre, radius) in the layout's (u, 1 - v); albedo tint (rgb)
-// and the normalized radius where the edge's falloff starts (a).
+// Face regions (skinRegionSlots() of skinRegions()): ellipse (centre, radius) in the layout's
+// (u, 1 - v), radius.x < 0 for a slot that is a mirrored pair (evaluated at min(u, 1 - u)); albedo
+// tint (rgb) and the normalized radius where the edge's falloff starts (a).
 uniform float u_regionStrength;
-uniform vec4 u_regionEllipse[ET_SKIN_REGIONS];
-uniform vec4 u_regionTint[ET_SKIN_REGIONS];
+uniform vec4 u_regionEllipse[ET_SKIN_REGION_SLOTS];
+uniform vec4 u_regionTint[ET_SKIN_REGION_SLOTS];
 uniform int u_colorMapMask;  // bit 0 albedo (sRGB texels), bit 1 specular albedo (red channel)
 layout(binding = ET_TEX_ALBEDO) uniform sampler2D u_albedoMap;
 layout(binding = ET_TEX_SPECULAR_ALBEDO) uniform sampler2D u_specularMap;
@@ -49,8 +50,10 @@ vec3 regionTint(vec2 uv) {
   vec3 t = vec3(1.0);
   if (u_regionStrength <= 0.0) return t;
   vec2 p = vec2(uv.x, 1.0 - uv.y);
-  for (int i = 0; i < ET_SKIN_REGIONS; ++i) {
-    vec2 d = (p - u_regionEllipse[i].xy) / u_regionEllipse[i].zw;
+  vec2 folded = vec2(min(p.x, 1.0 - p.x), p.y);
+  for (int i = 0; i < ET_SKIN_REGION_SLOTS; ++i) {
+    vec4 e = u_regionEllipse[i];
+    vec2 d = ((e.z < 0.0 ? folded : p) - e.xy) / abs(e.zw);
     float m = 1.0 - smoothstep(u_regionTint[i].a, 1.0, length(d));
     t *= max(vec3(0.0), mix(vec3(1.0), u_regionTint[i].rgb, u_regionStrength * m));
   }

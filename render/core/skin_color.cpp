@@ -110,6 +110,34 @@ const std::vector<SkinRegion>& skinRegions() {
   return r;
 }
 
+std::vector<SkinRegionSlot> skinRegionSlots() {
+  const std::vector<SkinRegion>& r = skinRegions();
+  auto mirrors = [](const SkinRegion& a, const SkinRegion& b) {
+    return std::abs(a.centre.x + b.centre.x - 1.0f) < 1e-6f && a.centre.y == b.centre.y && a.radius == b.radius &&
+           a.inner == b.inner && a.melaninScale == b.melaninScale && a.haemoglobinScale == b.haemoglobinScale &&
+           a.oxygenation == b.oxygenation && a.epidermisScale == b.epidermisScale &&
+           a.centre.x + a.radius.x <= 0.5f;  // a's ellipse (the left one) stays off the midline
+  };
+  std::vector<SkinRegionSlot> slots;
+  std::vector<bool> taken(r.size(), false);
+  for (size_t i = 0; i < r.size(); ++i) {
+    if (taken[i]) continue;
+    SkinRegionSlot s;
+    s.region = int(i);
+    for (size_t j = i + 1; j < r.size() && !s.mirrored; ++j) {
+      if (taken[j]) continue;
+      const bool ij = mirrors(r[i], r[j]), ji = mirrors(r[j], r[i]);
+      if (ij || ji) {
+        s.region = int(ij ? i : j);
+        s.mirrored = true;
+        taken[j] = true;
+      }
+    }
+    slots.push_back(s);
+  }
+  return slots;
+}
+
 std::vector<glm::vec3> skinRegionTints(const SkinPigments& base) {
   const glm::dvec3 a0 = skinAlbedo(base);
   std::vector<glm::vec3> t;

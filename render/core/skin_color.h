@@ -55,4 +55,15 @@ const std::vector<SkinRegion>& skinRegions();
 // Albedo multiplier of each region at full strength: skinAlbedo(region pigments) / skinAlbedo(base).
 std::vector<glm::vec3> skinRegionTints(const SkinPigments& base);
 
+// The regions as skin.frag evaluates them (ET_SKIN_REGION_SLOTS of them): a left-right pair
+// (the same radius, falloff and pigments, centres mirrored about u = 0.5, neither ellipse
+// reaching the midline) is one slot, evaluated at u' = min(u, 1 - u); the others one slot each.
+// Over a pair only one member's mask is ever non-zero, so the product over slots is the product
+// over regions (tested). The ellipses' cost was 15 ms of the skin's 94 at 1280x720 on llvmpipe.
+struct SkinRegionSlot {
+  int region = 0;         // the skinRegions() entry (of a pair: the one with u < 0.5)
+  bool mirrored = false;  // also stands for its mirror image
+};
+std::vector<SkinRegionSlot> skinRegionSlots();
+
 }  // namespace eyetooth

@@ -37,12 +37,16 @@ void setMaterialConstants(ShaderProgram& prog, const Look& look, const std::stri
   const int regions = c.regionTints.size() == skinRegions().size() ? int(c.regionTints.size()) : 0;
   glUniform1f(prog.uniform("u_regionStrength"), regions ? c.regionStrength : 0.0f);
   if (regions) {
-    std::vector<glm::vec4> ellipses;
-    for (const SkinRegion& r : skinRegions()) ellipses.push_back({r.centre, r.radius});
-    glUniform4fv(prog.uniform("u_regionEllipse"), regions, glm::value_ptr(ellipses[0]));
-    std::vector<glm::vec4> tints;  // rgb tint, a: where the falloff starts
-    for (int i = 0; i < regions; ++i) tints.push_back({c.regionTints[size_t(i)], skinRegions()[size_t(i)].inner});
-    glUniform4fv(prog.uniform("u_regionTint"), regions, glm::value_ptr(tints[0]));
+    // skin.frag's slots (skinRegionSlots(): a mirrored pair is one, its radius.x negative).
+    static const std::vector<SkinRegionSlot> slots = skinRegionSlots();
+    std::vector<glm::vec4> ellipses, tints;  // tints: rgb, a: where the falloff starts
+    for (const SkinRegionSlot& sl : slots) {
+      const SkinRegion& r = skinRegions()[size_t(sl.region)];
+      ellipses.push_back({r.centre, sl.mirrored ? -r.radius.x : r.radius.x, r.radius.y});
+      tints.push_back({c.regionTints[size_t(sl.region)], r.inner});
+    }
+    glUniform4fv(prog.uniform("u_regionEllipse"), GLsizei(slots.size()), glm::value_ptr(ellipses[0]));
+    glUniform4fv(prog.uniform("u_regionTint"), GLsizei(slots.size()), glm::value_ptr(tints[0]));
   }
 }
 

@@ -3,6 +3,9 @@
 // material constants skin.frag receives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "render/core/cpu_reference.h"
 #include "render/core/material_constants.h"
 #include "render/core/params.h"
 #include "render/core/preset.h"
@@ -123,6 +126,38 @@ TEST(SkinColor, RegionsMatchTheShaderAndTintAsDesigned) {
   EXPECT_LT(eye.g, 1.0f);             // darker
   EXPECT_GT(eye.b / eye.r, 1.0f);     // and bluish relative to red
   EXPECT_LT(brow.r, 0.9f);            // hair-toned: much darker
+}
+
+// skin.frag's folded slots (skinRegionSlots) against the CPU reference's product over every
+// region (skinRegionTint): the same tint wherever on the layout, at full strength, in double
+// precision as the shader's formula. A slot that folded two regions whose ellipses reached the
+// midline, or whose tints differed, fails it.
+TEST(SkinColor, TheShadersFoldedRegionSlotsGiveEveryRegionsTint) {
+  const std::vector<SkinRegionSlot> slots = skinRegionSlots();
+  ASSERT_EQ(slots.size(), size_t(ET_SKIN_REGION_SLOTS));
+  size_t covered = 0;
+  for (const SkinRegionSlot& sl : slots) covered += sl.mirrored ? 2 : 1;
+  EXPECT_EQ(covered, skinRegions().size());
+  Look look;
+  MaterialConstants c = materialConstants(look, "skin");
+  c.regionStrength = 1.0f;
+  ASSERT_EQ(c.regionTints.size(), skinRegions().size());
+  double worst = 0.0;
+  for (int y = 0; y <= 200; ++y)
+    for (int x = 0; x <= 200; ++x) {
+      const glm::dvec2 uv(x / 200.0, y / 200.0);
+      const glm::dvec2 p(uv.x, 1.0 - uv.y), folded(std::min(p.x, 1.0 - p.x), p.y);
+      glm::dvec3 t(1.0);
+      for (const SkinRegionSlot& sl : slots) {
+        const SkinRegion& r = skinRegions()[size_t(sl.region)];
+        const glm::dvec2 d = ((sl.mirrored ? folded : p) - glm::dvec2(r.centre)) / glm::dvec2(r.radius);
+        const double e = glm::clamp((glm::length(d) - r.inner) / (1.0 - r.inner), 0.0, 1.0), m = 1.0 - e * e * (3.0 - 2.0 * e);
+        t *= glm::max(glm::dvec3(0.0), glm::mix(glm::dvec3(1.0), glm::dvec3(c.regionTints[size_t(sl.region)]), m));
+      }
+      const glm::dvec3 want = skinRegionTint(c, uv);
+      worst = std::max(worst, glm::length(t - want));
+    }
+  EXPECT_LT(worst, 1e-6);
 }
 
 TEST(SkinColor, MaterialConstantsFollowTheLook) {
