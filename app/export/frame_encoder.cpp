@@ -255,9 +255,13 @@ void writeFrameExr(const std::string& path, Image beauty, const std::vector<std:
 namespace {
 
 // Half bits -> the bits the Image path writes for them: non-finite values 0, × scale (in float),
-// clamped to ±65504, rounded to half (sanitizeAndExpose, then writeExrLayers).
-std::vector<uint16_t> halfMap(float scale) {
-  std::vector<uint16_t> m(65536);
+// clamped to ±65504, rounded to half (sanitizeAndExpose, then writeExrLayers). 128 KB, made once
+// per writer thread and exposure (a turntable's frames share one).
+const std::vector<uint16_t>& halfMap(float scale) {
+  thread_local float madeFor = std::numeric_limits<float>::quiet_NaN();
+  thread_local std::vector<uint16_t> m(65536);
+  if (scale == madeFor) return m;
+  madeFor = scale;
   for (uint32_t b = 0; b < 65536; ++b) {
     Imath::half h;
     h.setBits(uint16_t(b));
@@ -267,6 +271,20 @@ std::vector<uint16_t> halfMap(float scale) {
     if (!std::isfinite(x)) x = 0.0f;
     m[b] = Imath::half(std::clamp(x, -65504.0f, 65504.0f)).bits();
   }
+  return m;
+}
+
+// halfMap(1): the sanitizing alone, for the buffers without exposure.
+const std::vector<uint16_t>& plainHalfMap() {
+  static const std::vector<uint16_t> m = [] {
+    std::vector<uint16_t> t(65536);
+    for (uint32_t b = 0; b < 65536; ++b) {
+      Imath::half h;
+      h.setBits(uint16_t(b));
+      t[b] = std::isfinite(float(h)) ? uint16_t(b) : 0;  // a finite half is already within ±65504
+    }
+    return t;
+  }();
   return m;
 }
 
@@ -303,7 +321,8 @@ bool rawEncodable(const FrameJob& job, const EncodeSettings& es) {
 // every AOV that was ~110 ms a frame of conversions and fresh pages (docs/PERFORMANCE.md).
 EncodedFrame encodeRawFrame(FrameJob& job, const EncodeSettings& es, std::chrono::steady_clock::time_point t0) {
   const int w = job.renderWidth, h = job.renderHeight;
-  const std::vector<uint16_t> exposed = halfMap(std::exp2(job.look.f(P::post_exposure))), plain = halfMap(1.0f);
+  const std::vector<uint16_t>& exposed = halfMap(std::exp2(job.look.f(P::post_exposure)));
+  const std::vector<uint16_t>& plain = plainHalfMap();
   auto top = [&](int buffer, size_t pixelBytes) {  // the image's top row: the last in memory
     return job.raw[size_t(buffer)].data() + size_t(h - 1) * size_t(w) * pixelBytes;
   };
@@ -324,9 +343,9 @@ EncodedFrame encodeRawFrame(FrameJob& job, const EncodeSettings& es, std::chrono
       for (size_t p = 0; p < n; ++p) {
         uint16_t* q = px + 4 * p;
         q[0] = exposed[q[0]], q[1] = exposed[q[1]], q[2] = exposed[q[2]], q[3] = plain[q[3]];
-        Imath::half a;
-        a.setBits(q[3]);
-        if (es.transparent && !(float(a) > 0.0f)) q[0] = q[1] = q[2] = q[3] = 0;
+        // Transparent: nothing where the (sanitized) alpha is not above 0, i.e. its sign bit is
+        // set or it is zero. Opaque: A is written as the constant 1 below.
+        if (es.transparent && ((q[3] & 0x8000u) || q[3] == 0)) q[0] = q[1] = q[2] = q[3] = 0;
       }
       const unsigned char* t = top(it.buffer, 8);
       for (int c = 0; c < 3; ++c) channels.push_back({std::string(1, "RGB"[c]), ExrPixel::Half, ExrPixel::Half, t + 2 * c, 8, up8});
@@ -334,7 +353,6 @@ EncodedFrame encodeRawFrame(FrameJob& job, const EncodeSettings& es, std::chrono
       else channels.push_back({"A", ExrPixel::Half, ExrPixel::Half, &kOne, 0, 0});
       continue;
     }
-    if (std::find(job.aovOrder.begin(), job.aovOrder.end(), it.aov) == job.aovOrder.end()) continue;
     const AovLayout l = aovLayout(it.aov);
     const std::string layer = aovName(it.aov);
     const ExrPixel fileType = l.isFloat ? ExrPixel::Float : ExrPixel::Half;

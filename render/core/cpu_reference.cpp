@@ -36,14 +36,18 @@ glm::dvec3 skinRegionTintAt(const Look& look, const glm::dvec2& uv) {
   return skinRegionTint(materialConstants(look, "skin"), uv);
 }
 
+double skinRegionMask(const SkinRegion& r, const glm::dvec2& q) {
+  const glm::dvec2 d = (q - glm::dvec2(r.centre)) / glm::dvec2(r.radius);
+  const double e = glm::clamp((glm::length(d) - r.inner) / (1.0 - r.inner), 0.0, 1.0);
+  return 1.0 - e * e * (3.0 - 2.0 * e);
+}
+
 glm::dvec3 skinRegionTint(const MaterialConstants& c, const glm::dvec2& uv) {
   glm::dvec3 t(1.0);
   if (c.regionStrength <= 0.0f || c.regionTints.size() != skinRegions().size()) return t;
   const glm::dvec2 q(uv.x, 1.0 - uv.y);
   for (size_t i = 0; i < skinRegions().size(); ++i) {
-    const SkinRegion& r = skinRegions()[i];
-    const glm::dvec2 d = (q - glm::dvec2(r.centre)) / glm::dvec2(r.radius);
-    const double e = glm::clamp((glm::length(d) - r.inner) / (1.0 - r.inner), 0.0, 1.0), m = 1.0 - e * e * (3.0 - 2.0 * e);
+    const double m = skinRegionMask(skinRegions()[i], q);
     t *= glm::max(glm::dvec3(0.0), glm::mix(glm::dvec3(1.0), glm::dvec3(c.regionTints[i]), double(c.regionStrength) * m));
   }
   return t;

@@ -73,5 +73,8 @@ glm::dvec3 skinRegionTintAt(const Look& look, const glm::dvec2& uv);
 // that shade many points: the colour model is costly).
 struct MaterialConstants;
 glm::dvec3 skinRegionTint(const MaterialConstants& skin, const glm::dvec2& uv);
+// One region's mask at q = (u, 1 - v): 1 inside its inner radius, a smoothstep to 0 at its edge.
+struct SkinRegion;
+double skinRegionMask(const SkinRegion& region, const glm::dvec2& q);
 
 }  // namespace eyetooth

@@ -8,6 +8,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
+#include <Imath/half.h>
 
 #include <cmath>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "render/core/image.h"
 #include "render/core/params.h"
 #include "render/core/shading.h"
+#include "render/gl/readback_convert.h"
 
 namespace fs = std::filesystem;
 
@@ -221,6 +223,83 @@ TEST(FrameDisplay, TransparentPngColourIsStraightAlphaInLinearLight) {
   EXPECT_FLOAT_EQ(d.pixels[3], 0.5f);
   EXPECT_EQ(std::vector<float>(d.pixels.begin() + 4, d.pixels.begin() + 8), (std::vector<float>{0.7f, 0.2f, 0.1f, 1.0f}));
   EXPECT_EQ(std::vector<float>(d.pixels.begin() + 8, d.pixels.end()), (std::vector<float>{0.0f, 0.0f, 0.0f, 0.0f}));
+}
+
+
+// The exporter's raw path (encodeRawFrame: the frame's files straight from the readback buffers)
+// against the Image path the synchronous exporter takes (readback_convert.h's conversions, then
+// writeFrameExr and writeImage), byte for byte, on buffers made to hit every case: NaN, ±inf,
+// -0, values that overflow half once exposed, colour where alpha is 0, negative alpha, depth 1
+// (background) and NaN depth. The CLI test compares rendered frames, which hold few of these.
+TEST(FrameEncoder, RawPathWritesTheImagePathsBytes) {
+  const int w = 7, h = 5;
+  const size_t n = size_t(w) * h;
+  const uint16_t special[] = {0x7e00 /* NaN */, 0x7c00 /* +inf */, 0xfc00 /* -inf */, 0x8000 /* -0 */,
+                              0x7bff /* 65504 */, 0x0001 /* smallest subnormal */, 0xbc00 /* -1 */, 0x0000};
+  auto halfBuffer = [&](int channels, int seed) {
+    std::vector<unsigned char> raw(n * size_t(channels) * 2);
+    auto* b = reinterpret_cast<uint16_t*>(raw.data());
+    for (size_t i = 0; i < n * size_t(channels); ++i)
+      b[i] = i % 5 == 0 ? special[(i / 5 + size_t(seed)) % 8] : Imath::half(0.37f * float((i * 7 + size_t(seed)) % 23) - 2.0f).bits();
+    return raw;
+  };
+  std::vector<std::vector<unsigned char>> raw = {halfBuffer(4, 1), {}, halfBuffer(4, 2), halfBuffer(4, 3),
+                                                 halfBuffer(1, 4), halfBuffer(4, 5), {}};
+  raw[1].resize(n * 4);  // display RGBA8
+  for (size_t i = 0; i < raw[1].size(); ++i) raw[1][i] = (unsigned char)(i * 37 % 256);
+  raw[6].resize(n * 4);  // depth
+  auto* z = reinterpret_cast<float*>(raw[6].data());
+  for (size_t p = 0; p < n; ++p) z[p] = p % 4 == 0 ? 1.0f : p % 9 == 0 ? std::nanf("") : 0.2f + 0.7f * float(p) / float(n);
+  ReadbackPlan plan;
+  plan.sources = {{1, GL_RGBA, GL_HALF_FLOAT, w, h, 8}, {2, GL_RGBA, GL_UNSIGNED_BYTE, w, h, 4},
+                  {3, GL_RGBA, GL_HALF_FLOAT, w, h, 8}, {4, GL_RGBA, GL_HALF_FLOAT, w, h, 8},
+                  {5, GL_RED, GL_HALF_FLOAT, w, h, 2},  {6, GL_RGBA, GL_HALF_FLOAT, w, h, 8},
+                  {7, GL_DEPTH_COMPONENT, GL_FLOAT, w, h, 4}};
+  const std::vector<Aov> aovs = {Aov::Diffuse, Aov::Specular, Aov::Ao, Aov::Normal, Aov::Depth, Aov::MaterialId};
+  plan.items = {{RawKind::Linear, Aov::Depth, 0}, {RawKind::Display, Aov::Depth, 1}, {RawKind::Aov, Aov::Diffuse, 2},
+                {RawKind::Aov, Aov::Specular, 3}, {RawKind::Aov, Aov::Ao, 4},          {RawKind::Aov, Aov::Normal, 5},
+                {RawKind::Aov, Aov::Depth, 6},    {RawKind::Aov, Aov::MaterialId, 5}};
+  Look look;
+  look.setF(P::post_exposure, 3.0f);  // × 8: 65504 and its neighbours overflow half
+
+  for (bool transparent : {false, true}) {
+    SCOPED_TRACE(transparent ? "transparent" : "opaque");
+    const std::string dir = tempPath(transparent ? "raw_t" : "raw_o");
+    fs::create_directories(dir);
+    auto settings = [&](const std::string& tag) {
+      EncodeSettings es;
+      es.width = w;
+      es.height = h;
+      es.transparent = transparent;
+      FramePattern exr, png;
+      EXPECT_EQ(exr.parse(dir + "/" + tag + "_####.exr"), "");
+      EXPECT_EQ(png.parse(dir + "/" + tag + "_####.png"), "");
+      es.outputs = {exr};
+      if (!transparent) es.outputs.push_back(png);  // a transparent PNG takes the Image path
+      return es;
+    };
+    FrameJob fast;
+    fast.frame = 3;
+    fast.look = look;
+    fast.renderWidth = w;
+    fast.renderHeight = h;
+    fast.plan = plan;
+    fast.raw = raw;
+    fast.aovOrder = aovs;
+    fast.needLinear = true;
+    fast.needDisplay = !transparent;
+    FrameJob slow = fast;  // the synchronous exporter's job: converted images, no raw buffers
+    slow.plan = {};
+    slow.raw.clear();
+    slow.linear = linearFromRaw(raw[0], plan.sources[0], look);
+    if (!transparent) slow.display = displayFromRaw(raw[1], w, h);
+    for (const RawItem& it : plan.items)
+      if (it.kind == RawKind::Aov) slow.aovs.emplace_back(it.aov, aovFromRaw(it.aov, raw[size_t(it.buffer)], plan.sources[size_t(it.buffer)], look));
+    const EncodedFrame a = encodeFrame(fast, settings("fast")), b = encodeFrame(slow, settings("slow"));
+    ASSERT_EQ(a.files.size(), b.files.size());
+    for (size_t k = 0; k < a.files.size(); ++k)
+      EXPECT_EQ(readFile(a.files[k], size_t(1) << 24), readFile(b.files[k], size_t(1) << 24)) << a.files[k];
+  }
 }
 
 }  // namespace

@@ -149,9 +149,7 @@ TEST(SkinColor, TheShadersFoldedRegionSlotsGiveEveryRegionsTint) {
       const glm::dvec2 p(uv.x, 1.0 - uv.y), folded(std::min(p.x, 1.0 - p.x), p.y);
       glm::dvec3 t(1.0);
       for (const SkinRegionSlot& sl : slots) {
-        const SkinRegion& r = skinRegions()[size_t(sl.region)];
-        const glm::dvec2 d = ((sl.mirrored ? folded : p) - glm::dvec2(r.centre)) / glm::dvec2(r.radius);
-        const double e = glm::clamp((glm::length(d) - r.inner) / (1.0 - r.inner), 0.0, 1.0), m = 1.0 - e * e * (3.0 - 2.0 * e);
+        const double m = skinRegionMask(skinRegions()[size_t(sl.region)], sl.mirrored ? folded : p);
         t *= glm::max(glm::dvec3(0.0), glm::mix(glm::dvec3(1.0), glm::dvec3(c.regionTints[size_t(sl.region)]), m));
       }
       const glm::dvec3 want = skinRegionTint(c, uv);
