@@ -289,6 +289,7 @@ int cmdTurntable(const std::vector<std::string>& argv) {
   }
 
   if (auto e = checkTurntableOutputs(s); !e.empty()) return usage(e);
+  if (const std::string w = lossyDataWarning(s); !w.empty()) std::fprintf(stderr, "eyetooth: warning: %s\n", w.c_str());
 
   TurntableExporter::ManifestInfo info;
   info.commandLine = argv;

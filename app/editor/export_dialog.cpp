@@ -250,6 +250,12 @@ void drawExportDialog(EditorState& s) {
   std::vector<const char*> comp;
   for (auto& c : exportCompressions()) comp.push_back(c.c_str());
   ImGui::Combo("EXR compression", &j.compression, comp.data(), int(comp.size()));
+  if (const std::string w = lossyDataWarning(settingsFor(j)); !w.empty())
+  {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", w.c_str());
+    ImGui::PopStyleColor();
+  }
   const char* pupils[] = {"settle", "animate"};
   ImGui::Combo("Pupil", &j.pupil, pupils, 2);
   ImGui::InputFloat("FPS", &j.fps, 0.0f, 0.0f, "%g");

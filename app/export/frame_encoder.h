@@ -6,7 +6,7 @@
 //                    background is drawn; --transparent: A = coverage, RGB = 0 where A = 0
 //   diffuse.R/G/B    half        specular.R/G/B  half
 //   ao.Y             half (occlusion factor 0..1, 1 = open)
-//   normal.X/Y/Z     float, world space, -1..1
+//   normal.X/Y/Z     half (the renderer's RGBA16F target), world space, -1..1
 //   depth.Z          float, camera-space distance along the view axis, scene units (+inf: background)
 //   material.R       float, ET_MATERIAL_* id (0: background)
 //   any other AOV    aovName(a).R/G/B, half
@@ -40,6 +40,13 @@ std::string parseAovList(const std::string& list, const std::vector<Aov>& availa
 // Every channel name an EXR frame holds for these AOVs ("R", "G", "B", "A", "depth.Z", ...),
 // and the Cryptomatte layers' when asked.
 std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs, bool cryptomatte = false);
+// The channels of the data layers (the isData AOVs: normal, depth, material; Cryptomatte's) whose
+// values `compression` would change (exrCompressionAltersChannel: "dwaa" quantizes material.R,
+// normal.Y and Cryptomatte's ids; "pxr24" rounds the float ones to 24 bits; "b44" the normal),
+// in file order; empty for the lossless compressions. The turntable refuses Cryptomatte under
+// such a compression and warns about the rest.
+std::vector<std::string> alteredDataChannels(const std::string& compression, const std::vector<Aov>& aovs,
+                                             bool cryptomatte);
 
 // Header, every file: chromaticities (Rec.709, D65), worldToCamera and worldToNDC of the
 // frame's camera (render/core/exr_writer.h has the conventions), Software, no capDate.

@@ -59,10 +59,31 @@ std::string validateSettings(const TurntableSettings& s) {
   if (s.outputs.empty()) return "no output given (--out PATTERN)";
   if (!isExrCompression(s.compression))
     return "compression '" + s.compression + "' is not one of none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab";
+  if (s.cryptomatte)  // Cryptomatte's ids are hashes: any change breaks the mattes
+    if (const auto c = alteredDataChannels(s.compression, {}, true); !c.empty())
+      return "--cryptomatte needs a compression that keeps its ids exact: " +
+             s.compression.substr(0, s.compression.find(':')) + " changes " + c.front() +
+             " (use zip, zips, piz, rle, none, b44 or b44a)";
   if (!(s.fps > 0.0 && s.fps <= kMaxFps)) return "fps must be in (0, 1000]";
   if (s.resume && s.overwrite) return "--resume and --overwrite exclude each other";
   if (s.writerThreads < 1 || s.writerThreads > kMaxWriterThreads) return "writer threads must be 1..16";
   return "";
+}
+
+std::string lossyDataWarning(const TurntableSettings& s) {
+  bool exr = false;
+  for (const std::string& o : s.outputs) {
+    FramePattern p;
+    exr |= p.parse(o).empty() && imageFileKindFor(p.expand(s.range.first)) == ImageFileKind::Exr;
+  }
+  std::vector<Aov> aovs;
+  if (!exr || !parseAovList(s.aovs, allAovs(), aovs).empty()) return "";
+  const std::vector<std::string> altered = alteredDataChannels(s.compression, aovs, false);
+  if (altered.empty()) return "";
+  std::string names;
+  for (const std::string& c : altered) names += (names.empty() ? "" : ", ") + c;
+  return "compression " + s.compression.substr(0, s.compression.find(':')) + " changes the values of the data layers' " +
+         names + " (lossy); zip, zips, piz, rle or none keep them exact";
 }
 
 double frameAngleDeg(const TurntableSettings& s, int frame) {

@@ -69,6 +69,11 @@ struct TurntableSettings {
 // Checks ranges and combinations; "" or a one-line error.
 std::string validateSettings(const TurntableSettings& s);
 
+// "" or a one-line warning when EXR outputs would hold data layers (normal, depth, material)
+// whose values the compression changes (alteredDataChannels: dwaa, dwab, pxr24, b44), naming
+// them and the lossless choices. `turntable` prints it, the editor's export dialog shows it.
+std::string lossyDataWarning(const TurntableSettings& s);
+
 // Turn of frame f (1-based), degrees in [0, 360) after wrapping, signed by direction.
 double frameAngleDeg(const TurntableSettings& s, int frame);
 // The base look turned for frame f. Pure: same input, bit-identical look.

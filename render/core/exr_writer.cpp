@@ -35,6 +35,18 @@ bool isExrCompression(const std::string& name) {
   return false;
 }
 
+bool exrCompressionAltersChannel(const std::string& compression, const std::string& channel, ExrPixel type) {
+  const std::string base = compression.substr(0, compression.find(':'));
+  if (base == "pxr24") return type == ExrPixel::Float;
+  if (base == "b44" || base == "b44a") return type == ExrPixel::Half;
+  if (base == "dwaa" || base == "dwab") {
+    const auto dot = channel.rfind('.');
+    const std::string suffix = dot == std::string::npos ? channel : channel.substr(dot + 1);
+    return suffix == "R" || suffix == "G" || suffix == "B" || suffix == "Y" || suffix == "BY" || suffix == "RY";
+  }
+  return false;
+}
+
 namespace {
 
 Imf::Compression compressionFor(const std::string& base) {

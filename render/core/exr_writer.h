@@ -42,11 +42,21 @@ struct ExrWriteOptions {
 // The compression names OpenEXR accepts (without a ":level" suffix).
 bool isExrCompression(const std::string& name);
 
+enum class ExrPixel { Half, Float };
+// Whether `compression` ("dwaa:45" as well) may change the values of a channel of this name and
+// type, by OpenEXR 3.1's rules: piz, zip, zips, rle and none never do; pxr24 rounds float
+// channels to 24 bits (half is exact); b44 and b44a quantize half channels (float is stored as
+// it is); dwaa and dwab quantize the half and float channels whose name ends in R, G, B, Y, BY or
+// RY after its last '.' (case-sensitive: DwaCompressor's default rules), so "material.R" and
+// "normal.Y" are lossy under them and "normal.X", "depth.Z" and "A" are not. Data layers (ids,
+// normals, depth, Cryptomatte) need every value kept; tests/cpu/test_exr_zip.cpp pins the rules
+// against OpenEXR itself.
+bool exrCompressionAltersChannel(const std::string& compression, const std::string& channel, ExrPixel type);
+
 // One file channel read straight from memory: pixel (x, y), y = 0 the top row, is the value of
 // type `memory` at base + x * xStride + y * yStride (bytes). A negative yStride reads rows
 // bottom-up, as GL's readbacks hold them (base then points at the last row in memory); xStride =
 // yStride = 0 gives every pixel the one value at base. Half memory may be stored as float (exact).
-enum class ExrPixel { Half, Float };
 struct ExrChannel {
   std::string name;                  // as stored: "R", "depth.Z"
   ExrPixel file = ExrPixel::Half;    // the file's type

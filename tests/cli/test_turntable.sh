@@ -183,6 +183,23 @@ expect_fail 2 "turns about y only" -- turntable "${LOOK[@]}" --axis x --out "$T/
 expect_fail 2 "not one of model" -- turntable "${LOOK[@]}" --turn head --out "$T/e/f_####.exr"
 expect_fail 2 "exclude each other" -- turntable "${LOOK[@]}" --resume --overwrite --out "$T/e/f_####.exr"
 expect_fail 2 "compression 'lzw'" -- turntable "${LOOK[@]}" --compression lzw --out "$T/e/f_####.exr"
+# Lossy compressions and data layers (exrCompressionAltersChannel): Cryptomatte's ids would be
+# destroyed, so dwaa is refused with it; the data layers it changes are named in a warning, and a
+# PNG-only or lossless run warns about nothing.
+expect_fail 2 "cryptomatte needs a compression that keeps its ids exact: dwaa changes CryptoMaterial00.R" -- \
+  turntable "${LOOK[@]}" --compression dwaa --cryptomatte --out "$T/e/f_####.exr"
+err=$("$ET" turntable "${LOOK[@]}" --range 1-1 --quiet --compression dwaa:45 --out "$T/dwa/f_####.exr" 2>&1 >/dev/null)
+[[ $err == *"warning: compression dwaa changes the values of the data layers' normal.Y, material.R (lossy)"* ]] \
+  && ok || bad "dwaa: no data-layer warning: $err"
+oiiotool "$T/dwa/f_0001.exr" --ch normal.X,depth.Z -o "$T/dwa/kept.exr" >/dev/null 2>&1 && ok || bad "dwaa frame unreadable"
+err=$("$ET" turntable "${LOOK[@]}" --range 1-1 --quiet --compression pxr24 --cryptomatte --out "$T/pxr/f_####.exr" 2>&1 >/dev/null)
+[[ $? -eq 2 && $err == *"pxr24 changes CryptoMaterial00.R"* ]] && ok || bad "pxr24 + cryptomatte: $err"
+for c in zip piz; do
+  err=$("$ET" turntable "${LOOK[@]}" --range 1-1 --quiet --compression $c --out "$T/ll$c/f_####.exr" 2>&1 >/dev/null)
+  [[ -z $err ]] && ok || bad "$c warned: $err"
+done
+err=$("$ET" turntable "${LOOK[@]}" --range 1-1 --quiet --compression dwaa --out "$T/dwp/f_####.png" 2>&1 >/dev/null)
+[[ -z $err ]] && ok || bad "a PNG-only run warned about EXR layers: $err"
 expect_fail 1 "none.exr.*no such file" -- turntable --frames 2 --size 32x24 --set env.path="$T/none.exr" --out "$T/e/f_#.png"
 err=$(PATH=/nonexistent "$ET" turntable "${LOOK[@]}" --out "$T/e/f_####.png" --mp4 "$T/e/t.mp4" 2>&1); rc=$?
 [[ $rc -eq 2 && "$err" == *"ffmpeg was not found on PATH"* ]] && ok || bad "missing ffmpeg: $rc $err"

@@ -226,5 +226,59 @@ TEST(ExrOwnEncoder, BadChannelsAreRefusedNamingTheFile) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+// exrCompressionAltersChannel is what the turntable's checks rely on to keep data layers exact
+// (app/export/turntable_settings.cpp): every compression writes noisy half and float channels of
+// the layout's names (and the suffixes DWA's rules name), OpenEXR reads them back, and a channel
+// changed exactly when the function says the compression alters it.
+TEST(ExrCompressionRules, AlteredChannelsAreTheOnesOpenExrChanges) {
+  TempDir dir("exr-rules");
+  const int w = 64, h = 32;
+  const char* names[] = {"R", "G", "B", "A", "Z", "normal.X", "normal.Y", "normal.Z", "depth.Z", "material.R",
+                         "ao.Y", "CryptoMaterial00.R", "CryptoMaterial00.A", "c.BY", "c.RY", "c.r", "c.id"};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  std::vector<std::vector<float>> floats;
+  std::vector<std::vector<uint16_t>> halves;
+  for (size_t k = 0; k < std::size(names); ++k) {
+    floats.emplace_back(size_t(w) * h);
+    halves.emplace_back(size_t(w) * h);
+    for (size_t i = 0; i < floats.back().size(); ++i) {
+      floats.back()[i] = u(rng);  // a full 24-bit mantissa: what pxr24 rounds
+      halves.back()[i] = Imath::half(u(rng)).bits();
+    }
+  }
+  for (const char* compression : {"none", "rle", "zip", "zips", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"})
+    for (ExrPixel type : {ExrPixel::Half, ExrPixel::Float}) {
+      const bool isFloat = type == ExrPixel::Float;
+      std::vector<ExrChannel> channels;
+      for (size_t k = 0; k < std::size(names); ++k)
+        channels.push_back({names[k], type, type,
+                            isFloat ? static_cast<const void*>(floats[k].data()) : halves[k].data(),
+                            isFloat ? 4 : 2, std::ptrdiff_t(isFloat ? 4 : 2) * w});
+      const std::string path = dir / (std::string("rules_") + compression + (isFloat ? "_float" : "_half") + ".exr");
+      ExrWriteOptions o;
+      o.compression = compression;
+      writeExrChannels(path, w, h, channels, o);
+      Imf::InputFile file(path.c_str());
+      for (size_t k = 0; k < std::size(names); ++k) {
+        std::vector<float> back(size_t(w) * h);
+        Imf::FrameBuffer fb;
+        fb.insert(names[k], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(back.data()), 4, 4 * size_t(w)));
+        file.setFrameBuffer(fb);
+        file.readPixels(0, h - 1);
+        bool changed = false;
+        for (size_t i = 0; i < back.size(); ++i) {
+          Imath::half hv;
+          hv.setBits(halves[k][i]);
+          changed |= back[i] != (isFloat ? floats[k][i] : float(hv));
+        }
+        EXPECT_EQ(changed, exrCompressionAltersChannel(compression, names[k], type))
+            << compression << " " << (isFloat ? "float " : "half ") << names[k];
+      }
+    }
+  EXPECT_TRUE(exrCompressionAltersChannel("dwaa:45", "material.R", ExrPixel::Float)) << "a level suffix";
+  EXPECT_FALSE(exrCompressionAltersChannel("zip:9", "material.R", ExrPixel::Float));
+}
+
 }  // namespace
 }  // namespace eyetooth

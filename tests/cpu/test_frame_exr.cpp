@@ -183,6 +183,40 @@ TEST(FrameExr, DepthIsInfiniteOnTheBackground) {
   EXPECT_EQ(Imf::InputFile(path.c_str()).header().channels().findChannel("depth.Z")->type, Imf::FLOAT);
 }
 
+// The layout's pixel types (docs/TURNTABLE.md): the normal is half, as the renderer's RGBA16F
+// target holds it, so a raster frame's normals come back exactly; depth (a linearized 32-bit
+// depth buffer) and the material id are float.
+TEST(FrameExr, NormalIsHalfDepthAndMaterialAreFloat) {
+  const Look look;
+  Image normal(4, 2, 4), material(4, 2, 4);
+  const float n[4] = {-0.70703125f, 0.0009765625f, 0.99951171875f, -1.0f};  // half-representable
+  for (int i = 0; i < 8; ++i) {
+    normal.pixels[size_t(i) * 4 + 0] = n[i % 4];
+    normal.pixels[size_t(i) * 4 + 1] = -n[(i + 1) % 4];
+    normal.pixels[size_t(i) * 4 + 2] = n[(i + 2) % 4];
+    normal.pixels[size_t(i) * 4 + 3] = 1.0f;
+    material.pixels[size_t(i) * 4] = float(i);  // 0 (background) .. 7
+    material.pixels[size_t(i) * 4 + 3] = 1.0f;
+  }
+  const std::string path = tempPath("types.exr");
+  writeFrameExr(path, beautyImage(), {{Aov::Normal, normal}, {Aov::Depth, depthImage()}, {Aov::MaterialId, material}},
+                look, {});
+  const Imf::ChannelList& ch = Imf::InputFile(path.c_str()).header().channels();
+  for (const char* c : {"normal.X", "normal.Y", "normal.Z", "material.R", "depth.Z"}) {
+    ASSERT_NE(ch.findChannel(c), nullptr) << c;
+    EXPECT_EQ(ch.findChannel(c)->type, c[0] == 'n' ? Imf::HALF : Imf::FLOAT) << c;
+  }
+  int w = 0, h = 0;
+  const std::vector<float> x = readChannel(path, "normal.X", w, h), y = readChannel(path, "normal.Y", w, h),
+                           z = readChannel(path, "normal.Z", w, h), m = readChannel(path, "material.R", w, h);
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(x[size_t(i)], n[i % 4]) << i;
+    EXPECT_EQ(y[size_t(i)], -n[(i + 1) % 4]) << i;
+    EXPECT_EQ(z[size_t(i)], n[(i + 2) % 4]) << i;
+    EXPECT_EQ(m[size_t(i)], float(i)) << i;
+  }
+}
+
 TEST(FrameExr, HeaderCarriesTheCamera) {
   Look look;
   look.setV3(P::camera_position, glm::vec3(30.0f, 10.0f, 400.0f));
