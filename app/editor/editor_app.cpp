@@ -188,10 +188,11 @@ int runEditor(const EditorOptions& opt) {
         const bool scripting = scriptPos < opt.script.size() || s.input.busy();
         // A new environment prefilters in steps, one per frame (viewport.cpp): keep the frames coming.
         const bool busy = scripting || ImGui::IsAnyItemActive() || s.bakeJob.running || renderers.environmentPending() || renderers.refining() || renderers.antialiasing() ||
-                          !s.scene.loadingMesh.empty() ||
+                          !s.scene.loadingMesh.empty() || renderers.warming ||
                           std::chrono::duration<double>(Clock::now() - lastEvent).count() < kBusyAfterEvent;
-        // A script waiting for the reference leaves the CPU to it, as an idle window does.
-        const bool jobWait = s.scriptWaitsForJob;
+        // A script waiting for the reference leaves the CPU to it, as an idle window does; so do
+        // textures being read or generated on workers (polled every kJobPoll, not at full rate).
+        const bool jobWait = s.scriptWaitsForJob || renderers.sceneLoading || renderers.a.texturesPending();
         s.scriptWaitsForJob = false;
         if (busy && !jobWait) {
           glfwPollEvents();

@@ -157,6 +157,9 @@ struct EditorState {
   double wheelGestureEnd = 0.0;          // ImGui time until which wheel zooming is one gesture
   double scriptResumeTime = 0.0;         // ImGui time before which the script waits (`sleep`)
   bool scriptWaitsForJob = false;        // this frame's action waits for a background job (`wait-reference`)
+  // The viewport has no image of the current scene yet: a mesh import, its textures being read, or
+  // the warm-up frame's steps (app/editor/viewport.cpp; the script's `wait-scene`).
+  bool viewportLoading = true;
   std::string shaderError;               // ShaderLibrary::lastError() as of this frame
   InputInjector input;
   FrameLog frameLog;                     // every frame's time under the script's `mark` (--frame-log)

@@ -38,7 +38,7 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"close", {0, 0}},       {"answer", {1, 1}},     {"expect-prompt", {1, 1}}, {"filter", {0, -1}},
       {"sleep", {1, 1}},       {"expect-shader-error", {1, -1}},
       {"export", {3, -1}},     {"wait-export", {0, 0}}, {"export-answer", {1, 1}}, {"expect-export-question", {1, 1}},
-      {"gate", {1, 1}}, {"bake", {1, -1}}, {"wait-bake", {0, 0}},
+      {"gate", {1, 1}}, {"bake", {1, -1}}, {"wait-bake", {0, 0}}, {"wait-scene", {0, 0}},
       {"cancel-bake", {0, 0}}, {"mark", {1, 1}},
       {"drag", {3, 3}},        {"click", {1, 2}},      {"key", {1, 1}},
       {"part-model", {2, 2}},  {"part-visible", {2, 2}}, {"isolate", {1, 1}},  {"part-texture", {2, -1}},
@@ -320,6 +320,8 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
     s.bakeJob.start = true;
   } else if (v == "cancel-bake") {
     s.bakeJob.cancel = true;
+  } else if (v == "wait-scene") {
+    if (s.viewportLoading) return ScriptStep::Again;
   } else if (v == "wait-bake") {
     if (s.bakeJob.start || s.bakeJob.running) return ScriptStep::Again;
     if (s.bakeJob.statusIsError) return fail(s.bakeJob.status);

@@ -233,14 +233,19 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // While a turntable export runs it owns the GL time (one frame per UI frame): the
   // viewport keeps showing its last image.
   if (s.exportJob.running && r.validA) return comparing(s) ? r.compare.output() : r.shownA;
+  auto viewLook = [&](const Look& l) { return interacting ? interactionLook(gatedLook(l, s.gate)) : gatedLook(l, s.gate); };
+  const Look lookA = viewLook(s.doc.look());  // the resolution gate may widen the view
+  // A scene whose textures are not all there yet (its first frame, a new head's maps: read and
+  // prepared on a worker) is not drawn: a frame of it would wait for them on this thread. A
+  // screenshot waits (the frame below does).
+  r.sceneLoading = s.screenshotPath.empty() && !r.a.prepareScene(lookA);
+  if (r.sceneLoading) return r.shownA;
   // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
   // frame (the first frame settles it) and re-render while it still moves.
   const double now = std::chrono::duration<double>(t0.time_since_epoch()).count();
   const double dt = r.lastPupilUpdate < 0.0 ? -1.0 : std::min(now - r.lastPupilUpdate, 0.25);
   r.lastPupilUpdate = now;
   const double pupilBefore = r.a.pupilDiameterMm();
-  auto viewLook = [&](const Look& l) { return interacting ? interactionLook(gatedLook(l, s.gate)) : gatedLook(l, s.gate); };
-  const Look lookA = viewLook(s.doc.look());  // the resolution gate may widen the view
   r.a.updatePupil(lookA, dt);
   const bool pupilMoving = std::abs(r.a.pupilDiameterMm() - pupilBefore) > 1e-3;
   if (!s.screenshotPath.empty()) {  // a screenshot shows the current environment, never the previous one
@@ -278,14 +283,32 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       // as a stall when the first drag begins.
       // It is also the first image up (the viewport scales it) while the first full frame
       // refines, and its time sets the first drag's size (InteractionScale::settle).
+      // One of its steps per UI frame: its first-time costs (program builds, llvmpipe's shader
+      // variants, the shadow maps' storage) were 270 ms in one frame; a step is at most ~120.
+      // A screenshot runs them all at once and goes on to its own frame.
+      const bool whole = !s.screenshotPath.empty();
+      r.warming = true;
+      if (!whole && stepBudget() < 0.5 * ViewportRenderers::kFrameStepMs) return r.shownA;  // textures were uploaded: next UI frame
       const InteractionFrame f = r.interaction.frame(w, h);
-      const auto w0 = Clock::now();
-      r.a.render(interactionLook(lookA), f.width, f.height);
+      const Look warmLook = interactionLook(lookA);
+      if (!r.a.framePendingFor(warmLook, f.width, f.height)) {
+        r.a.beginFrame(warmLook, f.width, f.height, 1);
+        r.warmMs = 0.0;
+      }
+      bool warmed = false;
+      do {
+        const auto w0 = Clock::now();
+        warmed = r.a.stepFrame();
+        glFinish();
+        r.warmMs += std::chrono::duration<double, std::milli>(Clock::now() - w0).count();
+      } while (whole && !warmed);
+      if (!warmed) return r.shownA;
+      r.warming = false;
       showCopy(r, r.a.displayTexture());
-      glFinish();
-      r.interaction.settle(std::chrono::duration<double, std::milli>(Clock::now() - w0).count(), f.divisor);
+      r.interaction.settle(r.warmMs, f.divisor);
       r.interactionWarm = true;
       r.shaders.get({"post_fullscreen.vert", "post_accumulate.frag", {}});  // the antialiasing's, compiled now too
+      if (!whole) return r.shownA;  // the refined frame begins with the next UI frame
     }
     bool complete = true;
     if (atRest) {
@@ -410,13 +433,15 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   } else {
     try {
       tex = &renderViewport(s, r, w, h, interacting);
+      if (tex->id() == 0) tex = nullptr;  // nothing drawn yet (the scene's textures, the warm-up frame's steps)
       r.renderError.clear();
     } catch (const std::exception& e) {
       r.renderError = e.what();
     }
   }
+  s.viewportLoading = !s.scene.loadingMesh.empty() || r.sceneLoading || r.warming;
   if (tex) dl->AddImage(texId(*tex), origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
-  else if (!s.scene.loadingMesh.empty())  // the first scene's file is still being imported
+  else if (!s.scene.loadingMesh.empty() || r.sceneLoading || r.warming)  // the first scene is still being read or drawn
     dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(28, 28, 30, 255));
   else dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(40, 10, 10, 255));
 
@@ -461,7 +486,8 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (r.a.texturesPending()) {  // the last image stays up meanwhile
-    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "generating eye textures...");
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220),
+                r.a.partTexturesPending() ? "loading textures..." : "generating eye textures...");
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (r.refining()) {  // the last image stays up meanwhile

@@ -58,6 +58,12 @@ struct ViewportRenderers {
   Look lastA, lastB;
   int aw = 0, ah = 0, bw = 0, bh = 0;
   bool validA = false, validB = false;
+  // The scene's first textures are still being read on a worker (Renderer::prepareScene): the
+  // last image (or, with none yet, a "loading" fill) stays up and nothing renders.
+  bool sceneLoading = false;
+  // The warm-up interaction frame is in its steps (one a UI frame), and their time so far.
+  bool warming = false;
+  double warmMs = 0.0;
   unsigned envA = 0, envB = 0;  // the environment generation a and b last rendered with
   Texture2D shownA;            // what the viewport shows: a copy of A's last complete frame
                                // (before the first: the warm-up interaction frame)

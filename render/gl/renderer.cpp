@@ -261,8 +261,13 @@ void Renderer::invalidateShadows() {
 int Renderer::shadowRedraws() const { return shadows_ ? shadows_->redraws : 0; }
 
 const SceneParts& Renderer::sceneParts(const Look& look) {
-  assets_.build(look, false);  // parts only: a finished texture waits for a frame's first step
+  assets_.build(look, false, false);  // parts only: a finished texture waits for a frame's first step
   return assets_.parts();
+}
+
+bool Renderer::prepareScene(const Look& look) {
+  assets_.build(look, false, false);
+  return assets_.complete();
 }
 
 std::vector<std::string> Renderer::sceneWarnings() const {
@@ -273,7 +278,7 @@ std::vector<std::string> Renderer::sceneWarnings() const {
 }
 
 double Renderer::adaptingRadiance(const Look& look) {
-  const Scene scene = assets_.build(look, false);
+  const Scene scene = assets_.build(look, false, false);
   if (scene.pupilProbes.empty()) return 0.0;
   double sum = 0.0;
   for (const glm::vec3& probe : scene.pupilProbes) {

@@ -40,8 +40,9 @@ struct RenderOptions {
   // background, AO or overlays.
   bool baseline = false;
   PassTimer* timer = nullptr;  // when set, each pass runs inside a GL timer query of its name
-  // Generated textures of new parameters made off this thread, the old ones shown meanwhile
-  // (SceneAssets::setBackgroundTextures; the editor).
+  // Generated textures of new parameters made off this thread, the old ones shown meanwhile, and
+  // the parts' texture files read there (SceneAssets::setBackgroundTextures; the editor). A
+  // frame still waits for textures its scene has none of yet; prepareScene() does not.
   bool backgroundTextures = false;
   // Shadow maps and skin's shadow mask drawn in steps of about this many triangles
   // (runShadowPass, runShadowMaskPass; the refined frame's first and second steps repeat until
@@ -139,6 +140,15 @@ public:
   // waits for the next render() to show it.
   bool texturesPending() const { return assets_.texturesPending(); }
   bool texturesReady() const { return assets_.texturesReady(); }
+  // Builds the scene for `look` without waiting: true when every texture it binds is there, so a
+  // frame of it starts without waiting; false while backgroundTextures still reads a texture the
+  // scene has none of yet (a scene's first iris, a new part's files: the editor keeps its last
+  // image meanwhile and asks again next UI frame). Throws like sceneParts().
+  bool prepareScene(const Look& look);
+  // Files of the parts' textures are being read off the thread (backgroundTextures).
+  bool partTexturesPending() const { return assets_.partTexturesPending(); }
+  // What reads the parts' texture files (SceneAssets::setTextureLoader; tests).
+  void setTextureLoader(SceneAssets::TextureLoader loader) { assets_.setTextureLoader(std::move(loader)); }
   // Whether the last frame's scene has eyes (the pupil adapts only then).
   bool sceneHasEyes() const { return assets_.hasParts() && !assets_.parts().eyes.empty(); }
 

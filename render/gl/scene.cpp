@@ -57,51 +57,66 @@ Image halveRgba(const Image& src) {
   return dst;
 }
 
-// A texture with mipmaps from a CPU image (row 0 at the top -> GL's bottom row): RGBA8 when the
+}  // namespace
+
+// A texture's levels from a CPU image (row 0 at the top -> GL's bottom row): RGBA8 when the
 // image holds 8-bit codes (the baked maps, artists' PNGs: the same texel values as a float
 // upload, half the memory of RGBA16F, and llvmpipe's fast 8-bit sampling path), else RGBA16F.
 // The mip levels are made here from the float image, not by glGenerateTextureMipmap: llvmpipe
 // compiles a blit shader per texture format the first time it generates mipmaps, 50-70 ms of
 // every still for each of the two formats.
-Texture2D uploadTexture(const Image& img, GLenum wrapS) {
+PreparedTexture prepareTexture(const Image& img) {
+  PreparedTexture t;
+  t.width = img.width;
+  t.height = img.height;
+  t.bytes = isEightBit(img);
   int levels = 1;
   for (int d = std::max(img.width, img.height); d > 1; d /= 2) ++levels;
-  const bool bytes = isEightBit(img);
-  Texture2D tex(bytes ? GL_RGBA8 : GL_RGBA16F, img.width, img.height, levels);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  t.levels.resize(size_t(levels));
   // Each level flipped (GL's rows go bottom up) and converted to the texture's own format in one
   // pass, so the driver copies instead of converting (perf: the float staging copy and its
   // conversion were a fifth of a small still's CPU). Half rounds to nearest even, as the GL's own
   // conversion; 8-bit codes round to nearest, as the GL's.
-  std::vector<uint8_t> codes;
-  std::vector<uint16_t> halves;
   Image next;
   for (int level = 0; level < levels; ++level) {
     const Image& m = level == 0 ? img : next;
     const size_t row = size_t(m.width) * 4;
-    if (bytes) {
-      codes.resize(row * size_t(m.height));
+    std::vector<uint8_t>& out = t.levels[size_t(level)];
+    out.resize(row * size_t(m.height) * (t.bytes ? 1 : 2));
+    if (t.bytes) {
       for (int y = 0; y < m.height; ++y) {
         const float* src = m.pixels.data() + size_t(m.height - 1 - y) * row;
-        uint8_t* dst = codes.data() + size_t(y) * row;
+        uint8_t* dst = out.data() + size_t(y) * row;
         for (size_t i = 0; i < row; ++i) dst[i] = uint8_t(std::clamp(src[i], 0.0f, 1.0f) * 255.0f + 0.5f);
       }
-      glTextureSubImage2D(tex.id(), level, 0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, codes.data());
     } else {
-      halves.resize(row * size_t(m.height));
       for (int y = 0; y < m.height; ++y) {
         const float* src = m.pixels.data() + size_t(m.height - 1 - y) * row;
-        uint16_t* dst = halves.data() + size_t(y) * row;
+        uint16_t* dst = reinterpret_cast<uint16_t*>(out.data()) + size_t(y) * row;
         for (size_t i = 0; i < row; ++i) dst[i] = Imath::half(src[i]).bits();
       }
-      glTextureSubImage2D(tex.id(), level, 0, 0, m.width, m.height, GL_RGBA, GL_HALF_FLOAT, halves.data());
     }
     if (level + 1 < levels) next = halveRgba(m);
+  }
+  return t;
+}
+
+Texture2D uploadTexture(const PreparedTexture& t, GLenum wrapS) {
+  Texture2D tex(t.bytes ? GL_RGBA8 : GL_RGBA16F, t.width, t.height, int(t.levels.size()));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  int w = t.width, h = t.height;
+  for (size_t level = 0; level < t.levels.size(); ++level) {
+    glTextureSubImage2D(tex.id(), GLint(level), 0, 0, w, h, GL_RGBA, t.bytes ? GL_UNSIGNED_BYTE : GL_HALF_FLOAT,
+                        t.levels[level].data());
+    w = std::max(1, w / 2);
+    h = std::max(1, h / 2);
   }
   glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, wrapS);
   // GL_TEXTURE_MAX_ANISOTROPY follows shading.texture_anisotropy: set by the surface pass.
   return tex;
 }
+
+namespace {
 
 // The per-vertex data a part's model derives from its geometry (ET_ATTR_PART_DATA): lash strand
 // coordinates, the tongue island of a gums part, loaded teeth's crown layout; empty for the others.
@@ -136,9 +151,10 @@ glm::vec4 uvBounds(const MeshData& m) {
 SceneAssets::SceneAssets() = default;
 SceneAssets::~SceneAssets() = default;
 
-Scene SceneAssets::build(const Look& look, bool takeTextures) {
+Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissing) {
   const SceneParts& sp = builder_.build(look);
   parts_ = &sp;
+  complete_ = true;
   Scene scene;
   scene.parts = &sp;
   scene.faceFront = sp.faceFront;
@@ -149,26 +165,82 @@ Scene SceneAssets::build(const Look& look, bool takeTextures) {
     const int size = look.i(P::eye_texture_size);
     IrisTextureParams ip{IrisColor(look.i(P::iris_color)), uint32_t(look.i(P::iris_seed)), size};
     ScleraTextureParams scp{uint32_t(look.i(P::sclera_seed)), look.f(P::sclera_vascularity), size};
-    // Inline, or through the background job while the previous texture stays up.
-    auto update = [&](const std::string& key, std::string& current, Texture2D& tex, BackgroundImageJob& job,
+    // Inline, or through the background job while the previous texture stays up (none yet: the
+    // job is waited for unless !waitForMissing).
+    auto update = [&](const std::string& key, std::string& current, Texture2D& tex, BackgroundJob<PreparedTexture>& job,
                       std::function<Image()> make, GLenum wrap) {
       if (key == current) return;
-      if (!backgroundTextures_ || !tex.id()) {
-        tex = uploadTexture(make(), wrap);
+      if (!backgroundTextures_) {
+        tex = uploadTexture(prepareTexture(make()), wrap);
         current = key;
         ++textureGeneration_;
         return;
       }
-      job.request(key, std::move(make));
-      if (!takeTextures) return;
-      if (std::optional<Image> img = job.take()) {  // the latest request's: always `key`
-        tex = uploadTexture(*img, wrap);
+      job.request(key, [make = std::move(make)] { return prepareTexture(make()); });
+      const bool missing = !tex.id();
+      if (!takeTextures && !missing) return;
+      if (missing && waitForMissing) job.wait();
+      if (std::optional<PreparedTexture> t = job.take()) {  // the latest request's: always `key`
+        tex = uploadTexture(*t, wrap);
         current = key;
         ++textureGeneration_;
+      } else if (missing) {
+        if (!job.error().empty()) throw std::runtime_error(job.error());
+        complete_ = false;
       }
     };
     update(ip.key(), irisKey_, iris_, irisJob_, [ip] { return cachedIrisTexture(ip); }, GL_REPEAT);
     update(scp.key(), scleraKey_, sclera_, scleraJob_, [scp] { return cachedScleraTexture(scp); }, GL_CLAMP_TO_EDGE);
+  }
+
+  // The parts' texture files: each read once (a file's key carries its modification time, so a
+  // re-bake into the same folder is read again). In the background, the missing ones together.
+  auto textureKey = [](const TextureRef& ref) {
+    std::error_code ec;
+    return ref.path.empty() ? "embedded:" + std::to_string(uintptr_t(ref.image.get()))
+                            : ref.path + "|" + std::to_string(std::filesystem::last_write_time(ref.path, ec)
+                                                                  .time_since_epoch()
+                                                                  .count());
+  };
+  std::vector<std::pair<std::string, TextureRef>> missingTextures;
+  std::map<const TextureRef*, std::string> keyOf;  // for the binding below
+  for (const ScenePart& p : sp.parts) {
+    if (!p.visible || !p.mesh || shadingModelInfo(p.model).blend == BlendMode::None) continue;
+    for (const auto& [slotName, ref] : p.textures) {
+      if (!findTextureSlot(p.model, slotName)) continue;
+      const std::string& key = keyOf[&ref] = textureKey(ref);
+      if (textures_.count(key)) continue;
+      if (!backgroundTextures_) {
+        GpuTexture gt;
+        const Image img = loader_ ? loader_(ref, gt.warning) : loadTextureOrChecker(ref, gt.warning);
+        gt.tex = uploadTexture(prepareTexture(img), GL_REPEAT);
+        textures_.emplace(key, std::move(gt));
+      } else if (std::none_of(missingTextures.begin(), missingTextures.end(), [&](const auto& m) { return m.first == key; })) {
+        missingTextures.emplace_back(key, ref);
+      }
+    }
+  }
+  if (!missingTextures.empty()) {
+    std::string jobKey;
+    for (const auto& m : missingTextures) jobKey += m.first + "\n";
+    partTexturesJob_.request(jobKey, [missingTextures, loader = loader_] {
+      std::vector<std::pair<std::string, PreparedTexture>> out;
+      for (const auto& [key, ref] : missingTextures) {
+        std::string warning;
+        PreparedTexture t = prepareTexture(loader ? loader(ref, warning) : loadTextureOrChecker(ref, warning));
+        t.warning = warning;
+        out.emplace_back(key, std::move(t));
+      }
+      return out;
+    });
+    if (waitForMissing) partTexturesJob_.wait();
+    if (auto done = partTexturesJob_.take()) {
+      for (auto& [key, t] : *done) textures_[key] = GpuTexture{uploadTexture(t, GL_REPEAT), t.warning};
+      ++textureGeneration_;
+    } else {
+      if (!partTexturesJob_.error().empty()) throw std::runtime_error(partTexturesJob_.error());
+      complete_ = false;
+    }
   }
 
   for (auto& [key, m] : meshes_) m.used = false;
@@ -209,19 +281,8 @@ Scene SceneAssets::build(const Look& look, bool takeTextures) {
     for (const auto& [slotName, ref] : p.textures) {
       const TextureSlot* slot = findTextureSlot(p.model, slotName);
       if (!slot) continue;
-      // A file's key carries its modification time: a re-bake into the same folder is reloaded.
-      std::error_code ec;
-      const std::string key = ref.path.empty() ? "embedded:" + std::to_string(uintptr_t(ref.image.get()))
-                                               : ref.path + "|" + std::to_string(std::filesystem::last_write_time(ref.path, ec)
-                                                                                     .time_since_epoch()
-                                                                                     .count());
-      auto t = textures_.find(key);
-      if (t == textures_.end()) {
-        GpuTexture gt;
-        const Image img = loadTextureOrChecker(ref, gt.warning);
-        gt.tex = uploadTexture(img, GL_REPEAT);
-        t = textures_.emplace(key, std::move(gt)).first;
-      }
+      auto t = textures_.find(keyOf.at(&ref));
+      if (t == textures_.end()) continue;  // still being read (complete_ is false)
       if (!t->second.warning.empty()) textureWarnings_.push_back("part " + p.name + ": " + t->second.warning);
       o.textures.push_back({slot->unit, t->second.tex.id(), slot->filter});
     }

@@ -2,7 +2,9 @@
 // with their shaders, textures, blend modes and per-part shading data. Meshes and
 // textures are uploaded once and kept while the parts keep their CPU data.
 #pragma once
+#include <cstdint>
 #include <glm/glm.hpp>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -65,6 +67,18 @@ struct Scene {
   const SceneParts* parts = nullptr;  // the CPU description the objects came from
 };
 
+// A texture's mip levels converted to the format they are uploaded in (CPU work, any thread):
+// RGBA8 when the image holds 8-bit codes, else RGBA16F; each level's rows bottom-up (GL's order).
+// The editor prepares its textures on workers so that only the GL copies run on the UI thread.
+struct PreparedTexture {
+  bool bytes = false;
+  int width = 0, height = 0;
+  std::vector<std::vector<uint8_t>> levels;  // RGBA8 codes or half bits, level 0 first
+  std::string warning;                       // a texture file that could not be read: why a checker stands in
+};
+PreparedTexture prepareTexture(const Image& img);
+Texture2D uploadTexture(const PreparedTexture& t, GLenum wrapS);
+
 class SceneAssets {
 public:
   SceneAssets();
@@ -74,7 +88,12 @@ public:
   // `takeTextures` false: a generated texture finished in the background stays waiting (the
   // steps of a frame after its first: the upload, ~30-70 ms for a 1024^2 map on llvmpipe, goes
   // to the next frame's first step instead of lengthening a band).
-  Scene build(const Look& look, bool takeTextures = true);
+  // `waitForMissing` (background textures only): a texture the scene has none of yet (the first
+  // iris, a part's file) is waited for; false: build() returns at once and complete() is false
+  // until a later build() finds it done (its slot is left unbound meanwhile).
+  Scene build(const Look& look, bool takeTextures = true, bool waitForMissing = true);
+  // Whether the last build() bound every texture of the scene.
+  bool complete() const { return complete_; }
   const SceneParts& parts() const { return *parts_; }  // after a successful build()
   // The builder's loaded file (SceneBuilder::hasAsset, adoptAsset): the editor imports on a worker.
   bool hasAsset(const std::string& key) const { return builder_.hasAsset(key); }
@@ -83,10 +102,17 @@ public:
   // Generated eye textures made off the calling thread (the editor, issue 14): while the
   // iris or sclera of new parameters is made, the previous texture stays bound, and a
   // later build() picks the new one up. Off (default): made inline (CLI, tests, exports).
-  // The first texture of a scene is always made inline (there is nothing to show before).
+  // The parts' texture files (artists' maps, the head's baked ones) are read and prepared on a
+  // worker too; a scene's first textures are waited for by build() unless it is told not to
+  // (Renderer::prepareScene: the editor shows its last image, or "loading", meanwhile).
   void setBackgroundTextures(bool on) { backgroundTextures_ = on; }
-  bool texturesPending() const { return irisJob_.pending() || scleraJob_.pending(); }
-  bool texturesReady() const { return irisJob_.ready() || scleraJob_.ready(); }
+  bool texturesPending() const { return irisJob_.pending() || scleraJob_.pending() || partTexturesJob_.pending(); }
+  bool texturesReady() const { return irisJob_.ready() || scleraJob_.ready() || partTexturesJob_.ready(); }
+  bool partTexturesPending() const { return partTexturesJob_.pending(); }
+  // What reads a part's texture (default loadTextureOrChecker); called on the worker in the
+  // background. Tests hold a load back with it.
+  using TextureLoader = std::function<Image(const TextureRef&, std::string& warning)>;
+  void setTextureLoader(TextureLoader loader) { loader_ = std::move(loader); }
   // Counts the generated textures uploaded so far: it changes whenever build() replaced the iris
   // or sclera texture (a frame in steps begins again then: Renderer::stepFrame).
   unsigned textureGeneration() const { return textureGeneration_; }
@@ -111,7 +137,11 @@ private:
   Texture2D iris_, sclera_;
   unsigned textureGeneration_ = 0;
   bool backgroundTextures_ = false;
-  BackgroundImageJob irisJob_, scleraJob_;
+  bool complete_ = true;
+  TextureLoader loader_;
+  BackgroundJob<PreparedTexture> irisJob_, scleraJob_;
+  // The parts' texture files missing from textures_, by key, read and prepared together.
+  BackgroundJob<std::vector<std::pair<std::string, PreparedTexture>>> partTexturesJob_;
 };
 
 }  // namespace eyetooth

@@ -201,7 +201,8 @@ TEST(FrameExr, NormalIsHalfDepthAndMaterialAreFloat) {
   const std::string path = tempPath("types.exr");
   writeFrameExr(path, beautyImage(), {{Aov::Normal, normal}, {Aov::Depth, depthImage()}, {Aov::MaterialId, material}},
                 look, {});
-  const Imf::ChannelList& ch = Imf::InputFile(path.c_str()).header().channels();
+  Imf::InputFile file(path.c_str());
+  const Imf::ChannelList& ch = file.header().channels();
   for (const char* c : {"normal.X", "normal.Y", "normal.Z", "material.R", "depth.Z"}) {
     ASSERT_NE(ch.findChannel(c), nullptr) << c;
     EXPECT_EQ(ch.findChannel(c)->type, c[0] == 'n' ? Imf::HALF : Imf::FLOAT) << c;

@@ -239,10 +239,11 @@ ls -a "$T" | grep -q '\.tmp' && bad "export left temporary files" || ok
 # Sliders drag relative to where they are grabbed: a click leaves the value, a drag moves it.
 # The drag waits out ImGui's double-click time (0.3 s) after the click: with fast frames its press
 # came within it, a double-click, which turns the slider into a text field (seen once in CI).
-# The first UI frames show the warm-up interaction frame while the first full frame refines
-# in steps (app/editor/viewport.cpp), not an empty viewport: the window after one frame.
+# Once the scene's textures are read (on a worker) and the warm-up interaction frame's steps
+# are done, the viewport shows that frame while the first full frame refines in steps
+# (app/editor/viewport.cpp), not an empty viewport: the window one frame after `wait-scene`.
 cat > "$T/first.txt" <<SCRIPT
-wait 1
+wait-scene
 window-screenshot $T/first.png
 quit
 SCRIPT

@@ -18,6 +18,7 @@
 
 #include "render/core/environment.h"
 #include "render/core/interaction.h"
+#include "render/core/mesh_import.h"
 #include "render/gl/pass_accumulate.h"
 #include "render/core/params.h"
 #include "tests/gl_test.h"
@@ -495,7 +496,7 @@ TEST_F(PerformanceGl, SupersededBackgroundTextureNeverShows) {
   RenderOptions o;
   o.backgroundTextures = true;
   editor.setOptions(o);
-  const Image brownImage = render(editor, brown, 64, 48);  // the first texture is made inline
+  const Image brownImage = render(editor, brown, 64, 48);  // the first texture: waited for
   render(editor, blue, 64, 48);    // starts blue in the background; brown stays up
   render(editor, green, 64, 48);   // supersedes blue before it can show
   int frames = 0;
@@ -524,7 +525,7 @@ TEST_F(PerformanceGl, AFinishedTextureWaitsForTheNextFramesFirstStep) {
   RenderOptions o;
   o.backgroundTextures = true;
   editor.setOptions(o);
-  const Image brownImage = render(editor, brown, 64, 48);  // the first texture is made inline
+  const Image brownImage = render(editor, brown, 64, 48);  // the first texture: waited for
   ASSERT_FALSE(samePixels(brownImage, blueImage));
   editor.updatePupil(blue, -1.0);
   editor.beginFrame(blue, 64, 48, 3);
@@ -544,6 +545,63 @@ TEST_F(PerformanceGl, AFinishedTextureWaitsForTheNextFramesFirstStep) {
   EXPECT_TRUE(editor.texturesReady()) << "something took the texture between steps";
   EXPECT_TRUE(samePixels(render(editor, blue, 64, 48), blueImage)) << "the next frame did not show it";
   EXPECT_FALSE(editor.texturesReady());
+}
+
+// The parts' texture files (the head's baked maps) are read and prepared on a worker in the
+// editor (RenderOptions::backgroundTextures): while the loader is held back prepareScene()
+// returns at once and says the scene is incomplete, without asking again; once the files are
+// read it is complete and the frame is the one an inline renderer makes (the same texels: the
+// prepared levels are the inline upload's). A render() of an incomplete scene waits for its
+// textures instead of drawing without them. The loader waits for the test's signal, so the order
+// is forced, not timed.
+TEST_F(PerformanceGl, PartTexturesAreReadOnAWorkerAndRenderAsInline) {
+  TempCacheDir cache;
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);  // the head: its baked hybrid normal and colour maps
+  Renderer inlineRenderer(shaders());
+  const Image reference = render(inlineRenderer, look, 64, 48);
+
+  Renderer editor(shaders());
+  RenderOptions o;
+  o.backgroundTextures = true;
+  editor.setOptions(o);
+  std::mutex mu;
+  std::condition_variable cv;
+  bool release = false;
+  std::atomic<int> loads{0};
+  editor.setTextureLoader([&](const TextureRef& ref, std::string& warning) {
+    {
+      std::unique_lock<std::mutex> lock(mu);
+      // 10 s at most: a load on the calling thread fails the checks below, not hangs.
+      cv.wait_for(lock, std::chrono::seconds(10), [&] { return release; });
+    }
+    ++loads;
+    return loadTextureOrChecker(ref, warning);
+  });
+  EXPECT_FALSE(editor.prepareScene(look)) << "the scene was complete with its texture files held back";
+  EXPECT_TRUE(editor.partTexturesPending());
+  EXPECT_FALSE(editor.prepareScene(look));
+  EXPECT_EQ(loads.load(), 0) << "prepareScene() read a texture on the calling thread";
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    release = true;
+  }
+  cv.notify_all();
+  int polls = 0;
+  while (!editor.prepareScene(look)) {
+    ASSERT_LT(++polls, 60000) << "the texture files were never read";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_GE(loads.load(), 8) << "the head's maps";
+  const int read = loads.load();
+  EXPECT_TRUE(samePixels(render(editor, look, 64, 48), reference)) << "the background-read textures differ";
+  EXPECT_TRUE(editor.prepareScene(look));
+  EXPECT_EQ(loads.load(), read) << "a texture was read twice";
+
+  // render() waits for the files of a scene that has none of them yet.
+  Renderer waiting(shaders());
+  waiting.setOptions(o);
+  EXPECT_TRUE(samePixels(render(waiting, look, 64, 48), reference)) << "a frame was drawn without its textures";
 }
 
 // The viewport's antialiasing at rest: frames jittered by a sub-pixel offset
