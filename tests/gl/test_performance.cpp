@@ -66,6 +66,13 @@ Image render(Renderer& r, const Look& look, int w, int h) {
   return r.readLinear(look);
 }
 
+// As the editor's renderer: textures made and read off the calling thread.
+void useBackgroundTextures(Renderer& r) {
+  RenderOptions o;
+  o.backgroundTextures = true;
+  r.setOptions(o);
+}
+
 bool samePixels(const Image& a, const Image& b) {
   return a.width == b.width && a.height == b.height && a.channels == b.channels && a.pixels == b.pixels;
 }
@@ -493,9 +500,7 @@ TEST_F(PerformanceGl, SupersededBackgroundTextureNeverShows) {
   ASSERT_FALSE(samePixels(blueImage, greenImage));
 
   Renderer editor(shaders());
-  RenderOptions o;
-  o.backgroundTextures = true;
-  editor.setOptions(o);
+  useBackgroundTextures(editor);
   const Image brownImage = render(editor, brown, 64, 48);  // the first texture: waited for
   render(editor, blue, 64, 48);    // starts blue in the background; brown stays up
   render(editor, green, 64, 48);   // supersedes blue before it can show
@@ -522,9 +527,7 @@ TEST_F(PerformanceGl, AFinishedTextureWaitsForTheNextFramesFirstStep) {
   const Image blueImage = render(reference, blue, 64, 48);
 
   Renderer editor(shaders());
-  RenderOptions o;
-  o.backgroundTextures = true;
-  editor.setOptions(o);
+  useBackgroundTextures(editor);
   const Image brownImage = render(editor, brown, 64, 48);  // the first texture: waited for
   ASSERT_FALSE(samePixels(brownImage, blueImage));
   editor.updatePupil(blue, -1.0);
@@ -562,9 +565,7 @@ TEST_F(PerformanceGl, PartTexturesAreReadOnAWorkerAndRenderAsInline) {
   const Image reference = render(inlineRenderer, look, 64, 48);
 
   Renderer editor(shaders());
-  RenderOptions o;
-  o.backgroundTextures = true;
-  editor.setOptions(o);
+  useBackgroundTextures(editor);
   std::mutex mu;
   std::condition_variable cv;
   bool release = false;
@@ -600,7 +601,7 @@ TEST_F(PerformanceGl, PartTexturesAreReadOnAWorkerAndRenderAsInline) {
 
   // render() waits for the files of a scene that has none of them yet.
   Renderer waiting(shaders());
-  waiting.setOptions(o);
+  useBackgroundTextures(waiting);
   EXPECT_TRUE(samePixels(render(waiting, look, 64, 48), reference)) << "a frame was drawn without its textures";
 }
 
