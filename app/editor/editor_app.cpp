@@ -174,6 +174,7 @@ int runEditor(const EditorOptions& opt) {
         gReferenceWoke = true;
         glfwPostEmptyEvent();  // thread-safe in GLFW
       });
+      loadProgramRecord(renderers);
       FrameInfo info;
       info.glRenderer = queryGlInfo().renderer;
       if (opt.verbose) std::fprintf(stderr, "eyetooth: edit: GL %s\n", info.glRenderer.c_str());
@@ -275,6 +276,7 @@ int runEditor(const EditorOptions& opt) {
         s.frameLog.record(ms);
       }
       stopBakeJob();  // a bake in flight is cancelled: nothing half-written lands
+      saveProgramRecord(renderers);
       s.settings.window = ctx.geometry();
       if (io.IniFilename) ImGui::SaveIniSettingsToDisk(io.IniFilename);
     }

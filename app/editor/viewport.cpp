@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -13,6 +14,8 @@
 #include "app/editor/editor_actions.h"
 #include "app/editor/parts_panel.h"
 #include "app/editor/scene_actions.h"
+#include "render/core/atomic_file.h"
+#include "render/core/cache_dir.h"
 #include "render/core/camera.h"
 #include "render/core/framing.h"
 #include "render/core/image.h"
@@ -394,6 +397,49 @@ void syncScene(EditorState& s, ViewportRenderers& r) {
   }
 }
 
+namespace {
+
+std::string programRecordPath() {
+  const std::string dir = eyetoothCacheDir("programs");
+  return dir.empty() ? "" : dir + "/editor.txt";
+}
+
+}  // namespace
+
+void loadProgramRecord(ViewportRenderers& r) {
+  const std::string path = programRecordPath();
+  std::error_code ec;
+  if (path.empty() || !std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > (1u << 20))
+    return;
+  std::ifstream in(path);
+  std::string line;
+  while (r.prebuild.size() < kMaxProgramRecord && std::getline(in, line))
+    if (!line.empty() && line.size() < 1000) r.prebuild.push_back(line);
+}
+
+void saveProgramRecord(const ViewportRenderers& r) {
+  const std::string path = programRecordPath();
+  if (path.empty()) return;
+  std::string text;
+  const std::vector<std::string> keys = r.shaders.builtKeys();
+  for (size_t i = 0; i < keys.size() && i < kMaxProgramRecord; ++i) text += keys[i] + "\n";
+  try {
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    writeFileAtomically(path, text.data(), text.size());
+  } catch (const std::exception&) {
+    // A cache: the next start builds its programs in its first frames instead.
+  }
+}
+
+void prebuildPrograms(ViewportRenderers& r, double budgetMs) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  while (!r.prebuild.empty() && std::chrono::duration<double, std::milli>(Clock::now() - start).count() < budgetMs) {
+    r.shaders.prebuild(r.prebuild.front());
+    r.prebuild.pop_front();
+  }
+}
+
 void drawViewport(EditorState& s, ViewportRenderers& r) {
   r.uiFrameStart = std::chrono::steady_clock::now();
   toolbar(s);
@@ -422,6 +468,9 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   r.width = w;
   r.height = h;
   s.scene.aspect = size.x / size.y;
+  // The last session's programs, built while the scene's textures are read: not in the warm-up
+  // frame's steps (~85 ms of program builds from Mesa's cache at startup).
+  if (!r.prebuild.empty()) prebuildPrograms(r, r.interactionWarm ? 10.0 : 30.0);
   // While a turntable export runs, the viewport renders nothing (renderViewport).
   if (!s.exportJob.running) syncScene(s, r);
   ImDrawList* dl = ImGui::GetWindowDrawList();

@@ -3,6 +3,7 @@
 // A/B split / difference view with a second Renderer sharing the shaders.
 #pragma once
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <string>
 
@@ -61,6 +62,9 @@ struct ViewportRenderers {
   // The scene's first textures are still being read on a worker (Renderer::prepareScene): the
   // last image (or, with none yet, a "loading" fill) stays up and nothing renders.
   bool sceneLoading = false;
+  // Program keys the last session built (loadProgramRecord), built ahead of their first frame a
+  // few per UI frame (the scene's textures are read meanwhile).
+  std::deque<std::string> prebuild;
   // The warm-up interaction frame is in its steps (one a UI frame), and their time so far.
   bool warming = false;
   double warmMs = 0.0;
@@ -86,6 +90,16 @@ void drawViewport(EditorState& s, ViewportRenderers& r);
 // Builds the scene of the look when it changed and reports it (scene_actions.h:
 // sceneBuilt, or sceneFailed, which takes the change back), before the viewport renders.
 void syncScene(EditorState& s, ViewportRenderers& r);
+
+// The programs this session built (ShaderLibrary::builtKeys), recorded at exit in
+// eyetoothCacheDir("programs")/editor.txt, one key a line, written atomically; the next start
+// reads them into `prebuild` (at most kMaxProgramRecord; a missing or bad file: none). What
+// no longer builds is skipped.
+constexpr size_t kMaxProgramRecord = 256;
+void loadProgramRecord(ViewportRenderers& r);
+void saveProgramRecord(const ViewportRenderers& r);
+// Builds programs of `prebuild` until `budgetMs` of this UI frame is spent.
+void prebuildPrograms(ViewportRenderers& r, double budgetMs);
 
 // Renders A (and B when comparing) at w×h if anything changed; returns the
 // texture the viewport shows. Throws what Renderer::render throws.

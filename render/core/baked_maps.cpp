@@ -1,4 +1,5 @@
 #include "render/core/baked_maps.h"
+#include "render/core/cache_dir.h"
 
 #include <sys/stat.h>
 
@@ -112,12 +113,7 @@ std::string bakeKey(const Look& look) {
   return buf;
 }
 
-std::string bakeCacheDir() {
-  if (const char* e = std::getenv("EYETOOTH_CACHE_DIR"); e && *e) return std::string(e) + "/bakes";
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/eyetooth/bakes";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/eyetooth/bakes";
-  return "";
-}
+std::string bakeCacheDir() { return eyetoothCacheDir("bakes"); }
 
 std::string bakeCachePath(const Look& look) {
   const std::string d = bakeCacheDir();

@@ -1,4 +1,5 @@
 #include "render/core/eye_textures.h"
+#include "render/core/cache_dir.h"
 
 #include <algorithm>
 #include <cmath>
@@ -228,12 +229,7 @@ Image generateScleraTexture(const ScleraTextureParams& p) {
   return img;
 }
 
-std::string textureCacheDir() {
-  if (const char* e = std::getenv("EYETOOTH_CACHE_DIR")) return std::string(e) + "/textures";
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/eyetooth/textures";
-  if (const char* h = std::getenv("HOME")) return std::string(h) + "/.cache/eyetooth/textures";
-  return "";
-}
+std::string textureCacheDir() { return eyetoothCacheDir("textures"); }
 
 namespace {
 

@@ -2,6 +2,7 @@
 
 #include "render/core/shading_models.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "render/core/params.h"
@@ -150,6 +151,37 @@ ShaderProgram& ShaderLibrary::get(const ProgramDesc& desc) {
   slot.first = desc;
   slot.second = std::move(prog);
   return *slot.second;
+}
+
+std::vector<std::string> ShaderLibrary::builtKeys() const {
+  std::vector<std::string> keys;
+  for (const auto& [key, entry] : programs_) keys.push_back(key);
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+bool ShaderLibrary::prebuild(const std::string& key) {
+  if (programs_.count(key)) return true;
+  ProgramDesc desc;
+  std::vector<std::string> fields;
+  for (size_t start = 0;;) {
+    const size_t bar = key.find('|', start);
+    fields.push_back(key.substr(start, bar == std::string::npos ? std::string::npos : bar - start));
+    if (bar == std::string::npos) break;
+    start = bar + 1;
+  }
+  if (fields.size() < 2 || fields[0].empty() || fields[1].empty()) return false;
+  desc.vert = fields[0];
+  desc.frag = fields[1];
+  desc.defines.assign(fields.begin() + 2, fields.end());
+  if (desc.key() != key) return false;
+  auto prog = std::make_unique<ShaderProgram>();
+  std::string error;
+  if (!build(desc, *prog, error)) return false;
+  auto& slot = programs_[key];
+  slot.first = desc;
+  slot.second = std::move(prog);
+  return true;
 }
 
 bool ShaderLibrary::reloadChanged() {

@@ -52,6 +52,14 @@ public:
   // the program has never compiled successfully.
   ShaderProgram& get(const ProgramDesc& desc);
 
+  // The key (ProgramDesc::key(): "vert|frag|define|...") of every program built so far, sorted:
+  // what the editor records at exit so that its next start builds them in the UI frames spent
+  // waiting for the scene's textures, not in the first frames' steps (app/editor/viewport.cpp).
+  std::vector<std::string> builtKeys() const;
+  // Builds the program of `key` unless it is built; true when it is. False for a malformed key or
+  // one whose files no longer build (a stale record): nothing is kept, lastError() unchanged.
+  bool prebuild(const std::string& key);
+
   // Rebuilds programs whose files changed. Returns true when anything was
   // rebuilt successfully. Errors go to lastError().
   bool reloadChanged();

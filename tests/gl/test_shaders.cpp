@@ -2,6 +2,7 @@
 // program when a file breaks and reports file:line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -56,4 +57,34 @@ TEST_F(ShadersGl, HotReloadKeepsLastGoodProgramAndReportsFileAndLine) {
   EXPECT_EQ(lib.lastError(), "");
   fs::remove_all(dir);
   resetGlErrorCount();  // the deliberate compile error is not a GL error of the renderer
+}
+
+// The editor's program record (app/editor/viewport.h: builtKeys at exit, prebuild at the next
+// start): a frame's programs recorded by one library and prebuilt by a fresh one are exactly the
+// programs that frame needs (it builds none of its own), and render the same frame; a malformed
+// or stale key builds nothing and leaves no error behind.
+TEST_F(ShadersGl, RecordedProgramsPrebuiltAreTheOnesAFrameUses) {
+  Look look = test::sphereLook();
+  ShaderLibrary first(ShaderSources(""));
+  Renderer a(first);
+  a.render(look, 32, 24);
+  const Image ia = a.readDisplay();
+  const std::vector<std::string> keys = first.builtKeys();
+  ASSERT_FALSE(keys.empty());
+  EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
+
+  ShaderLibrary second(ShaderSources(""));
+  for (const std::string& k : keys) EXPECT_TRUE(second.prebuild(k)) << k;
+  EXPECT_EQ(second.builtKeys(), keys);
+  EXPECT_TRUE(second.prebuild(keys.front())) << "an already built program";
+  for (const std::string bad : {"", "only.vert", "|skin.frag", "post_fullscreen.vert|nowhere.frag",
+                                "post_fullscreen.vert|post_tonemap.frag|main renamed"}) {
+    EXPECT_FALSE(second.prebuild(bad)) << bad;
+    EXPECT_EQ(second.lastError(), "") << bad;
+  }
+  EXPECT_EQ(second.builtKeys(), keys) << "a bad key left a program";
+  Renderer b(second);
+  b.render(look, 32, 24);
+  EXPECT_EQ(second.builtKeys(), keys) << "the frame built a program the record did not hold";
+  EXPECT_EQ(b.readDisplay().pixels, ia.pixels);
 }
