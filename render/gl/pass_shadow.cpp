@@ -158,9 +158,13 @@ std::string shadowContents(const ShadowMaps& maps, const Scene& scene, const Loo
   append(s, plain.id());
   append(s, lashes.id());
   // The look values the lash strands read (eyelashes.*, shadow.eyelash_opacity); no curves among them.
+  // Only those: the program's uniform structs make every shadow.* member active too, and
+  // shadow.quality (the interaction frame's fast filter) or the receivers' bias do not change
+  // what the maps hold (with them every drag's first frame and every return to rest redrew them).
   lashes.uploadLook(look);
   for (size_t i = 0; i < paramTable().size(); ++i)
-    if (lashes.usesLookParam(i)) append(s, look[P(i)].v), append(s, look[P(i)].i);
+    if (lashes.usesLookParam(i) && (paramTable()[i].group == "eyelashes" || P(i) == P::shadow_eyelash_opacity))
+      append(s, look[P(i)].v), append(s, look[P(i)].i);
   for (const auto& v : maps.views) {
     append(s, v.has_value());
     if (v) append(s, v->viewProj), append(s, v->view), append(s, v->nearPlane), append(s, v->farPlane);

@@ -487,6 +487,24 @@ TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {
   light.setI(P::shadow_resolution, 512);  // and so does their resolution
   render(r, light, 64, 48);
   EXPECT_EQ(r.shadowRedraws(), first + 3);
+
+  // The interaction frame's look (fast shadow filter, no anisotropy) and the receivers' settings
+  // (bias, normal offset, skin's mask resolution) filter the same maps: a drag's first frame and
+  // the return to rest reuse them.
+  render(r, interactionLook(light), 64, 48);
+  Look receivers = light;
+  receivers.setF(P::shadow_bias, 2.0f * light.f(P::shadow_bias) + 0.01f);
+  receivers.setF(P::shadow_normal_offset, 2.0f * light.f(P::shadow_normal_offset) + 0.01f);
+  render(r, receivers, 64, 48);
+  render(r, light, 64, 48);
+  EXPECT_EQ(r.shadowRedraws(), first + 3);
+  Look lashes = light;  // what the lash strands cast does redraw them
+  lashes.setF(P::eyelashes_density, 0.5f * light.f(P::eyelashes_density));
+  render(r, lashes, 64, 48);
+  EXPECT_EQ(r.shadowRedraws(), first + 4);
+  lashes.setF(P::shadow_eyelash_opacity, 0.5f * light.f(P::shadow_eyelash_opacity));
+  render(r, lashes, 64, 48);
+  EXPECT_EQ(r.shadowRedraws(), first + 5);
 }
 
 TEST_F(PerformanceGl, SupersededBackgroundTextureNeverShows) {
