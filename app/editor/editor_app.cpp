@@ -193,7 +193,7 @@ int runEditor(const EditorOptions& opt) {
                           std::chrono::duration<double>(Clock::now() - lastEvent).count() < kBusyAfterEvent;
         // A script waiting for the reference leaves the CPU to it, as an idle window does; so do
         // textures being read or generated on workers (polled every kJobPoll, not at full rate).
-        const bool jobWait = s.scriptWaitsForJob || renderers.sceneLoading || renderers.a.texturesPending();
+        const bool jobWait = s.scriptWaitsForJob || (!busy && (renderers.sceneLoading || renderers.a.texturesPending()));
         s.scriptWaitsForJob = false;
         if (busy && !jobWait) {
           glfwPollEvents();

@@ -44,7 +44,7 @@ const std::map<std::string, VerbSpec>& verbs() {
       {"part-model", {2, 2}},  {"part-visible", {2, 2}}, {"isolate", {1, 1}},  {"part-texture", {2, -1}},
       {"select", {1, 1}},      {"expect-selected", {1, 1}}, {"pick-mode", {1, 1}},
       {"blendshape", {2, 2}},  {"reset-blendshapes", {0, 0}}, {"blendshape-filter", {0, -1}}, {"frame", {1, 1}},
-      {"expect-part", {2, 3}}, {"expect-message", {1, -1}}, {"expect-scene", {1, -1}},
+      {"expect-part", {2, 3}}, {"expect-message", {1, -1}}, {"expect-scene", {1, -1}}, {"expect-warning", {1, -1}},
       {"reference", {1, 1}},   {"reference-brdf", {1, 1}}, {"reference-spp", {1, 1}}, {"reference-scale", {1, 1}},
       {"wait-reference", {1, 1}}, {"expect-reference-below", {1, 1}}, {"expect-reference-runs", {1, 1}},
   };
@@ -380,6 +380,14 @@ ScriptStep runScriptAction(EditorState& s, const ScriptAction& a, int& waitFrame
                   " (" + p->modelSource + ")");
     if (a.args.size() == 3 && (a.args[2] == "visible") != p->visible)
       return fail("expected part " + p->name + " to be " + a.args[2]);
+  } else if (v == "expect-warning") {
+    bool found = false;
+    for (const std::string& w : s.scene.warnings) found |= w.find(a.rest) != std::string::npos;
+    if (!found) {
+      std::string have;
+      for (const std::string& w : s.scene.warnings) have += (have.empty() ? "" : " | ") + w;
+      return fail("expected a scene warning containing '" + a.rest + "', have '" + have + "'");
+    }
   } else if (v == "expect-message") {
     if (s.message.find(a.rest) == std::string::npos)
       return fail("expected the status line to contain '" + a.rest + "', have '" + s.message + "'");

@@ -241,8 +241,14 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // A scene whose textures are not all there yet (its first frame, a new head's maps: read and
   // prepared on a worker) is not drawn: a frame of it would wait for them on this thread. A
   // screenshot waits (the frame below does).
-  r.sceneLoading = s.screenshotPath.empty() && !r.a.prepareScene(lookA);
-  if (r.sceneLoading) return r.shownA;
+  r.sceneLoading = false;  // (also when prepareScene throws)
+  const bool complete = !s.screenshotPath.empty() || r.a.prepareScene(lookA);
+  // The textures' warnings (a file that could not be read: a checker) come with them, after the
+  // scene's build reported its own (syncScene).
+  if (complete && s.screenshotPath.empty())
+    if (std::vector<std::string> w = r.a.sceneWarnings(); w != s.scene.warnings) s.scene.warnings = std::move(w);
+  r.sceneLoading = !complete;
+  if (r.sceneLoading) return comparing(s) ? r.compare.output() : r.shownA;
   // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
   // frame (the first frame settles it) and re-render while it still moves.
   const double now = std::chrono::duration<double>(t0.time_since_epoch()).count();
@@ -291,7 +297,13 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       // A screenshot runs them all at once and goes on to its own frame.
       const bool whole = !s.screenshotPath.empty();
       r.warming = true;
-      if (!whole && stepBudget() < 0.5 * ViewportRenderers::kFrameStepMs) return r.shownA;  // textures were uploaded: next UI frame
+      // Textures uploaded (or an environment's step) took this UI frame: the next one, but
+      // never more than a few frames later.
+      if (!whole && stepBudget() < 0.5 * ViewportRenderers::kFrameStepMs && r.warmDeferred < 3) {
+        ++r.warmDeferred;
+        return comparing(s) ? r.compare.output() : r.shownA;
+      }
+      r.warmDeferred = 0;
       const InteractionFrame f = r.interaction.frame(w, h);
       const Look warmLook = interactionLook(lookA);
       if (!r.a.framePendingFor(warmLook, f.width, f.height)) {
@@ -305,13 +317,13 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
         glFinish();
         r.warmMs += std::chrono::duration<double, std::milli>(Clock::now() - w0).count();
       } while (whole && !warmed);
-      if (!warmed) return r.shownA;
+      if (!warmed) return comparing(s) ? r.compare.output() : r.shownA;
       r.warming = false;
       showCopy(r, r.a.displayTexture());
       r.interaction.settle(r.warmMs, f.divisor);
       r.interactionWarm = true;
       r.shaders.get({"post_fullscreen.vert", "post_accumulate.frag", {}});  // the antialiasing's, compiled now too
-      if (!whole) return r.shownA;  // the refined frame begins with the next UI frame
+      if (!whole) return comparing(s) ? r.compare.output() : r.shownA;  // the refined frame begins with the next UI frame
     }
     bool complete = true;
     if (atRest) {
@@ -421,7 +433,7 @@ void saveProgramRecord(const ViewportRenderers& r) {
   const std::string path = programRecordPath();
   if (path.empty()) return;
   std::string text;
-  const std::vector<std::string> keys = r.shaders.builtKeys();
+  const std::vector<std::string> keys = r.shaders.usedKeys();
   for (size_t i = 0; i < keys.size() && i < kMaxProgramRecord; ++i) text += keys[i] + "\n";
   try {
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());
@@ -470,7 +482,8 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   s.scene.aspect = size.x / size.y;
   // The last session's programs, built while the scene's textures are read: not in the warm-up
   // frame's steps (~85 ms of program builds from Mesa's cache at startup).
-  if (!r.prebuild.empty()) prebuildPrograms(r, r.interactionWarm ? 10.0 : 30.0);
+  // Not during the warm-up frame's steps (they would only grow), and not later than needed.
+  if (!r.prebuild.empty() && (r.sceneLoading || r.interactionWarm)) prebuildPrograms(r, r.sceneLoading ? 30.0 : 10.0);
   // While a turntable export runs, the viewport renders nothing (renderViewport).
   if (!s.exportJob.running) syncScene(s, r);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -486,6 +499,7 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
       r.renderError.clear();
     } catch (const std::exception& e) {
       r.renderError = e.what();
+      r.sceneLoading = r.warming = false;  // an error is shown, not "loading"; nothing to wait for
     }
   }
   s.viewportLoading = !s.scene.loadingMesh.empty() || r.sceneLoading || r.warming;

@@ -68,6 +68,7 @@ struct ViewportRenderers {
   // The warm-up interaction frame is in its steps (one a UI frame), and their time so far.
   bool warming = false;
   double warmMs = 0.0;
+  int warmDeferred = 0;  // UI frames the next warm-up step waited for room
   unsigned envA = 0, envB = 0;  // the environment generation a and b last rendered with
   Texture2D shownA;            // what the viewport shows: a copy of A's last complete frame
                                // (before the first: the warm-up interaction frame)
@@ -91,7 +92,7 @@ void drawViewport(EditorState& s, ViewportRenderers& r);
 // sceneBuilt, or sceneFailed, which takes the change back), before the viewport renders.
 void syncScene(EditorState& s, ViewportRenderers& r);
 
-// The programs this session built (ShaderLibrary::builtKeys), recorded at exit in
+// The programs this session used (ShaderLibrary::usedKeys, first used first), recorded at exit in
 // eyetoothCacheDir("programs")/editor.txt, one key a line, written atomically; the next start
 // reads them into `prebuild` (at most kMaxProgramRecord; a missing or bad file: none). What
 // no longer builds is skipped.

@@ -39,6 +39,18 @@ bool parseTurnTarget(const std::string& s, TurnTarget& out) {
 
 const char* pupilModeName(PupilMode m) { return m == PupilMode::Settle ? "settle" : "animate"; }
 
+namespace {
+
+bool hasExrOutput(const TurntableSettings& s) {
+  for (const std::string& o : s.outputs) {
+    FramePattern p;
+    if (p.parse(o).empty() && imageFileKindFor(p.expand(s.range.first)) == ImageFileKind::Exr) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::string validateSettings(const TurntableSettings& s) {
   std::vector<Aov> aovs;
   if (auto e = parseAovList(s.aovs, allAovs(), aovs); !e.empty()) return e;
@@ -59,7 +71,7 @@ std::string validateSettings(const TurntableSettings& s) {
   if (s.outputs.empty()) return "no output given (--out PATTERN)";
   if (!isExrCompression(s.compression))
     return "compression '" + s.compression + "' is not one of none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab";
-  if (s.cryptomatte)  // Cryptomatte's ids are hashes: any change breaks the mattes
+  if (s.cryptomatte && hasExrOutput(s))  // Cryptomatte's ids are hashes: any change breaks the mattes
     if (const auto c = alteredDataChannels(s.compression, {}, true); !c.empty())
       return "--cryptomatte needs a compression that keeps its ids exact: " +
              s.compression.substr(0, s.compression.find(':')) + " changes " + c.front() +
@@ -71,13 +83,8 @@ std::string validateSettings(const TurntableSettings& s) {
 }
 
 std::string lossyDataWarning(const TurntableSettings& s) {
-  bool exr = false;
-  for (const std::string& o : s.outputs) {
-    FramePattern p;
-    exr |= p.parse(o).empty() && imageFileKindFor(p.expand(s.range.first)) == ImageFileKind::Exr;
-  }
   std::vector<Aov> aovs;
-  if (!exr || !parseAovList(s.aovs, allAovs(), aovs).empty()) return "";
+  if (!hasExrOutput(s) || !parseAovList(s.aovs, allAovs(), aovs).empty()) return "";
   const std::vector<std::string> altered = alteredDataChannels(s.compression, aovs, false);
   if (altered.empty()) return "";
   std::string names;

@@ -111,5 +111,7 @@ void computeTangents(MeshData& mesh);
 // An image for a texture slot: the embedded image, or the file if it is a readable
 // PNG/JPEG/EXR/HDR; else a magenta/black checker, with `warning` naming the file and why.
 Image loadTextureOrChecker(const TextureRef& ref, std::string& warning);
+// The magenta/black checker that stands in for a missing or unreadable texture.
+Image missingTextureChecker();
 
 }  // namespace eyetooth

@@ -74,6 +74,8 @@ Image checkerImage() {
 
 }  // namespace meshio
 
+Image missingTextureChecker() { return meshio::checkerImage(); }
+
 Image loadTextureOrChecker(const TextureRef& ref, std::string& warning) {
   warning.clear();
   if (ref.image) return *ref.image;

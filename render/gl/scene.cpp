@@ -226,8 +226,16 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
     partTexturesJob_.request(jobKey, [missingTextures, loader = loader_] {
       std::vector<std::pair<std::string, PreparedTexture>> out;
       for (const auto& [key, ref] : missingTextures) {
+        // One texture that cannot be made stands in as a checker, as a missing file does: the
+        // rest of the set still arrives (a failed job would not be asked for again).
         std::string warning;
-        PreparedTexture t = prepareTexture(loader ? loader(ref, warning) : loadTextureOrChecker(ref, warning));
+        PreparedTexture t;
+        try {
+          t = prepareTexture(loader ? loader(ref, warning) : loadTextureOrChecker(ref, warning));
+        } catch (const std::exception& e) {
+          warning = "'" + ref.path + "': " + e.what() + "; using a checker";
+          t = prepareTexture(missingTextureChecker());
+        }
         t.warning = warning;
         out.emplace_back(key, std::move(t));
       }

@@ -140,7 +140,10 @@ bool ShaderLibrary::build(const ProgramDesc& desc, ShaderProgram& out, std::stri
 ShaderProgram& ShaderLibrary::get(const ProgramDesc& desc) {
   const std::string key = desc.key();
   auto it = programs_.find(key);
-  if (it != programs_.end()) return *it->second.second;
+  if (it != programs_.end()) {
+    firstUse_.try_emplace(key, firstUse_.size() + 1);
+    return *it->second.second;
+  }
   auto prog = std::make_unique<ShaderProgram>();
   std::string error;
   if (!build(desc, *prog, error)) {
@@ -150,13 +153,16 @@ ShaderProgram& ShaderLibrary::get(const ProgramDesc& desc) {
   auto& slot = programs_[key];
   slot.first = desc;
   slot.second = std::move(prog);
+  firstUse_.try_emplace(key, firstUse_.size() + 1);
   return *slot.second;
 }
 
-std::vector<std::string> ShaderLibrary::builtKeys() const {
+std::vector<std::string> ShaderLibrary::usedKeys() const {
+  std::vector<std::pair<uint64_t, std::string>> used;
+  for (const auto& [key, seq] : firstUse_) used.emplace_back(seq, key);
+  std::sort(used.begin(), used.end());
   std::vector<std::string> keys;
-  for (const auto& [key, entry] : programs_) keys.push_back(key);
-  std::sort(keys.begin(), keys.end());
+  for (auto& [seq, key] : used) keys.push_back(std::move(key));
   return keys;
 }
 

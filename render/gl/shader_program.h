@@ -4,6 +4,7 @@
 // last good program keeps rendering while the error is reported.
 #pragma once
 #include <memory>
+#include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -52,10 +53,13 @@ public:
   // the program has never compiled successfully.
   ShaderProgram& get(const ProgramDesc& desc);
 
-  // The key (ProgramDesc::key(): "vert|frag|define|...") of every program built so far, sorted:
-  // what the editor records at exit so that its next start builds them in the UI frames spent
-  // waiting for the scene's textures, not in the first frames' steps (app/editor/viewport.cpp).
-  std::vector<std::string> builtKeys() const;
+  // The key (ProgramDesc::key(): "vert|frag|define|...") of every program get() has returned, in
+  // the order of their first use: what the editor records at exit so that its next start builds
+  // them in the UI frames spent waiting for the scene's textures, not in the first frames' steps
+  // (app/editor/viewport.cpp). Programs only prebuilt are not among them (a record does not grow
+  // with what a session never drew).
+  std::vector<std::string> usedKeys() const;
+  size_t builtCount() const { return programs_.size(); }
   // Builds the program of `key` unless it is built; true when it is. False for a malformed key or
   // one whose files no longer build (a stale record): nothing is kept, lastError() unchanged.
   bool prebuild(const std::string& key);
@@ -72,6 +76,7 @@ private:
   ShaderSources sources_;
   std::unordered_map<std::string, std::pair<ProgramDesc, std::unique_ptr<ShaderProgram>>> programs_;
   std::string lastError_;
+  std::unordered_map<std::string, uint64_t> firstUse_;  // by key: the sequence number of its first get()
 };
 
 }  // namespace eyetooth

@@ -354,6 +354,19 @@ assert d['parts'] == {'M_Teeth': {'model': 'skin'}}, d.get('parts')
 assert d['scene']['mesh'] == sys.argv[1], d['scene']" "$T/two.obj" && ok || bad "saved preset has the part's model and the mesh: $(cat "$T/mesh.json")"
 read -r m _ _ <<<"$(stat_of "$T/mesh.png" StdDev 2>/dev/null)"
 awk -v r="${m:-0}" 'BEGIN { exit !(r > 5) }' && ok || bad "the kept scene still renders after the failed loads"
+# A part's texture file that is not there: read on the worker (the viewport waits with its last
+# image), a checker stands in, and the Parts panel's warning names it once it has been read.
+cat > "$T/texture.txt" <<SCRIPT
+wait-scene
+part-texture M_Face albedo $T/nowhere.png
+wait 1
+wait-scene
+wait 1
+expect-warning nowhere.png': texture not found; using a checker
+quit
+SCRIPT
+out=$(timeout 120 "$ET" edit "$T/two.obj" --size 800x500 --no-config --script "$T/texture.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "missing-texture session exited $rc: $out"
 
 # ---- 5. bad scripts and arguments ------------------------------------------------------
 "$ET" edit --help | grep -q -- '--script' && ok || bad "edit --help"

@@ -582,12 +582,13 @@ TEST_F(PerformanceGl, PartTexturesAreReadOnAWorkerAndRenderAsInline) {
   Renderer inlineRenderer(shaders());
   const Image reference = render(inlineRenderer, look, 64, 48);
 
-  Renderer editor(shaders());
-  useBackgroundTextures(editor);
+  // Before the renderer: its workers, which call the loader, are joined when it goes.
   std::mutex mu;
   std::condition_variable cv;
   bool release = false;
   std::atomic<int> loads{0};
+  Renderer editor(shaders());
+  useBackgroundTextures(editor);
   editor.setTextureLoader([&](const TextureRef& ref, std::string& warning) {
     {
       std::unique_lock<std::mutex> lock(mu);
@@ -621,6 +622,33 @@ TEST_F(PerformanceGl, PartTexturesAreReadOnAWorkerAndRenderAsInline) {
   Renderer waiting(shaders());
   useBackgroundTextures(waiting);
   EXPECT_TRUE(samePixels(render(waiting, look, 64, 48), reference)) << "a frame was drawn without its textures";
+}
+
+// A part's texture that cannot be made on the worker (the loader throws: out of memory, a broken
+// decoder) stands in as a checker with a warning, as a missing file does; the other textures of
+// the set still arrive and the scene completes (a failed job is never asked for again, so an
+// all-or-nothing set would have broken the scene for good).
+TEST_F(PerformanceGl, AnUnreadablePartTextureIsACheckerNotABrokenScene) {
+  TempCacheDir cache;
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);
+  std::atomic<int> calls{0};
+  Renderer editor(shaders());
+  useBackgroundTextures(editor);
+  editor.setTextureLoader([&](const TextureRef& ref, std::string& warning) {
+    if (calls++ == 0) throw std::runtime_error("the decoder gave up");
+    return loadTextureOrChecker(ref, warning);
+  });
+  int polls = 0;
+  while (!editor.prepareScene(look)) {
+    ASSERT_LT(++polls, 60000) << "the texture files were never read";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_GE(calls.load(), 8);
+  int named = 0;
+  for (const std::string& w : editor.sceneWarnings()) named += w.find("the decoder gave up; using a checker") != std::string::npos;
+  EXPECT_EQ(named, 1) << "the failed texture's warning";
+  EXPECT_NO_THROW(render(editor, look, 64, 48));
 }
 
 // The viewport's antialiasing at rest: frames jittered by a sub-pixel offset

@@ -59,32 +59,37 @@ TEST_F(ShadersGl, HotReloadKeepsLastGoodProgramAndReportsFileAndLine) {
   resetGlErrorCount();  // the deliberate compile error is not a GL error of the renderer
 }
 
-// The editor's program record (app/editor/viewport.h: builtKeys at exit, prebuild at the next
+// The editor's program record (app/editor/viewport.h: usedKeys at exit, prebuild at the next
 // start): a frame's programs recorded by one library and prebuilt by a fresh one are exactly the
-// programs that frame needs (it builds none of its own), and render the same frame; a malformed
-// or stale key builds nothing and leaves no error behind.
+// programs that frame needs (it builds none of its own), and render the same frame; prebuilt
+// programs count as used only once a frame gets them; a malformed or stale key builds nothing
+// and leaves no error behind.
 TEST_F(ShadersGl, RecordedProgramsPrebuiltAreTheOnesAFrameUses) {
   Look look = test::sphereLook();
   ShaderLibrary first(ShaderSources(""));
   Renderer a(first);
   a.render(look, 32, 24);
   const Image ia = a.readDisplay();
-  const std::vector<std::string> keys = first.builtKeys();
+  const std::vector<std::string> keys = first.usedKeys();
   ASSERT_FALSE(keys.empty());
-  EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
+  EXPECT_EQ(keys.size(), first.builtCount());
+  a.render(look, 32, 24);
+  EXPECT_EQ(first.usedKeys(), keys) << "the order of first use changed";
 
   ShaderLibrary second(ShaderSources(""));
   for (const std::string& k : keys) EXPECT_TRUE(second.prebuild(k)) << k;
-  EXPECT_EQ(second.builtKeys(), keys);
+  EXPECT_EQ(second.builtCount(), keys.size());
+  EXPECT_TRUE(second.usedKeys().empty()) << "prebuilt programs counted as used";
   EXPECT_TRUE(second.prebuild(keys.front())) << "an already built program";
   for (const std::string bad : {"", "only.vert", "|skin.frag", "post_fullscreen.vert|nowhere.frag",
                                 "post_fullscreen.vert|post_tonemap.frag|main renamed"}) {
     EXPECT_FALSE(second.prebuild(bad)) << bad;
     EXPECT_EQ(second.lastError(), "") << bad;
   }
-  EXPECT_EQ(second.builtKeys(), keys) << "a bad key left a program";
+  EXPECT_EQ(second.builtCount(), keys.size()) << "a bad key left a program";
   Renderer b(second);
   b.render(look, 32, 24);
-  EXPECT_EQ(second.builtKeys(), keys) << "the frame built a program the record did not hold";
+  EXPECT_EQ(second.builtCount(), keys.size()) << "the frame built a program the record did not hold";
+  EXPECT_EQ(second.usedKeys(), keys);
   EXPECT_EQ(b.readDisplay().pixels, ia.pixels);
 }
