@@ -261,11 +261,13 @@ void Renderer::invalidateShadows() {
 int Renderer::shadowRedraws() const { return shadows_ ? shadows_->redraws : 0; }
 
 const SceneParts& Renderer::sceneParts(const Look& look) {
+  assets_.setUploadBudgetMs(0.0);
   assets_.build(look, false, false);  // parts only: a finished texture waits for a frame's first step
   return assets_.parts();
 }
 
-bool Renderer::prepareScene(const Look& look) {
+bool Renderer::prepareScene(const Look& look, double uploadBudgetMs) {
+  assets_.setUploadBudgetMs(uploadBudgetMs);
   assets_.build(look, false, false);
   return assets_.complete();
 }
@@ -278,6 +280,7 @@ std::vector<std::string> Renderer::sceneWarnings() const {
 }
 
 double Renderer::adaptingRadiance(const Look& look) {
+  assets_.setUploadBudgetMs(0.0);
   const Scene scene = assets_.build(look, false, false);
   if (scene.pupilProbes.empty()) return 0.0;
   double sum = 0.0;

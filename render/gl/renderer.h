@@ -144,7 +144,9 @@ public:
   // frame of it starts without waiting; false while backgroundTextures still reads a texture the
   // scene has none of yet (a scene's first iris, a new part's files: the editor keeps its last
   // image meanwhile and asks again next UI frame). Throws like sceneParts().
-  bool prepareScene(const Look& look);
+  // Uploads of textures the worker read take at most about `uploadBudgetMs` of a call (at least
+  // one a call), so a new head's big maps arrive over several UI frames.
+  bool prepareScene(const Look& look, double uploadBudgetMs = 25.0);
   // Files of the parts' textures are being read off the thread (backgroundTextures).
   bool partTexturesPending() const { return assets_.partTexturesPending(); }
   // What reads the parts' texture files (SceneAssets::setTextureLoader; tests).

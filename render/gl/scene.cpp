@@ -1,6 +1,7 @@
 #include "render/gl/scene.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <glm/gtc/type_ptr.hpp>
@@ -210,6 +211,10 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
       if (!findTextureSlot(p.model, slotName)) continue;
       const std::string& key = keyOf[&ref] = textureKey(ref);
       if (textures_.count(key)) continue;
+      if (std::any_of(toUpload_.begin(), toUpload_.end(), [&](const auto& u) { return u.first == key; })) {
+        complete_ = false;  // read, its upload waits for a later build
+        continue;
+      }
       if (!backgroundTextures_) {
         GpuTexture gt;
         const Image img = loader_ ? loader_(ref, gt.warning) : loadTextureOrChecker(ref, gt.warning);
@@ -243,12 +248,28 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
     });
     if (waitForMissing) partTexturesJob_.wait();
     if (auto done = partTexturesJob_.take()) {
-      for (auto& [key, t] : *done) textures_[key] = GpuTexture{uploadTexture(t, GL_REPEAT), t.warning};
-      ++textureGeneration_;
+      for (auto& d : *done) toUpload_.push_back(std::move(d));
     } else {
       if (!partTexturesJob_.error().empty()) throw std::runtime_error(partTexturesJob_.error());
       complete_ = false;
     }
+  }
+  // The uploads of what the worker read: all of them for a frame, else (a budget above 0) at
+  // least one and as many as fit uploadBudgetMs_ (a new head's 4K maps: ~30-60 ms each on
+  // llvmpipe), the rest later.
+  if (!toUpload_.empty()) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    size_t n = 0;
+    while (n < toUpload_.size() &&
+           (waitForMissing || (uploadBudgetMs_ > 0.0 && n == 0) ||
+            std::chrono::duration<double, std::milli>(Clock::now() - start).count() < uploadBudgetMs_)) {
+      auto& [key, t] = toUpload_[n++];
+      textures_[key] = GpuTexture{uploadTexture(t, GL_REPEAT), t.warning};
+    }
+    toUpload_.erase(toUpload_.begin(), toUpload_.begin() + std::ptrdiff_t(n));
+    if (n > 0) ++textureGeneration_;
+    if (!toUpload_.empty()) complete_ = false;
   }
 
   for (auto& [key, m] : meshes_) m.used = false;

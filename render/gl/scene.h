@@ -113,6 +113,10 @@ public:
   // background. Tests hold a load back with it.
   using TextureLoader = std::function<Image(const TextureRef&, std::string& warning)>;
   void setTextureLoader(TextureLoader loader) { loader_ = std::move(loader); }
+  // How long a build() that does not wait for missing textures may spend uploading the ones the
+  // worker read (above 0: at least one each build; the rest the next build; 0: none):
+  // Renderer::prepareScene sets it, its parts and pupil queries set 0.
+  void setUploadBudgetMs(double ms) { uploadBudgetMs_ = ms; }
   // Counts the generated textures uploaded so far: it changes whenever build() replaced the iris
   // or sclera texture (a frame in steps begins again then: Renderer::stepFrame).
   unsigned textureGeneration() const { return textureGeneration_; }
@@ -142,6 +146,8 @@ private:
   BackgroundJob<PreparedTexture> irisJob_, scleraJob_;
   // The parts' texture files missing from textures_, by key, read and prepared together.
   BackgroundJob<std::vector<std::pair<std::string, PreparedTexture>>> partTexturesJob_;
+  std::vector<std::pair<std::string, PreparedTexture>> toUpload_;  // read, not yet uploaded
+  double uploadBudgetMs_ = 1e30;
 };
 
 }  // namespace eyetooth

@@ -571,8 +571,9 @@ TEST_F(PerformanceGl, AFinishedTextureWaitsForTheNextFramesFirstStep) {
 // The parts' texture files (the head's baked maps) are read and prepared on a worker in the
 // editor (RenderOptions::backgroundTextures): while the loader is held back prepareScene()
 // returns at once and says the scene is incomplete, without asking again; once the files are
-// read it is complete and the frame is the one an inline renderer makes (the same texels: the
-// prepared levels are the inline upload's). A render() of an incomplete scene waits for its
+// read it is complete (their uploads spread over calls by a time budget, at least one a call) and
+// the frame is the one an inline renderer makes (the same texels: the prepared levels are the
+// inline upload's). A render() of an incomplete scene waits for its
 // textures instead of drawing without them. The loader waits for the test's signal, so the order
 // is forced, not timed.
 TEST_F(PerformanceGl, PartTexturesAreReadOnAWorkerAndRenderAsInline) {
@@ -607,12 +608,15 @@ TEST_F(PerformanceGl, PartTexturesAreReadOnAWorkerAndRenderAsInline) {
     release = true;
   }
   cv.notify_all();
-  int polls = 0;
-  while (!editor.prepareScene(look)) {
-    ASSERT_LT(++polls, 60000) << "the texture files were never read";
+  for (int i = 0; editor.partTexturesPending(); ++i) {
+    ASSERT_LT(i, 60000) << "the texture files were never read";
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+  // Their uploads with no time to spare: one a call, the scene complete with the last.
+  int partial = 0;
+  while (!editor.prepareScene(look, 1e-9)) ASSERT_LT(++partial, 100000);
   EXPECT_GE(loads.load(), 8) << "the head's maps";
+  EXPECT_GE(partial, loads.load() - 1) << "the uploads were not spread over the calls";
   const int read = loads.load();
   EXPECT_TRUE(samePixels(render(editor, look, 64, 48), reference)) << "the background-read textures differ";
   EXPECT_TRUE(editor.prepareScene(look));
