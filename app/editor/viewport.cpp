@@ -218,12 +218,14 @@ void writeScreenshot(EditorState& s, ViewportRenderers& r) {
 }
 
 // Copies `src` into what the viewport shows (r.shownA).
-void showCopy(ViewportRenderers& r, const Texture2D& src) {
-  if (r.shownA.width() != src.width() || r.shownA.height() != src.height() || r.shownA.format() != src.format())
-    r.shownA = Texture2D(src.format(), src.width(), src.height());
-  glCopyImageSubData(src.id(), GL_TEXTURE_2D, 0, 0, 0, 0, r.shownA.id(), GL_TEXTURE_2D, 0, 0, 0, 0, src.width(),
+void copyInto(Texture2D& dst, const Texture2D& src) {
+  if (dst.width() != src.width() || dst.height() != src.height() || dst.format() != src.format())
+    dst = Texture2D(src.format(), src.width(), src.height());
+  glCopyImageSubData(src.id(), GL_TEXTURE_2D, 0, 0, 0, 0, dst.id(), GL_TEXTURE_2D, 0, 0, 0, 0, src.width(),
                      src.height(), 1);
 }
+
+void showCopy(ViewportRenderers& r, const Texture2D& src) { copyInto(r.shownA, src); }
 
 }  // namespace
 
@@ -269,7 +271,10 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // At rest (not comparing, no screenshot): frames in steps over several UI frames, begun again
   // for another look or size (the Renderer begins one again itself for a new environment or
   // texture), then the antialiasing's.
-  const bool atRest = !interacting && !comparing(s) && s.screenshotPath.empty();
+  // The A/B views refine in steps too (A first, then B), the last complete pair compared
+  // meanwhile; only without them does the viewport antialias at rest.
+  const bool stepped = !interacting && s.screenshotPath.empty();
+  const bool atRest = stepped && !comparing(s);
   auto refinedBands = [&] {
     const double last = r.a.steppedFrameMs();  // ~0.7 of a frame is its surface pass
     const int bands = last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
@@ -282,8 +287,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     const double spentMs = std::chrono::duration<double, std::milli>(Clock::now() - r.uiFrameStart).count();
     return std::max(ViewportRenderers::kFrameStepMs - spentMs, 1.0);
   };
-  // A screenshot is the plain frame, as `eyetooth render` makes it: not the last jittered one.
-  if (!s.screenshotPath.empty() && r.aaSamples > 1) r.validA = false;
+  // A screenshot is the plain frame, as `eyetooth render` makes it: not the last jittered one;
+  // so is what the A/B views compare (B is never jittered).
+  if ((!s.screenshotPath.empty() || comparing(s)) && r.aaSamples > 1) r.validA = false;
   if (!r.validA || r.aw != w || r.ah != h || r.lastA != lookA || pupilMoving || texturesArrived) {
     r.validA = false;
     if (!r.interactionWarm && !interacting) {
@@ -326,7 +332,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       if (!whole) return comparing(s) ? r.compare.output() : r.shownA;  // the refined frame begins with the next UI frame
     }
     bool complete = true;
-    if (atRest) {
+    if (stepped) {
       if (!r.a.framePendingFor(lookA, w, h)) r.a.beginFrame(lookA, w, h, refinedBands());
       complete = r.a.advanceFrame(stepBudget());
     } else {
@@ -365,8 +371,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   }
   const CompareMode mode = s.compare.mode == ViewMode::Difference ? CompareMode::Difference : CompareMode::Split;
   if (referenceIsB(s.compare)) {  // B is traced in the background (stepReference)
-    r.compare.run(r.shaders, r.a.displayTexture(), referenceTexture(r.reference), mode, s.compare.split,
-                  s.compare.diffGain);
+    r.compare.run(r.shaders, r.shownA, referenceTexture(r.reference), mode, s.compare.split, s.compare.diffGain);
     if (rendered) {
       glFinish();
       r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -379,15 +384,31 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   if (!r.validB || r.bw != w || r.bh != h || r.lastB != lookB || r.b.texturesReady() ||
       r.b.environment().generation() != r.envB) {
     r.validB = false;
-    r.b.updatePupil(lookB, -1.0);
-    r.b.render(lookB, w, h);
-    r.envB = r.b.environment().generation();
-    r.lastB = lookB;
-    r.bw = w;
-    r.bh = h;
-    r.validB = rendered = true;
+    bool completeB = false;
+    if (!stepped) {
+      r.b.updatePupil(lookB, -1.0);
+      r.b.render(lookB, w, h);
+      completeB = true;
+    } else if (r.validA && r.b.prepareScene(lookB) && stepBudget() >= 0.5 * ViewportRenderers::kFrameStepMs) {
+      // After A's frame, in the room the UI frame has left (advanceFrame runs at least one step).
+      if (!r.b.framePendingFor(lookB, w, h)) {
+        r.b.updatePupil(lookB, -1.0);
+        r.b.beginFrame(lookB, w, h, refinedBands());
+      }
+      completeB = r.b.advanceFrame(stepBudget());
+    }
+    if (completeB) {
+      copyInto(r.shownB, r.b.displayTexture());
+      r.envB = r.b.environment().generation();
+      r.lastB = lookB;
+      r.bw = w;
+      r.bh = h;
+      r.validB = rendered = true;
+    }
   }
-  r.compare.run(r.shaders, r.a.displayTexture(), r.b.displayTexture(), mode, s.compare.split, s.compare.diffGain);
+  // Until B has a frame of this size, A alone.
+  if (r.shownB.width() != r.shownA.width() || r.shownB.height() != r.shownA.height()) return r.shownA;
+  r.compare.run(r.shaders, r.shownA, r.shownB, mode, s.compare.split, s.compare.diffGain);
   if (rendered) {
     glFinish();
     r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

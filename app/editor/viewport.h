@@ -37,7 +37,8 @@ struct ViewportRenderers {
   // The refined frame at rest renders in steps (Renderer::beginFrame: the surface pass in bands)
   // of about this many ms per UI frame (less what the scene rebuild and the environment took of
   // it), the last complete image (shownA) up meanwhile; a band
-  // aims at kBandMs. Interaction frames, the A/B views and screenshots render whole.
+  // aims at kBandMs. The A/B views step A's frame and then B's; interaction frames and
+  // screenshots render whole.
   static constexpr double kFrameStepMs = 50.0;
   static constexpr double kBandMs = 30.0;
   bool refining() const { return a.framePending(); }
@@ -72,6 +73,7 @@ struct ViewportRenderers {
   unsigned envA = 0, envB = 0;  // the environment generation a and b last rendered with
   Texture2D shownA;            // what the viewport shows: a copy of A's last complete frame
                                // (before the first: the warm-up interaction frame)
+  Texture2D shownB;            // B's last complete frame (the A/B views; B renders in steps too)
   std::string renderError;   // why the last frame could not render ("" when fine)
   double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
   InteractionScale interaction;  // the interaction frames' divisor, adapted to their times

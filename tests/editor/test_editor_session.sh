@@ -141,6 +141,23 @@ out=$(edit "$START" --no-config --script "$T/ab.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "A/B session exited $rc: $out"
 read -r m _ _ <<<"$(stat_of "$T/diff_same.png" Max)"
 [[ "$m" == "0" ]] && ok || bad "difference of identical looks is black (max $m)"
+# The live A/B views refine A and then B in steps (not whole in one UI frame) and compare their
+# last complete frames: the difference of identical looks is black there too, also after the
+# viewport had antialiased A (B is never jittered: A is rendered plain again for the views).
+cat > "$T/ablive.txt" <<SCRIPT
+wait-scene
+wait 150
+snapshot-b
+view diff
+wait 80
+window-screenshot $T/ablive.png
+quit
+SCRIPT
+out=$(edit "$START" --no-config --script "$T/ablive.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "live A/B session exited $rc: $out"
+oiiotool "$T/ablive.png" --cut 300x300+250+200 -o "$T/ablive_face.png" >/dev/null 2>&1
+read -r m _ _ <<<"$(stat_of "$T/ablive_face.png" Max)"
+[[ "$m" == "0" ]] && ok || bad "the live difference of identical looks is black (max $m)"
 read -r m _ _ <<<"$(stat_of "$T/diff.png" Max)"
 [[ -n "$m" && "$m" -gt 20 ]] && ok || bad "difference of different looks is visible (max $m)"
 [[ -s "$T/split.png" ]] && ok || bad "split screenshot"
