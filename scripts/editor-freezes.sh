@@ -70,6 +70,14 @@ set bake.samples 2
 bake skin
 wait-bake
 wait 20
+mark ab-open
+snapshot-b
+view split
+wait 60
+mark ab-edit
+set post.exposure 0.5
+wait 40
+view a
 mark quit
 quit
 SCRIPT
