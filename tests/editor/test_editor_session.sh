@@ -26,6 +26,16 @@ bad() { echo "FAIL: $*"; fails=$((fails+1)); }
 # The window is 1280x800 on a 1280x800 screen: the viewport's size follows from the layout.
 edit() { timeout 180 "$ET" edit --size 1280x800 "$@"; }
 stat_of() { oiiotool --stats "$1" | sed -n "s/^ *Stats $2: //p" | awk '{print $1, $2, $3}'; }
+# Runs the session script $T/NAME.txt (it takes the window screenshot $T/NAME.png) and sets
+# face_stat to statistic STAT of the window's face region (300x300 at 250,200: inside the
+# viewport); a failed session is a failure of its own.
+window_face_stat() {
+  local out rc
+  out=$(edit "$START" --no-config --script "$T/$1.txt" 2>&1); rc=$?
+  [[ $rc -eq 0 ]] && ok || bad "$1 session exited $rc: $out"
+  oiiotool "$T/$1.png" --cut 300x300+250+200 -o "$T/$1_face.png" >/dev/null 2>&1
+  face_stat=$(stat_of "$T/$1_face.png" "$2")
+}
 png_size() { python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); assert d[:8]==b'\x89PNG\r\n\x1a\n'; print('%dx%d' % struct.unpack('>II', d[16:24]))" "$1"; }
 
 # The starting look: the shipped default with post.exposure pinned to 0, so
@@ -141,6 +151,8 @@ out=$(edit "$START" --no-config --script "$T/ab.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "A/B session exited $rc: $out"
 read -r m _ _ <<<"$(stat_of "$T/diff_same.png" Max)"
 [[ "$m" == "0" ]] && ok || bad "difference of identical looks is black (max $m)"
+read -r m _ _ <<<"$(stat_of "$T/diff.png" Max)"
+[[ -n "$m" && "$m" -gt 20 ]] && ok || bad "difference of different looks is visible (max $m)"
 # The live A/B views refine A and then B in steps (not whole in one UI frame) and compare their
 # last complete frames: the difference of identical looks is black there too, also after the
 # viewport had antialiased A (B is never jittered: A is rendered plain again for the views).
@@ -153,13 +165,9 @@ wait 80
 window-screenshot $T/ablive.png
 quit
 SCRIPT
-out=$(edit "$START" --no-config --script "$T/ablive.txt" 2>&1); rc=$?
-[[ $rc -eq 0 ]] && ok || bad "live A/B session exited $rc: $out"
-oiiotool "$T/ablive.png" --cut 300x300+250+200 -o "$T/ablive_face.png" >/dev/null 2>&1
-read -r m _ _ <<<"$(stat_of "$T/ablive_face.png" Max)"
+window_face_stat ablive Max
+read -r m _ _ <<<"$face_stat"
 [[ "$m" == "0" ]] && ok || bad "the live difference of identical looks is black (max $m)"
-read -r m _ _ <<<"$(stat_of "$T/diff.png" Max)"
-[[ -n "$m" && "$m" -gt 20 ]] && ok || bad "difference of different looks is visible (max $m)"
 [[ -s "$T/split.png" ]] && ok || bad "split screenshot"
 
 # ---- 3. real input through ImGui (legacy io): a slider drag is one undo step; the shortcuts --
@@ -264,10 +272,8 @@ wait-scene
 window-screenshot $T/first.png
 quit
 SCRIPT
-out=$(edit "$START" --no-config --script "$T/first.txt" 2>&1); rc=$?
-[[ $rc -eq 0 ]] && ok || bad "first-frame session exited $rc: $out"
-oiiotool "$T/first.png" --cut 300x300+250+200 -o "$T/first_face.png" >/dev/null 2>&1
-read -r r _ _ <<<"$(stat_of "$T/first_face.png" Avg)"
+window_face_stat first Avg
+read -r r _ _ <<<"$face_stat"
 awk -v r="$r" 'BEGIN { exit !(r > 80) }' && ok || bad "the viewport's first frames are empty (mean red $r of 255 on the face)"
 # The resolution gate changes what the window shows.
 cat > "$T/slider.txt" <<SCRIPT
