@@ -225,8 +225,6 @@ void copyInto(Texture2D& dst, const Texture2D& src) {
                      src.height(), 1);
 }
 
-void showCopy(ViewportRenderers& r, const Texture2D& src) { copyInto(r.shownA, src); }
-
 }  // namespace
 
 // `interacting`: an interaction frame (render/core/interaction.h): its look, and its time
@@ -235,9 +233,11 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   bool rendered = false;
+  // What the viewport shows when this UI frame draws nothing new.
+  auto shown = [&]() -> const Texture2D& { return comparing(s) ? r.compare.output() : r.shownA; };
   // While a turntable export runs it owns the GL time (one frame per UI frame): the
   // viewport keeps showing its last image.
-  if (s.exportJob.running && r.validA) return comparing(s) ? r.compare.output() : r.shownA;
+  if (s.exportJob.running && r.validA) return shown();
   auto viewLook = [&](const Look& l) { return interacting ? interactionLook(gatedLook(l, s.gate)) : gatedLook(l, s.gate); };
   const Look lookA = viewLook(s.doc.look());  // the resolution gate may widen the view
   // A scene whose textures are not all there yet (its first frame, a new head's maps: read and
@@ -250,7 +250,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   if (complete && s.screenshotPath.empty())
     if (std::vector<std::string> w = r.a.sceneWarnings(); w != s.scene.warnings) s.scene.warnings = std::move(w);
   r.sceneLoading = !complete;
-  if (r.sceneLoading) return comparing(s) ? r.compare.output() : r.shownA;
+  if (r.sceneLoading) return shown();
   // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
   // frame (the first frame settles it) and re-render while it still moves.
   const double now = std::chrono::duration<double>(t0.time_since_epoch()).count();
@@ -307,7 +307,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       // never more than a few frames later.
       if (!whole && stepBudget() < 0.5 * ViewportRenderers::kFrameStepMs && r.warmDeferred < 3) {
         ++r.warmDeferred;
-        return comparing(s) ? r.compare.output() : r.shownA;
+        return shown();
       }
       r.warmDeferred = 0;
       const InteractionFrame f = r.interaction.frame(w, h);
@@ -323,13 +323,13 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
         glFinish();
         r.warmMs += std::chrono::duration<double, std::milli>(Clock::now() - w0).count();
       } while (whole && !warmed);
-      if (!warmed) return comparing(s) ? r.compare.output() : r.shownA;
+      if (!warmed) return shown();
       r.warming = false;
-      showCopy(r, r.a.displayTexture());
+      copyInto(r.shownA, r.a.displayTexture());
       r.interaction.settle(r.warmMs, f.divisor);
       r.interactionWarm = true;
       r.shaders.get({"post_fullscreen.vert", "post_accumulate.frag", {}});  // the antialiasing's, compiled now too
-      if (!whole) return comparing(s) ? r.compare.output() : r.shownA;  // the refined frame begins with the next UI frame
+      if (!whole) return shown();  // the refined frame begins with the next UI frame
     }
     bool complete = true;
     if (stepped) {
@@ -340,7 +340,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     }
     if (complete) {
       // What the viewport shows: a copy, so that a frame in steps never shows half-drawn.
-      showCopy(r, r.a.displayTexture());
+      copyInto(r.shownA, r.a.displayTexture());
       r.envA = r.a.environment().generation();
       r.lastA = lookA;
       r.aw = w;
@@ -358,7 +358,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     if (!r.a.framePendingFor(lookA, w, h, jitter)) r.a.beginFrame(lookA, w, h, refinedBands(), jitter);
     if (r.a.advanceFrame(stepBudget())) {
       r.accumulate.add(r.shaders, r.a.displayTexture(), r.aaSamples++);
-      showCopy(r, r.accumulate.mean());
+      copyInto(r.shownA, r.accumulate.mean());
     }
   }
   if (!comparing(s)) {
@@ -501,9 +501,9 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   r.width = w;
   r.height = h;
   s.scene.aspect = size.x / size.y;
-  // The last session's programs, built while the scene's textures are read: not in the warm-up
-  // frame's steps (~85 ms of program builds from Mesa's cache at startup).
-  // Not during the warm-up frame's steps (they would only grow), and not later than needed.
+  // The last session's programs, built while the scene's textures are read (~85 ms of builds
+  // from Mesa's cache at startup), and after the warm-up frame; not during its steps, which
+  // they would only lengthen.
   if (!r.prebuild.empty() && (r.sceneLoading || r.interactionWarm)) prebuildPrograms(r, r.sceneLoading ? 30.0 : 10.0);
   // While a turntable export runs, the viewport renders nothing (renderViewport).
   if (!s.exportJob.running) syncScene(s, r);

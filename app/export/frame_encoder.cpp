@@ -34,7 +34,7 @@ AovLayout aovLayout(Aov a) {
     case Aov::Ao: return {{"Y"}, {0}, false, false};
     case Aov::Normal: return {{"X", "Y", "Z"}, {0, 1, 2}, false, true};
     case Aov::Depth: return {{"Z"}, {0}, true, true};
-    case Aov::MaterialId: return {{"R"}, {0}, true, true};
+    case Aov::MaterialId: return {{"R"}, {0}, true, true, true};
     default: return {{"R", "G", "B"}, {0, 1, 2}, false, false};  // an AOV added after this table
   }
 }
@@ -82,13 +82,24 @@ std::string materialName(int id) {
 }
 }  // namespace
 
+namespace {
+
+// CryptoMaterial00.R ... CryptoMaterial01.A: two layers of two ranks (id, coverage) each, float.
+std::vector<std::string> cryptoChannelNames() {
+  std::vector<std::string> n;
+  for (int l = 0; l < kCryptoRanks / 2; ++l)
+    for (const char* c : {"R", "G", "B", "A"}) n.push_back(std::string(kCryptoLayer) + "0" + std::to_string(l) + "." + c);
+  return n;
+}
+
+}  // namespace
+
 std::vector<std::string> exrChannelNames(const std::vector<Aov>& aovs, bool cryptomatte) {
   std::vector<std::string> n = {"R", "G", "B", "A"};
   for (Aov a : aovs)
     for (auto& c : aovLayout(a).channels) n.push_back(std::string(aovName(a)) + "." + c);
   if (cryptomatte)
-    for (int l = 0; l < kCryptoRanks / 2; ++l)
-      for (const char* c : {"R", "G", "B", "A"}) n.push_back(std::string(kCryptoLayer) + "0" + std::to_string(l) + "." + c);
+    for (std::string& c : cryptoChannelNames()) n.push_back(std::move(c));
   return n;
 }
 
@@ -98,20 +109,15 @@ std::vector<std::string> alteredDataChannels(const std::string& compression, con
   for (Aov a : aovs) {
     const AovLayout l = aovLayout(a);
     if (!l.isData) continue;
-    // The material ids are small integers (ET_MATERIAL_*): exact in pxr24's 24-bit float.
-    if (a == Aov::MaterialId && compression.substr(0, compression.find(':')) == "pxr24") continue;
     for (const std::string& c : l.channels) {
       const std::string name = std::string(aovName(a)) + "." + c;
-      if (exrCompressionAltersChannel(compression, name, l.isFloat ? ExrPixel::Float : ExrPixel::Half))
+      if (exrCompressionAltersChannel(compression, name, l.isFloat ? ExrPixel::Float : ExrPixel::Half, l.integers))
         out.push_back(name);
     }
   }
   if (cryptomatte)
-    for (int l = 0; l < kCryptoRanks / 2; ++l)
-      for (const char* c : {"R", "G", "B", "A"}) {
-        const std::string name = std::string(kCryptoLayer) + "0" + std::to_string(l) + "." + c;
-        if (exrCompressionAltersChannel(compression, name, ExrPixel::Float)) out.push_back(name);
-      }
+    for (std::string& c : cryptoChannelNames())
+      if (exrCompressionAltersChannel(compression, c, ExrPixel::Float)) out.push_back(std::move(c));
   return out;
 }
 

@@ -29,6 +29,7 @@ struct AovLayout {
   std::vector<int> source;            // Image channel of each
   bool isFloat = false;               // float (data) or half (colour)
   bool isData = false;                // point-sampled, never filtered (ids, depth, normals)
+  bool integers = false;              // small integers only (ids: exrCompressionAltersChannel)
 };
 AovLayout aovLayout(Aov a);
 // Every AOV this exporter knows how to lay out, in Renderer::availableAovs() order.

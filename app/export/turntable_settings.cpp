@@ -74,7 +74,7 @@ std::string validateSettings(const TurntableSettings& s) {
   if (s.cryptomatte && hasExrOutput(s))  // Cryptomatte's ids are hashes: any change breaks the mattes
     if (const auto c = alteredDataChannels(s.compression, {}, true); !c.empty())
       return "--cryptomatte needs a compression that keeps its ids exact: " +
-             s.compression.substr(0, s.compression.find(':')) + " changes " + c.front() +
+             exrCompressionName(s.compression) + " changes " + c.front() +
              " (use zip, zips, piz, rle, none, b44 or b44a)";
   if (!(s.fps > 0.0 && s.fps <= kMaxFps)) return "fps must be in (0, 1000]";
   if (s.resume && s.overwrite) return "--resume and --overwrite exclude each other";
@@ -89,7 +89,7 @@ std::string lossyDataWarning(const TurntableSettings& s) {
   if (altered.empty()) return "";
   std::string names;
   for (const std::string& c : altered) names += (names.empty() ? "" : ", ") + c;
-  return "compression " + s.compression.substr(0, s.compression.find(':')) + " changes the values of the data layers' " +
+  return "compression " + exrCompressionName(s.compression) + " changes the values of the data layers' " +
          names + " (lossy); zip, zips, piz, rle or none keep them exact";
 }
 

@@ -27,17 +27,20 @@ namespace fs = std::filesystem;
 
 namespace eyetooth {
 
+std::string exrCompressionName(const std::string& compression) { return compression.substr(0, compression.find(':')); }
+
 bool isExrCompression(const std::string& name) {
   static const char* kNames[] = {"none", "rle", "zip", "zips", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"};
-  const std::string base = name.substr(0, name.find(':'));
+  const std::string base = exrCompressionName(name);
   for (const char* n : kNames)
     if (base == n) return true;
   return false;
 }
 
-bool exrCompressionAltersChannel(const std::string& compression, const std::string& channel, ExrPixel type) {
-  const std::string base = compression.substr(0, compression.find(':'));
-  if (base == "pxr24") return type == ExrPixel::Float;
+bool exrCompressionAltersChannel(const std::string& compression, const std::string& channel, ExrPixel type,
+                                 bool smallIntegers) {
+  const std::string base = exrCompressionName(compression);
+  if (base == "pxr24") return type == ExrPixel::Float && !smallIntegers;
   if (base == "b44" || base == "b44a") return type == ExrPixel::Half;
   if (base == "dwaa" || base == "dwab") {
     const auto dot = channel.rfind('.');
@@ -82,7 +85,7 @@ void writeExrChannels(const std::string& path, int w, int h, const std::vector<E
   // The header holds exactly what is asked (not OpenImageIO's writer, which stamps capDate with
   // the clock), so the same frame gives the same bytes.
   Imf::Header header(w, h);
-  const std::string base = options.compression.substr(0, options.compression.find(':'));
+  const std::string base = exrCompressionName(options.compression);
   header.compression() = compressionFor(base);
   if (const auto colon = options.compression.find(':'); colon != std::string::npos) {
     const std::string level = options.compression.substr(colon + 1);

@@ -41,6 +41,8 @@ struct ExrWriteOptions {
 
 // The compression names OpenEXR accepts (without a ":level" suffix).
 bool isExrCompression(const std::string& name);
+// The compression's name without its level: "dwaa:45" -> "dwaa".
+std::string exrCompressionName(const std::string& compression);
 
 enum class ExrPixel { Half, Float };
 // Whether `compression` ("dwaa:45" as well) may change the values of a channel of this name and
@@ -48,10 +50,12 @@ enum class ExrPixel { Half, Float };
 // channels to 24 bits (half is exact); b44 and b44a quantize half channels (float is stored as
 // it is); dwaa and dwab quantize the half and float channels whose name ends in R, G, B, Y, BY or
 // RY after its last '.' (case-sensitive: DwaCompressor's default rules), so "material.R" and
-// "normal.Y" are lossy under them and "normal.X", "depth.Z" and "A" are not. Data layers (ids,
-// normals, depth, Cryptomatte) need every value kept; tests/cpu/test_exr_zip.cpp pins the rules
-// against OpenEXR itself.
-bool exrCompressionAltersChannel(const std::string& compression, const std::string& channel, ExrPixel type);
+// "normal.Y" are lossy under them and "normal.X", "depth.Z" and "A" are not. `smallIntegers`:
+// the channel holds only integers below 65536 (material ids), which pxr24's 24-bit floats keep.
+// Data layers (ids, normals, depth, Cryptomatte) need every value kept;
+// tests/cpu/test_exr_zip.cpp pins the rules against OpenEXR itself.
+bool exrCompressionAltersChannel(const std::string& compression, const std::string& channel, ExrPixel type,
+                                 bool smallIntegers = false);
 
 // One file channel read straight from memory: pixel (x, y), y = 0 the top row, is the value of
 // type `memory` at base + x * xStride + y * yStride (bytes). A negative yStride reads rows

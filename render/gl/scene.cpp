@@ -140,6 +140,22 @@ std::vector<glm::vec4> partData(const SceneParts& sp, const ScenePart& p) {
   return {};
 }
 
+// A part's texture read and prepared (any thread). One that cannot be made stands in as a
+// checker with a warning, as a missing file does (loadTextureOrChecker): in the background the
+// rest of its set still arrives (a failed job is not asked for again).
+PreparedTexture readPartTexture(const SceneAssets::TextureLoader& loader, const TextureRef& ref) {
+  std::string warning;
+  PreparedTexture t;
+  try {
+    t = prepareTexture(loader(ref, warning));
+  } catch (const std::exception& e) {
+    warning = "'" + ref.path + "': " + e.what() + "; using a checker";
+    t = prepareTexture(missingTextureChecker());
+  }
+  t.warning = warning;
+  return t;
+}
+
 glm::vec4 uvBounds(const MeshData& m) {
   if (m.uvs.empty()) return {0, 0, 1, 1};
   glm::vec2 lo(1e30f), hi(-1e30f);
@@ -216,10 +232,8 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
         continue;
       }
       if (!backgroundTextures_) {
-        GpuTexture gt;
-        const Image img = loader_ ? loader_(ref, gt.warning) : loadTextureOrChecker(ref, gt.warning);
-        gt.tex = uploadTexture(prepareTexture(img), GL_REPEAT);
-        textures_.emplace(key, std::move(gt));
+        const PreparedTexture t = readPartTexture(loader_, ref);
+        textures_.emplace(key, GpuTexture{uploadTexture(t, GL_REPEAT), t.warning});
       } else if (std::none_of(missingTextures.begin(), missingTextures.end(), [&](const auto& m) { return m.first == key; })) {
         missingTextures.emplace_back(key, ref);
       }
@@ -230,20 +244,7 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
     for (const auto& m : missingTextures) jobKey += m.first + "\n";
     partTexturesJob_.request(jobKey, [missingTextures, loader = loader_] {
       std::vector<std::pair<std::string, PreparedTexture>> out;
-      for (const auto& [key, ref] : missingTextures) {
-        // One texture that cannot be made stands in as a checker, as a missing file does: the
-        // rest of the set still arrives (a failed job would not be asked for again).
-        std::string warning;
-        PreparedTexture t;
-        try {
-          t = prepareTexture(loader ? loader(ref, warning) : loadTextureOrChecker(ref, warning));
-        } catch (const std::exception& e) {
-          warning = "'" + ref.path + "': " + e.what() + "; using a checker";
-          t = prepareTexture(missingTextureChecker());
-        }
-        t.warning = warning;
-        out.emplace_back(key, std::move(t));
-      }
+      for (const auto& [key, ref] : missingTextures) out.emplace_back(key, readPartTexture(loader, ref));
       return out;
     });
     if (waitForMissing) partTexturesJob_.wait();

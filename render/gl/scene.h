@@ -142,7 +142,7 @@ private:
   unsigned textureGeneration_ = 0;
   bool backgroundTextures_ = false;
   bool complete_ = true;
-  TextureLoader loader_;
+  TextureLoader loader_ = loadTextureOrChecker;
   BackgroundJob<PreparedTexture> irisJob_, scleraJob_;
   // The parts' texture files missing from textures_, by key, read and prepared together.
   BackgroundJob<std::vector<std::pair<std::string, PreparedTexture>>> partTexturesJob_;

@@ -276,6 +276,22 @@ TEST(ExrCompressionRules, AlteredChannelsAreTheOnesOpenExrChanges) {
             << compression << " " << (isFloat ? "float " : "half ") << names[k];
       }
     }
+  // Small integers (material ids): pxr24's 24-bit floats keep them, DWA does not.
+  std::vector<float> ids(size_t(w) * h);
+  for (size_t i = 0; i < ids.size(); ++i) ids[i] = float((i * 7919) % 65536);
+  for (const char* compression : {"pxr24", "dwaa"}) {
+    const std::string path = dir / (std::string("ids_") + compression + ".exr");
+    ExrWriteOptions o;
+    o.compression = compression;
+    writeExrChannels(path, w, h, {{"material.R", ExrPixel::Float, ExrPixel::Float, ids.data(), 4, 4 * w}}, o);
+    Imf::InputFile file(path.c_str());
+    std::vector<float> back(ids.size());
+    Imf::FrameBuffer fb;
+    fb.insert("material.R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(back.data()), 4, 4 * size_t(w)));
+    file.setFrameBuffer(fb);
+    file.readPixels(0, h - 1);
+    EXPECT_EQ(back != ids, exrCompressionAltersChannel(compression, "material.R", ExrPixel::Float, true)) << compression;
+  }
   EXPECT_TRUE(exrCompressionAltersChannel("dwaa:45", "material.R", ExrPixel::Float)) << "a level suffix";
   EXPECT_FALSE(exrCompressionAltersChannel("zip:9", "material.R", ExrPixel::Float));
 }
