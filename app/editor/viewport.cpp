@@ -275,12 +275,14 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // meanwhile; only without them does the viewport antialias at rest.
   const bool stepped = !interacting && s.screenshotPath.empty();
   const bool atRest = stepped && !comparing(s);
-  auto refinedBands = [&] {
-    const double last = r.a.steppedFrameMs();  // ~0.7 of a frame is its surface pass
+  // For A's frames, or B's (its own measurements: B's first frame has none, A's time then).
+  auto refinedBands = [&](const Renderer& view, const Look& look) {
+    const double last = view.steppedFrameMs() > 0.0 ? view.steppedFrameMs() : r.a.steppedFrameMs();
+    // ~0.7 of a frame is its surface pass
     const int bands = last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
     // Bands equal in rows (another framing: nothing measured) twice as many, so the one through
     // the eyes stays near the budget too; the next frame cuts them by cost.
-    return r.a.hasBandMeasurement(lookA, h) ? bands : std::min(2 * bands, 24);
+    return view.hasBandMeasurement(look, h) ? bands : std::min(2 * bands, 24);
   };
   // What the UI frame has left after the scene's rebuild and the environment's step.
   auto stepBudget = [&r] {
@@ -333,7 +335,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     }
     bool complete = true;
     if (stepped) {
-      if (!r.a.framePendingFor(lookA, w, h)) r.a.beginFrame(lookA, w, h, refinedBands());
+      if (!r.a.framePendingFor(lookA, w, h)) r.a.beginFrame(lookA, w, h, refinedBands(r.a, lookA));
       complete = r.a.advanceFrame(stepBudget());
     } else {
       r.a.render(lookA, w, h);
@@ -355,7 +357,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     // (in steps, as the refined frame), each averaged into the image shown. The lowest priority:
     // it waits while textures, an environment or a bake are made on the two cores.
     const glm::vec2 jitter = accumulationJitter(r.aaSamples);
-    if (!r.a.framePendingFor(lookA, w, h, jitter)) r.a.beginFrame(lookA, w, h, refinedBands(), jitter);
+    if (!r.a.framePendingFor(lookA, w, h, jitter)) r.a.beginFrame(lookA, w, h, refinedBands(r.a, lookA), jitter);
     if (r.a.advanceFrame(stepBudget())) {
       r.accumulate.add(r.shaders, r.a.displayTexture(), r.aaSamples++);
       copyInto(r.shownA, r.accumulate.mean());
@@ -380,6 +382,10 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     return r.compare.output();
   }
   const Look lookB = viewLook(s.compare.b);
+  // B's work in a UI frame only while this much of the frame's budget is left: its scene's
+  // build (48 ms the first time) in a UI frame where A ran nothing, its pupil and first
+  // environment (~60 ms from the disk cache) and each step in half a frame's room.
+  auto roomForB = [&](double fraction = 0.5) { return stepBudget() >= fraction * ViewportRenderers::kFrameStepMs; };
   r.b.environment().advance();
   if (!r.validB || r.bw != w || r.bh != h || r.lastB != lookB || r.b.texturesReady() ||
       r.b.environment().generation() != r.envB) {
@@ -389,13 +395,14 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.b.updatePupil(lookB, -1.0);
       r.b.render(lookB, w, h);
       completeB = true;
-    } else if (r.validA && r.b.prepareScene(lookB) && stepBudget() >= 0.5 * ViewportRenderers::kFrameStepMs) {
+    } else if (r.validA && roomForB(0.9) && r.b.prepareScene(lookB) && roomForB()) {
       // After A's frame, in the room the UI frame has left (advanceFrame runs at least one step).
       if (!r.b.framePendingFor(lookB, w, h)) {
-        r.b.updatePupil(lookB, -1.0);
-        r.b.beginFrame(lookB, w, h, refinedBands());
+        if (!r.b.hasBandMeasurement(lookB, h) && r.a.hasBandMeasurement(lookB, h)) r.b.adoptStepTimes(r.a);
+        r.b.updatePupil(lookB, -1.0);  // (B's first: its environment, ~60 ms from the disk cache)
+        r.b.beginFrame(lookB, w, h, refinedBands(r.b, lookB));
       }
-      completeB = r.b.advanceFrame(stepBudget());
+      if (roomForB()) completeB = r.b.advanceFrame(stepBudget());
     }
     if (completeB) {
       copyInto(r.shownB, r.b.displayTexture());

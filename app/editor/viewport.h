@@ -23,6 +23,7 @@ struct ViewportRenderers {
     RenderOptions o;
     o.backgroundTextures = true;  // new iris/sclera textures are made off the UI thread
     o.shadowTrianglesPerStep = kShadowTrianglesPerStep;
+    o.allocationMsPerStep = kAllocationMsPerStep;
     a.setOptions(o);
     b.setOptions(o);
     // A new environment map prefilters in steps of about this long between frames, the previous
@@ -34,6 +35,9 @@ struct ViewportRenderers {
   // Shadow-map triangles per step of a refined frame: ~5k triangles/ms into the default maps on
   // llvmpipe (a 500k-triangle head's two maps were 186 ms in one step), so about 30 ms.
   static constexpr size_t kShadowTrianglesPerStep = 150000;
+  // A new size's frame targets and shadow maps allocated in calls of about this many ms
+  // (RenderOptions::allocationMsPerStep: a view's first frame at 1280×720 zero-fills ~105 ms).
+  static constexpr double kAllocationMsPerStep = 30.0;
   // The refined frame at rest renders in steps (Renderer::beginFrame: the surface pass in bands)
   // of about this many ms per UI frame (less what the scene rebuild and the environment took of
   // it), the last complete image (shownA) up meanwhile; a band

@@ -1,5 +1,7 @@
 #include "render/gl/frame_targets.h"
 
+#include <chrono>
+
 namespace eyetooth {
 
 void FrameTargets::ensureAoScale(int scale) {
@@ -21,19 +23,25 @@ void FrameTargets::ensureShadowMask() {
   shadowMaskFbo.attach({&shadowMask}, &shadowMaskDepth);
 }
 
-void FrameTargets::ensure(int w, int h) {
-  if (w == width && h == height) return;
+void FrameTargets::allocate(int target, int w, int h) {
+  switch (target) {
+    case 0: linear = Texture2D(GL_RGBA16F, w, h); break;
+    case 1: diffuse = Texture2D(GL_RGBA16F, w, h); break;
+    case 2: specular = Texture2D(GL_RGBA16F, w, h); break;
+    case 3: normalMaterial = Texture2D(GL_RGBA16F, w, h); break;
+    case 4: depth = Texture2D(GL_DEPTH32F_STENCIL8, w, h); break;  // stencil: which pixels show an eyeball (overlays)
+    case 5: aoRaw = Texture2D(GL_RGBA32UI, (w + aoScale - 1) / aoScale, (h + aoScale - 1) / aoScale); break;
+    case 6: ao = Texture2D(GL_R16F, w, h); break;
+    case 7: composited = Texture2D(GL_RGBA16F, w, h); break;
+    case 8: display = Texture2D(GL_RGBA8, w, h); break;
+    default: break;
+  }
+}
+
+void FrameTargets::attachAll(int w, int h) {
   width = w;
   height = h;
-  linear = Texture2D(GL_RGBA16F, w, h);
-  diffuse = Texture2D(GL_RGBA16F, w, h);
-  specular = Texture2D(GL_RGBA16F, w, h);
-  normalMaterial = Texture2D(GL_RGBA16F, w, h);
-  depth = Texture2D(GL_DEPTH32F_STENCIL8, w, h);  // stencil: which pixels show an eyeball (overlays)
-  aoRaw = Texture2D(GL_RGBA32UI, (w + aoScale - 1) / aoScale, (h + aoScale - 1) / aoScale);
-  ao = Texture2D(GL_R16F, w, h);
-  composited = Texture2D(GL_RGBA16F, w, h);
-  display = Texture2D(GL_RGBA8, w, h);
+  pendingWidth_ = pendingHeight_ = pendingNext_ = 0;
   for (const Texture2D* t : {&normalMaterial, &aoRaw, &ao}) {
     // exact texel fetches: no filtering across material edges
     glTextureParameteri(t->id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -45,6 +53,30 @@ void FrameTargets::ensure(int w, int h) {
   aoFbo.attach({&ao}, nullptr);
   compositeFbo.attach({&composited}, nullptr);
   displayFbo.attach({&display}, nullptr);
+}
+
+void FrameTargets::ensure(int w, int h) {
+  if (w == width && h == height) return;
+  for (int t = 0; t < kSizedTargets; ++t) allocate(t, w, h);
+  attachAll(w, h);
+}
+
+bool FrameTargets::ensureSome(int w, int h, double budgetMs) {
+  if (w == width && h == height) return true;
+  if (w != pendingWidth_ || h != pendingHeight_) {
+    pendingWidth_ = w;
+    pendingHeight_ = h;
+    pendingNext_ = 0;
+  }
+  width = height = 0;  // some targets have another size until the last is allocated
+  const auto t0 = std::chrono::steady_clock::now();
+  do {
+    allocate(pendingNext_++, w, h);
+  } while (pendingNext_ < kSizedTargets &&
+           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() < budgetMs);
+  if (pendingNext_ < kSizedTargets) return false;
+  attachAll(w, h);
+  return true;
 }
 
 }  // namespace eyetooth

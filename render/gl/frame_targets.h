@@ -33,11 +33,22 @@ struct FrameTargets {
 
   // (Re)allocates when the size changed (aoRaw: ceil(w / aoScale) × ceil(h / aoScale)).
   void ensure(int w, int h);
+  // The same over several calls: each allocates targets of the new size while it has spent less
+  // than `budgetMs` (at least one a call; llvmpipe zero-fills new storage, ~1.6 ms/MB here: a
+  // 1280×720 set was 85 ms in one UI frame of the editor). True when every target has the size;
+  // until then width and height are 0, so that an ensure() of any size allocates them all.
+  bool ensureSome(int w, int h, double budgetMs);
   // (Re)allocates aoRaw when its scale (1 or 2) changed.
   void ensureAoScale(int scale);
   // Allocates shadowMask at this size the first time a frame needs it (a frame at the largest
   // size without the mask spares its memory).
   void ensureShadowMask();
+
+private:
+  static constexpr int kSizedTargets = 9;  // linear ... display, in allocate()'s order
+  void allocate(int target, int w, int h);
+  void attachAll(int w, int h);  // the filters and framebuffers once all are allocated
+  int pendingWidth_ = 0, pendingHeight_ = 0, pendingNext_ = 0;  // ensureSome's progress
 };
 
 }  // namespace eyetooth

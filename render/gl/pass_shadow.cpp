@@ -41,8 +41,10 @@ ShadowMaps::~ShadowMaps() {
   glDeleteSamplers(1, &depthSampler_);
 }
 
-void ShadowMaps::ensure(int lights, int env, int layers) {
+bool ShadowMaps::ensure(int lights, int env, int layers) {
+  bool allocated = false;
   if (lights != lightRes_ || layers != lightLayers_) {
+    allocated = true;
     glDeleteTextures(1, &lights_);
     glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &lights_);
     glTextureStorage3D(lights_, 1, GL_DEPTH_COMPONENT32F, lights, lights, layers);
@@ -51,12 +53,14 @@ void ShadowMaps::ensure(int lights, int env, int layers) {
     contents.clear();
   }
   if (env != envRes_) {
+    allocated = true;
     glDeleteTextures(1, &env_);
     glCreateTextures(GL_TEXTURE_2D, 1, &env_);
     glTextureStorage2D(env_, 1, GL_DEPTH_COMPONENT32F, env, env);
     envRes_ = env;
     contents.clear();
   }
+  return allocated;
 }
 
 void ShadowMaps::bind(ShaderProgram& prog) const {
@@ -182,7 +186,7 @@ std::string shadowContents(const ShadowMaps& maps, const Scene& scene, const Loo
 }  // namespace
 
 bool runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
-                   ShadowMaps& maps, size_t trianglesPerCall) {
+                   ShadowMaps& maps, size_t trianglesPerCall, bool allocateApart) {
   for (auto& v : maps.views) v.reset();
   if (!look.b(P::shadow_enabled) || !scene.parts) {
     maps.drawing = false;
@@ -210,7 +214,7 @@ bool runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look,
   for (int i = 0; i < ET_MAX_LIGHTS; ++i)
     if (maps.views[size_t(i)]) layers = i + 1;
   const int res = look.i(P::shadow_resolution);
-  maps.ensure(res, std::max(256, res / 4), layers);
+  if (maps.ensure(res, std::max(256, res / 4), layers) && allocateApart) return false;  // drawn in the next call
   if (env && look.b(P::env_enabled) && look.f(P::shadow_environment) > 0.0f) {
     maps.envDominant = env->dominantDirection(look);
     maps.views[ET_SHADOW_ENV] =

@@ -34,7 +34,8 @@ public:
 
   // (Re)allocates the maps: `lights` texels square for the lights (`layers` of them: light i
   // draws into layer i), `env` for the environment.
-  void ensure(int lights, int env, int layers);
+  // True when it (re)allocated storage.
+  bool ensure(int lights, int env, int layers);
   // Binds the maps to ET_TEX_SHADOW* and sets common_shadow.glsl's uniforms on `program`
   // (maps without a view are off there; all off when nothing was rendered).
   void bind(ShaderProgram& program) const;
@@ -79,7 +80,9 @@ void bindNoShadows(ShaderProgram& program);
 // draws at most about that many triangles per call and returns false until it is complete (the
 // editor's refined frame: a 500k-triangle head's two maps took 186 ms in one UI frame); the
 // maps then equal a redraw in one call. A call whose scene or look changed starts over.
+// `allocateApart`: a call that (re)allocates the maps' storage returns false before drawing
+// (the editor: a new view's 2048² maps are ~20 ms of zero-fill on llvmpipe, apart from the draw).
 bool runShadowPass(ShaderLibrary& shaders, const Scene& scene, const Look& look, const EnvironmentGpu* env,
-                   ShadowMaps& maps, size_t trianglesPerCall = 0);
+                   ShadowMaps& maps, size_t trianglesPerCall = 0, bool allocateApart = false);
 
 }  // namespace eyetooth

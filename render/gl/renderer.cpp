@@ -104,6 +104,15 @@ bool Renderer::hasBandMeasurement(const Look& look, int height) const {
   return bandHeight_ == height && bandLook_ && sameFraming(*bandLook_, look);
 }
 
+void Renderer::adoptStepTimes(const Renderer& other) {
+  stepMs_ = other.stepMs_;
+  stepBands_ = other.stepBands_;
+  bandRows_ = other.bandRows_;
+  bandMs_ = other.bandMs_;
+  bandHeight_ = other.bandHeight_;
+  bandLook_ = other.bandLook_ ? std::make_unique<Look>(*other.bandLook_) : nullptr;
+}
+
 std::vector<int> Renderer::pendingBandRows() const { return frame_ ? frame_->rows : std::vector<int>{}; }
 
 bool Renderer::framePendingFor(const Look& look, int width, int height, glm::vec2 jitterPx) const {
@@ -166,6 +175,10 @@ bool Renderer::stepFrame() {
     if (f.next > 0 && (env_.generation() != f.environment || assets_.textureGeneration() != f.textures)) f.next = 0;
     if (f.next == 0) {
       f.maskCursor = ShadowMaskCursor();  // (again, for a frame begun again)
+      if (options_.allocationMsPerStep > 0.0 && (targets_.width != f.width || targets_.height != f.height)) {
+        targets_.ensureSome(f.width, f.height, options_.allocationMsPerStep);
+        return false;  // this step again: the rest of the targets, or the shadow maps, in the next call
+      }
       targets_.ensure(f.width, f.height);
       glDisable(GL_SCISSOR_TEST);
       f.camera = Camera::fromLook(look);
@@ -184,7 +197,8 @@ bool Renderer::stepFrame() {
       // The shadow maps, in several calls of this step when a triangle budget is set (a big mesh).
       if (!baseline) {
         pass("shadow");
-        if (!runShadowPass(shaders_, f.scene, look, &env_, *shadows_, options_.shadowTrianglesPerStep)) {
+        if (!runShadowPass(shaders_, f.scene, look, &env_, *shadows_, options_.shadowTrianglesPerStep,
+                           options_.allocationMsPerStep > 0.0)) {
           glBindFramebuffer(GL_FRAMEBUFFER, 0);
           return false;  // this step again
         }

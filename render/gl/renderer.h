@@ -49,6 +49,12 @@ struct RenderOptions {
   // they are done), 0: in one. The editor sets it, so that a big mesh's maps and mask never hold
   // one UI frame for long; a whole render() is the same either way.
   size_t shadowTrianglesPerStep = 0;
+  // Storage of a new size (the frame targets: FrameTargets::ensureSome; the shadow maps)
+  // allocated in calls of about this many ms of the frame's first step, which repeats until
+  // it is all there, and apart from the maps' drawing; 0: at once. The editor sets it: a view's
+  // first frame at 1280×720 allocated 85 ms of targets and 20 ms of maps in the step that drew the
+  // maps (the A/B views' opening, 228 ms). A whole render() is the same either way.
+  double allocationMsPerStep = 0.0;
 };
 
 class Renderer {
@@ -82,6 +88,10 @@ public:
   // frame had the same height and framing); without one they are equal in rows, and the band
   // through the eyes costs several times the others: the editor asks for more bands then.
   bool hasBandMeasurement(const Look& look, int height) const;
+  // Takes `other`'s measured step and band times as this renderer's own (the A/B views: B's
+  // first frame cut and paced by A's costs, which are alike; with none of its own, its bands
+  // were equal in rows and the one through the eyes ran 40 ms over a UI frame's budget).
+  void adoptStepTimes(const Renderer& other);
   // The pending frame's band boundaries (bands + 1 rows, bottom up), empty when none is pending.
   std::vector<int> pendingBandRows() const;
   // A frame of this look and size is pending (go on with advanceFrame rather than begin again).

@@ -288,6 +288,84 @@ TEST_F(PerformanceGl, AFrameInStepsIsTheWholeFrame) {
   stepped.render(look, 96, 64);
 }
 
+// Storage of a new size allocated apart (RenderOptions::allocationMsPerStep, the editor's: a
+// view's first frame at 1280×720 allocated ~105 ms of targets and maps in one UI frame): the
+// first step repeats, a call per frame target with no time to spare and one for the shadow
+// maps' storage before they are drawn, and the frame is bit for bit the whole one; a new size
+// half-way allocates afresh, still right.
+TEST_F(PerformanceGl, StorageOfANewSizeIsAllocatedInStepsApartFromTheDrawing) {
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);
+  look.setI(P::shadow_resolution, 512);
+  Renderer whole(shaders());
+  const Image expected = render(whole, look, 96, 64);
+  const Image expectedSmall = render(whole, look, 80, 48);
+
+  RenderOptions o;
+  o.allocationMsPerStep = 1e-9;  // one target a call
+  auto stepsOf = [&](Renderer& r, int w, int h) {
+    r.beginFrame(look, w, h, 2);
+    int steps = 1;
+    while (!r.stepFrame()) ++steps;
+    return steps;
+  };
+  Renderer stepped(shaders());
+  stepped.setOptions(o);
+  stepped.updatePupil(look, -1.0);
+  // 9 frame targets and the maps' storage, each a call of the first step: 10 more than the frame's.
+  EXPECT_EQ(stepsOf(stepped, 96, 64), Renderer::frameSteps(2) + 10);
+  EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame after allocations in steps differs";
+  EXPECT_EQ(stepped.targets().width, 96);
+  EXPECT_EQ(stepsOf(stepped, 96, 64), Renderer::frameSteps(2)) << "the same size allocated again";
+
+  // Half-way to another size, a third: its targets all allocated afresh.
+  stepped.beginFrame(look, 64, 40, 2);
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(stepped.stepFrame());
+  EXPECT_EQ(stepped.targets().width, 0) << "a half-allocated set must not claim a size";
+  EXPECT_EQ(stepsOf(stepped, 80, 48), Renderer::frameSteps(2) + 9);
+  EXPECT_TRUE(samePixels(expectedSmall, stepped.readLinear(look)));
+  // And a whole frame after a half-allocated set.
+  stepped.beginFrame(look, 64, 40, 2);
+  EXPECT_FALSE(stepped.stepFrame());
+  stepped.setOptions(RenderOptions());
+  stepped.render(look, 96, 64);
+  EXPECT_TRUE(samePixels(expected, stepped.readLinear(look)));
+
+  // Without the option, nothing repeats.
+  Renderer once(shaders());
+  once.updatePupil(look, -1.0);
+  EXPECT_EQ(stepsOf(once, 96, 64), Renderer::frameSteps(2));
+}
+
+// The A/B views' B takes A's step and band times for its first frame (Renderer::adoptStepTimes):
+// its bands are cut by A's measured costs, as A's next frame's would be, not in equal rows.
+TEST_F(PerformanceGl, AdoptedStepTimesCutTheFirstFramesBandsByCost) {
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);
+  look.setI(P::shadow_resolution, 512);
+  Renderer a(shaders());
+  a.updatePupil(look, -1.0);
+  a.beginFrame(look, 96, 64, 4);
+  while (!a.advanceFrame(0.0)) {
+  }
+  ASSERT_TRUE(a.hasBandMeasurement(look, 64));
+  a.beginFrame(look, 96, 64, 4);
+  const std::vector<int> byCost = a.pendingBandRows();
+  a.render(look, 96, 64);
+  ASSERT_NE(byCost, (std::vector<int>{0, 16, 32, 48, 64})) << "the head's rows cost the same: nothing to test";
+
+  Renderer b(shaders());
+  b.updatePupil(look, -1.0);
+  EXPECT_FALSE(b.hasBandMeasurement(look, 64));
+  b.adoptStepTimes(a);
+  EXPECT_TRUE(b.hasBandMeasurement(look, 64));
+  b.beginFrame(look, 96, 64, 4);
+  EXPECT_EQ(b.pendingBandRows(), byCost);
+  while (!b.advanceFrame(0.0)) {
+  }
+  EXPECT_TRUE(samePixels(a.readLinear(look), b.readLinear(look)));
+}
+
 // The iris filters its polar maps with shading.texture_anisotropy probes of its own (eye.frag,
 // textureAniso; the hardware's anisotropy is off for those maps): the iris's pixels, away from
 // the limbus where the sclera's map (hardware-filtered) joins in, change with the count.
