@@ -462,6 +462,10 @@ void saveProgramRecord(const ViewportRenderers& r) {
   if (path.empty()) return;
   std::string text;
   const std::vector<std::string> keys = r.shaders.usedKeys();
+  // A session that drew no frame (a script that failed at once, a window closed while the
+  // textures loaded) keeps the last record: an empty one would make the next start build its
+  // programs in its first frames again.
+  if (keys.empty()) return;
   for (size_t i = 0; i < keys.size() && i < kMaxProgramRecord; ++i) text += keys[i] + "\n";
   try {
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());

@@ -101,7 +101,7 @@ void syncScene(EditorState& s, ViewportRenderers& r);
 // The programs this session used (ShaderLibrary::usedKeys, first used first), recorded at exit in
 // eyetoothCacheDir("programs")/editor.txt, one key a line, written atomically; the next start
 // reads them into `prebuild` (at most kMaxProgramRecord; a missing or bad file: none). What
-// no longer builds is skipped.
+// no longer builds is skipped. A session that used none leaves the record as it was.
 constexpr size_t kMaxProgramRecord = 256;
 void loadProgramRecord(ViewportRenderers& r);
 void saveProgramRecord(const ViewportRenderers& r);

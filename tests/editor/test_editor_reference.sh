@@ -18,6 +18,10 @@ T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 mkdir -p "$T/work" "$T/config"
 cd "$T/work"
 export XDG_CONFIG_HOME="$T/config"
+# A cache of the test's own (generated textures, environments, the editor's program record):
+# nothing the user's sessions left there changes what the test sees, and the test leaves nothing
+# in theirs. Its first session fills it.
+export EYETOOTH_CACHE_DIR="$T/cache"
 fails=0; passes=0
 ok()  { passes=$((passes+1)); }
 bad() { echo "FAIL: $*"; fails=$((fails+1)); }

@@ -19,6 +19,10 @@ T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 mkdir -p "$T/work" "$T/config"
 cd "$T/work"
 export XDG_CONFIG_HOME="$T/config"
+# A cache of the test's own (generated textures, environments, the editor's program record):
+# nothing the user's sessions left there changes what the test sees, and the test leaves nothing
+# in theirs. Its first session fills it.
+export EYETOOTH_CACHE_DIR="$T/cache"
 fails=0; passes=0
 ok()  { passes=$((passes+1)); }
 bad() { echo "FAIL: $*"; fails=$((fails+1)); }
@@ -397,8 +401,14 @@ printf 'set post.exposure 1\nfrobnicate\n' > "$T/badscript.txt"
 err=$("$ET" edit --script "$T/badscript.txt" 2>&1); rc=$?
 [[ $rc -eq 2 && "$err" == *"badscript.txt:2: unknown action 'frobnicate'"* ]] && ok || bad "bad script: $rc $err"
 printf 'set post.exposur 1\n' > "$T/badparam.txt"
+# The program record the sessions above left (their frames' programs, prebuilt at the next start):
+# a session that fails before its first frame must not replace it with nothing.
+rec="$T/cache/programs/editor.txt"
+[[ -s $rec ]] && ok || bad "the sessions left no program record in their cache"
+cp "$rec" "$T/record_before" 2>/dev/null
 err=$(edit --no-config --script "$T/badparam.txt" 2>&1); rc=$?
 [[ $rc -eq 1 && "$err" == *"did you mean 'post.exposure'"* ]] && ok || bad "bad parameter in script: $rc $err"
+cmp -s "$rec" "$T/record_before" && ok || bad "a session that drew no frame replaced the program record ($(wc -c < "$rec") bytes)"
 err=$("$ET" edit "$T/bad.json" 2>&1); rc=$?
 [[ $rc -eq 2 && "$err" == *"camera.fov"* ]] && ok || bad "bad preset on the command line: $rc $err"
 
