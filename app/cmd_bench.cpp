@@ -241,6 +241,12 @@ int cmdBench(const std::vector<std::string>& argv) {
     Renderer renderer(shaders);
     const std::string preset = (fs::path(dir) / "bench-look.json").string();
     savePresetFile(preset, look);  // the still's subprocess renders exactly this look
+    // The scene's file imported as the editor imports it: with a big mesh's preview triangles,
+    // which its interaction frames draw (the other frames draw the full lists either way).
+    if (SceneAssetRequest req = sceneAssetRequest(look); !req.key.empty()) {
+      req.previews = true;
+      renderer.adoptSceneAsset(loadSceneAsset(req));
+    }
     renderer.updatePupil(look, -1.0);
 
     std::vector<SizeResult> results;
@@ -311,6 +317,7 @@ int cmdBench(const std::vector<std::string>& argv) {
         renderer.render(l, ia.width, ia.height);
       };
       InteractionScale scale;
+      renderer.setPreviewGeometry(true);  // big meshes' preview triangles, as the editor's
       for (int f = 0; f < 2 * (kInteractionMaxDivisor - kInteractionMinDivisor) + 2; ++f) {
         const auto t = Clock::now();
         interactionRender(f, scale.frame(w, h));
@@ -320,6 +327,7 @@ int cmdBench(const std::vector<std::string>& argv) {
       const InteractionFrame ia = scale.frame(w, h);
       r.interactiveDivisor = ia.divisor;
       r.interactiveMs = meanWallMs(frames, [&](int f) { interactionRender(f, ia); });
+      renderer.setPreviewGeometry(false);
       if (frameOnly) {
         results.push_back(r);
         continue;

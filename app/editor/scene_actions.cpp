@@ -177,7 +177,8 @@ void syncScene(EditorState& s, BackgroundJob<LoadedSceneAsset>& imports, const S
       sc.loadingMesh.clear();
       return;
     }
-    const SceneAssetRequest req = sceneAssetRequest(look);
+    SceneAssetRequest req = sceneAssetRequest(look);
+    req.previews = true;  // a big mesh's interaction frames draw its preview (Renderer::setPreviewGeometry)
     if (!req.key.empty() && !h.hasAsset(req.key)) {
       auto load = h.load ? h.load : loadSceneAsset;
       imports.request(req.key, [load, req] { return load(req); });

@@ -240,6 +240,10 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   if (s.exportJob.running && r.validA) return shown();
   auto viewLook = [&](const Look& l) { return interacting ? interactionLook(gatedLook(l, s.gate)) : gatedLook(l, s.gate); };
   const Look lookA = viewLook(s.doc.look());  // the resolution gate may widen the view
+  // Interaction frames draw big meshes' preview triangles (Renderer::setPreviewGeometry); the
+  // refined, antialiased and screenshot frames their full lists.
+  r.a.setPreviewGeometry(interacting);
+  r.b.setPreviewGeometry(interacting);
   // A scene whose textures are not all there yet (its first frame, a new head's maps: read and
   // prepared on a worker) is not drawn: a frame of it would wait for them on this thread. A
   // screenshot waits (the frame below does).
@@ -314,6 +318,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.warmDeferred = 0;
       const InteractionFrame f = r.interaction.frame(w, h);
       const Look warmLook = interactionLook(lookA);
+      r.a.setPreviewGeometry(true);  // as the interaction frames it stands for
       if (!r.a.framePendingFor(warmLook, f.width, f.height)) {
         r.a.beginFrame(warmLook, f.width, f.height, 1);
         r.warmMs = 0.0;
@@ -325,6 +330,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
         glFinish();
         r.warmMs += std::chrono::duration<double, std::milli>(Clock::now() - w0).count();
       } while (whole && !warmed);
+      r.a.setPreviewGeometry(false);
       if (!warmed) return shown();
       r.warming = false;
       copyInto(r.shownA, r.a.displayTexture());

@@ -1,3 +1,4 @@
+#include "render/core/mesh_preview.h"
 #include "render/core/scene_parts.h"
 
 #include "render/core/baked_maps.h"
@@ -177,7 +178,16 @@ SceneAssetRequest sceneAssetRequest(const Look& look) {
 LoadedSceneAsset loadSceneAsset(const SceneAssetRequest& request) {
   LoadedSceneAsset l;
   auto asset = std::make_shared<ImportedAsset>(importMesh(request.path, request.options));
-  for (const ImportedPart& p : asset->parts) l.baseMeshes.push_back(std::make_shared<MeshData>(p.mesh));
+  for (const ImportedPart& p : asset->parts) {
+    auto mesh = std::make_shared<MeshData>(p.mesh);
+    // Skin and generic surfaces only: clustering merges surfaces closer than a cell, which
+    // walled the mouth's gums over the teeth of a subdivided head, and the eyes' parts are small.
+    const ShadingModel model = mapPartName(p.materialName, p.name).model;
+    if (request.previews && mesh->indices.size() / 3 > kPreviewMinTriangles &&
+        (model == ShadingModel::Skin || model == ShadingModel::Generic))
+      mesh->previewIndices = previewTriangles(mesh->positions, mesh->indices);
+    l.baseMeshes.push_back(std::move(mesh));
+  }
   l.asset = std::move(asset);
   l.key = request.key;
   return l;
@@ -255,6 +265,7 @@ const SceneParts& SceneBuilder::build(const Look& look) {
       mesh->uvs = base.uvs;
       mesh->tangents = base.tangents;
       mesh->indices = base.indices;
+      mesh->previewIndices = base.previewIndices;  // the same topology
       applyMorphs(base, weights, mesh->positions, mesh->normals);
       c.morphedMeshes[i] = mesh;
     }

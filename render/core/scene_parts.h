@@ -92,6 +92,10 @@ std::string defaultHeadPath();
 struct SceneAssetRequest {
   std::string key, path;
   MeshImportOptions options;
+  // Parts of more than kPreviewMinTriangles that map to skin or a generic surface get their
+  // preview triangles (MeshData::previewIndices): the editor's import worker asks for them
+  // (~150 ms for 500k triangles).
+  bool previews = false;
 };
 SceneAssetRequest sceneAssetRequest(const Look& look);
 

@@ -27,7 +27,16 @@ GpuMesh::GpuMesh(const MeshData& data, const std::vector<glm::vec4>* partData) {
   glCreateBuffers(1, &vbo_);
   glCreateBuffers(1, &ibo_);
   glNamedBufferStorage(vbo_, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), 0);
-  glNamedBufferStorage(ibo_, GLsizeiptr(data.indices.size() * sizeof(uint32_t)), data.indices.data(), 0);
+  // The full list, then the preview's when the mesh has one (a big mesh's interaction frames
+  // draw that part); one that indexes past the vertices is not used.
+  const std::vector<uint32_t>& preview = data.previewIndices;
+  const bool hasPreview = preview.size() >= 3 &&
+                          std::all_of(preview.begin(), preview.end(), [n](uint32_t i) { return i < n; });
+  const size_t bytes = data.indices.size() * sizeof(uint32_t), previewBytes = hasPreview ? preview.size() * sizeof(uint32_t) : 0;
+  glNamedBufferStorage(ibo_, GLsizeiptr(bytes + previewBytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  if (bytes) glNamedBufferSubData(ibo_, 0, GLsizeiptr(bytes), data.indices.data());
+  if (previewBytes) glNamedBufferSubData(ibo_, GLintptr(bytes), GLsizeiptr(previewBytes), preview.data());
+  previewCount_ = hasPreview ? GLsizei(preview.size()) : 0;
   glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, kStride * sizeof(float));
   glVertexArrayElementBuffer(vao_, ibo_);
   const struct { GLuint loc; GLint size; GLuint offset; } attrs[] = {
@@ -51,8 +60,9 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& o) noexcept {
   if (this != &o) {
     release();
     vao_ = o.vao_; vbo_ = o.vbo_; ibo_ = o.ibo_; indexCount_ = o.indexCount_; generation_ = o.generation_;
+    previewCount_ = o.previewCount_;
     o.vao_ = o.vbo_ = o.ibo_ = 0;
-    o.indexCount_ = 0;
+    o.indexCount_ = o.previewCount_ = 0;
     o.generation_ = 0;
   }
   return *this;
@@ -65,18 +75,17 @@ void GpuMesh::release() {
   vao_ = vbo_ = ibo_ = 0;
 }
 
-void GpuMesh::draw() const {
-  glBindVertexArray(vao_);
-  glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+void GpuMesh::draw(bool preview) const {
+  drawTriangles(0, triangleCount(preview), preview);
 }
 
-void GpuMesh::drawTriangles(size_t first, size_t count) const {
-  const size_t n = triangleCount();
+void GpuMesh::drawTriangles(size_t first, size_t count, bool preview) const {
+  const size_t n = triangleCount(preview);
   if (first >= n) return;
   count = std::min(count, n - first);
+  const size_t start = (preview && previewCount_ > 0 ? size_t(indexCount_) : 0) + 3 * first;
   glBindVertexArray(vao_);
-  glDrawElements(GL_TRIANGLES, GLsizei(3 * count), GL_UNSIGNED_INT,
-                 reinterpret_cast<const void*>(3 * first * sizeof(uint32_t)));
+  glDrawElements(GL_TRIANGLES, GLsizei(3 * count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(start * sizeof(uint32_t)));
 }
 
 }  // namespace eyetooth

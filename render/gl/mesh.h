@@ -18,10 +18,16 @@ public:
   GpuMesh& operator=(GpuMesh&& o) noexcept;
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;
-  void draw() const;
-  // Triangles [first, first + count) of the index buffer (count clipped to the end).
-  void drawTriangles(size_t first, size_t count) const;
-  size_t triangleCount() const { return size_t(indexCount_) / 3; }
+  // `preview`: the mesh's preview triangles (MeshData::previewIndices, render/core/
+  // mesh_preview.h), uploaded after the full list in the same index buffer; a mesh without them
+  // draws its full list either way.
+  void draw(bool preview = false) const;
+  // Triangles [first, first + count) of the full or preview list (count clipped to its end).
+  void drawTriangles(size_t first, size_t count, bool preview = false) const;
+  size_t triangleCount(bool preview = false) const {
+    return size_t(preview && previewCount_ > 0 ? previewCount_ : indexCount_) / 3;
+  }
+  bool hasPreview() const { return previewCount_ > 0; }
   // Unique per upload in this process (moves keep it): what a cache of derived GPU data
   // (the shadow maps) compares, since a freed mesh's address or GL names can be reused.
   uint64_t generation() const { return generation_; }
@@ -30,6 +36,7 @@ private:
   void release();
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
   GLsizei indexCount_ = 0;
+  GLsizei previewCount_ = 0;  // the preview's indices, after the full list's (0: none)
   uint64_t generation_ = 0;
 };
 

@@ -72,10 +72,10 @@ bool runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera&
       break;
     }
     bindObjectTransform(prog, o);
-    const size_t n = o.mesh->triangleCount();
+    const bool preview = scene.previewGeometry;
+    const size_t n = o.mesh->triangleCount(preview);
     const size_t take = std::min(n - std::min(at.triangle, n), budget);
-    if (at.triangle == 0 && take == n) o.mesh->draw();
-    else o.mesh->drawTriangles(at.triangle, take);
+    o.mesh->drawTriangles(at.triangle, take, preview);
     at.triangle += take;
     budget -= take;
     if (at.triangle < n) {

@@ -48,6 +48,7 @@ struct Renderer::Frame {
   std::vector<double> bandMs;   // each band's time as advanceFrame measured it (< 0: not measured)
   bool measured = false;        // the rows came from a measurement of this framing (hasBandMeasurement)
   glm::vec2 jitterPx{0.0f};     // the image's sub-pixel offset (beginFrame)
+  bool preview = false;         // big meshes' preview triangles (setPreviewGeometry at beginFrame)
   Camera camera;
   Scene scene;
   float pupilMm = 0.0f;       // the pupil of the whole frame (it may move between steps)
@@ -75,6 +76,7 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   f->height = height;
   f->bands = std::clamp(surfaceBands, 1, height);
   f->jitterPx = jitterPx;
+  f->preview = previewGeometry_;
   // Bands of about equal cost, from the last frame of this height whose bands were all timed.
   // A measurement of another framing (scene, camera, parts, blendshapes: what moves the
   // costly pixels) is not used: equal rows, as without one.
@@ -117,7 +119,7 @@ std::vector<int> Renderer::pendingBandRows() const { return frame_ ? frame_->row
 
 bool Renderer::framePendingFor(const Look& look, int width, int height, glm::vec2 jitterPx) const {
   return frame_ && frame_->width == width && frame_->height == height && frame_->look == look &&
-         frame_->jitterPx == jitterPx;
+         frame_->jitterPx == jitterPx && frame_->preview == previewGeometry_;
 }
 
 bool Renderer::advanceFrame(double budgetMs) {
@@ -190,6 +192,7 @@ bool Renderer::stepFrame() {
       if (!shadows_) shadows_ = std::make_unique<ShadowMaps>();
     }
     f.scene.pupilDiameterMm = f.pupilMm;
+    f.scene.previewGeometry = f.preview;
     f.scene.environment = &env_;
     if (!baseline) f.scene.shadows = shadows_.get();  // the shadow pass draws them, the later passes read them
     if (f.next > 1 && f.shadowMask) f.scene.shadowMask = &targets_.shadowMask;

@@ -109,6 +109,13 @@ public:
     assets_.setBackgroundTextures(options.backgroundTextures);
   }
   const RenderOptions& options() const { return options_; }
+  // Frames begun from now on draw big meshes' preview triangles in their surface pass and skin's
+  // shadow mask (GpuMesh: a mesh of more than kPreviewMinTriangles, render/core/mesh_preview.h),
+  // or their full lists (the default). The editor's interaction frames (a 500k-triangle mesh's
+  // camera drag: every vertex shaded whatever the frame's size). A scene of smaller meshes
+  // renders the same either way. Shadow maps always draw the full lists.
+  void setPreviewGeometry(bool on) { previewGeometry_ = on; }
+  bool previewGeometry() const { return previewGeometry_; }
   // The shadow maps are redrawn only when what they show changes (render/gl/pass_shadow.h);
   // this forces the next frame to redraw them (the bench measures their cost).
   void invalidateShadows();
@@ -182,6 +189,7 @@ private:
   int bandHeight_ = 0;
   std::unique_ptr<Look> bandLook_;  // its look: a measurement of another framing is not used
   double pendingMs_ = 0.0, steppedFrameMs_ = 0.0;
+  bool previewGeometry_ = false;
 };
 
 }  // namespace eyetooth

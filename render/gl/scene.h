@@ -64,6 +64,9 @@ struct Scene {
   // Skin's shadow mask of this frame (render/gl/pass_shadow_mask.h), read by the skin programs
   // (their ET_SHADOW_MASK variant) instead of filtering the maps per pixel (null: per pixel).
   const Texture2D* shadowMask = nullptr;
+  // The surface pass and skin's shadow mask draw big meshes' preview triangles (GpuMesh::draw's
+  // `preview`; the editor's interaction frames: Renderer::setPreviewGeometry). Shadow maps never.
+  bool previewGeometry = false;
   const SceneParts* parts = nullptr;  // the CPU description the objects came from
 };
 

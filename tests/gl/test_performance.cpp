@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -18,7 +19,10 @@
 
 #include "render/core/environment.h"
 #include "render/core/interaction.h"
+#include "render/core/framing.h"
 #include "render/core/mesh_import.h"
+#include "render/core/mesh_preview.h"
+#include "render/core/scene_parts.h"
 #include "render/gl/pass_accumulate.h"
 #include "render/core/params.h"
 #include "tests/gl_test.h"
@@ -364,6 +368,64 @@ TEST_F(PerformanceGl, AdoptedStepTimesCutTheFirstFramesBandsByCost) {
   while (!b.advanceFrame(0.0)) {
   }
   EXPECT_TRUE(samePixels(a.readLinear(look), b.readLinear(look)));
+}
+
+// A big mesh's preview triangles (render/core/mesh_preview.h; the editor's interaction frames):
+// imported with them as the editor imports, a preview frame draws them (other pixels, close to
+// the full frame's) and every other frame the full list, bit for bit; a scene of small meshes
+// (the default head) renders the same either way.
+TEST_F(PerformanceGl, BigMeshesDrawTheirPreviewInPreviewFramesOnly) {
+  const std::string obj = (fs::temp_directory_path() / ("scan-" + std::to_string(getpid()) + ".obj")).string();
+  writeBenchmarkObj(obj, 2 * kPreviewMinTriangles);  // (a name no keyword maps: a generic surface)
+  Look look;
+  look[P::scene_mesh].path = obj;
+  look.setI(P::shadow_resolution, 512);
+  SceneAssetRequest req = sceneAssetRequest(look);
+  req.previews = true;
+  LoadedSceneAsset loaded = loadSceneAsset(req);
+  fs::remove(obj);
+  ASSERT_EQ(loaded.baseMeshes.size(), 1u);
+  const MeshData& mesh = *loaded.baseMeshes[0];
+  ASSERT_GT(mesh.indices.size() / 3, kPreviewMinTriangles);
+  EXPECT_GT(mesh.previewIndices.size(), 0u);
+  EXPECT_LT(mesh.previewIndices.size(), mesh.indices.size() / 2);
+  {
+    GpuMesh gpu(mesh);
+    EXPECT_TRUE(gpu.hasPreview());
+    EXPECT_EQ(gpu.triangleCount(true), mesh.previewIndices.size() / 3);
+    EXPECT_EQ(gpu.triangleCount(), mesh.indices.size() / 3);
+    MeshData plain = mesh;
+    plain.previewIndices.clear();
+    EXPECT_FALSE(GpuMesh(plain).hasPreview());
+    plain.previewIndices = {0, 1, uint32_t(mesh.positions.size())};  // past the vertices: not used
+    EXPECT_FALSE(GpuMesh(plain).hasPreview());
+  }
+  Renderer r(shaders());
+  r.adoptSceneAsset(std::move(loaded));
+  ASSERT_EQ(applyView(r.sceneParts(look), "face", 1.5f, look), "");
+  const Image full = render(r, look, 120, 80);
+  r.setPreviewGeometry(true);
+  const Image preview = render(r, look, 120, 80);
+  r.setPreviewGeometry(false);
+  EXPECT_TRUE(samePixels(full, render(r, look, 120, 80))) << "a full frame after a preview frame differs";
+  EXPECT_FALSE(samePixels(full, preview)) << "the preview frame drew the full list";
+  size_t covered = 0, coverageChanged = 0;
+  for (size_t i = 3; i < full.pixels.size(); i += 4) {
+    covered += full.pixels[i] > 0.5f;
+    coverageChanged += (full.pixels[i] > 0.5f) != (preview.pixels[i] > 0.5f);
+  }
+  ASSERT_GT(covered, full.pixels.size() / 4 / 10) << "the mesh covers too little of the frame to test";
+  // The same silhouette but for its edge pixels; measured 0.4 % of the frame.
+  EXPECT_LT(coverageChanged, covered / 20) << coverageChanged << " of " << covered << " pixels";
+
+  // Small meshes have no preview: the same frame either way.
+  Look head = eyesLook();
+  head.setI(P::scene_model, 4);
+  head.setI(P::shadow_resolution, 512);
+  Renderer h(shaders());
+  const Image headFull = render(h, head, 96, 64);
+  h.setPreviewGeometry(true);
+  EXPECT_TRUE(samePixels(headFull, render(h, head, 96, 64)));
 }
 
 // The iris filters its polar maps with shading.texture_anisotropy probes of its own (eye.frag,
