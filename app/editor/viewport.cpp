@@ -397,6 +397,11 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.b.environment().generation() != r.envB) {
     r.validB = false;
     bool completeB = false;
+    // B's file, when A holds it: B imports nothing (on the UI thread: a 500k-triangle OBJ's
+    // import would be a 0.4 s frame) and draws the same preview triangles while moving.
+    if (const SceneAssetRequest req = sceneAssetRequest(lookB);
+        !req.key.empty() && !r.b.hasSceneAsset(req.key) && r.a.hasSceneAsset(req.key))
+      r.b.adoptSceneAsset(r.a.sceneAsset());
     if (!stepped) {
       r.b.updatePupil(lookB, -1.0);
       r.b.render(lookB, w, h);

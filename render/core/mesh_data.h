@@ -26,7 +26,8 @@ struct MeshData {
   std::vector<uint32_t> indices;     // triangles
   // A big mesh's preview triangles over the same vertices (render/core/mesh_preview.h; the
   // editor's interaction frames draw them), made where the file is imported (SceneAssetRequest::
-  // previews); empty: none. Whatever changes `indices` must drop or remake them.
+  // previews); empty: none. Whatever changes `indices` or moves the vertices (blendshapes) drops
+  // them.
   std::vector<uint32_t> previewIndices;
   std::vector<MorphTarget> morphs;   // blendshapes that move this mesh (none: empty)
 };

@@ -47,11 +47,13 @@ struct Topology {
   std::vector<uint32_t> component;
   std::vector<uint8_t> side;
   std::vector<bool> keep;
+  std::vector<bool> used;  // a corner of a triangle (an unused vertex is never a representative)
 };
 
 Topology topology(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices) {
   const size_t n = positions.size();
   Topology t;
+  t.used.assign(n, false);
   std::vector<glm::vec3> normal(n, glm::vec3(0.0f));
   std::vector<uint32_t> parent(n);
   for (size_t v = 0; v < n; ++v) parent[v] = uint32_t(v);
@@ -64,6 +66,7 @@ Topology topology(const std::vector<glm::vec3>& positions, const std::vector<uin
   for (size_t i = 0; i + 2 < indices.size(); i += 3) {
     const uint32_t c[3] = {indices[i], indices[i + 1], indices[i + 2]};
     if (c[0] >= n || c[1] >= n || c[2] >= n) continue;
+    for (uint32_t v : c) t.used[v] = true;
     const glm::vec3 f = glm::cross(positions[c[1]] - positions[c[0]], positions[c[2]] - positions[c[0]]);
     if (std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z))
       for (uint32_t v : c) normal[v] += f;
@@ -107,7 +110,12 @@ std::vector<uint32_t> cluster(const std::vector<glm::vec3>& positions, const std
   std::vector<uint32_t> vertexCell(n);
   uint32_t clusters = 0;
   for (size_t v = 0; v < n; ++v) {
-    if (topo.keep[v]) {
+    if (!topo.used[v]) {
+      vertexCell[v] = UINT32_MAX;  // no triangle reads it
+      continue;
+    }
+    const glm::vec3 p = positions[v];
+    if (topo.keep[v] || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
       vertexCell[v] = clusters++;
       continue;
     }
@@ -122,6 +130,7 @@ std::vector<uint32_t> cluster(const std::vector<glm::vec3>& positions, const std
   std::vector<glm::dvec3> mean(clusters, glm::dvec3(0.0));
   std::vector<uint32_t> count(clusters, 0);
   for (size_t v = 0; v < n; ++v) {
+    if (vertexCell[v] == UINT32_MAX) continue;
     mean[vertexCell[v]] += glm::dvec3(positions[v]);
     ++count[vertexCell[v]];
   }
@@ -130,6 +139,7 @@ std::vector<uint32_t> cluster(const std::vector<glm::vec3>& positions, const std
   std::vector<double> best(clusters, 0.0);
   for (size_t v = 0; v < n; ++v) {
     const uint32_t c = vertexCell[v];
+    if (c == UINT32_MAX) continue;
     const glm::dvec3 d = glm::dvec3(positions[v]) - mean[c];
     const double d2 = glm::dot(d, d);
     if (rep[c] == UINT32_MAX || d2 < best[c]) {
@@ -172,7 +182,9 @@ std::vector<uint32_t> previewTriangles(const std::vector<glm::vec3>& positions, 
   const size_t triangles = indices.size() / 3;
   if (triangles <= targetTriangles || targetTriangles == 0 || positions.empty()) return {};
   glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const glm::vec3& p : positions) {
+  for (uint32_t i : indices) {  // the triangles' corners only
+    if (i >= positions.size()) continue;
+    const glm::vec3 p = positions[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
@@ -190,8 +202,9 @@ std::vector<uint32_t> previewTriangles(const std::vector<glm::vec3>& positions, 
   }
   const float extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-20f});
   float cell = float(std::sqrt(1.5 * area / (0.5 * double(targetTriangles))));
-  // At least 2^21 / 2 cells across the extent would overflow the key: never that fine.
-  cell = std::clamp(std::isfinite(cell) ? cell : extent / 64.0f, extent / 1.0e6f, extent);
+  // More than 2^21 cells across the extent would overflow the key: never that fine.
+  auto bounded = [extent](float c) { return std::clamp(std::isfinite(c) ? c : extent / 64.0f, extent / 1.0e6f, extent); };
+  cell = bounded(cell);
   const Topology topo = topology(positions, indices);
   std::vector<uint32_t> out;
   for (int attempt = 0; attempt < 4; ++attempt) {
@@ -199,7 +212,7 @@ std::vector<uint32_t> previewTriangles(const std::vector<glm::vec3>& positions, 
     const double got = double(out.size() / 3), want = double(targetTriangles);
     if (got <= 1.5 * want && (got >= want / 1.5 || got == 0.0)) break;
     if (got == 0.0) break;
-    cell *= float(std::sqrt(got / want));  // triangles go as 1 / cell²
+    cell = bounded(cell * float(std::sqrt(got / want)));  // triangles go as 1 / cell²
   }
   if (out.size() / 3 >= triangles) return {};  // nothing gained
   return out;

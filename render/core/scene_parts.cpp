@@ -195,6 +195,16 @@ LoadedSceneAsset loadSceneAsset(const SceneAssetRequest& request) {
 
 bool SceneBuilder::hasAsset(const std::string& key) const { return !key.empty() && cache_->assetKey == key; }
 
+LoadedSceneAsset SceneBuilder::loadedAsset() const {
+  const Cache& c = *cache_;
+  LoadedSceneAsset l;
+  if (!c.asset) return l;
+  l.key = c.assetKey;
+  l.asset = c.asset;
+  l.baseMeshes = c.baseMeshes;
+  return l;
+}
+
 void SceneBuilder::adoptAsset(LoadedSceneAsset loaded) {
   Cache& c = *cache_;
   if (!loaded.asset || loaded.key.empty()) return;
@@ -265,7 +275,8 @@ const SceneParts& SceneBuilder::build(const Look& look) {
       mesh->uvs = base.uvs;
       mesh->tangents = base.tangents;
       mesh->indices = base.indices;
-      mesh->previewIndices = base.previewIndices;  // the same topology
+      // No preview while blendshapes move it: clusters made in the rest pose join vertices a
+      // morph pulls apart (the lips of a jaw opening, closed lids that open).
       applyMorphs(base, weights, mesh->positions, mesh->normals);
       c.morphedMeshes[i] = mesh;
     }

@@ -125,6 +125,9 @@ public:
   // A file loaded elsewhere (loadSceneAsset on the editor's worker) becomes the loaded one: the
   // next build of a look with its key uses it instead of importing.
   void adoptAsset(LoadedSceneAsset loaded);
+  // The loaded file as adoptAsset takes it (shared, nothing copied; an empty key: none), so that
+  // another builder of the same file imports nothing (the editor's B view).
+  LoadedSceneAsset loadedAsset() const;
   struct Cache;  // loaded file, blendshape state, generated meshes (scene_parts.cpp)
 
 private:

@@ -144,7 +144,7 @@ ReadbackSource floatReadbackSource(const Texture2D& tex) {
 }
 
 ReadbackSource displayReadbackSource(const FrameTargets& t) {
-  return {t.display.id(), GL_RGBA, GL_UNSIGNED_BYTE, t.width, t.height, 4};
+  return {t.display.id(), GL_RGBA, GL_UNSIGNED_BYTE, t.display.width(), t.display.height(), 4};  // (its own size: a set being allocated has none)
 }
 
 ReadbackSource aovReadbackSource(Aov aov, const FrameTargets& t) {

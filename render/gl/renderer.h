@@ -151,6 +151,7 @@ public:
   // worker and hands it over, so the build on the GL thread imports nothing.
   bool hasSceneAsset(const std::string& key) const { return assets_.hasAsset(key); }
   void adoptSceneAsset(LoadedSceneAsset loaded) { assets_.adoptAsset(std::move(loaded)); }
+  LoadedSceneAsset sceneAsset() const { return assets_.loadedAsset(); }  // (SceneBuilder::loadedAsset)
   // Warnings of the last frame's scene: unknown blendshape and part names, missing textures.
   std::vector<std::string> sceneWarnings() const;
   // A generated texture is being made off the thread (backgroundTextures), or is done and

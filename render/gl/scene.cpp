@@ -242,11 +242,16 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
   if (!missingTextures.empty()) {
     std::string jobKey;
     for (const auto& m : missingTextures) jobKey += m.first + "\n";
-    partTexturesJob_.request(jobKey, [missingTextures, loader = loader_] {
-      std::vector<std::pair<std::string, PreparedTexture>> out;
-      for (const auto& [key, ref] : missingTextures) out.emplace_back(key, readPartTexture(loader, ref));
-      return out;
-    });
+    using Job = decltype(partTexturesJob_);
+    partTexturesJob_.request(jobKey, std::function<std::vector<std::pair<std::string, PreparedTexture>>(const Job::Superseded&)>(
+        [missingTextures, loader = loader_](const Job::Superseded& superseded) {
+          std::vector<std::pair<std::string, PreparedTexture>> out;
+          for (const auto& [key, ref] : missingTextures) {
+            if (superseded()) break;  // another scene's files were asked for: this result is dropped
+            out.emplace_back(key, readPartTexture(loader, ref));
+          }
+          return out;
+        }));
     if (waitForMissing) partTexturesJob_.wait();
     if (auto done = partTexturesJob_.take()) {
       for (auto& d : *done) toUpload_.push_back(std::move(d));
@@ -294,6 +299,7 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
     o.mesh = &it->second.gpu;
     o.model = p.transform;
     o.material = info.materialId;
+    o.previewable = p.model == ShadingModel::Skin || p.model == ShadingModel::Generic;
     o.fragmentShader = info.shader;
     o.group = info.group;
     o.blend = info.blend;

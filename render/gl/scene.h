@@ -43,6 +43,9 @@ struct SceneObject {
   const OcclusionRim* rim = nullptr;          // eye_occlusion.frag: the shell's open rim (object space)
   bool twoSided = false;                      // cards and films seen from either side: no back-face culling
   bool castsShadow = true;                    // drawn into the shadow maps (render/gl/pass_shadow.h)
+  // Its preview triangles may stand in for it (Scene::previewGeometry): skin and generic parts
+  // only, by the model it is drawn with (a part a preset makes teeth never uses one).
+  bool previewable = false;
 };
 
 class ShaderProgram;
@@ -101,6 +104,7 @@ public:
   // The builder's loaded file (SceneBuilder::hasAsset, adoptAsset): the editor imports on a worker.
   bool hasAsset(const std::string& key) const { return builder_.hasAsset(key); }
   void adoptAsset(LoadedSceneAsset loaded) { builder_.adoptAsset(std::move(loaded)); }
+  LoadedSceneAsset loadedAsset() const { return builder_.loadedAsset(); }
   bool hasParts() const { return parts_ != nullptr; }
   // Generated eye textures made off the calling thread (the editor, issue 14): while the
   // iris or sclera of new parameters is made, the previous texture stays bound, and a

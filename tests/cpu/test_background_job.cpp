@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <future>
 #include <thread>
 
@@ -138,4 +139,48 @@ TEST(BackgroundJob, WaitReturnsOnceTheLatestRequestIsDone) {
   const std::optional<std::string> s = job.take();
   ASSERT_TRUE(s.has_value());
   EXPECT_EQ(*s, "loaded");
+}
+
+// A job of many pieces asks `superseded` between them and stops once a newer request (or
+// cancel()) has made its result one that is dropped: a new head's texture files no longer wait
+// behind the last head's. The newer request's own result comes back as usual.
+TEST(BackgroundJob, ASupersededJobCanStopEarly) {
+  BackgroundJob<int> job;
+  std::atomic<int> piecesA{0};
+  std::atomic<bool> startedA{false}, sawSupersededA{false};
+  using Job = BackgroundJob<int>;
+  job.request("A", std::function<int(const Job::Superseded&)>([&](const Job::Superseded& superseded) {
+    startedA = true;
+    for (int i = 0; i < 100000; ++i) {  // ~100 s if never told
+      if (superseded()) {
+        sawSupersededA = true;
+        break;
+      }
+      ++piecesA;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return -1;
+  }));
+  while (!startedA) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_FALSE(sawSupersededA);
+  job.request("B", std::function<int(const Job::Superseded&)>([](const Job::Superseded& superseded) {
+    return superseded() ? -2 : 7;
+  }));
+  job.wait();
+  const std::optional<int> b = job.take();
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(*b, 7);
+  for (int i = 0; i < 5000 && !sawSupersededA; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_TRUE(sawSupersededA) << "the superseded job never learnt it was";
+  EXPECT_LT(piecesA.load(), 100000);
+  // cancel() supersedes too.
+  std::atomic<bool> sawCancel{false};
+  job.request("C", std::function<int(const Job::Superseded&)>([&](const Job::Superseded& superseded) {
+    while (!superseded()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    sawCancel = true;
+    return 0;
+  }));
+  job.cancel();
+  for (int i = 0; i < 5000 && !sawCancel; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_TRUE(sawCancel);
 }

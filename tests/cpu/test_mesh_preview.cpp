@@ -70,6 +70,9 @@ TEST(MeshPreview, ABigSphereKeepsItsSurfaceInAboutTheAskedTriangles) {
 
 TEST(MeshPreview, IndicesOutOfRangeAreSkippedNotRead) {
   MeshData sphere = makeUvSphere(1.0f, 400, 200);
+  // Non-finite positions (a damaged file) and unused vertices far away are no trouble either.
+  for (size_t v = 1000; v < 1010; ++v) sphere.positions[v] = glm::vec3(NAN, INFINITY, 0.0f);
+  sphere.positions.push_back(glm::vec3(1e30f));
   const uint32_t bad = uint32_t(sphere.positions.size()) + 5;
   sphere.indices.insert(sphere.indices.begin(), {0, bad, 1});
   sphere.indices.push_back(2);  // a trailing partial triangle

@@ -22,6 +22,7 @@
 #include "render/core/framing.h"
 #include "render/core/mesh_import.h"
 #include "render/core/mesh_preview.h"
+#include "render/core/preset.h"
 #include "render/core/scene_parts.h"
 #include "render/gl/pass_accumulate.h"
 #include "render/core/params.h"
@@ -372,51 +373,103 @@ TEST_F(PerformanceGl, AdoptedStepTimesCutTheFirstFramesBandsByCost) {
 
 // A big mesh's preview triangles (render/core/mesh_preview.h; the editor's interaction frames):
 // imported with them as the editor imports, a preview frame draws them (other pixels, close to
-// the full frame's) and every other frame the full list, bit for bit; a scene of small meshes
-// (the default head) renders the same either way.
-TEST_F(PerformanceGl, BigMeshesDrawTheirPreviewInPreviewFramesOnly) {
-  const std::string obj = (fs::temp_directory_path() / ("scan-" + std::to_string(getpid()) + ".obj")).string();
-  writeBenchmarkObj(obj, 2 * kPreviewMinTriangles);  // (a name no keyword maps: a generic surface)
+// the full frame's) and every other frame the full list, bit for bit. As a skin part its shadow
+// mask draws them too, in one call or in steps of a triangle budget alike. A part drawn as teeth
+// (a preset's override) never uses one, and a scene of small meshes (the default head) renders
+// the same either way.
+namespace {
+struct PreviewScene {
   Look look;
-  look[P::scene_mesh].path = obj;
-  look.setI(P::shadow_resolution, 512);
-  SceneAssetRequest req = sceneAssetRequest(look);
+  LoadedSceneAsset loaded;
+};
+// A UV sphere of 2 × kPreviewMinTriangles named `name` (the part's model follows the name).
+PreviewScene previewScene(const std::string& name) {
+  PreviewScene p;
+  const std::string obj = (fs::temp_directory_path() / (name + "-" + std::to_string(getpid()) + ".obj")).string();
+  writeBenchmarkObj(obj, 2 * kPreviewMinTriangles);
+  p.look[P::scene_mesh].path = obj;
+  p.look.setI(P::shadow_resolution, 512);
+  SceneAssetRequest req = sceneAssetRequest(p.look);
   req.previews = true;
-  LoadedSceneAsset loaded = loadSceneAsset(req);
+  p.loaded = loadSceneAsset(req);
   fs::remove(obj);
-  ASSERT_EQ(loaded.baseMeshes.size(), 1u);
-  const MeshData& mesh = *loaded.baseMeshes[0];
-  ASSERT_GT(mesh.indices.size() / 3, kPreviewMinTriangles);
-  EXPECT_GT(mesh.previewIndices.size(), 0u);
-  EXPECT_LT(mesh.previewIndices.size(), mesh.indices.size() / 2);
-  {
-    GpuMesh gpu(mesh);
-    EXPECT_TRUE(gpu.hasPreview());
-    EXPECT_EQ(gpu.triangleCount(true), mesh.previewIndices.size() / 3);
-    EXPECT_EQ(gpu.triangleCount(), mesh.indices.size() / 3);
-    MeshData plain = mesh;
-    plain.previewIndices.clear();
-    EXPECT_FALSE(GpuMesh(plain).hasPreview());
-    plain.previewIndices = {0, 1, uint32_t(mesh.positions.size())};  // past the vertices: not used
-    EXPECT_FALSE(GpuMesh(plain).hasPreview());
+  return p;
+}
+}  // namespace
+
+TEST_F(PerformanceGl, BigMeshesDrawTheirPreviewInPreviewFramesOnly) {
+  for (const std::string name : {"scan", "scan-skin"}) {  // a generic surface; skin (its shadow mask)
+    SCOPED_TRACE(name);
+    PreviewScene ps = previewScene(name);
+    Look& look = ps.look;
+    ASSERT_EQ(ps.loaded.baseMeshes.size(), 1u);
+    const MeshData& mesh = *ps.loaded.baseMeshes[0];
+    ASSERT_GT(mesh.indices.size() / 3, kPreviewMinTriangles);
+    EXPECT_GT(mesh.previewIndices.size(), 0u);
+    EXPECT_LT(mesh.previewIndices.size(), mesh.indices.size() / 2);
+    {
+      GpuMesh gpu(mesh);
+      EXPECT_TRUE(gpu.hasPreview());
+      EXPECT_EQ(gpu.triangleCount(true), mesh.previewIndices.size() / 3);
+      EXPECT_EQ(gpu.triangleCount(), mesh.indices.size() / 3);
+      MeshData plain = mesh;
+      plain.previewIndices.clear();
+      EXPECT_FALSE(GpuMesh(plain).hasPreview());
+      plain.previewIndices = {0, 1, uint32_t(mesh.positions.size())};  // past the vertices: not used
+      EXPECT_FALSE(GpuMesh(plain).hasPreview());
+    }
+    const LoadedSceneAsset asset = ps.loaded;
+    Renderer r(shaders());
+    r.adoptSceneAsset(asset);
+    ASSERT_EQ(applyView(r.sceneParts(look), "face", 1.5f, look), "");
+    const std::string part = r.sceneParts(look).parts.at(0).name;
+    EXPECT_EQ(r.sceneParts(look).parts.at(0).model, name == "scan" ? ShadingModel::Generic : ShadingModel::Skin);
+    const Image full = render(r, look, 120, 80);
+    r.setPreviewGeometry(true);
+    const Image preview = render(r, look, 120, 80);
+    r.setPreviewGeometry(false);
+    EXPECT_TRUE(samePixels(full, render(r, look, 120, 80))) << "a full frame after a preview frame differs";
+    EXPECT_FALSE(samePixels(full, preview)) << "the preview frame drew the full list";
+    size_t covered = 0, coverageChanged = 0;
+    double diff = 0.0, sum = 0.0;
+    for (size_t i = 3; i < full.pixels.size(); i += 4) {
+      covered += full.pixels[i] > 0.5f;
+      coverageChanged += (full.pixels[i] > 0.5f) != (preview.pixels[i] > 0.5f);
+      if (full.pixels[i] > 0.5f && preview.pixels[i] > 0.5f)
+        for (size_t k = 1; k <= 3; ++k) {
+          diff += std::abs(full.pixels[i - k] - preview.pixels[i - k]);
+          sum += full.pixels[i - k];
+        }
+    }
+    ASSERT_GT(covered, full.pixels.size() / 4 / 10) << "the mesh covers too little of the frame to test";
+    // The same silhouette but for its edge pixels (measured 0.4 % of the frame), and the same
+    // shading within a few per cent (no self-shadowing of the chords under the full mesh's maps).
+    EXPECT_LT(coverageChanged, covered / 20) << coverageChanged << " of " << covered << " pixels";
+    std::printf("%s: preview differs by %.2f %% of the radiance\n", name.c_str(), 100.0 * diff / sum);
+    EXPECT_LT(diff / sum, 0.01);
+
+    // In steps of a triangle budget (the editor's), the same preview frame: its mask too.
+    Renderer stepped(shaders());
+    RenderOptions o;
+    o.shadowTrianglesPerStep = 5000;
+    stepped.setOptions(o);
+    stepped.adoptSceneAsset(asset);
+    stepped.setPreviewGeometry(true);
+    stepped.updatePupil(look, -1.0);
+    stepped.beginFrame(look, 120, 80, 2);
+    int steps = 1;
+    while (!stepped.advanceFrame(0.0)) ++steps;
+    EXPECT_TRUE(samePixels(preview, stepped.readLinear(look))) << "the preview frame in steps differs";
+    if (name == "scan-skin") EXPECT_GT(steps, Renderer::frameSteps(2) + 20) << "the maps and mask were not stepped";
+
+    // Drawn as teeth (a preset's override), the part never uses its preview.
+    Look teeth = look;
+    ASSERT_EQ(applyOverride("parts." + part + ".model=teeth", teeth), "");
+    const Image teethFull = render(r, teeth, 120, 80);
+    r.setPreviewGeometry(true);
+    EXPECT_TRUE(samePixels(teethFull, render(r, teeth, 120, 80))) << "a teeth part drew its preview";
+    r.setPreviewGeometry(false);
   }
-  Renderer r(shaders());
-  r.adoptSceneAsset(std::move(loaded));
-  ASSERT_EQ(applyView(r.sceneParts(look), "face", 1.5f, look), "");
-  const Image full = render(r, look, 120, 80);
-  r.setPreviewGeometry(true);
-  const Image preview = render(r, look, 120, 80);
-  r.setPreviewGeometry(false);
-  EXPECT_TRUE(samePixels(full, render(r, look, 120, 80))) << "a full frame after a preview frame differs";
-  EXPECT_FALSE(samePixels(full, preview)) << "the preview frame drew the full list";
-  size_t covered = 0, coverageChanged = 0;
-  for (size_t i = 3; i < full.pixels.size(); i += 4) {
-    covered += full.pixels[i] > 0.5f;
-    coverageChanged += (full.pixels[i] > 0.5f) != (preview.pixels[i] > 0.5f);
-  }
-  ASSERT_GT(covered, full.pixels.size() / 4 / 10) << "the mesh covers too little of the frame to test";
-  // The same silhouette but for its edge pixels; measured 0.4 % of the frame.
-  EXPECT_LT(coverageChanged, covered / 20) << coverageChanged << " of " << covered << " pixels";
 
   // Small meshes have no preview: the same frame either way.
   Look head = eyesLook();
