@@ -225,6 +225,17 @@ void copyInto(Texture2D& dst, const Texture2D& src) {
                      src.height(), 1);
 }
 
+// A view's frame of `look` at w×h just completed: a copy of it is what shows (a frame in steps
+// never shows half-drawn), and what it shows is remembered.
+void tookFrame(ViewportRenderers::ShownFrame& f, Texture2D& shown, Renderer& view, const Look& look, int w, int h) {
+  copyInto(shown, view.displayTexture());
+  f.environment = view.environment().generation();
+  f.look = look;
+  f.width = w;
+  f.height = h;
+  f.valid = true;
+}
+
 }  // namespace
 
 // `interacting`: an interaction frame (render/core/interaction.h): its look, and its time
@@ -237,7 +248,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   auto shown = [&]() -> const Texture2D& { return comparing(s) ? r.compare.output() : r.shownA; };
   // While a turntable export runs it owns the GL time (one frame per UI frame): the
   // viewport keeps showing its last image.
-  if (s.exportJob.running && r.validA) return shown();
+  if (s.exportJob.running && r.frameA.valid) return shown();
   auto viewLook = [&](const Look& l) { return interacting ? interactionLook(gatedLook(l, s.gate)) : gatedLook(l, s.gate); };
   const Look lookA = viewLook(s.doc.look());  // the resolution gate may widen the view
   // Interaction frames draw big meshes' preview triangles (Renderer::setPreviewGeometry); the
@@ -271,7 +282,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // A texture made in the background is done, or a new environment finished its prefilter
   // steps (~30 ms of them per frame, the last image up meanwhile): render again to show it.
   r.a.environment().advance();
-  const bool texturesArrived = r.a.texturesReady() || r.a.environment().generation() != r.envA;
+  const bool texturesArrived = r.a.texturesReady() || r.a.environment().generation() != r.frameA.environment;
   // At rest (not comparing, no screenshot): frames in steps over several UI frames, begun again
   // for another look or size (the Renderer begins one again itself for a new environment or
   // texture), then the antialiasing's.
@@ -295,9 +306,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   };
   // A screenshot is the plain frame, as `eyetooth render` makes it: not the last jittered one;
   // so is what the A/B views compare (B is never jittered).
-  if ((!s.screenshotPath.empty() || comparing(s)) && r.aaSamples > 1) r.validA = false;
-  if (!r.validA || r.aw != w || r.ah != h || r.lastA != lookA || pupilMoving || texturesArrived) {
-    r.validA = false;
+  if ((!s.screenshotPath.empty() || comparing(s)) && r.aaSamples > 1) r.frameA.valid = false;
+  if (!r.frameA.shows(lookA, w, h) || pupilMoving || texturesArrived) {
+    r.frameA.valid = false;
     if (!r.interactionWarm && !interacting) {
       // Once, before the first full frame: an interaction frame, so the programs of its look
       // (shadow.quality = fast variants, render/core/interaction.h) compile at startup and not
@@ -347,13 +358,8 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.a.render(lookA, w, h);
     }
     if (complete) {
-      // What the viewport shows: a copy, so that a frame in steps never shows half-drawn.
-      copyInto(r.shownA, r.a.displayTexture());
-      r.envA = r.a.environment().generation();
-      r.lastA = lookA;
-      r.aw = w;
-      r.ah = h;
-      r.validA = rendered = true;
+      tookFrame(r.frameA, r.shownA, r.a, lookA, w, h);
+      rendered = true;
       // The refined frame is the antialiasing's first sample; other frames have none.
       r.aaSamples = atRest ? 1 : 0;
       if (atRest) r.accumulate.add(r.shaders, r.a.displayTexture(), 0);
@@ -393,9 +399,8 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // environment (~60 ms from the disk cache) and each step in half a frame's room.
   auto roomForB = [&](double fraction = 0.5) { return stepBudget() >= fraction * ViewportRenderers::kFrameStepMs; };
   r.b.environment().advance();
-  if (!r.validB || r.bw != w || r.bh != h || r.lastB != lookB || r.b.texturesReady() ||
-      r.b.environment().generation() != r.envB) {
-    r.validB = false;
+  if (!r.frameB.shows(lookB, w, h) || r.b.texturesReady() || r.b.environment().generation() != r.frameB.environment) {
+    r.frameB.valid = false;
     bool completeB = false;
     // B's file, when A holds it: B imports nothing (on the UI thread: a 500k-triangle OBJ's
     // import would be a 0.4 s frame) and draws the same preview triangles while moving.
@@ -406,7 +411,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       r.b.updatePupil(lookB, -1.0);
       r.b.render(lookB, w, h);
       completeB = true;
-    } else if (r.validA && roomForB(0.9) && r.b.prepareScene(lookB) && roomForB()) {
+    } else if (r.frameA.valid && roomForB(0.9) && r.b.prepareScene(lookB) && roomForB()) {
       // After A's frame, in the room the UI frame has left (advanceFrame runs at least one step).
       if (!r.b.framePendingFor(lookB, w, h)) {
         if (!r.b.hasBandMeasurement(lookB, h) && r.a.hasBandMeasurement(lookB, h)) r.b.adoptStepTimes(r.a);
@@ -416,12 +421,8 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       if (roomForB()) completeB = r.b.advanceFrame(stepBudget());
     }
     if (completeB) {
-      copyInto(r.shownB, r.b.displayTexture());
-      r.envB = r.b.environment().generation();
-      r.lastB = lookB;
-      r.bw = w;
-      r.bh = h;
-      r.validB = rendered = true;
+      tookFrame(r.frameB, r.shownB, r.b, lookB, w, h);
+      rendered = true;
     }
   }
   // Until B has a frame of this size, A alone.
@@ -534,7 +535,7 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   const Texture2D* tex = nullptr;
   if (!s.scene.loadingMesh.empty()) {
     // A mesh file is being imported on the worker (syncScene): the last image stays up.
-    if (r.validA) tex = &r.shownA;
+    if (r.frameA.valid) tex = &r.shownA;
   } else {
     try {
       tex = &renderViewport(s, r, w, h, interacting);

@@ -60,10 +60,17 @@ struct ViewportRenderers {
   ComparePass compare;
   ReferenceDisplay reference;  // B when it is the path-traced reference
   BackgroundJob<LoadedSceneAsset> meshImports;  // a mesh file imported off the UI thread (syncScene)
-  // What a and b last rendered, so an unchanged look is not rendered again.
-  Look lastA, lastB;
-  int aw = 0, ah = 0, bw = 0, bh = 0;
-  bool validA = false, validB = false;
+  // What a and b last completed (shownA, shownB hold their images), so that an unchanged look is
+  // not rendered again.
+  struct ShownFrame {
+    Look look;
+    int width = 0, height = 0;
+    unsigned environment = 0;  // the EnvironmentGpu generation it rendered with
+    bool valid = false;
+    // Whether it still shows `l` at w×h (environment and textures aside).
+    bool shows(const Look& l, int w, int h) const { return valid && width == w && height == h && look == l; }
+  };
+  ShownFrame frameA, frameB;
   // The scene's first textures are still being read on a worker (Renderer::prepareScene): the
   // last image (or, with none yet, a "loading" fill) stays up and nothing renders.
   bool sceneLoading = false;
@@ -74,7 +81,6 @@ struct ViewportRenderers {
   bool warming = false;
   double warmMs = 0.0;
   int warmDeferred = 0;  // UI frames the next warm-up step waited for room
-  unsigned envA = 0, envB = 0;  // the environment generation a and b last rendered with
   Texture2D shownA;            // what the viewport shows: a copy of A's last complete frame
                                // (before the first: the warm-up interaction frame)
   Texture2D shownB;            // B's last complete frame (the A/B views; B renders in steps too)
@@ -87,7 +93,7 @@ struct ViewportRenderers {
   // When this UI frame's viewport work began (drawViewport): the refined frame's step gets
   // kFrameStepMs less what the scene's rebuild and the environment's step took of it.
   std::chrono::steady_clock::time_point uiFrameStart = std::chrono::steady_clock::now();
-  void invalidate() { validA = validB = false; }
+  void invalidate() { frameA.valid = frameB.valid = false; }
 };
 
 // Draws into the current ImGui window: toolbar, image, overlays. Writes the
