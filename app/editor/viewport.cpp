@@ -547,8 +547,13 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     }
   }
   s.viewportLoading = !s.scene.loadingMesh.empty() || r.sceneLoading || r.warming;
-  if (tex) dl->AddImage(texId(*tex), origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
-  else if (!s.scene.loadingMesh.empty() || r.sceneLoading || r.warming)  // the first scene is still being read or drawn
+  if (tex) {
+    // Opaque (its alpha is coverage of an opaque background): without ImGui's blending llvmpipe
+    // reads nothing back under it (~0.4 ms of the ~12 ms a 1600×900 window's UI draws).
+    dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
+    dl->AddImage(texId(*tex), origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
+    dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  } else if (!s.scene.loadingMesh.empty() || r.sceneLoading || r.warming)  // the first scene is still being read or drawn
     dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(28, 28, 30, 255));
   else dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(40, 10, 10, 255));
 
