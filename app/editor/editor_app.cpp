@@ -265,7 +265,9 @@ int runEditor(const EditorOptions& opt) {
         glfwGetFramebufferSize(window, &fbw, &fbh);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, fbw, fbh);
-        glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+        // The main windows' background (they draw none: editor_ui.cpp kClearedBackground).
+        const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+        glClearColor(bg.x, bg.y, bg.z, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!s.windowShotPath.empty()) writeWindowShot(s, fbw, fbh);

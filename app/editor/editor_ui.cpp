@@ -26,6 +26,10 @@ constexpr float kSplitterWidth = 6.0f;  // pixels between viewport and panel
 const ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
                                       ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+// The main windows (viewport, splitter, panel) draw no background of their own: the window is
+// cleared to ImGuiCol_WindowBg first (editor_app.cpp), which looks the same, and llvmpipe spares
+// blending ~1.4 MP of rectangles a UI frame (the UI's drawing 12.6 -> ~7 ms at 1600×900).
+constexpr ImGuiWindowFlags kClearedBackground = ImGuiWindowFlags_NoBackground;
 
 bool modalOpen() { return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId); }
 
@@ -314,7 +318,7 @@ void drawEditorUi(EditorState& s, ViewportRenderers& r, const FrameInfo& info) {
   ImGui::SetNextWindowPos(ImVec2(0, top));
   ImGui::SetNextWindowSize(ImVec2(viewW, bodyH));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 6));
-  ImGui::Begin("##viewport", nullptr, kFixedWindow | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::Begin("##viewport", nullptr, kFixedWindow | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | kClearedBackground);
   drawViewport(s, r);
   ImGui::End();
   ImGui::PopStyleVar();
@@ -324,7 +328,7 @@ void drawEditorUi(EditorState& s, ViewportRenderers& r, const FrameInfo& info) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));  // default 32 px would cover the panel
-  ImGui::Begin("##splitter", nullptr, kFixedWindow | ImGuiWindowFlags_NoScrollbar);
+  ImGui::Begin("##splitter", nullptr, kFixedWindow | ImGuiWindowFlags_NoScrollbar | kClearedBackground);
   ImGui::InvisibleButton("split", ImVec2(kSplitterWidth, bodyH));
   if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
   if (ImGui::IsItemActive()) s.settings.panelWidth -= io.MouseDelta.x;
@@ -333,7 +337,7 @@ void drawEditorUi(EditorState& s, ViewportRenderers& r, const FrameInfo& info) {
 
   ImGui::SetNextWindowPos(ImVec2(viewW + kSplitterWidth, top));
   ImGui::SetNextWindowSize(ImVec2(panelW, bodyH));
-  ImGui::Begin("##panel", nullptr, kFixedWindow);
+  ImGui::Begin("##panel", nullptr, kFixedWindow | kClearedBackground);
   if (ImGui::BeginTabBar("panel-tabs")) {
     if (ImGui::BeginTabItem("Look")) {
       drawParamPanel(s);
