@@ -16,6 +16,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "render/core/shading_models.h"
+
 namespace eyetooth {
 
 // Meshes of more triangles than this get preview triangles (the ICT head's parts: 28k in all).
@@ -23,6 +25,11 @@ constexpr size_t kPreviewMinTriangles = 100000;
 // About how many triangles a preview aims at: ~1.3 a pixel of a 1280×720 viewport's interaction
 // frame at divisor 5 (256×144).
 constexpr size_t kPreviewTargetTriangles = 50000;
+
+// The models whose parts get and draw preview triangles: skin and generic surfaces. Clustering
+// merges surfaces closer than a cell, which walled a subdivided head's gums over its teeth, and
+// the eyes' parts are small.
+inline bool modelTakesPreview(ShadingModel m) { return m == ShadingModel::Skin || m == ShadingModel::Generic; }
 
 // Triangles (3 indices each, into `positions`) approximating `indices` with about
 // `targetTriangles` of them (within a factor of ~1.5 either way for a closed, evenly tessellated

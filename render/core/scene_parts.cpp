@@ -180,11 +180,8 @@ LoadedSceneAsset loadSceneAsset(const SceneAssetRequest& request) {
   auto asset = std::make_shared<ImportedAsset>(importMesh(request.path, request.options));
   for (const ImportedPart& p : asset->parts) {
     auto mesh = std::make_shared<MeshData>(p.mesh);
-    // Skin and generic surfaces only: clustering merges surfaces closer than a cell, which
-    // walled the mouth's gums over the teeth of a subdivided head, and the eyes' parts are small.
-    const ShadingModel model = mapPartName(p.materialName, p.name).model;
     if (request.previews && mesh->indices.size() / 3 > kPreviewMinTriangles &&
-        (model == ShadingModel::Skin || model == ShadingModel::Generic))
+        modelTakesPreview(mapPartName(p.materialName, p.name).model))
       mesh->previewIndices = previewTriangles(mesh->positions, mesh->indices);
     l.baseMeshes.push_back(std::move(mesh));
   }

@@ -10,6 +10,7 @@
 
 #include <Imath/half.h>
 
+#include "render/core/mesh_preview.h"
 #include "render/core/eye_textures.h"
 #include "render/core/params.h"
 #include "render/gl/shader_program.h"
@@ -299,7 +300,7 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
     o.mesh = &it->second.gpu;
     o.model = p.transform;
     o.material = info.materialId;
-    o.previewable = p.model == ShadingModel::Skin || p.model == ShadingModel::Generic;
+    o.previewable = modelTakesPreview(p.model);
     o.fragmentShader = info.shader;
     o.group = info.group;
     o.blend = info.blend;
