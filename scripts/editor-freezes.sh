@@ -91,9 +91,10 @@ if command -v python3 >/dev/null; then
   python3 - "$work/frames.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
-print(f"{'mark':<22}{'frames':>7}{'mean':>8}{'p95':>8}{'max':>8}  over {j['freeze_ms']:.0f} ms")
+print(f"{'mark':<22}{'frames':>7}{'mean':>8}{'p95':>8}{'max':>8}  over {j['freeze_ms']:.0f} ms   moving: frames mean p95")
 for m in j["marks"]:
-    print(f"{m['mark']:<22}{m['frames']:>7}{m['mean_ms']:>8.1f}{m['p95_ms']:>8.1f}{m['max_ms']:>8.1f}  {m['over_freeze']}")
+    moving = f"{m['moving_frames']:>7}{m['moving_mean_ms']:>7.1f}{m['moving_p95_ms']:>7.1f}" if "moving_frames" in m else ""
+    print(f"{m['mark']:<22}{m['frames']:>7}{m['mean_ms']:>8.1f}{m['p95_ms']:>8.1f}{m['max_ms']:>8.1f}  {m['over_freeze']:<12}{moving}")
 PY
 else
   cat "$work/frames.json"

@@ -275,7 +275,9 @@ int runEditor(const EditorOptions& opt) {
 
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
         info.frameMs = info.frameMs == 0.0 ? ms : info.frameMs * 0.9 + ms * 0.1;
-        s.frameLog.record(ms);
+        s.frameLog.record(ms, renderers.interactionRendered);
+        if (renderers.interactionRendered) renderers.interaction.record(ms);
+        renderers.interactionRendered = false;
       }
       stopBakeJob();  // a bake in flight is cancelled: nothing half-written lands
       saveProgramRecord(renderers);

@@ -68,6 +68,10 @@ bool resetButton(const char* id, bool enabled) {
   const bool pressed = ImGui::InvisibleButton(id, ImVec2(sz, sz));
   const bool hovered = ImGui::IsItemHovered();
   ImGui::EndDisabled();
+  // Scrolled out of the panel: nothing to draw (ImGui's own widgets skip themselves there, a
+  // draw list does not; every row's arc was ~2/3 of the panel's vertices, and the UI is bound
+  // by its triangles on llvmpipe).
+  if (!ImGui::IsItemVisible()) return pressed;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImU32 col = !enabled ? IM_COL32(255, 255, 255, 40) : hovered ? IM_COL32(255, 255, 255, 255)
                                                                      : IM_COL32(240, 190, 90, 230);

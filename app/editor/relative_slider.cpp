@@ -10,6 +10,7 @@ namespace eyetooth::editor {
 namespace {
 
 void sliderFill(float fraction) {
+  if (!ImGui::IsItemVisible()) return;  // scrolled out of the panel (a draw list draws regardless)
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   ImGui::GetWindowDrawList()->AddRectFilled(a, ImVec2(a.x + fraction * (b.x - a.x), b.y),
                                             ImGui::GetColorU32(ImGuiCol_SliderGrab, 0.35f),

@@ -379,7 +379,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     if (rendered) {
       glFinish();
       r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      if (interacting) r.interaction.record(r.renderMs);
+      if (interacting) r.interactionRendered = true;
     }
     return r.shownA;
   }
@@ -389,7 +389,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     if (rendered) {
       glFinish();
       r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      if (interacting) r.interaction.record(r.renderMs);
+      if (interacting) r.interactionRendered = true;
     }
     return r.compare.output();
   }
@@ -431,7 +431,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   if (rendered) {
     glFinish();
     r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    if (interacting) r.interaction.record(r.renderMs);
+    if (interacting) r.interactionRendered = true;
   }
   return r.compare.output();
 }

@@ -12,6 +12,10 @@ Look interactionLook(const Look& look) {
   Look l = look;
   l.setI(P::shading_texture_anisotropy, 1);
   l.setI(P::shadow_quality, 1);  // fast
+  // Skin's shadows per pixel instead of from the half-size mask: at an interaction frame's size
+  // (~192×108) the mask's pass, bound by drawing the skin's triangles again, cost more than it
+  // saved (the frame at divisor 6: 25-27 -> 21 ms on llvmpipe, the skin's draw +1 ms).
+  l.setI(P::shadow_skin_resolution, 0);  // full
   return l;
 }
 

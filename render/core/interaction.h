@@ -1,11 +1,12 @@
 // The editor's interaction frame (issue 14): what the viewport draws while a slider or the
 // camera moves, before it refines to the full frame at rest. GL-free so the bench measures
-// exactly the frame the editor draws. Three things change while moving, no other parameter:
+// exactly the frame the editor draws. Four things change while moving, no other parameter:
 // fewer pixels (a divisor per axis that adapts to the frame budget), trilinear instead of
 // anisotropic texture filtering (shading.texture_anisotropy = 1: on llvmpipe a third of a frame,
-// invisible at reduced resolution) and the fast shadow filter (shadow.quality = fast: fewer PCSS
-// taps, noisier penumbrae). Once refined, the viewport shows the same image as a full render of
-// the look.
+// invisible at reduced resolution), the fast shadow filter (shadow.quality = fast: fewer PCSS
+// taps, noisier penumbrae) and skin's shadows filtered per pixel (shadow.skin_resolution = full:
+// at so few pixels the half-size mask's extra pass over the skin costs more than it saves; the
+// same shadows). Once refined, the viewport shows the same image as a full render of the look.
 #pragma once
 #include <vector>
 
@@ -27,8 +28,8 @@ struct InteractionFrame {
   int divisor = kInteractionStartDivisor;
 };
 
-// The look an interaction frame renders: `look` with shading.texture_anisotropy = 1 and
-// shadow.quality = fast.
+// The look an interaction frame renders: `look` with shading.texture_anisotropy = 1,
+// shadow.quality = fast and shadow.skin_resolution = full.
 Look interactionLook(const Look& look);
 
 // Adapts the divisor to the measured interaction frames: one step coarser when a frame misses

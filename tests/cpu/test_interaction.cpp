@@ -9,18 +9,21 @@
 namespace eyetooth {
 namespace {
 
-TEST(Interaction, LookOnlyDropsAnisotropicFilteringAndShadowTaps) {
+TEST(Interaction, LookOnlyDropsAnisotropicFilteringShadowTapsAndSkinsShadowMask) {
   Look look;
   look.setF(P::post_exposure, 1.5f);
   ASSERT_GT(look.i(P::shading_texture_anisotropy), 1);
   const Look moving = interactionLook(look);
-  ASSERT_EQ(look.i(P::shadow_quality), 0);  // full
+  ASSERT_EQ(look.i(P::shadow_quality), 0);          // full
+  ASSERT_EQ(look.i(P::shadow_skin_resolution), 1);  // half: the mask
   EXPECT_EQ(moving.i(P::shading_texture_anisotropy), 1);
-  EXPECT_EQ(moving.i(P::shadow_quality), 1);  // fast
+  EXPECT_EQ(moving.i(P::shadow_quality), 1);          // fast
+  EXPECT_EQ(moving.i(P::shadow_skin_resolution), 0);  // full: per pixel
   EXPECT_NE(moving, look);
   Look same = moving;
   same.setI(P::shading_texture_anisotropy, look.i(P::shading_texture_anisotropy));
   same.setI(P::shadow_quality, look.i(P::shadow_quality));
+  same.setI(P::shadow_skin_resolution, look.i(P::shadow_skin_resolution));
   EXPECT_EQ(same, look) << "the interaction look changed more than the texture and shadow filtering";
   EXPECT_EQ(interactionLook(moving), moving);
 }

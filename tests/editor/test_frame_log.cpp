@@ -48,3 +48,24 @@ TEST(FrameLog, AnEmptyLogIsValidJson) {
   EXPECT_TRUE(j["marks"].empty());
   EXPECT_TRUE(j["longest"].empty());
 }
+
+// The frames that drew an interaction frame (a drag's moving frames) summarised apart: the
+// 30 fps target is about them, not the press, the release and the refined frame after.
+TEST(FrameLog, MovingFramesAreSummarisedApart) {
+  FrameLog log;
+  log.mark("orbit");
+  log.record(5.0);  // the press
+  for (int i = 1; i <= 10; ++i) log.record(20.0 + double(i), true);  // 21..30 ms: p95 = 30
+  log.record(90.0);  // the refined frame's first step at rest
+  log.mark("idle");
+  log.record(4.0);
+  const auto j = nlohmann::json::parse(log.toJson());
+  ASSERT_EQ(j["marks"].size(), 2u);
+  const auto& orbit = j["marks"][0];
+  EXPECT_EQ(orbit["frames"], 12);
+  EXPECT_EQ(orbit["moving_frames"], 10);
+  EXPECT_EQ(orbit["moving_mean_ms"], 25.5);
+  EXPECT_EQ(orbit["moving_p95_ms"], 30.0);
+  EXPECT_EQ(orbit["max_ms"], 90.0);
+  EXPECT_FALSE(j["marks"][1].contains("moving_frames")) << "a mark without moving frames has none";
+}

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -25,6 +26,7 @@
 #include "render/core/preset.h"
 #include "render/core/scene_parts.h"
 #include "render/gl/pass_accumulate.h"
+#include "render/gl/pass_timer.h"
 #include "render/core/params.h"
 #include "tests/gl_test.h"
 #include "tests/gl/performance_util.h"
@@ -173,6 +175,37 @@ TEST_F(PerformanceGl, FastShadowsChangeOnlyPenumbrae) {
   // Measured 0.002 (6 % of the values move); 0.02 leaves 10x for other CPUs' rasterization
   // while still failing if fast shadows darkened or lit whole surfaces.
   EXPECT_LT(c.relative, 0.02) << "fast shadows changed more than penumbrae";
+}
+
+// The interaction frame filters skin's shadows per pixel (shadow.skin_resolution = full): no
+// mask pass, the same shadows as the mask gives them but for the upsample's error.
+TEST_F(PerformanceGl, InteractionFramesFilterSkinShadowsPerPixel) {
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);  // the head: skin under the lids' and the nose's shadows
+  look.setI(P::shadow_resolution, 512);
+  const Look moving = interactionLook(look);
+  Look masked = moving;
+  masked.setI(P::shadow_skin_resolution, 1);  // half: the mask, as at rest
+  Renderer r(shaders());
+  PassTimer timer(PassTimer::Mode::FinishAndClock);
+  RenderOptions o;
+  o.timer = &timer;
+  r.setOptions(o);
+  auto drewMask = [&](const Look& l) {
+    render(r, l, 96, 64);
+    const auto passes = timer.results();
+    return std::any_of(passes.begin(), passes.end(), [](const auto& p) { return p.first == "shadow_mask"; });
+  };
+  EXPECT_TRUE(drewMask(masked));
+  EXPECT_FALSE(drewMask(moving)) << "the interaction frame drew skin's shadow mask";
+  r.setOptions({});
+  const SwitchChange c = switchBackAndForth(r, moving, masked);
+  std::printf("skin shadows per pixel against the mask: %zu of %zu values changed, relative %.4f\n", c.changed,
+              c.values, c.relative);
+  EXPECT_GT(c.changed, 0u) << "per pixel and from the mask gave the same pixels: the switch did nothing";
+  // Like fast shadows (above): the upsample moves a few edge pixels, a different source of
+  // shadows (lit or black skin) would move the whole surface.
+  EXPECT_LT(c.relative, 0.02);
 }
 
 TEST_F(PerformanceGl, ShadowMapsAreRedrawnOnlyWhenWhatTheyShowChanges) {
