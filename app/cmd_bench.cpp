@@ -308,8 +308,9 @@ int cmdBench(const std::vector<std::string>& argv) {
       r.baselineMs = meanWallMs(frames, [&](int) { renderer.render(look, w, h); });
       renderer.setOptions({});
       // The editor's frame while a slider or the camera moves (render/core/interaction.h).
-      // Its size adapts to the measured frames (InteractionScale), as in the editor: a few
-      // frames settle it, then it is measured at the settled size.
+      // Its size adapts to the measured frames (InteractionScale), as in the editor but by the
+      // render alone (the editor adds its window's drawing): a few frames settle it, then it
+      // is measured at the settled size.
       const Look moving = interactionLook(look);
       auto interactionRender = [&](int f, const InteractionFrame& ia) {
         Look l = moving;

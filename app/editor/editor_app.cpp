@@ -7,6 +7,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -185,6 +186,7 @@ int runEditor(const EditorOptions& opt) {
       int waitFrames = 0;
       std::string title;
       auto lastReload = Clock::now(), lastEvent = Clock::now();
+      double uiOtherMs = 0.0;  // an interaction frame's UI frame besides its render, smoothed (ms)
       while (!s.quit) {
         const bool scripting = scriptPos < opt.script.size() || s.input.busy();
         // A new environment prefilters in steps, one per frame (viewport.cpp): keep the frames coming.
@@ -271,12 +273,21 @@ int runEditor(const EditorOptions& opt) {
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!s.windowShotPath.empty()) writeWindowShot(s, fbw, fbh);
+        if (renderers.interactionRendered) {
+          // The interaction frames aim at 30 fps of the window: the rest of this UI frame's work
+          // (its drawing above, finished here) counts too, smoothed over frames (a script action
+          // or a bake step now and then); timed before the swap, whose vsync wait is not work.
+          glFinish();
+          const double work = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
+          const double other = std::max(0.0, work - renderers.renderMs);
+          uiOtherMs = uiOtherMs > 0.0 ? 0.7 * uiOtherMs + 0.3 * other : other;
+          renderers.interaction.record(renderers.renderMs, uiOtherMs);
+        }
         glfwSwapBuffers(window);
 
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
         info.frameMs = info.frameMs == 0.0 ? ms : info.frameMs * 0.9 + ms * 0.1;
         s.frameLog.record(ms, renderers.interactionRendered);
-        if (renderers.interactionRendered) renderers.interaction.record(ms);
         renderers.interactionRendered = false;
       }
       stopBakeJob();  // a bake in flight is cancelled: nothing half-written lands

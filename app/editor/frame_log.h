@@ -7,7 +7,8 @@
 //    "longest": [{"mark", "frame", "ms"}...]}
 // "moving_*": the frames that drew an interaction frame (a slider or the camera moving:
 // render/core/interaction.h), the ones the 30 fps target is about; the mark's other frames are
-// a drag's press and release and the refined frame's steps after it. Absent with none.
+// those of a drag that drew none (an orbit's press, whose camera moves after the frame is
+// drawn; the release) and the refined frame's steps after it. Absent with none.
 // GL-free: the CPU tests drive it with made-up durations.
 #pragma once
 #include <string>

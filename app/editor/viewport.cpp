@@ -238,8 +238,8 @@ void tookFrame(ViewportRenderers::ShownFrame& f, Texture2D& shown, Renderer& vie
 
 }  // namespace
 
-// `interacting`: an interaction frame (render/core/interaction.h): its look, and its time
-// adapts the next one's size.
+// `interacting`: an interaction frame (render/core/interaction.h): its look; its time (renderMs,
+// interactionRendered) and the UI frame's adapt the next one's size (the main loop).
 const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int h, bool interacting) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();

@@ -87,9 +87,9 @@ struct ViewportRenderers {
   std::string renderError;   // why the last frame could not render ("" when fine)
   double renderMs = 0.0;     // CPU+GPU time of the last render (glFinish'd)
   InteractionScale interaction;  // the interaction frames' divisor, adapted to their times
-  // This UI frame rendered an interaction frame: the main loop records the whole UI frame's time
-  // (InteractionScale::record), since 30 fps is the window's (its ImGui drawing, ~8 ms at
-  // 1600x900 on llvmpipe, comes on top of the render), and clears it.
+  // This UI frame rendered an interaction frame: the main loop records its render and the rest of
+  // the UI frame's work (InteractionScale::record), since 30 fps is the window's (its ImGui
+  // drawing, ~6.5 ms at 1600x900 on llvmpipe, comes on top of the render), and clears it.
   bool interactionRendered = false;
   bool interactionWarm = false;  // an interaction frame was rendered once (its programs exist)
   int width = 0, height = 0; // viewport image size in pixels

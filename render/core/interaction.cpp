@@ -27,14 +27,16 @@ InteractionFrame InteractionScale::frame(int width, int height) const {
   return f;
 }
 
-void InteractionScale::record(double frameMs) {
-  if (!(frameMs >= 0.0)) return;  // NaN or negative: not a measurement
-  if (frameMs > kInteractionBudgetMs) {
+void InteractionScale::record(double renderMs, double otherMs) {
+  if (!(renderMs >= 0.0)) return;  // NaN or negative: not a measurement
+  const double other = otherMs >= 0.0 && std::isfinite(otherMs) ? otherMs : 0.0;
+  if (renderMs + other > kInteractionBudgetMs) {
     divisor_ = std::min(divisor_ + 1, kInteractionMaxDivisor);
     return;
   }
   if (divisor_ > kInteractionMinDivisor) {
-    const double d = divisor_, finer = frameMs * (d * d) / ((d - 1.0) * (d - 1.0));
+    // The render scales with the pixels, the rest of the UI frame does not.
+    const double d = divisor_, finer = renderMs * (d * d) / ((d - 1.0) * (d - 1.0)) + other;
     if (finer <= 0.7 * kInteractionBudgetMs) --divisor_;
   }
 }

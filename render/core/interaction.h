@@ -33,12 +33,17 @@ struct InteractionFrame {
 Look interactionLook(const Look& look);
 
 // Adapts the divisor to the measured interaction frames: one step coarser when a frame misses
-// kInteractionBudgetMs, one step finer when the finer frame (pixels x (d / (d-1))^2) would
-// still take at most 70 % of it. One step per frame, so a noisy frame moves it only once.
+// kInteractionBudgetMs, one step finer when the finer frame (its render × (d / (d-1))^2, plus
+// the rest) would still take at most 70 % of it. One step per frame, so a noisy frame moves it
+// only once.
 class InteractionScale {
 public:
   InteractionFrame frame(int width, int height) const;  // the size to render (at least 1x1)
-  void record(double frameMs);                            // an interaction frame's render time
+  // An interaction frame's render time, and the rest of its UI frame's work that does not scale
+  // with the frame's pixels (the editor: the window's own drawing, ~6.5 ms at 1600x900 on
+  // llvmpipe, timed before the buffer swap so that vsync's wait is not counted; 30 fps is the
+  // window's). ms; NaN or negative render times are ignored, other times as 0.
+  void record(double renderMs, double otherMs = 0.0);
   // Sets the divisor at once to the smallest one that a frame of `frameMs` at divisor
   // `atDivisor` predicts within kInteractionBudgetMs (time in proportion to the pixels),
   // clamped to kInteraction{Min,Max}Divisor, instead of one step per frame as record(): the

@@ -92,6 +92,27 @@ TEST(Interaction, SettleJumpsToTheDivisorTheMeasuredFramePredicts) {
   EXPECT_EQ(s.divisor(), kInteractionMaxDivisor) << "not a measurement: unchanged";
 }
 
+// The rest of the UI frame (the window's drawing) counts against the budget but does not scale
+// with the pixels: it never keeps a fast render from refining, and the two add up to a miss.
+TEST(Interaction, TheUiFramesOtherWorkCountsButDoesNotScale) {
+  InteractionScale s;
+  s.record(20.0, 20.0);  // 40 ms of window: a miss although the render alone fits
+  EXPECT_EQ(s.divisor(), 3);
+  // At divisor 3 a render of 8 ms predicts 8 (3/2)^2 = 18 ms at 2; with 4 ms of drawing 22 ms,
+  // within 70 % of the budget (23.3): finer. Scaled as pixels, 12 ms × 2.25 = 27 would not be.
+  s.record(8.0, 4.0);
+  EXPECT_EQ(s.divisor(), 2);
+  // A GPU: 1 ms renders under 8 ms of drawing refine to full size (8 + 4 = 12 ms at divisor 1),
+  // as a window's fixed cost scaled with the pixels (9 ms × 4 = 36 ms) never would.
+  s.record(1.0, 8.0);
+  EXPECT_EQ(s.divisor(), 1);
+  s.record(1.0, std::nan(""));  // not a time: as 0
+  s.record(1.0, -5.0);
+  EXPECT_EQ(s.divisor(), 1);
+  s.record(std::nan(""), 50.0);  // no render time: not a measurement
+  EXPECT_EQ(s.divisor(), 1);
+}
+
 TEST(Interaction, WithinTheBudgetButNoRoomToRefineStays) {
   InteractionScale s;
   s.record(kInteractionBudgetMs);  // exactly on budget: not a miss
