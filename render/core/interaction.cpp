@@ -92,31 +92,4 @@ std::vector<int> equalCostBands(const std::vector<int>& rows, const std::vector<
   return out;
 }
 
-double measuredRowsMs(const std::vector<int>& rows, const std::vector<double>& ms, int height, int y0, int y1) {
-  if (ms.empty() || rows.size() != ms.size() + 1 || rows.front() != 0 || rows.back() != height) return -1.0;
-  double sum = 0.0;
-  for (size_t b = 0; b < ms.size(); ++b) {
-    const int n = rows[b + 1] - rows[b];
-    if (n <= 0) return -1.0;
-    const int lo = std::max(y0, rows[b]), hi = std::min(y1, rows[b + 1]);
-    if (hi > lo) sum += ms[b] * (hi - lo) / n;
-  }
-  return sum;
-}
-
-bool recutStaleBands(std::vector<int>& bands, int done, double actualMs, const std::vector<int>& rows,
-                     const std::vector<double>& ms) {
-  const int n = int(bands.size()) - 1;
-  if (n < 2 || done < 0 || done >= n - 1) return false;  // nothing left to cut
-  const int height = bands.back();
-  const double predicted = measuredRowsMs(rows, ms, height, bands[size_t(done)], bands[size_t(done) + 1]);
-  if (predicted < 0.0) return false;
-  const bool stale = std::abs(actualMs - predicted) > 5.0 &&
-                     (actualMs > 1.5 * predicted || actualMs < predicted / 1.5);
-  if (!stale) return false;
-  const int y0 = bands[size_t(done) + 1], left = n - done - 1;
-  for (int i = 1; i < left; ++i) bands[size_t(done + 1 + i)] = y0 + int(int64_t(height - y0) * i / left);
-  return true;
-}
-
 }  // namespace eyetooth

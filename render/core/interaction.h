@@ -66,15 +66,4 @@ private:
 // equal bands (a stale measurement costs at most that). `bands` is clamped to 1..height.
 std::vector<int> equalCostBands(const std::vector<int>& rows, const std::vector<double>& ms, int height, int bands);
 
-// The same measurement's prediction for rows [y0, y1): the time of each measured band spread
-// evenly over its rows; < 0 when the measurement does not fit `height`.
-double measuredRowsMs(const std::vector<int>& rows, const std::vector<double>& ms, int height, int y0, int y1);
-
-// After band `done` of the pending frame's boundaries `bands` (from equalCostBands) ran in
-// `actualMs`: when the measurement predicted it badly (off by more than 1.5x and 5 ms: it was
-// of another scene or view at this height), the bands not yet drawn are cut again into equal
-// rows, and true is returned. A stale measurement then costs one band, not the frame.
-bool recutStaleBands(std::vector<int>& bands, int done, double actualMs, const std::vector<int>& rows,
-                     const std::vector<double>& ms);
-
 }  // namespace eyetooth

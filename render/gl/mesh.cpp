@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cmath>
 
+#include <glm/common.hpp>
+
 #include "shaders/common_constants.h"
 
 namespace eyetooth {
@@ -14,8 +16,13 @@ GpuMesh::GpuMesh(const MeshData& data, const std::vector<glm::vec4>* partData) {
   constexpr int kStride = 16;
   std::vector<float> interleaved;
   interleaved.reserve(n * kStride);
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (size_t i = 0; i < n; ++i) {
     const glm::vec3 p = data.positions[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
     const glm::vec3 nn = i < data.normals.size() ? data.normals[i] : glm::vec3(0, 0, 1);
     const glm::vec2 uv = i < data.uvs.size() ? data.uvs[i] : glm::vec2(0);
     const glm::vec4 t = i < data.tangents.size() ? data.tangents[i] : glm::vec4(1, 0, 0, 1);
@@ -37,6 +44,10 @@ GpuMesh::GpuMesh(const MeshData& data, const std::vector<glm::vec4>* partData) {
   if (bytes) glNamedBufferSubData(ibo_, 0, GLsizeiptr(bytes), data.indices.data());
   if (previewBytes) glNamedBufferSubData(ibo_, GLintptr(bytes), GLsizeiptr(previewBytes), preview.data());
   previewCount_ = hasPreview ? GLsizei(preview.size()) : 0;
+  if (lo.x <= hi.x) {
+    boundsLo_ = lo;
+    boundsHi_ = hi;
+  }
   glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, kStride * sizeof(float));
   glVertexArrayElementBuffer(vao_, ibo_);
   const struct { GLuint loc; GLint size; GLuint offset; } attrs[] = {
@@ -61,6 +72,8 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& o) noexcept {
     release();
     vao_ = o.vao_; vbo_ = o.vbo_; ibo_ = o.ibo_; indexCount_ = o.indexCount_; generation_ = o.generation_;
     previewCount_ = o.previewCount_;
+    boundsLo_ = o.boundsLo_;
+    boundsHi_ = o.boundsHi_;
     o.vao_ = o.vbo_ = o.ibo_ = 0;
     o.indexCount_ = o.previewCount_ = 0;
     o.generation_ = 0;

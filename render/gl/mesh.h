@@ -28,6 +28,9 @@ public:
     return size_t(preview && previewCount_ > 0 ? previewCount_ : indexCount_) / 3;
   }
   bool hasPreview() const { return previewCount_ > 0; }
+  // The vertices' object-space bounds (lo > hi: no finite vertex).
+  const glm::vec3& boundsLo() const { return boundsLo_; }
+  const glm::vec3& boundsHi() const { return boundsHi_; }
   // Unique per upload in this process (moves keep it): what a cache of derived GPU data
   // (the shadow maps) compares, since a freed mesh's address or GL names can be reused.
   uint64_t generation() const { return generation_; }
@@ -37,6 +40,7 @@ private:
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
   GLsizei indexCount_ = 0;
   GLsizei previewCount_ = 0;  // the preview's indices, after the full list's (0: none)
+  glm::vec3 boundsLo_{1.0f}, boundsHi_{-1.0f};
   uint64_t generation_ = 0;
 };
 

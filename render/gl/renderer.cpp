@@ -1,5 +1,7 @@
 #include "render/gl/renderer.h"
 
+#include "render/core/band_prior.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,6 +27,28 @@ namespace {
 
 // Whether two looks put the same things at the same pixels (the scene's and camera's
 // parameters, parts and blendshapes): the surface pass's cost per row is then the same.
+// The bands of a framing not measured yet: cut where the parts' projected bounds put the cost
+// (render/core/band_prior.h) instead of in equal rows.
+std::vector<int> priorBandRows(const Scene& scene, const Camera& camera, int width, int height, int bands) {
+  std::vector<BandPriorPart> parts;
+  for (const SceneObject& o : scene.objects) {
+    if (!o.mesh || o.material == ET_MATERIAL_HIDDEN) continue;
+    BandPriorPart p;
+    p.lo = o.mesh->boundsLo();
+    p.hi = o.mesh->boundsHi();
+    p.model = o.model;
+    p.weight = o.fragmentShader == "eye.frag"     ? kBandPriorWeightEye
+               : o.fragmentShader == "teeth.frag" ? kBandPriorWeightTeeth
+                                                  : kBandPriorWeightDefault;
+    parts.push_back(p);
+  }
+  const glm::mat4 viewProj = camera.projection(float(width) / float(height)) * camera.view();
+  const std::vector<double> cost = bandPriorRowCosts(parts, viewProj, width, height);
+  std::vector<int> rows(size_t(height) + 1);
+  for (int r = 0; r <= height; ++r) rows[size_t(r)] = r;
+  return equalCostBands(rows, cost, height, bands);
+}
+
 bool sameFraming(const Look& a, const Look& b) {
   for (int i = 0; i < kParamCount; ++i) {
     const std::string& g = paramTable()[i].group;
@@ -144,9 +168,11 @@ bool Renderer::advanceFrame(double budgetMs) {
     Frame& f = *frame_;
     const int band = int(step) - kFirstBandStep;
     if (band >= 0 && band < f.bands && f.next == int(step) + 1) {
+      // The bands stay as beginFrame cut them, whatever this one cost: the measurement is of
+      // this framing (hasBandMeasurement), and re-cutting the rest into equal rows after a
+      // mispredicted band (its time is spread evenly over its rows, so a cut inside the eyes
+      // predicts badly) put the eyes-and-teeth scene's iris rows into one band of 60-110 ms.
       f.bandMs[size_t(band)] = stepMs_[step];
-      // A measurement of another scene or view: the bands not drawn yet in equal rows.
-      if (f.measured) recutStaleBands(f.rows, band, stepMs_[step], bandRows_, bandMs_);
       if (band == f.bands - 1 &&
           std::all_of(f.bandMs.begin(), f.bandMs.end(), [](double ms) { return ms >= 0.0; })) {
         bandRows_ = f.rows;
@@ -185,6 +211,10 @@ bool Renderer::stepFrame() {
       glDisable(GL_SCISSOR_TEST);
       f.camera = Camera::fromLook(look);
       f.camera.jitterNdc = 2.0f * f.jitterPx / glm::vec2(float(f.width), float(f.height));
+      // No measurement of this framing (hasBandMeasurement): the first frame's bands from where
+      // the parts project, narrow over the eyes (the eyes-and-teeth scene's iris rows were one
+      // 88 ms band of equal rows).
+      if (!f.measured && f.bands > 1) f.rows = priorBandRows(f.scene, f.camera, f.width, f.height, f.bands);
       f.pupilMm = float(pupil_.diameter());
       env_.update(shaders_, look);
       f.environment = env_.generation();

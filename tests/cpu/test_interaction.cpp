@@ -162,27 +162,5 @@ TEST(Interaction, BandsOfEqualCostFollowTheMeasuredCostPerRow) {
   EXPECT_EQ(equalCostBands({0, 3}, {5.0}, 3, 8), (std::vector<int>{0, 1, 2, 3}));
 }
 
-// A measurement of another scene at the same height (the eyes alone, the head next): the first
-// band that costs far from its prediction re-cuts the bands not drawn yet into equal rows.
-TEST(Interaction, AStaleMeasurementRecutsTheBandsNotYetDrawn) {
-  const std::vector<int> rows = {0, 50, 100};
-  const std::vector<double> ms = {30.0, 10.0};
-  EXPECT_DOUBLE_EQ(measuredRowsMs(rows, ms, 100, 0, 100), 40.0);
-  EXPECT_DOUBLE_EQ(measuredRowsMs(rows, ms, 100, 25, 75), 15.0 + 5.0);
-  EXPECT_LT(measuredRowsMs(rows, ms, 120, 0, 10), 0.0) << "another height";
-  std::vector<int> bands = {0, 20, 40, 60, 80, 100};
-  EXPECT_FALSE(recutStaleBands(bands, 0, 13.0, rows, ms)) << "predicted 12 ms, took 13: kept";
-  EXPECT_FALSE(recutStaleBands(bands, 0, 16.0, rows, ms)) << "off by 4 ms only: kept";
-  EXPECT_EQ(bands, (std::vector<int>{0, 20, 40, 60, 80, 100}));
-  EXPECT_TRUE(recutStaleBands(bands, 1, 40.0, rows, ms)) << "predicted 12 ms, took 40";
-  EXPECT_EQ(bands, (std::vector<int>{0, 20, 40, 60, 80, 100})) << "already equal: the same cuts";
-  std::vector<int> uneven = {0, 10, 20, 30, 90, 100};
-  EXPECT_TRUE(recutStaleBands(uneven, 1, 40.0, rows, ms));
-  EXPECT_EQ(uneven, (std::vector<int>{0, 10, 20, 46, 73, 100})) << "the bands above band 1 in equal rows";
-  std::vector<int> last = {0, 50, 100};
-  EXPECT_FALSE(recutStaleBands(last, 1, 99.0, rows, ms)) << "the last band: nothing left";
-  EXPECT_FALSE(recutStaleBands(uneven, 0, 99.0, {}, {})) << "no measurement";
-}
-
 }  // namespace
 }  // namespace eyetooth

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -25,6 +26,7 @@
 #include "render/core/scene_parts.h"
 #include "render/gl/pass_accumulate.h"
 #include "render/core/params.h"
+#include "shaders/common_constants.h"
 #include "tests/gl_test.h"
 
 #include "tests/gl/performance_util.h"
@@ -146,13 +148,53 @@ TEST_F(PerformanceGl, AFrameInStepsIsTheWholeFrame) {
   while (!stepped.advanceFrame(0.0)) {
   }
   EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the frame in bands of equal cost differs";
-  // Another framing (here the head turned) has other costs per row: equal rows, whatever was measured.
+  // Another framing (here the head turned) has other costs per row: not this measurement. Equal
+  // rows until its first step cuts them by where its parts project (below).
   EXPECT_TRUE(stepped.hasBandMeasurement(look, 64));
   EXPECT_FALSE(stepped.hasBandMeasurement(other, 64));
   EXPECT_FALSE(stepped.hasBandMeasurement(look, 48)) << "another height";
   stepped.beginFrame(other, 96, 64, 4);
   EXPECT_EQ(stepped.pendingBandRows(), (std::vector<int>{0, 16, 32, 48, 64}));
   stepped.render(look, 96, 64);
+}
+
+// A framing's first frame (nothing measured): its bands cut by the parts' projected bounds,
+// weighted by their shaders' cost (render/core/band_prior.h), so the band through the eyes is
+// narrower than equal rows would make it; the same pixels as a whole frame.
+TEST_F(PerformanceGl, AFramingsFirstBandsAreNarrowOverTheEyes) {
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);  // the head, framed on the face: the eyes a few rows of it
+  look.setI(P::shadow_resolution, 512);
+  const int w = 96, h = 64, bands = 6;
+  Renderer whole(shaders());
+  const Image expected = render(whole, look, w, h);
+  // GL rows (bottom up) holding eyeball pixels (sclera, iris, cornea): the image's rows top down.
+  const Image material = whole.readAov(Aov::MaterialId, look);
+  std::vector<int> eyePixels(size_t(h), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int m = int(std::lround(material.pixels[(size_t(y) * size_t(w) + size_t(x)) * size_t(material.channels)]));
+      if (m == ET_MATERIAL_SCLERA || m == ET_MATERIAL_IRIS || m == ET_MATERIAL_CORNEA) ++eyePixels[size_t(h - 1 - y)];
+    }
+  const int eyeRow = int(std::max_element(eyePixels.begin(), eyePixels.end()) - eyePixels.begin());
+  ASSERT_GT(eyePixels[size_t(eyeRow)], 0) << "no eye in the frame";
+
+  Renderer first(shaders());
+  first.updatePupil(look, -1.0);
+  first.beginFrame(look, w, h, bands);
+  ASSERT_FALSE(first.hasBandMeasurement(look, h));
+  EXPECT_FALSE(first.stepFrame());  // the scene and its shadow maps: the bands are cut here
+  const std::vector<int> rows = first.pendingBandRows();
+  ASSERT_EQ(rows.size(), size_t(bands) + 1);
+  int eyeBand = -1;
+  for (int b = 0; b < bands; ++b)
+    if (rows[size_t(b)] <= eyeRow && eyeRow < rows[size_t(b) + 1]) eyeBand = b;
+  ASSERT_GE(eyeBand, 0);
+  const int eyeBandRows = rows[size_t(eyeBand) + 1] - rows[size_t(eyeBand)];
+  EXPECT_LT(eyeBandRows, h / bands) << "the band through the eyes (row " << eyeRow << ") is as tall as equal rows";
+  while (!first.stepFrame()) {
+  }
+  EXPECT_TRUE(samePixels(expected, first.readLinear(look))) << "the frame in the prior's bands differs";
 }
 
 // Storage of a new size allocated apart (RenderOptions::allocationMsPerStep, the editor's: a
