@@ -295,8 +295,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     const double last = view.steppedFrameMs() > 0.0 ? view.steppedFrameMs() : r.a.steppedFrameMs();
     // ~0.7 of a frame is its surface pass
     const int bands = last > 0.0 ? std::clamp(int(std::ceil(0.7 * last / ViewportRenderers::kBandMs)), 1, 16) : 8;
-    // Bands equal in rows (another framing: nothing measured) twice as many, so the one through
-    // the eyes stays near the budget too; the next frame cuts them by cost.
+    // Another framing (nothing measured: bands cut by the band prior, a guess from the parts'
+    // bounds) twice as many, so the one through the eyes stays near the budget too; the next
+    // frame cuts them by the measured cost.
     return view.hasBandMeasurement(look, h) ? bands : std::min(2 * bands, 24);
   };
   // What the UI frame has left after the scene's rebuild and the environment's step.

@@ -15,12 +15,12 @@ std::vector<double> bandPriorRowCosts(const std::vector<BandPriorPart>& parts, c
     if (!(p.lo.x <= p.hi.x && p.lo.y <= p.hi.y && p.lo.z <= p.hi.z) || !(p.weight > 0.0f)) continue;
     const glm::mat4 m = viewProj * p.model;
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-    bool behind = false;
+    int behind = 0;
     for (int c = 0; c < 8; ++c) {
       const glm::vec4 q = m * glm::vec4(c & 1 ? p.hi.x : p.lo.x, c & 2 ? p.hi.y : p.lo.y, c & 4 ? p.hi.z : p.lo.z, 1.0f);
-      if (!(q.w > 0.0f) || !std::isfinite(q.x) || !std::isfinite(q.y)) {
-        behind = true;
-        break;
+      if (!(q.w > 0.0f) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.w)) {
+        ++behind;
+        continue;
       }
       // NDC -1..1 to pixels; GL rows bottom up.
       const double x = (double(q.x) / q.w * 0.5 + 0.5) * width, y = (double(q.y) / q.w * 0.5 + 0.5) * height;
@@ -29,7 +29,8 @@ std::vector<double> bandPriorRowCosts(const std::vector<BandPriorPart>& parts, c
       y0 = std::min(y0, y);
       y1 = std::max(y1, y);
     }
-    if (behind) {
+    if (behind == 8) continue;  // wholly behind the camera: not seen
+    if (behind > 0) {           // around the camera: it may cover anything
       x0 = y0 = 0.0;
       x1 = width;
       y1 = height;

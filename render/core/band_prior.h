@@ -28,8 +28,9 @@ inline constexpr float kBandPriorWeightDefault = 1.0f;
 
 // Per-row cost (height values, GL rows bottom up, arbitrary units) of the parts seen through
 // `viewProj` at width × height: each part adds weight × (its box's projected width in pixels)
-// to every row its projected box spans, clipped to the frame. A box reaching behind the camera
-// (a corner with w <= 0) spans the whole frame. Empty for a frame without rows.
+// to every row its projected box spans, clipped to the frame. A box around the camera (some
+// corners with w <= 0) spans the whole frame, one wholly behind it nothing. Empty for a frame
+// without rows. The gums and the tongue are drawn by teeth.frag and weigh as the teeth.
 std::vector<double> bandPriorRowCosts(const std::vector<BandPriorPart>& parts, const glm::mat4& viewProj, int width,
                                       int height);
 

@@ -84,8 +84,9 @@ std::vector<int> equalCostBands(const std::vector<int>& rows, const std::vector<
     // At least one row per band, below and above.
     out[size_t(i)] = std::clamp(y, out[size_t(i) - 1] + 1, height - (bands - i));
   }
-  // No band over twice the equal rows: a measurement of another scene at this height (the
-  // eyes alone, then the head) must not make one band the whole dear part of the frame.
+  // No band over twice the equal rows: a wrong guess of where the cost lies (the band prior's,
+  // or a measurement the frame no longer matches) must not make one band the whole dear part
+  // of the frame.
   const int cap = int((int64_t(2) * height + bands - 1) / bands);
   for (int i = 1; i < bands; ++i) out[size_t(i)] = std::min(out[size_t(i)], out[size_t(i) - 1] + cap);
   for (int i = bands - 1; i >= 1; --i) out[size_t(i)] = std::max(out[size_t(i)], out[size_t(i) + 1] - cap);

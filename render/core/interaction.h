@@ -63,7 +63,9 @@ private:
 // cost several times the forehead per row, so bands equal in rows are not equal in time, and
 // the dearest one was the editor's longest UI frame at rest. Equal rows when the measurement
 // does not fit (another height, no time, wrong counts). No band has more than twice the rows of
-// equal bands (a stale measurement costs at most that). `bands` is clamped to 1..height.
+// equal bands (a wrong guess, the band prior's or a measurement's, costs at most that). The
+// renderer also passes the band prior's per-row costs (render/core/band_prior.h) as a
+// measurement of one-row bands. `bands` is clamped to 1..height.
 std::vector<int> equalCostBands(const std::vector<int>& rows, const std::vector<double>& ms, int height, int bands);
 
 }  // namespace eyetooth

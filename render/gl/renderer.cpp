@@ -25,10 +25,9 @@ namespace eyetooth {
 
 namespace {
 
-// Whether two looks put the same things at the same pixels (the scene's and camera's
-// parameters, parts and blendshapes): the surface pass's cost per row is then the same.
 // The bands of a framing not measured yet: cut where the parts' projected bounds put the cost
-// (render/core/band_prior.h) instead of in equal rows.
+// (render/core/band_prior.h) instead of in equal rows. (teeth.frag draws the gums and the
+// tongue too: they weigh as the teeth.)
 std::vector<int> priorBandRows(const Scene& scene, const Camera& camera, int width, int height, int bands) {
   std::vector<BandPriorPart> parts;
   for (const SceneObject& o : scene.objects) {
@@ -49,6 +48,8 @@ std::vector<int> priorBandRows(const Scene& scene, const Camera& camera, int wid
   return equalCostBands(rows, cost, height, bands);
 }
 
+// Whether two looks put the same things at the same pixels (the scene's and camera's
+// parameters, parts and blendshapes): the surface pass's cost per row is then the same.
 bool sameFraming(const Look& a, const Look& b) {
   for (int i = 0; i < kParamCount; ++i) {
     const std::string& g = paramTable()[i].group;
@@ -103,7 +104,8 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   f->preview = previewGeometry_;
   // Bands of about equal cost, from the last frame of this height whose bands were all timed.
   // A measurement of another framing (scene, camera, parts, blendshapes: what moves the
-  // costly pixels) is not used: equal rows, as without one.
+  // costly pixels) is not used: equal rows here, which the first step cuts again by the band
+  // prior once the scene and camera are known (priorBandRows).
   f->measured = hasBandMeasurement(look, height);
   f->rows = equalCostBands(f->measured ? bandRows_ : std::vector<int>{},
                            f->measured ? bandMs_ : std::vector<double>{}, height, f->bands);

@@ -85,14 +85,16 @@ public:
   bool stepFrame();
   bool framePending() const { return frame_ != nullptr; }
   // Whether a frame of `look` at this height would cut its bands by a measurement (the last timed
-  // frame had the same height and framing); without one they are equal in rows, and the band
-  // through the eyes costs several times the others: the editor asks for more bands then.
+  // frame had the same height and framing); without one they are cut by the band prior
+  // (render/core/band_prior.h: where the parts project, weighted by shader), a coarser guess:
+  // the editor asks for more bands then.
   bool hasBandMeasurement(const Look& look, int height) const;
   // Takes `other`'s measured step and band times as this renderer's own (the A/B views: B's
   // first frame cut and paced by A's costs, which are alike; with none of its own, its bands
   // were equal in rows and the one through the eyes ran 40 ms over a UI frame's budget).
   void adoptStepTimes(const Renderer& other);
   // The pending frame's band boundaries (bands + 1 rows, bottom up), empty when none is pending.
+  // Without a measurement they are equal rows until the first step replaces them by the prior's.
   std::vector<int> pendingBandRows() const;
   // A frame of this look and size is pending (go on with advanceFrame rather than begin again).
   bool framePendingFor(const Look& look, int width, int height, glm::vec2 jitterPx = glm::vec2(0.0f)) const;

@@ -50,12 +50,18 @@ TEST(BandPrior, PartlyCoveredRowsOffScreenAndBehindTheCamera) {
                                                       box({1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}, 1.0f),
                                                       box({-1.0f, -1.0f, 0.0f}, {1.0f, 1.0f, 0.0f}, 0.0f)},
                                                      kOrtho, 100, 100);
+  ASSERT_EQ(none.size(), 100u);
   for (double r : none) EXPECT_EQ(r, 0.0);
   // A box around a perspective camera (corners behind it): the whole frame.
   const glm::mat4 persp = glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 100.0f);
   const std::vector<double> around = bandPriorRowCosts({box(glm::vec3(-1.0f), glm::vec3(1.0f), 1.0f)}, persp, 100, 80);
   ASSERT_EQ(around.size(), 80u);
   for (double r : around) EXPECT_DOUBLE_EQ(r, 100.0);
+  // Wholly behind it (z 1..3 while the camera looks down -z): nothing.
+  const std::vector<double> behind =
+      bandPriorRowCosts({box(glm::vec3(-1.0f, -1.0f, 1.0f), glm::vec3(1.0f, 1.0f, 3.0f), 1.0f)}, persp, 100, 80);
+  ASSERT_EQ(behind.size(), 80u);
+  for (double r : behind) EXPECT_EQ(r, 0.0);
   EXPECT_TRUE(bandPriorRowCosts({}, kOrtho, 0, 10).empty());
 }
 

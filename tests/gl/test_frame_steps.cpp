@@ -192,9 +192,17 @@ TEST_F(PerformanceGl, AFramingsFirstBandsAreNarrowOverTheEyes) {
   ASSERT_GE(eyeBand, 0);
   const int eyeBandRows = rows[size_t(eyeBand) + 1] - rows[size_t(eyeBand)];
   EXPECT_LT(eyeBandRows, h / bands) << "the band through the eyes (row " << eyeRow << ") is as tall as equal rows";
-  while (!first.stepFrame()) {
+  while (!first.advanceFrame(0.0)) {  // timed, as the editor's: the next frame is measured
   }
   EXPECT_TRUE(samePixels(expected, first.readLinear(look))) << "the frame in the prior's bands differs";
+  // Its bands' times are the next frame's measurement, which its first step keeps (no prior).
+  ASSERT_TRUE(first.hasBandMeasurement(look, h));
+  first.beginFrame(look, w, h, bands);
+  const std::vector<int> measured = first.pendingBandRows();
+  EXPECT_FALSE(first.stepFrame());
+  EXPECT_EQ(first.pendingBandRows(), measured) << "a measured frame's bands were cut by the prior";
+  while (!first.stepFrame()) {
+  }
 }
 
 // Storage of a new size allocated apart (RenderOptions::allocationMsPerStep, the editor's: a
