@@ -246,6 +246,14 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   bool rendered = false;
   // What the viewport shows when this UI frame draws nothing new.
   auto shown = [&]() -> const Texture2D& { return comparing(s) ? r.compare.output() : r.shownA; };
+  // Before returning: when this UI frame drew anything, its time (and whether it was an
+  // interaction frame, which the main loop records with the rest of the UI frame).
+  auto timeRendered = [&] {
+    if (!rendered) return;
+    glFinish();
+    r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (interacting) r.interactionRendered = true;
+  };
   // While a turntable export runs it owns the GL time (one frame per UI frame): the
   // viewport keeps showing its last image.
   if (s.exportJob.running && r.frameA.valid) return shown();
@@ -377,21 +385,13 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     }
   }
   if (!comparing(s)) {
-    if (rendered) {
-      glFinish();
-      r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      if (interacting) r.interactionRendered = true;
-    }
+    timeRendered();
     return r.shownA;
   }
   const CompareMode mode = s.compare.mode == ViewMode::Difference ? CompareMode::Difference : CompareMode::Split;
   if (referenceIsB(s.compare)) {  // B is traced in the background (stepReference)
     r.compare.run(r.shaders, r.shownA, referenceTexture(r.reference), mode, s.compare.split, s.compare.diffGain);
-    if (rendered) {
-      glFinish();
-      r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      if (interacting) r.interactionRendered = true;
-    }
+    timeRendered();
     return r.compare.output();
   }
   const Look lookB = viewLook(s.compare.b);
@@ -429,11 +429,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // Until B has a frame of this size, A alone.
   if (r.shownB.width() != r.shownA.width() || r.shownB.height() != r.shownA.height()) return r.shownA;
   r.compare.run(r.shaders, r.shownA, r.shownB, mode, s.compare.split, s.compare.diffGain);
-  if (rendered) {
-    glFinish();
-    r.renderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    if (interacting) r.interactionRendered = true;
-  }
+  timeRendered();
   return r.compare.output();
 }
 

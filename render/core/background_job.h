@@ -40,13 +40,15 @@ public:
   // Starts `make` for `key` unless `key` is already the latest request: running, done and not
   // yet taken, or failed (a failure is not retried every frame: cancel() or another key first).
   void request(const std::string& key, std::function<T()> make) {
-    request(key, std::function<T(const Superseded&)>([make = std::move(make)](const Superseded&) { return make(); }));
+    requestStoppable(key, [make = std::move(make)](const Superseded&) { return make(); });
   }
   // What a job of several pieces asks between them: true once a newer request (or cancel())
   // has made its result one that will be dropped, so it can stop early (a new head's texture
   // files while the last head's were still being read). Any thread.
   using Superseded = std::function<bool()>;
-  void request(const std::string& key, std::function<T(const Superseded&)> make) {
+  // As request(), for a job that takes `Superseded` (a name of its own: a lambda converts to
+  // either std::function, so one overload set would be ambiguous).
+  void requestStoppable(const std::string& key, std::function<T(const Superseded&)> make) {
     std::lock_guard<std::mutex> lock(mu_);
     reapFinished();
     if (key == latestKey_ && (running_ || result_ || !error_.empty())) return;

@@ -72,7 +72,7 @@ bool runShadowMaskPass(ShaderLibrary& shaders, const Scene& scene, const Camera&
       break;
     }
     bindObjectTransform(prog, o);
-    const bool preview = scene.previewGeometry && o.previewable;
+    const bool preview = scene.drawsPreview(o);
     const size_t n = o.mesh->triangleCount(preview);
     const size_t take = std::min(n - std::min(at.triangle, n), budget);
     o.mesh->drawTriangles(at.triangle, take, preview);

@@ -170,7 +170,7 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
       const std::string& f = baseline ? std::string("surface_baseline.frag") : o.fragmentShader;
       timer->begin("surface." + f.substr(0, f.rfind('.')));
     }
-    o.mesh->draw(scene.previewGeometry && o.previewable);
+    o.mesh->draw(scene.drawsPreview(o));
     if (timer) timer->begin("surface");
   }
   glStencilMask(0xFF);

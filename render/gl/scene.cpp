@@ -243,16 +243,14 @@ Scene SceneAssets::build(const Look& look, bool takeTextures, bool waitForMissin
   if (!missingTextures.empty()) {
     std::string jobKey;
     for (const auto& m : missingTextures) jobKey += m.first + "\n";
-    using Job = decltype(partTexturesJob_);
-    partTexturesJob_.request(jobKey, std::function<std::vector<std::pair<std::string, PreparedTexture>>(const Job::Superseded&)>(
-        [missingTextures, loader = loader_](const Job::Superseded& superseded) {
-          std::vector<std::pair<std::string, PreparedTexture>> out;
-          for (const auto& [key, ref] : missingTextures) {
-            if (superseded()) break;  // another scene's files were asked for: this result is dropped
-            out.emplace_back(key, readPartTexture(loader, ref));
-          }
-          return out;
-        }));
+    partTexturesJob_.requestStoppable(jobKey, [missingTextures, loader = loader_](const auto& superseded) {
+      std::vector<std::pair<std::string, PreparedTexture>> out;
+      for (const auto& [key, ref] : missingTextures) {
+        if (superseded()) break;  // another scene's files were asked for: this result is dropped
+        out.emplace_back(key, readPartTexture(loader, ref));
+      }
+      return out;
+    });
     if (waitForMissing) partTexturesJob_.wait();
     if (auto done = partTexturesJob_.take()) {
       for (auto& d : *done) toUpload_.push_back(std::move(d));

@@ -71,6 +71,8 @@ struct Scene {
   // `preview`; the editor's interaction frames: Renderer::setPreviewGeometry). Shadow maps never.
   bool previewGeometry = false;
   const SceneParts* parts = nullptr;  // the CPU description the objects came from
+  // Whether object o is drawn by its preview triangles this frame (GpuMesh::draw's `preview`).
+  bool drawsPreview(const SceneObject& o) const { return previewGeometry && o.previewable; }
 };
 
 // A texture's mip levels converted to the format they are uploaded in (CPU work, any thread):

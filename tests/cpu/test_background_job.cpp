@@ -149,7 +149,7 @@ TEST(BackgroundJob, ASupersededJobCanStopEarly) {
   std::atomic<int> piecesA{0};
   std::atomic<bool> startedA{false}, sawSupersededA{false};
   using Job = BackgroundJob<int>;
-  job.request("A", std::function<int(const Job::Superseded&)>([&](const Job::Superseded& superseded) {
+  job.requestStoppable("A", [&](const Job::Superseded& superseded) {
     startedA = true;
     for (int i = 0; i < 100000; ++i) {  // ~100 s if never told
       if (superseded()) {
@@ -160,12 +160,10 @@ TEST(BackgroundJob, ASupersededJobCanStopEarly) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     return -1;
-  }));
+  });
   while (!startedA) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_FALSE(sawSupersededA);
-  job.request("B", std::function<int(const Job::Superseded&)>([](const Job::Superseded& superseded) {
-    return superseded() ? -2 : 7;
-  }));
+  job.requestStoppable("B", [](const Job::Superseded& superseded) { return superseded() ? -2 : 7; });
   job.wait();
   const std::optional<int> b = job.take();
   ASSERT_TRUE(b.has_value());
@@ -175,11 +173,11 @@ TEST(BackgroundJob, ASupersededJobCanStopEarly) {
   EXPECT_LT(piecesA.load(), 100000);
   // cancel() supersedes too.
   std::atomic<bool> sawCancel{false};
-  job.request("C", std::function<int(const Job::Superseded&)>([&](const Job::Superseded& superseded) {
+  job.requestStoppable("C", [&](const Job::Superseded& superseded) {
     while (!superseded()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     sawCancel = true;
     return 0;
-  }));
+  });
   job.cancel();
   for (int i = 0; i < 5000 && !sawCancel; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_TRUE(sawCancel);

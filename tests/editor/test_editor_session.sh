@@ -195,7 +195,9 @@ SCRIPT
 out=$(edit "$START" --no-config --script "$T/input.txt" --frame-log "$T/input-frames.json" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "input session exited $rc: $out"
 # The drags' moving frames drew interaction frames, and the frame log counts them apart
-# (moving_frames: what the 30 fps target is measured on; app/editor/frame_log.h).
+# (moving_frames: what the 30 fps target is measured on; app/editor/frame_log.h). Each drag
+# moves over 6 frames (input_injection.cpp kDragSteps): the two drags give 10-12; 6 leaves room
+# for a move the gesture's first frame takes before it draws, while none counted fails.
 moving=$(python3 -c "import json,sys; print(sum(m.get('moving_frames', 0) for m in json.load(open(sys.argv[1]))['marks']))" "$T/input-frames.json" 2>&1)
 [[ $moving =~ ^[0-9]+$ && $moving -ge 6 ]] && ok || bad "the drags drew $moving interaction frames (the frame log's moving_frames), expected 6 or more"
 
