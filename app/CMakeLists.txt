@@ -41,6 +41,7 @@ if(EYETOOTH_BUILD_EDITOR)
     editor/reference_view.cpp
     editor/scene_actions.cpp
     editor/script.cpp
+    editor/shader_warmup.cpp
     editor/viewport.cpp)
   target_include_directories(eyetooth_editor PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
   # GLFW_INCLUDE_NONE: GL comes from libepoxy (render/gl/gl.h), never GL/gl.h.
@@ -48,7 +49,7 @@ if(EYETOOTH_BUILD_EDITOR)
   target_link_libraries(eyetooth_editor PUBLIC PkgConfig::IMGUI PkgConfig::GLFW eyetooth_cli eyetooth_export eyetooth_offline)
 endif()
 
-set(EYETOOTH_APP_SOURCES main.cpp huge_pages.cpp cmd_render.cpp cmd_scene.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp cmd_mesh.cpp cmd_env.cpp cmd_bake.cpp cmd_compare.cpp render_path.cpp)
+set(EYETOOTH_APP_SOURCES main.cpp huge_pages.cpp cmd_render.cpp cmd_scene.cpp cmd_preset.cpp cmd_turntable.cpp cmd_bench.cpp cmd_mesh.cpp cmd_env.cpp cmd_bake.cpp cmd_compare.cpp cmd_warm.cpp render_path.cpp)
 if(EYETOOTH_BUILD_EDITOR)
   list(APPEND EYETOOTH_APP_SOURCES cmd_edit.cpp)
 else()

@@ -18,6 +18,7 @@ int cmdEdit(const std::vector<std::string>& argv) {
           {"size", "WxH", "Window size in pixels (default: as last time, else 1600x900)"},
           {"no-config", "", "Neither read nor write $XDG_CONFIG_HOME/eyetooth/editor.ini (tests)"},
           {"frame-log", "FILE", "At exit, write every frame's time as JSON: per script `mark`, and the longest"},
+          {"no-shader-warmup", "", "On a first start on a GL driver, draw at once instead of compiling the first frames' shaders in two `eyetooth warm` processes first (the window then waits for each compile)"},
       }),
       {setOption()},
       cli::group("Pipeline", {{"verbose", "", "Print the GL renderer"}}),
@@ -40,6 +41,7 @@ int cmdEdit(const std::vector<std::string>& argv) {
   opt.overrides = args.all("set");
   opt.noConfig = args.has("no-config");
   opt.verbose = args.has("verbose");
+  opt.shaderWarmup = !args.has("no-shader-warmup");
   if (args.has("frame-log")) opt.frameLogPath = args.get("frame-log");
   if (args.has("size")) {
     if (auto e = cli::parseSize(args.get("size"), kMaxImageDim, opt.width, opt.height); !e.empty()) {

@@ -26,6 +26,7 @@ int cmdMesh(const std::vector<std::string>& args);       // app/cmd_mesh.cpp
 int cmdEnv(const std::vector<std::string>& args);        // app/cmd_env.cpp
 int cmdBake(const std::vector<std::string>& args);       // app/cmd_bake.cpp
 int cmdCompare(const std::vector<std::string>& args);    // app/cmd_compare.cpp
+int cmdWarm(const std::vector<std::string>& args);       // app/cmd_warm.cpp
 
 // Prints "eyetooth: <msg>" to stderr.
 void printError(const std::string& msg);

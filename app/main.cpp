@@ -29,6 +29,7 @@ const Command kCommands[] = {
     {"env", "Export the built-in environments, or show a map's dominant light", cmdEnv},
     {"bake", "Bake hybrid normal maps with the Virtual Light Stage (Embree, CPU)", cmdBake},
     {"compare", "Compare two images: MAE, RMSE and SSIM over the image and per material", cmdCompare},
+    {"warm", "Compile a look's shader variants into the GL driver's cache (the editor's first start)", cmdWarm},
 };
 
 void printUsage(FILE* f) {

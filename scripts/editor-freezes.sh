@@ -2,20 +2,23 @@
 # The editor's longest frames per action (issue 14: the window never freezes longer than 100 ms).
 # Opens `eyetooth edit` under Xvfb at 1600x900 (a viewport of about 1280x720), runs the actions
 # below, each under a `mark`, and prints the frame log's summary (app/editor/frame_log.h).
-#   scripts/editor-freezes.sh [--cold] [--out FILE.json]
+#   scripts/editor-freezes.sh [--cold] [--no-shader-warmup] [--out FILE.json]
 # --cold: empty eyetooth and Mesa caches (first-run numbers: shader compiles, prefilters,
 # texture generation); default: the caches of a second run (the numbers a working artist sees).
+# --no-shader-warmup: the editor's option (a first start then compiles on its UI thread).
 # A measurement, not a test: it never fails on a time. Needs Xvfb (apt install xvfb).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 EYETOOTH=${EYETOOTH:-./build/app/eyetooth}
 cold=0
+edit_args=()
 out=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --cold) cold=1 ;;
+    --no-shader-warmup) edit_args+=(--no-shader-warmup) ;;
     --out) out="$2"; shift ;;
-    -h|--help) sed -n 2,8p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,9p "$0"; exit 0 ;;
     *) echo "editor-freezes: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -30,6 +33,7 @@ hdri=$(pwd)/../shared/hdri/courtyard.exr
 [[ -f $hdri ]] || hdri=""
 cat > "$work/actions.txt" <<SCRIPT
 mark startup
+wait-scene
 wait 40
 mark idle
 wait 20
@@ -85,7 +89,7 @@ display=":$((90 + RANDOM % 100))"
 Xvfb "$display" -screen 0 1600x900x24 >/dev/null 2>&1 &
 xvfb_pid=$!
 sleep 1
-DISPLAY=$display "$EYETOOTH" edit --no-config -s 1600x900 --script "$work/actions.txt" --frame-log "$work/frames.json"
+DISPLAY=$display "$EYETOOTH" edit --no-config -s 1600x900 --script "$work/actions.txt" --frame-log "$work/frames.json" "${edit_args[@]}"
 [[ -n $out ]] && cp "$work/frames.json" "$out"
 if command -v python3 >/dev/null; then
   python3 - "$work/frames.json" <<'PY'

@@ -68,6 +68,9 @@ set_tests_properties(cli.bake PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.path
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_path.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.path PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.warm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_warm.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.warm PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.compare
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_compare.sh $<TARGET_FILE:eyetooth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.compare PROPERTIES LABELS cli TIMEOUT 120)

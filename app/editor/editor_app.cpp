@@ -175,6 +175,8 @@ int runEditor(const EditorOptions& opt) {
         gReferenceWoke = true;
         glfwPostEmptyEvent();  // thread-safe in GLFW
       });
+      renderers.shaderWarmup = opt.shaderWarmup;
+      renderers.verbose = opt.verbose;
       loadProgramRecord(renderers);
       FrameInfo info;
       info.glRenderer = queryGlInfo().renderer;
@@ -195,7 +197,10 @@ int runEditor(const EditorOptions& opt) {
                           std::chrono::duration<double>(Clock::now() - lastEvent).count() < kBusyAfterEvent;
         // A script waiting for the reference leaves the CPU to it, as an idle window does; so do
         // textures being read or generated on workers (polled every kJobPoll, not at full rate).
-        const bool jobWait = s.scriptWaitsForJob || (!busy && (renderers.sceneLoading || renderers.a.texturesPending()));
+        // While a first start's shader warm-up runs (shader_warmup.h) the viewport draws nothing and
+        // the two cores are the warm-up's: UI frames as events come, else every kJobPoll.
+        const bool jobWait = s.scriptWaitsForJob || renderers.warmup.state() == ShaderWarmup::State::Running ||
+                             (!busy && (renderers.sceneLoading || renderers.a.texturesPending()));
         s.scriptWaitsForJob = false;
         if (busy && !jobWait) {
           glfwPollEvents();

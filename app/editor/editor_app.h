@@ -16,6 +16,7 @@ struct EditorOptions {
   bool noConfig = false;               // no ini file read or written (tests)
   int width = 0, height = 0;           // window size override; 0 = remembered
   bool verbose = false;
+  bool shaderWarmup = true;            // false: --no-shader-warmup (app/editor/shader_warmup.h)
   std::string frameLogPath;            // --frame-log: frame times written here at exit (frame_log.h)
 };
 

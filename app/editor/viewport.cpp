@@ -20,6 +20,8 @@
 #include "render/core/framing.h"
 #include "render/core/image.h"
 #include "render/core/interaction.h"
+#include "render/core/preset.h"
+#include "render/gl/gl_context.h"
 #include "render/gl/shader_program.h"
 
 namespace eyetooth::editor {
@@ -274,6 +276,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
     if (std::vector<std::string> w = r.a.sceneWarnings(); w != s.scene.warnings) s.scene.warnings = std::move(w);
   r.sceneLoading = !complete;
   if (r.sceneLoading) return shown();
+  // A first start's shader variants compile in the warm-up's processes (shader_warmup.h): a
+  // frame now would compile them again, here, on the UI thread. A screenshot does not wait.
+  if (s.screenshotPath.empty() && r.warmup.state() == ShaderWarmup::State::Running) return shown();
   // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
   // frame (the first frame settles it) and re-render while it still moves.
   const double now = std::chrono::duration<double>(t0.time_since_epoch()).count();
@@ -493,6 +498,47 @@ void prebuildPrograms(ViewportRenderers& r, double budgetMs) {
   }
 }
 
+namespace {
+
+// At the first UI frame, with the viewport's size known: the warm-up's processes when this GL
+// driver, executable and shader text have no stamp; then, each frame, whether they ended.
+void stepShaderWarmup(ViewportRenderers& r, const Look& look, int w, int h, bool verbose) {
+  if (r.warmup.state() == ShaderWarmup::State::NotStarted) {
+    const GlInfo gl = queryGlInfo();
+    const std::string stamp = r.shaderWarmup ? shaderWarmupStampPath(gl.renderer, gl.version, r.shaders.sources()) : "";
+    std::vector<std::vector<std::string>> commands;
+    std::string log;
+    std::error_code ec;
+    const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    if (!stamp.empty() && !ec && !std::filesystem::exists(stamp, ec)) {
+      const std::string dir = std::filesystem::path(stamp).parent_path().string();
+      const std::string preset = dir + "/warm-look.json";
+      try {
+        std::filesystem::create_directories(dir);
+        savePresetFile(preset, look);  // paths rebased to the cache folder: the same files
+        commands = warmupCommands(exe, preset, w, h);
+        log = dir + "/warm.log";
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up: %s\n", e.what());
+      }
+    }
+    r.warmup.start(commands, stamp, log);
+    if (verbose && r.warmup.state() == ShaderWarmup::State::Running)
+      std::fprintf(stderr, "eyetooth: edit: first start on %s: compiling shaders in 2 processes (%s)\n",
+                   gl.renderer.c_str(), log.c_str());
+    return;
+  }
+  const bool wasRunning = r.warmup.state() == ShaderWarmup::State::Running;
+  const ShaderWarmup::State now = r.warmup.poll();
+  if (wasRunning && now == ShaderWarmup::State::Failed)
+    std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up: %s (the first frames compile here)\n",
+                 r.warmup.error().c_str());
+  else if (wasRunning && now == ShaderWarmup::State::Done && verbose)
+    std::fprintf(stderr, "eyetooth: edit: shaders compiled in %.1f s\n", r.warmup.elapsedS());
+}
+
+}  // namespace
+
 void drawViewport(EditorState& s, ViewportRenderers& r) {
   r.uiFrameStart = std::chrono::steady_clock::now();
   toolbar(s);
@@ -517,6 +563,7 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     w = f.width;
     h = f.height;
   }
+  stepShaderWarmup(r, s.doc.look(), w, h, r.verbose);
   const ImVec2 size(std::max(avail.x, 1.0f), std::max(avail.y, 1.0f));
   r.width = w;
   r.height = h;
@@ -524,7 +571,9 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   // The last session's programs, built while the scene's textures are read (~85 ms of builds
   // from Mesa's cache at startup), and after the warm-up frame; not during its steps, which
   // they would only lengthen.
-  if (!r.prebuild.empty() && (r.sceneLoading || r.interactionWarm)) prebuildPrograms(r, r.sceneLoading ? 30.0 : 10.0);
+  const bool warmingShaders = r.warmup.state() == ShaderWarmup::State::Running;
+  if (!r.prebuild.empty() && (r.sceneLoading || warmingShaders || r.interactionWarm))
+    prebuildPrograms(r, r.sceneLoading || warmingShaders ? 30.0 : 10.0);
   // While a turntable export runs, the viewport renders nothing (renderViewport).
   if (!s.exportJob.running) syncScene(s, r);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -543,14 +592,14 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
       r.sceneLoading = r.warming = false;  // an error is shown, not "loading"; nothing to wait for
     }
   }
-  s.viewportLoading = !s.scene.loadingMesh.empty() || r.sceneLoading || r.warming;
+  s.viewportLoading = !s.scene.loadingMesh.empty() || r.sceneLoading || r.warming || warmingShaders;
   if (tex) {
     // Opaque (its alpha is coverage of an opaque background): without ImGui's blending llvmpipe
     // reads nothing back under it (~0.4 ms of the ~12 ms a 1600×900 window's UI draws).
     dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
     dl->AddImage(texId(*tex), origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
     dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
-  } else if (!s.scene.loadingMesh.empty() || r.sceneLoading || r.warming)  // the first scene is still being read or drawn
+  } else if (s.viewportLoading)  // the first scene is still being read or drawn
     dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(28, 28, 30, 255));
   else dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(40, 10, 10, 255));
 
@@ -592,6 +641,13 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   float y = origin.y + size.y - ImGui::GetTextLineHeight() - 8.0f;
   if (!r.renderError.empty()) {
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 120, 110, 255), r.renderError.c_str());
+    y -= ImGui::GetTextLineHeight() + 6.0f;
+  }
+  if (warmingShaders) {
+    char line[160];
+    std::snprintf(line, sizeof line, "compiling shaders for this GL driver (its first start here)... %.0f s",
+                  r.warmup.elapsedS());
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), line);
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (r.a.texturesPending()) {  // the last image stays up meanwhile

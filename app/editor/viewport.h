@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/editor/compare_pass.h"
+#include "app/editor/shader_warmup.h"
 #include "app/editor/editor_state.h"
 #include "app/editor/reference_view.h"
 #include "render/core/interaction.h"
@@ -74,6 +75,12 @@ struct ViewportRenderers {
   // The scene's first textures are still being read on a worker (Renderer::prepareScene): the
   // last image (or, with none yet, a "loading" fill) stays up and nothing renders.
   bool sceneLoading = false;
+  // A first start on this GL driver compiles the first frames' shader variants in child
+  // processes (shader_warmup.h) and draws nothing until they end; `shaderWarmup` false (the
+  // edit command's --no-shader-warmup) draws at once.
+  ShaderWarmup warmup;
+  bool shaderWarmup = true;
+  bool verbose = false;  // the edit command's --verbose: the warm-up's start and end on stderr
   // Program keys the last session built (loadProgramRecord), built ahead of their first frame a
   // few per UI frame (the scene's textures are read meanwhile).
   std::deque<std::string> prebuild;

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/core/exr_writer.h"
+#include "render/core/fnv.h"
 #include "render/core/preset.h"
 #include "render/gl/renderer.h"
 
@@ -206,16 +207,7 @@ std::string taskFrameRange(int frames, int perTask, int task, FrameRange& out) {
   return "";
 }
 
-std::string fnv1a64Hex(const std::string& bytes) {
-  uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
-  return buf;
-}
+std::string fnv1a64Hex(const std::string& bytes) { return hex16(fnv1a64(bytes)); }
 
 std::string pixelSettingsHash(const Look& base, const TurntableSettings& s) {
   char buf[512];

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/core/atomic_file.h"
+#include "render/core/fnv.h"
 #include "render/core/params.h"
 #include "render/core/scene_parts.h"
 #include "render/core/shading_models.h"
@@ -66,11 +67,6 @@ std::string fileIdentity(const std::string& path) {
   return path + "|" + std::to_string(st.st_size) + "|" + std::to_string(st.st_mtime);
 }
 
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
 
 }  // namespace
 
@@ -108,9 +104,7 @@ std::string bakeKey(const Look& look) {
     const ParamValue& v = look[*findParam(d.name)];
     k += "|" + d.name + "=" + std::to_string(v.v.x) + "," + std::to_string(v.i);
   }
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(k)));
-  return buf;
+  return hex16(fnv1a64(k, kFnv64LegacyBasis));
 }
 
 std::string bakeCacheDir() { return eyetoothCacheDir("bakes"); }

@@ -5,6 +5,7 @@
 
 #include "render/core/atomic_file.h"
 #include "render/core/eye_textures.h"
+#include "render/core/fnv.h"
 
 namespace fs = std::filesystem;
 
@@ -13,19 +14,6 @@ namespace eyetooth {
 namespace {
 
 constexpr char kMagic[8] = {'E', 'T', 'E', 'N', 'V', 'C', '0', '1'};
-
-// FNV-1a 64 over bytes (content key, not security).
-uint64_t fnv1a(const void* data, size_t n, uint64_t h = 1469598103934665603ull) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
-
-std::string hex(uint64_t v) {
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
-  return b;
-}
 
 std::string pathFor(const std::string& key) {
   const std::string dir = environmentCacheDir();
@@ -69,14 +57,14 @@ std::string environmentCacheDir() {
 std::string environmentCacheKey(const EnvironmentMap& map, const std::string& context) {
   const Image& img = map.equirect;
   const int dims[3] = {img.width, img.height, img.channels};
-  uint64_t h = fnv1a(dims, sizeof dims);
+  uint64_t h = fnv1a64(dims, sizeof dims, kFnv64LegacyBasis);
   // Word-wise over the texels: 8x faster than bytes on a 2k map, the same collision odds for our use.
   const auto* words = reinterpret_cast<const uint32_t*>(img.pixels.data());
   for (size_t i = 0; i < img.pixels.size(); ++i) h = (h ^ words[i]) * 1099511628211ull;
   const std::string version = std::to_string(kEnvironmentCacheVersion);
-  h = fnv1a(version.data(), version.size(), h);
-  h = fnv1a(context.data(), context.size(), h);
-  return hex(h);
+  h = fnv1a64(version, h);
+  h = fnv1a64(context, h);
+  return hex16(h);
 }
 
 bool readCachedEnvironment(const std::string& key, PrefilteredEnvironment& out) {

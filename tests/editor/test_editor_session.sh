@@ -54,6 +54,23 @@ json.dump(d, open(sys.argv[2], "w"), indent=2)
 PY
 CAMPOS=$(python3 -c "import json,sys; print(','.join(repr(float(x)) for x in json.load(open(sys.argv[1]))['camera']['position']))" "$START")
 
+# ---- 0. a first start's shader warm-up (app/editor/shader_warmup.h) ------------------------
+# The test's cache has no stamp: the editor runs `eyetooth warm` twice (the look, its interaction
+# frames) and draws once they end; the stamp makes the next start skip it.
+printf 'wait-scene\nquit\n' > "$T/warm.txt"
+out=$(edit "$START" --no-config --verbose --script "$T/warm.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "warm-up session exited $rc: $out"
+grep -q "compiling shaders in 2 processes" <<<"$out" && grep -q "shaders compiled in" <<<"$out" && ok ||
+  bad "a first start warms its shaders: $out"
+compgen -G "$T/cache/programs/warm-*.txt" >/dev/null && ok || bad "no warm-up stamp in $T/cache/programs"
+grep -q "warm: the look at" "$T/cache/programs/warm.log" && grep -q "warm: interaction frame" "$T/cache/programs/warm.log" &&
+  ok || bad "the warm-up's log: $(cat "$T/cache/programs/warm.log")"
+out=$(edit "$START" --no-config --verbose --script "$T/warm.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ! grep -q "compiling shaders" <<<"$out" && ok || bad "a second start warmed again ($rc): $out"
+out=$(EYETOOTH_CACHE_DIR="$T/cache-nowarm" edit "$START" --no-config --verbose --no-shader-warmup --script "$T/warm.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ! grep -q "compiling shaders" <<<"$out" && ! compgen -G "$T/cache-nowarm/programs/warm-*" >/dev/null &&
+  ok || bad "--no-shader-warmup warmed ($rc): $out"
+
 # ---- 1. edit, undo/redo, save, screenshots ---------------------------------------------
 cat > "$T/session.txt" <<SCRIPT
 wait 2
@@ -176,6 +193,7 @@ read -r m _ _ <<<"$face_stat"
 
 # ---- 3. real input through ImGui (legacy io): a slider drag is one undo step; the shortcuts --
 cat > "$T/input.txt" <<SCRIPT
+wait-scene
 drag post.exposure 40 0
 expect-not post.exposure 0
 expect-undo 1
@@ -196,8 +214,10 @@ out=$(edit "$START" --no-config --script "$T/input.txt" --frame-log "$T/input-fr
 [[ $rc -eq 0 ]] && ok || bad "input session exited $rc: $out"
 # The drags' moving frames drew interaction frames, and the frame log counts them apart
 # (moving_frames: what the 30 fps target is measured on; app/editor/frame_log.h). Each drag
-# moves over 6 frames (input_injection.cpp kDragSteps): the two drags give 10-12; 6 leaves room
-# for a move the gesture's first frame takes before it draws, while none counted fails.
+# moves over 6 frames (input_injection.cpp kDragSteps): the two drags give 10-14; 6 leaves room
+# for a move the gesture's first frame takes before it draws, while none counted fails. The script
+# waits for the scene first (as a person sees it before dragging): a drag while the textures
+# still load draws nothing, and how many of its frames that takes is a race.
 moving=$(python3 -c "import json,sys; print(sum(m.get('moving_frames', 0) for m in json.load(open(sys.argv[1]))['marks']))" "$T/input-frames.json" 2>&1)
 [[ $moving =~ ^[0-9]+$ && $moving -ge 6 ]] && ok || bad "the drags drew $moving interaction frames (the frame log's moving_frames), expected 6 or more"
 

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# `eyetooth warm` (app/cmd_warm.cpp): it compiles the shader variants a look's frames need into
+# Mesa's disk cache, so that frames drawn after it compile (almost) nothing of their own. Mesa
+# stores one file per compiled shader and variant (MESA_SHADER_CACHE_DIR), so the test counts
+# what a render adds to the cache after a warm: without the warm the interaction frame alone adds
+# ~20 files and the look's ~50; after it, at most a few (readback conversions). Also: it writes
+# nothing else, and its errors are one line.
+# usage: test_warm.sh EYETOOTH SOURCE_DIR
+set -u
+ET="$1"; SRC="$2"
+source "$SRC/tests/cli/lib.sh"
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+mkdir -p "$T/work"
+cd "$T/work"
+export EYETOOTH_CACHE_DIR="$T/cache" MESA_SHADER_CACHE_DIR="$T/mesa"
+entries() { find "$T/mesa" -type f 2>/dev/null | wc -l; }
+
+out=$("$ET" warm -s 320x180 --verbose 2>&1); rc=$?
+[[ $rc -eq 0 ]] && ok || bad "warm exited $rc: $out"
+grep -q "warm: the look at 320x180" <<<"$out" && grep -q "warm: interaction frame 160x90" <<<"$out" &&
+  grep -q "warm: interaction frame 53x30" <<<"$out" && ok || bad "warm --verbose names its frames: $out"
+[[ -z $(ls -A "$T/work") ]] && ok || bad "warm wrote files into the working folder: $(ls -A "$T/work")"
+warmed=$(entries)
+[[ $warmed -ge 20 ]] && ok || bad "warm left $warmed entries in Mesa's cache"
+
+# The look at the size warmed and its interaction frame (interactionLook: render/core/interaction.h)
+# at the editor's first divisor (2), as the editor draws them.
+"$ET" render -s 320x180 -o "$T/full.png" >/dev/null 2>&1 || bad "render failed"
+"$ET" render -s 160x90 --set shading.texture_anisotropy=1 --set shadow.quality=fast \
+  --set shadow.skin_resolution=full -o "$T/moving.png" >/dev/null 2>&1 || bad "interaction render failed"
+after=$(entries)
+[[ $((after - warmed)) -le 4 ]] && ok || bad "renders after warm compiled $((after - warmed)) new variants (at most 4)"
+
+# Only the look's frames: its interaction frames compile later, in the render.
+rm -rf "$T/mesa"
+"$ET" warm -s 320x180 --frames full >/dev/null 2>&1 || bad "warm --frames full failed"
+full=$(entries)
+"$ET" render -s 160x90 --set shading.texture_anisotropy=1 --set shadow.quality=fast \
+  --set shadow.skin_resolution=full -o "$T/moving.png" >/dev/null 2>&1 || bad "interaction render failed"
+[[ $(($(entries) - full)) -ge 10 ]] && ok || bad "an interaction frame after warm --frames full compiled only $(($(entries) - full))"
+
+expect_fail 2 "warm: --frames 'most': expected all, full or interaction" -- warm --frames most
+expect_fail 2 "warm: size '0x10'" -- warm -s 0x10
+expect_fail 2 "no.such.json" -- warm -p "$T/no.such.json"
+echo "warm: $passes passed, $fails failed"
+[[ $fails -eq 0 ]]
