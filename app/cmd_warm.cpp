@@ -13,6 +13,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#ifdef __linux__
+#include <signal.h>
+#include <sys/prctl.h>
+#include <unistd.h>
+#endif
+
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/look_args.h"
@@ -34,6 +40,10 @@ int cmdWarm(const std::vector<std::string>& argv) {
   const std::vector<cli::OptionSpec> specs = cli::join({
       cli::group("Output", {size, {"frames", "WHICH", "all (default), full (the look at rest) or interaction (its interaction frames): two processes, one each, compile on two cores"}}),
       lookOptionSpecs(),
+      cli::group("Pipeline", {
+          {"renderer", "NAME", "Fail (exit 1) unless the GL renderer is NAME: the variants are the driver's own (the editor passes its own)"},
+          {"parent", "PID", "End when process PID, the one that started this one, ends (the editor's children)"},
+      }),
   });
   cli::ParsedArgs args;
   if (auto e = cli::parseArgs(specs, argv, args); !e.empty()) {
@@ -71,9 +81,25 @@ int cmdWarm(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   const bool verbose = args.has("verbose");
+  int parent = 0;
+  if (args.has("parent")) {
+    if (auto e = cli::parseInteger("parent", args.get("parent"), 1, 4194304, parent); !e.empty()) {
+      printError("warm: " + e);
+      return kExitUsage;
+    }
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != pid_t(parent)) return kExitFailure;  // it ended before the line above
+#endif
+  }
   try {
     const auto t0 = SteadyClock::now();
     auto context = createHeadlessContext(gl);
+    if (args.has("renderer") && queryGlInfo().renderer != args.get("renderer")) {
+      printError("warm: the GL renderer is '" + queryGlInfo().renderer + "', not '" + args.get("renderer") +
+                 "': its variants would not be the ones asked for");
+      return kExitFailure;
+    }
     ShaderLibrary shaders(ShaderSources::fromEnvironment());
     Renderer renderer(shaders);
     const SceneParts& parts = renderer.sceneParts(look);
@@ -87,7 +113,9 @@ int cmdWarm(const std::vector<std::string>& argv) {
     if (frames != "interaction") {
       renderer.render(look, w, h);
       glFinish();
-      if (!renderer.environment().error().empty()) throw std::runtime_error(renderer.environment().error());
+      // A map that did not load: the frame drew (with the fallback), its variants compiled.
+      if (!renderer.environment().error().empty())
+        std::fprintf(stderr, "eyetooth: warning: %s\n", renderer.environment().error().c_str());
       // The viewport's antialiasing at rest averages its frames (editor only, but the same pass).
       AccumulatePass accumulate;
       accumulate.add(shaders, renderer.displayTexture(), 0);

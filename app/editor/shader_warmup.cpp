@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -24,13 +25,32 @@ namespace eyetooth::editor {
 
 namespace {
 
-std::string describe(int status) {
-  if (WIFEXITED(status)) return "exited " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
-  return "ended with status " + std::to_string(status);
+std::string describe(const std::string& name, int status) {
+  if (WIFEXITED(status)) return name + " exited " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return name + " was killed by signal " + std::to_string(WTERMSIG(status));
+  return name + " ended with status " + std::to_string(status);
+}
+
+bool envTrue(const char* name) {
+  const char* v = std::getenv(name);
+  return v && (std::strcmp(v, "1") == 0 || std::strcmp(v, "true") == 0 || std::strcmp(v, "yes") == 0);
 }
 
 }  // namespace
+
+std::string mesaShaderCacheDir() {
+  if (envTrue("MESA_SHADER_CACHE_DISABLE")) return "";
+  std::string base;
+  if (const char* d = std::getenv("MESA_SHADER_CACHE_DIR"); d && *d) base = d;
+  else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) base = x;
+  else if (const char* h = std::getenv("HOME"); h && *h) base = std::string(h) + "/.cache";
+  return base.empty() ? "" : base + "/mesa_shader_cache";
+}
+
+bool shaderWarmupHelps(const std::string& glRenderer) {
+  const bool software = glRenderer.find("llvmpipe") != std::string::npos || glRenderer.find("softpipe") != std::string::npos;
+  return software && !mesaShaderCacheDir().empty();
+}
 
 std::string shaderWarmupStampPath(const std::string& glRenderer, const std::string& glVersion,
                                   const ShaderSources& sources) {
@@ -39,10 +59,12 @@ std::string shaderWarmupStampPath(const std::string& glRenderer, const std::stri
   uint64_t h = fnv1a64(glRenderer);
   h = fnv1a64(std::string_view("\0", 1), h);
   h = fnv1a64(glVersion, h);
+  h = fnv1a64("|" + mesaShaderCacheDir(), h);
   // The executable: another build may set up other state (formats, samplers) for the same text.
   struct stat st {};
   if (stat("/proc/self/exe", &st) == 0) {
-    const std::string id = "|" + std::to_string(st.st_size) + "|" + std::to_string(st.st_mtime);
+    const std::string id = "|" + std::to_string(st.st_size) + "|" + std::to_string(st.st_mtim.tv_sec) + "." +
+                           std::to_string(st.st_mtim.tv_nsec);
     h = fnv1a64(id, h);
   }
   // Every shader's text as the programs read it (a shader folder's files, else the embedded ones).
@@ -55,23 +77,29 @@ std::string shaderWarmupStampPath(const std::string& glRenderer, const std::stri
 }
 
 std::vector<std::vector<std::string>> warmupCommands(const std::string& exe, const std::string& presetPath, int w,
-                                                     int h) {
+                                                     int h, const std::string& glRenderer) {
   const std::string size = std::to_string(w) + "x" + std::to_string(h);
   std::vector<std::vector<std::string>> out;
   for (const char* frames : {"full", "interaction"})
-    out.push_back({exe, "warm", "--preset", presetPath, "--size", size, "--frames", frames, "--verbose"});
+    out.push_back({exe, "warm", "--preset", presetPath, "--size", size, "--frames", frames, "--gl", "surfaceless",
+                   "--renderer", glRenderer, "--parent", std::to_string(getpid()), "--verbose"});
   return out;
 }
+
+std::vector<std::string> warmupEnvironment() { return {"LIBGL_ALWAYS_SOFTWARE=1"}; }
 
 ShaderWarmup::~ShaderWarmup() { killAll(); }
 
 void ShaderWarmup::killAll() {
   for (Child& c : children_)
-    if (c.pid > 0 && c.status < 0) {
+    if (c.pid > 0 && !c.reaped) {
       kill(c.pid, SIGKILL);
       int status = 0;
-      while (waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
+      pid_t r;
+      while ((r = waitpid(c.pid, &status, 0)) < 0 && errno == EINTR) {
       }
+      c.reaped = true;
+      c.lost = r != c.pid;
       c.status = status;
     }
 }
@@ -88,7 +116,7 @@ std::vector<pid_t> ShaderWarmup::pids() const {
 }
 
 void ShaderWarmup::start(const std::vector<std::vector<std::string>>& commands, const std::string& stamp,
-                         const std::string& logPath) {
+                         const std::string& logPath, const std::vector<std::string>& extraEnv) {
   if (state_ != State::NotStarted) return;
   started_ = std::chrono::steady_clock::now();
   std::error_code ec;
@@ -103,6 +131,28 @@ void ShaderWarmup::start(const std::vector<std::vector<std::string>>& commands, 
     const int fd = open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd >= 0) close(fd);
   }
+  // The environment: ours, `extraEnv` replacing a variable of the same name.
+  std::vector<std::string> env;
+  for (char** e = environ; e && *e; ++e) {
+    const std::string v = *e;
+    bool replaced = false;
+    for (const std::string& x : extraEnv)
+      if (x.compare(0, x.find('=') + 1, v, 0, x.find('=') + 1) == 0) replaced = true;
+    if (!replaced) env.push_back(v);
+  }
+  env.insert(env.end(), extraEnv.begin(), extraEnv.end());
+  std::vector<char*> envp;
+  for (std::string& v : env) envp.push_back(v.data());
+  envp.push_back(nullptr);
+  // Default signal dispositions and none blocked, whatever this process set up.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none, all;
+  sigemptyset(&none);
+  sigfillset(&all);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setsigdefault(&attr, &all);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   state_ = State::Running;
   for (const auto& argv : commands) {
     Child c;
@@ -115,17 +165,32 @@ void ShaderWarmup::start(const std::vector<std::vector<std::string>>& commands, 
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    const int rc = argv.empty() ? EINVAL : posix_spawn(&c.pid, args[0], &actions, nullptr, args.data(), environ);
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 34))
+    // Nothing else this process holds open (files it inherited from whoever started it).
+    posix_spawn_file_actions_addclosefrom_np(&actions, 3);
+#endif
+    const int rc = argv.empty() ? EINVAL : posix_spawn(&c.pid, args[0], &actions, &attr, args.data(), envp.data());
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) {
       error_ = "cannot start " + c.name + ": " + std::strerror(rc);
       state_ = State::Failed;
       killAll();
-      return;
+      break;
     }
     // Below the UI thread, as the editor's other long workers (worker_priority.h).
     setpriority(PRIO_PROCESS, id_t(c.pid), 5);
     children_.push_back(c);
+  }
+  posix_spawnattr_destroy(&attr);
+}
+
+void ShaderWarmup::writeStamp() {
+  char text[64];
+  std::snprintf(text, sizeof text, "warmed in %.1f s%s\n", elapsedS(), state_ == State::Done ? "" : " (failed)");
+  try {
+    writeFileAtomically(stamp_, text, std::strlen(text));
+  } catch (const std::exception&) {
+    // A cache: the next start warms again.
   }
 }
 
@@ -133,12 +198,17 @@ ShaderWarmup::State ShaderWarmup::poll(double timeoutS) {
   if (state_ != State::Running) return state_;
   bool anyRunning = false;
   for (Child& c : children_) {
-    if (c.status >= 0) continue;
+    if (c.reaped) continue;
     int status = 0;
     const pid_t r = waitpid(c.pid, &status, WNOHANG);
-    if (r == c.pid) c.status = status;
-    else if (r < 0 && errno != EINTR) c.status = 0x7f00;  // not ours any more (ECHILD): unknown
-    else anyRunning = true;
+    if (r == c.pid) {
+      c.reaped = true;
+      c.status = status;
+    } else if (r < 0 && errno != EINTR) {  // not ours any more (ECHILD)
+      c.reaped = c.lost = true;
+    } else {
+      anyRunning = true;
+    }
   }
   if (anyRunning) {
     if (elapsedS() <= timeoutS) return state_;
@@ -146,19 +216,22 @@ ShaderWarmup::State ShaderWarmup::poll(double timeoutS) {
     error_ = "took longer than " + std::to_string(int(timeoutS)) + " s: stopped";
     return state_ = State::Failed;
   }
+  state_ = State::Done;
   for (const Child& c : children_)
-    if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0) {
-      error_ = c.name + " " + describe(c.status);
-      return state_ = State::Failed;
+    if (c.lost) {
+      error_ = "lost track of " + c.name;
+      state_ = State::Failed;
+      return state_;
+    } else if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0) {
+      error_ = describe(c.name, c.status);
+      state_ = State::Failed;
     }
-  char text[64];
-  std::snprintf(text, sizeof text, "warmed in %.1f s\n", elapsedS());
-  try {
-    writeFileAtomically(stamp_, text, std::strlen(text));
-  } catch (const std::exception&) {
-    // A cache: the next start warms again.
-  }
-  return state_ = State::Done;
+  // Ended by themselves: at the next start they would do the same (a look they cannot load,
+  // another GL). Killed by a signal: they may not have finished, so they may run again.
+  bool signalled = false;
+  for (const Child& c : children_) signalled = signalled || WIFSIGNALED(c.status);
+  if (!signalled) writeStamp();
+  return state_;
 }
 
 }  // namespace eyetooth::editor

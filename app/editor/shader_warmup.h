@@ -7,9 +7,14 @@
 // draw the same frames into Mesa's disk cache; the viewport draws nothing until they end (the
 // window stays responsive, "compiling shaders..." on it), and its frames then load the
 // variants from the cache in milliseconds. A stamp in eyetoothCacheDir("programs") names what
-// was warmed (the GL renderer and version, the executable, every shader's text), so a later
-// start with the same ones skips it. A child that fails or outlives kWarmupTimeoutS is not
-// fatal: the editor draws as before, compiling on its UI thread, and writes no stamp.
+// was warmed (the GL renderer and version, the executable, every shader's text, Mesa's cache
+// folder), so a later start with the same ones skips it. Only for the software rasterizers that
+// compile at draw time (llvmpipe, softpipe: a hardware driver compiles at link time); the
+// children run on the same one (LIBGL_ALWAYS_SOFTWARE, surfaceless EGL) and refuse to warm
+// another. A child that fails or outlives kWarmupTimeoutS is not fatal: the editor draws as
+// before, compiling on its UI thread. The stamp is written once the children ended by
+// themselves, whatever their exit code (a look they cannot load would fail the same way at every
+// start), not when they were killed or could not start.
 #pragma once
 #include <sys/types.h>
 
@@ -25,8 +30,17 @@ namespace eyetooth::editor {
 
 inline constexpr double kWarmupTimeoutS = 120.0;
 
-// The stamp file for this GL (its renderer and version strings), this executable and these
-// shader sources: eyetoothCacheDir("programs")/warm-<key>.txt; "" without a cache folder.
+// Mesa's shader cache folder as Mesa 22.3 picks it ($MESA_SHADER_CACHE_DIR, else
+// $XDG_CACHE_HOME, else ~/.cache, then /mesa_shader_cache); "" when MESA_SHADER_CACHE_DISABLE
+// turns it off (nothing would be kept: no warm-up).
+std::string mesaShaderCacheDir();
+// Whether a warm-up helps this GL renderer: a software rasterizer compiling at draw time, with
+// Mesa's disk cache on.
+bool shaderWarmupHelps(const std::string& glRenderer);
+
+// The stamp file for this GL (its renderer and version strings), this executable, these shader
+// sources and Mesa's cache folder: eyetoothCacheDir("programs")/warm-<key>.txt; "" without a
+// cache folder.
 std::string shaderWarmupStampPath(const std::string& glRenderer, const std::string& glVersion,
                                   const ShaderSources& sources);
 
@@ -38,14 +52,16 @@ public:
   ShaderWarmup(const ShaderWarmup&) = delete;
   ShaderWarmup& operator=(const ShaderWarmup&) = delete;
 
-  // Runs `commands` (an argv each; argv[0] a path), their output appended to `logPath`
-  // ("": discarded), unless `stamp` exists (Skipped) or is "" (no cache: Skipped, nothing to
-  // remember it by). Once; later calls do nothing. A command that cannot start: Failed.
+  // Runs `commands` (an argv each; argv[0] the path executed), their output in `logPath` (this
+  // start's only; "": discarded), with `extraEnv` ("NAME=value") added to this process's
+  // environment and no other open file than those, unless `stamp` exists (Skipped) or is ""
+  // (no cache: Skipped, nothing to remember it by). Once; later calls do nothing. A command that
+  // cannot start: Failed at once (error()).
   void start(const std::vector<std::vector<std::string>>& commands, const std::string& stamp,
-             const std::string& logPath);
+             const std::string& logPath, const std::vector<std::string>& extraEnv = {});
   // Reaps what ended (never blocks): Running until every child exited; then Done (each exited
-  // 0: the stamp written) or Failed (error() says which and how). Past `timeoutS` the children
-  // are killed: Failed.
+  // 0) or Failed (error() says which and how), the stamp written either way. Past `timeoutS`
+  // the children are killed: Failed, no stamp.
   State poll(double timeoutS = kWarmupTimeoutS);
   bool running() { return poll() == State::Running; }
   State state() const { return state_; }
@@ -57,18 +73,24 @@ private:
   void killAll();
   struct Child {
     pid_t pid = -1;
-    std::string name;  // argv joined, for error()
-    int status = -1;   // waitpid's, once reaped
+    std::string name;     // argv joined, for error()
+    bool reaped = false;  // waitpid returned it (or lost: not ours any more)
+    bool lost = false;
+    int status = 0;       // waitpid's, once reaped
   };
+  void writeStamp();
   std::vector<Child> children_;
   std::string stamp_, error_;
   State state_ = State::NotStarted;
   std::chrono::steady_clock::time_point started_{};
 };
 
-// The commands the editor runs: this executable's `warm` for the look in `presetPath` at a
-// viewport of w×h, once for the look at rest and once for its interaction frames.
+// The commands the editor runs: `exe warm` (exe: this executable, "/proc/self/exe") for the look
+// in `presetPath` at a viewport of w×h on `glRenderer` only, ending with this process, once for
+// the look at rest and once for its interaction frames.
 std::vector<std::vector<std::string>> warmupCommands(const std::string& exe, const std::string& presetPath, int w,
-                                                     int h);
+                                                     int h, const std::string& glRenderer);
+// What the children's environment adds: the software rasterizer the editor draws with.
+std::vector<std::string> warmupEnvironment();
 
 }  // namespace eyetooth::editor

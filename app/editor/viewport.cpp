@@ -501,29 +501,38 @@ void prebuildPrograms(ViewportRenderers& r, double budgetMs) {
 namespace {
 
 // At the first UI frame, with the viewport's size known: the warm-up's processes when this GL
-// driver, executable and shader text have no stamp; then, each frame, whether they ended.
+// driver (a software one), executable and shader text have no stamp; then, each frame, whether
+// they ended.
 void stepShaderWarmup(ViewportRenderers& r, const Look& look, int w, int h, bool verbose) {
+  namespace fs = std::filesystem;
   if (r.warmup.state() == ShaderWarmup::State::NotStarted) {
     const GlInfo gl = queryGlInfo();
-    const std::string stamp = r.shaderWarmup ? shaderWarmupStampPath(gl.renderer, gl.version, r.shaders.sources()) : "";
+    const bool helps = r.shaderWarmup && shaderWarmupHelps(gl.renderer);
+    const std::string stamp = helps ? shaderWarmupStampPath(gl.renderer, gl.version, r.shaders.sources()) : "";
     std::vector<std::vector<std::string>> commands;
     std::string log;
     std::error_code ec;
-    const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
-    if (!stamp.empty() && !ec && !std::filesystem::exists(stamp, ec)) {
-      const std::string dir = std::filesystem::path(stamp).parent_path().string();
-      const std::string preset = dir + "/warm-look.json";
+    // A stamp outlives Mesa's cache when that is cleared: then it warms again.
+    if (!stamp.empty() && !fs::exists(mesaShaderCacheDir(), ec)) fs::remove(stamp, ec);
+    if (!stamp.empty() && !fs::exists(stamp, ec)) {
       try {
-        std::filesystem::create_directories(dir);
-        savePresetFile(preset, look);  // paths rebased to the cache folder: the same files
-        commands = warmupCommands(exe, preset, w, h);
-        log = dir + "/warm.log";
+        // Canonical, so that the preset's paths, rebased to this folder, name the same files
+        // when the cache is reached through a symbolic link.
+        const fs::path dir = fs::weakly_canonical(fs::path(stamp).parent_path());
+        fs::create_directories(dir);
+        const std::string preset = (dir / "warm-look.json").string();
+        savePresetFile(preset, look);
+        commands = warmupCommands("/proc/self/exe", preset, w, h, gl.renderer);
+        log = (dir / "warm.log").string();
       } catch (const std::exception& e) {
         std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up: %s\n", e.what());
       }
     }
-    r.warmup.start(commands, stamp, log);
-    if (verbose && r.warmup.state() == ShaderWarmup::State::Running)
+    r.warmup.start(commands, commands.empty() ? "" : stamp, log, warmupEnvironment());
+    if (r.warmup.state() == ShaderWarmup::State::Failed)
+      std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up: %s (the first frames compile here)\n",
+                   r.warmup.error().c_str());
+    else if (verbose && r.warmup.state() == ShaderWarmup::State::Running)
       std::fprintf(stderr, "eyetooth: edit: first start on %s: compiling shaders in 2 processes (%s)\n",
                    gl.renderer.c_str(), log.c_str());
     return;

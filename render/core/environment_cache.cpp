@@ -57,7 +57,7 @@ std::string environmentCacheDir() {
 std::string environmentCacheKey(const EnvironmentMap& map, const std::string& context) {
   const Image& img = map.equirect;
   const int dims[3] = {img.width, img.height, img.channels};
-  uint64_t h = fnv1a64(dims, sizeof dims, kFnv64LegacyBasis);
+  uint64_t h = fnv1a64Bytes(dims, sizeof dims, kFnv64LegacyBasis);
   // Word-wise over the texels: 8x faster than bytes on a 2k map, the same collision odds for our use.
   const auto* words = reinterpret_cast<const uint32_t*>(img.pixels.data());
   for (size_t i = 0; i < img.pixels.size(); ++i) h = (h ^ words[i]) * 1099511628211ull;

@@ -13,12 +13,13 @@ inline constexpr uint64_t kFnv64Basis = 14695981039346656037ull;
 // always used: kept, so that their cache entries and the shipped bake's key stay valid.
 inline constexpr uint64_t kFnv64LegacyBasis = 1469598103934665603ull;
 
-inline uint64_t fnv1a64(const void* data, size_t n, uint64_t h = kFnv64Basis) {
+// Over n bytes (its own name: a string literal and a basis must not pick it as (data, n)).
+inline uint64_t fnv1a64Bytes(const void* data, size_t n, uint64_t h = kFnv64Basis) {
   const auto* p = static_cast<const unsigned char*>(data);
   for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
   return h;
 }
-inline uint64_t fnv1a64(std::string_view s, uint64_t h = kFnv64Basis) { return fnv1a64(s.data(), s.size(), h); }
+inline uint64_t fnv1a64(std::string_view s, uint64_t h = kFnv64Basis) { return fnv1a64Bytes(s.data(), s.size(), h); }
 
 // 16 lower-case hex digits.
 inline std::string hex16(uint64_t v) {

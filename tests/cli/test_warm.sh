@@ -3,8 +3,9 @@
 # Mesa's disk cache, so that frames drawn after it compile (almost) nothing of their own. Mesa
 # stores one file per compiled shader and variant (MESA_SHADER_CACHE_DIR), so the test counts
 # what a render adds to the cache after a warm: without the warm the interaction frame alone adds
-# ~20 files and the look's ~50; after it, at most a few (readback conversions). Also: it writes
-# nothing else, and its errors are one line.
+# ~20 files and the look's ~50; after it, at most a few (readback conversions). (This counts
+# files: Mesa 22.3's default cache layout, one file an entry.) Also: it writes nothing else, it
+# warms only the renderer it is told to, it ends with its parent, and its errors are one line.
 # usage: test_warm.sh EYETOOTH SOURCE_DIR
 set -u
 ET="$1"; SRC="$2"
@@ -38,6 +39,16 @@ full=$(entries)
 "$ET" render -s 160x90 --set shading.texture_anisotropy=1 --set shadow.quality=fast \
   --set shadow.skin_resolution=full -o "$T/moving.png" >/dev/null 2>&1 || bad "interaction render failed"
 [[ $(($(entries) - full)) -ge 10 ]] && ok || bad "an interaction frame after warm --frames full compiled only $(($(entries) - full))"
+
+# The editor's children: on the editor's own renderer only, and they end with it.
+expect_fail 1 "warm: the GL renderer is '.*', not 'Imaginary GPU'" -- warm -s 32x18 --renderer "Imaginary GPU"
+{ bash -c '"$0" warm --parent $$ -s 1280x720 >/dev/null 2>&1 & echo $! > "$1"; sleep 0.3; kill -9 $$' "$ET" "$T/warm.pid"; } 2>/dev/null
+sleep 0.7
+pid=$(cat "$T/warm.pid")
+# (Ended: gone, or a zombie that this machine's init has not reaped yet.)
+state=$(sed -n 's/^State:\s*\(.\).*/\1/p' "/proc/$pid/status" 2>/dev/null)
+if [[ -n $state && $state != Z ]]; then bad "warm --parent outlived its parent ($state)"; kill "$pid"; else ok; fi
+expect_fail 2 "warm: --parent 'x'" -- warm --parent x
 
 expect_fail 2 "warm: --frames 'most': expected all, full or interaction" -- warm --frames most
 expect_fail 2 "warm: size '0x10'" -- warm -s 0x10

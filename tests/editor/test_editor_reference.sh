@@ -27,7 +27,9 @@ ok()  { passes=$((passes+1)); }
 bad() { echo "FAIL: $*"; fails=$((fails+1)); }
 finish() { echo "editor reference: $passes passed, $fails failed"; [[ $fails -eq 0 ]]; echo $? > "$EYETOOTH_XVFB_RESULT"; }
 
-edit() { timeout 300 "$ET" edit --size 960x600 "$@"; }
+# No first-start shader warm-up beside the path tracer (its own cache has no stamp; the session
+# test covers the warm-up).
+edit() { timeout 300 "$ET" edit --size 960x600 --no-shader-warmup "$@"; }
 png_size() { python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print('%d %d' % struct.unpack('>II', d[16:24]))" "$1"; }
 # "Avg" or "StdDev" of channel R of a PNG, or of a region of it (WxH+X+Y), in 0..1.
 stat_of() {

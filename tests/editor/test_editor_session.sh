@@ -332,7 +332,8 @@ wait-bake
 expect-message baked 1 part
 quit
 SCRIPT
-out=$(EYETOOTH_CACHE_DIR="$T/bakecache" edit "$START" --no-config --script "$T/bake.txt" 2>&1); rc=$?
+# (A cache of its own: no shader warm-up beside the bake, section 0 has tested it.)
+out=$(EYETOOTH_CACHE_DIR="$T/bakecache" edit "$START" --no-config --no-shader-warmup --script "$T/bake.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "bake session exited $rc: $out"
 [[ -n $(find "$T/bakecache/bakes" -name bake.json 2>/dev/null) ]] && ok || bad "the editor's bake wrote no bake.json"
 

@@ -1,11 +1,14 @@
 // The editor's first-start shader warm-up (app/editor/shader_warmup.h): its child processes'
-// life (started, reaped, failed, timed out, killed with the editor), its stamp (written only
-// when every child succeeded; a stamp skips the next start) and the stamp's key (the GL driver,
-// the shaders' text).
+// life (started, reaped, failed, timed out, killed with the editor; their environment and open
+// files), its stamp (written once the children ended by themselves, not when killed; a stamp
+// skips the next start), the stamp's key (the GL driver, the shaders' text, Mesa's cache) and
+// which renderers it is for.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -58,9 +61,10 @@ TEST(ShaderWarmup, ChildrenThatSucceedWriteTheStampAndTheirLog) {
   TempDir d;
   const fs::path stamp = d.path / "warm-x.txt", log = d.path / "warm.log";
   ShaderWarmup w;
-  w.start({{"/bin/sh", "-c", "echo one"}, {"/bin/sh", "-c", "echo two >&2"}}, stamp.string(), log.string());
+  w.start({{"/bin/sh", "-c", "echo one; sleep 0.3"}, {"/bin/sh", "-c", "echo two >&2"}}, stamp.string(), log.string());
   EXPECT_EQ(w.pids().size(), 2u);
-  EXPECT_FALSE(fs::exists(stamp)) << "no stamp before the children ended";
+  EXPECT_EQ(w.poll(), ShaderWarmup::State::Running);
+  EXPECT_FALSE(fs::exists(stamp)) << "no stamp while a child runs";
   EXPECT_EQ(waitFor(w), ShaderWarmup::State::Done) << w.error();
   EXPECT_EQ(readAll(stamp).rfind("warmed in ", 0), 0u);
   const std::string text = readAll(log);
@@ -77,6 +81,25 @@ TEST(ShaderWarmup, ChildrenThatSucceedWriteTheStampAndTheirLog) {
   EXPECT_EQ(readAll(log).find("three"), std::string::npos);
 }
 
+TEST(ShaderWarmup, ChildrenGetTheExtraEnvironmentAndNoOtherOpenFile) {
+  TempDir d;
+  const fs::path log = d.path / "warm.log";
+  setenv("ET_WARMUP_TEST", "old", 1);
+  const int fd = open("/dev/null", O_RDONLY);  // inherited by exec unless the spawn closes it
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(dup2(fd, 57), 57);
+  ShaderWarmup w;
+  w.start({{"/bin/sh", "-c", "echo \"env=$ET_WARMUP_TEST\"; ls /proc/$$/fd | tr '\\n' ' '"}}, (d.path / "s.txt").string(),
+          log.string(), {"ET_WARMUP_TEST=new"});
+  EXPECT_EQ(waitFor(w), ShaderWarmup::State::Done) << w.error();
+  close(57);
+  close(fd);
+  unsetenv("ET_WARMUP_TEST");
+  const std::string text = readAll(log);
+  EXPECT_NE(text.find("env=new\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find(" 57 "), std::string::npos) << "an inherited descriptor reached the child: " << text;
+}
+
 TEST(ShaderWarmup, WithoutACacheFolderNothingRuns) {
   ShaderWarmup w;
   w.start({{"/bin/true"}}, "", "");
@@ -84,7 +107,7 @@ TEST(ShaderWarmup, WithoutACacheFolderNothingRuns) {
   EXPECT_TRUE(w.pids().empty());
 }
 
-TEST(ShaderWarmup, AFailingChildFailsItAndWritesNoStamp) {
+TEST(ShaderWarmup, AChildThatFailsFailsItButItIsNotRetried) {
   TempDir d;
   const fs::path stamp = d.path / "warm-x.txt", log = d.path / "warm.log";
   {  // the log of an earlier start is replaced
@@ -95,11 +118,21 @@ TEST(ShaderWarmup, AFailingChildFailsItAndWritesNoStamp) {
   EXPECT_EQ(waitFor(w), ShaderWarmup::State::Failed);
   EXPECT_NE(w.error().find("exited 3"), std::string::npos) << w.error();
   EXPECT_NE(w.error().find("/bin/sh -c"), std::string::npos) << "names the command: " << w.error();
-  EXPECT_FALSE(fs::exists(stamp));
+  // It ended by itself: the next start would fail the same way, so it does not run again.
+  EXPECT_NE(readAll(stamp).find("(failed)"), std::string::npos);
   EXPECT_EQ(readAll(log), "broken\n");
   // Once: a failed warm-up is not started again in the same session.
   w.start({{"/bin/true"}}, stamp.string(), log.string());
   EXPECT_EQ(w.state(), ShaderWarmup::State::Failed);
+}
+
+TEST(ShaderWarmup, AChildKilledBySignalFailsItAndWritesNoStamp) {
+  TempDir d;
+  ShaderWarmup w;
+  w.start({{"/bin/true"}, {"/bin/sh", "-c", "kill -9 $$"}}, (d.path / "warm-x.txt").string(), "");
+  EXPECT_EQ(waitFor(w), ShaderWarmup::State::Failed);
+  EXPECT_NE(w.error().find("killed by signal 9"), std::string::npos) << w.error();
+  EXPECT_FALSE(fs::exists(d.path / "warm-x.txt"));
 }
 
 TEST(ShaderWarmup, ACommandThatCannotStartFails) {
@@ -151,6 +184,14 @@ TEST(ShaderWarmup, TheStampIsKeyedByTheGlDriverAndTheShadersText) {
   EXPECT_EQ(a, shaderWarmupStampPath("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6", embedded));
   EXPECT_NE(a, shaderWarmupStampPath("NVIDIA H100/PCIe/SSE2", "4.5 (Core Profile) Mesa 22.3.6", embedded));
   EXPECT_NE(a, shaderWarmupStampPath("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 23.0.1", embedded));
+  {  // Mesa's cache folder (another cache holds other variants)
+    const char* m = std::getenv("MESA_SHADER_CACHE_DIR");
+    const std::string savedM = m ? m : "";
+    setenv("MESA_SHADER_CACHE_DIR", (cache.path / "other-mesa").c_str(), 1);
+    EXPECT_NE(a, shaderWarmupStampPath("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6", embedded));
+    if (m) setenv("MESA_SHADER_CACHE_DIR", savedM.c_str(), 1);
+    else unsetenv("MESA_SHADER_CACHE_DIR");
+  }
   // A shader folder whose one file differs from the embedded copy (the rest read as embedded).
   ASSERT_GT(kEmbeddedShaderCount, 0u);
   const std::string name(kEmbeddedShaders[0].path);
@@ -162,12 +203,32 @@ TEST(ShaderWarmup, TheStampIsKeyedByTheGlDriverAndTheShadersText) {
   else unsetenv("EYETOOTH_CACHE_DIR");
 }
 
-TEST(ShaderWarmup, TheEditorRunsWarmForTheLookAtRestAndForItsInteractionFrames) {
-  const auto c = warmupCommands("/opt/et/eyetooth", "/c/warm-look.json", 1152, 786);
+TEST(ShaderWarmup, TheEditorRunsWarmForTheLookAtRestAndForItsInteractionFramesOnItsOwnRenderer) {
+  const auto c = warmupCommands("/proc/self/exe", "/c/warm-look.json", 1152, 786, "llvmpipe (LLVM 15.0.6, 256 bits)");
   ASSERT_EQ(c.size(), 2u);
-  const std::vector<std::string> full = {"/opt/et/eyetooth", "warm", "--preset", "/c/warm-look.json", "--size",
-                                         "1152x786", "--frames", "full", "--verbose"};
+  const std::vector<std::string> full = {"/proc/self/exe", "warm", "--preset", "/c/warm-look.json", "--size", "1152x786",
+                                         "--frames", "full", "--gl", "surfaceless", "--renderer",
+                                         "llvmpipe (LLVM 15.0.6, 256 bits)", "--parent", std::to_string(getpid()),
+                                         "--verbose"};
   EXPECT_EQ(c[0], full);
-  EXPECT_EQ(c[1].back(), "--verbose");
   EXPECT_EQ(c[1][7], "interaction");
+  EXPECT_EQ(warmupEnvironment(), std::vector<std::string>{"LIBGL_ALWAYS_SOFTWARE=1"});
+}
+
+TEST(ShaderWarmup, OnlySoftwareRasterizersWithMesasCacheOnAreWarmed) {
+  const char* oldDir = std::getenv("MESA_SHADER_CACHE_DIR");
+  const std::string savedDir = oldDir ? oldDir : "";
+  setenv("MESA_SHADER_CACHE_DIR", "/tmp/et-mesa", 1);
+  unsetenv("MESA_SHADER_CACHE_DISABLE");
+  EXPECT_EQ(mesaShaderCacheDir(), "/tmp/et-mesa/mesa_shader_cache");
+  EXPECT_TRUE(shaderWarmupHelps("llvmpipe (LLVM 15.0.6, 256 bits)"));
+  EXPECT_TRUE(shaderWarmupHelps("softpipe"));
+  EXPECT_FALSE(shaderWarmupHelps("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
+  EXPECT_FALSE(shaderWarmupHelps("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.6, DRM 3.49, 6.1.0)"));
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  EXPECT_EQ(mesaShaderCacheDir(), "");
+  EXPECT_FALSE(shaderWarmupHelps("llvmpipe (LLVM 15.0.6, 256 bits)")) << "nothing would be kept";
+  unsetenv("MESA_SHADER_CACHE_DISABLE");
+  if (oldDir) setenv("MESA_SHADER_CACHE_DIR", savedDir.c_str(), 1);
+  else unsetenv("MESA_SHADER_CACHE_DIR");
 }
