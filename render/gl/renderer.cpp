@@ -79,6 +79,7 @@ struct Renderer::Frame {
   float pupilMm = 0.0f;       // the pupil of the whole frame (it may move between steps)
   unsigned environment = 0;   // EnvironmentGpu::generation() at the first step
   unsigned textures = 0;      // SceneAssets::textureGeneration() at the first step
+  bool restarted = false;     // the last step began the frame again (ran step 0's work instead)
 };
 
 Renderer::Renderer(ShaderLibrary& shaders) : shaders_(shaders) {}
@@ -160,8 +161,13 @@ bool Renderer::advanceFrame(double budgetMs) {
     const auto t = Clock::now();
     const bool done = stepFrame();
     glFinish();  // the step's own time: nothing left queued for later
-    stepMs_[step] = msSince(t);
-    pendingMs_ += stepMs_[step];
+    // A step that began the frame again ran step 0's work: its time is step 0's (in this step's
+    // slot it would mispredict that step's room once).
+    const size_t ran = frame_ && frame_->restarted ? 0 : step;
+    if (ran != step) pendingMs_ = 0.0;  // and the frame's time is that of the frame begun again
+    if (frame_) frame_->restarted = false;
+    stepMs_[ran] = msSince(t);
+    pendingMs_ += stepMs_[ran];
     if (done) {
       steppedFrameMs_ = pendingMs_;
       return true;
@@ -202,7 +208,10 @@ bool Renderer::stepFrame() {
     // generated textures changed since its first step begins again.
     // Finished background textures are taken at the first step only (their upload starts a frame).
     f.scene = assets_.build(look, f.next == 0);
-    if (f.next > 0 && (env_.generation() != f.environment || assets_.textureGeneration() != f.textures)) f.next = 0;
+    if (f.next > 0 && (env_.generation() != f.environment || assets_.textureGeneration() != f.textures)) {
+      f.next = 0;
+      f.restarted = true;
+    }
     if (f.next == 0) {
       f.maskCursor = ShadowMaskCursor();  // (again, for a frame begun again)
       if (options_.allocationMsPerStep > 0.0 && (targets_.width != f.width || targets_.height != f.height)) {
@@ -289,9 +298,16 @@ bool Renderer::stepFrame() {
       return true;
     }
   } catch (...) {
+    // A pass that threw (a program that does not build) may have left its state: the next frame
+    // starts from GL's defaults as the passes expect them.
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_CLAMP);
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_STENCIL_TEST);
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     frame_.reset();
     throw;
