@@ -1,6 +1,7 @@
 #include "app/editor/shader_warmup.h"
 
 #include <fcntl.h>
+#include <pwd.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -44,6 +45,7 @@ std::string mesaShaderCacheDir() {
   if (const char* d = std::getenv("MESA_SHADER_CACHE_DIR"); d && *d) base = d;
   else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) base = x;
   else if (const char* h = std::getenv("HOME"); h && *h) base = std::string(h) + "/.cache";
+  else if (const passwd* pw = getpwuid(getuid()); pw && pw->pw_dir && *pw->pw_dir) base = std::string(pw->pw_dir) + "/.cache";
   return base.empty() ? "" : base + "/mesa_shader_cache";
 }
 

@@ -31,8 +31,9 @@ namespace eyetooth::editor {
 inline constexpr double kWarmupTimeoutS = 120.0;
 
 // Mesa's shader cache folder as Mesa 22.3 picks it ($MESA_SHADER_CACHE_DIR, else
-// $XDG_CACHE_HOME, else ~/.cache, then /mesa_shader_cache); "" when MESA_SHADER_CACHE_DISABLE
-// turns it off (nothing would be kept: no warm-up).
+// $XDG_CACHE_HOME, else $HOME/.cache, else the user's home from the password database's
+// /.cache, then /mesa_shader_cache); "" when MESA_SHADER_CACHE_DISABLE turns it off (nothing
+// would be kept: no warm-up).
 std::string mesaShaderCacheDir();
 // Whether a warm-up helps this GL renderer: a software rasterizer compiling at draw time, with
 // Mesa's disk cache on.

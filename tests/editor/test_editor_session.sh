@@ -23,6 +23,10 @@ export XDG_CONFIG_HOME="$T/config"
 # nothing the user's sessions left there changes what the test sees, and the test leaves nothing
 # in theirs. Its first session fills it.
 export EYETOOTH_CACHE_DIR="$T/cache"
+# Mesa's shader cache too (llvmpipe's compiled variants): section 0's first start then always
+# meets an empty one and warms it (app/editor/shader_warmup.h), whatever the machine ran before
+# and wherever its home is; the later sessions draw from it.
+export MESA_SHADER_CACHE_DIR="$T/mesa"
 fails=0; passes=0
 ok()  { passes=$((passes+1)); }
 bad() { echo "FAIL: $*"; fails=$((fails+1)); }
