@@ -161,6 +161,7 @@ int runEditor(const EditorOptions& opt) {
   }
 
   int exitCode = 0;
+  const bool mesaCacheHadEntries = mesaShaderCacheHasEntries();  // before the context makes its folder
   try {
     GlfwContext ctx(windowTitle(s), geometry);
     GLFWwindow* window = ctx.window();
@@ -176,6 +177,7 @@ int runEditor(const EditorOptions& opt) {
         glfwPostEmptyEvent();  // thread-safe in GLFW
       });
       renderers.shaderWarmup = opt.shaderWarmup;
+      renderers.mesaCacheHadEntries = mesaCacheHadEntries;
       renderers.verbose = opt.verbose;
       loadProgramRecord(renderers);
       FrameInfo info;

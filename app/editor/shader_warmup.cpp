@@ -9,6 +9,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -32,21 +34,39 @@ std::string describe(const std::string& name, int status) {
   return name + " ended with status " + std::to_string(status);
 }
 
+// Mesa's env_var_as_boolean: 1, true, y, yes (any case) are on.
 bool envTrue(const char* name) {
   const char* v = std::getenv(name);
-  return v && (std::strcmp(v, "1") == 0 || std::strcmp(v, "true") == 0 || std::strcmp(v, "yes") == 0);
+  if (!v) return false;
+  std::string s(v);
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s == "1" || s == "true" || s == "y" || s == "yes";
 }
 
 }  // namespace
 
 std::string mesaShaderCacheDir() {
-  if (envTrue("MESA_SHADER_CACHE_DISABLE")) return "";
+  // As Mesa 22.3's disk_cache_generate_cache_dir: a folder variable that is set but empty turns
+  // the cache off (its folder cannot be made), as the DISABLE ones do.
+  if (envTrue("MESA_SHADER_CACHE_DISABLE") || (!std::getenv("MESA_SHADER_CACHE_DISABLE") && envTrue("MESA_GLSL_CACHE_DISABLE")))
+    return "";
+  const char* d = std::getenv("MESA_SHADER_CACHE_DIR");
+  if (!d) d = std::getenv("MESA_GLSL_CACHE_DIR");
   std::string base;
-  if (const char* d = std::getenv("MESA_SHADER_CACHE_DIR"); d && *d) base = d;
-  else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) base = x;
+  if (d) base = d;
+  else if (const char* x = std::getenv("XDG_CACHE_HOME")) base = x;
   else if (const char* h = std::getenv("HOME"); h && *h) base = std::string(h) + "/.cache";
   else if (const passwd* pw = getpwuid(getuid()); pw && pw->pw_dir && *pw->pw_dir) base = std::string(pw->pw_dir) + "/.cache";
   return base.empty() ? "" : base + "/mesa_shader_cache";
+}
+
+bool mesaShaderCacheHasEntries() {
+  const std::string dir = mesaShaderCacheDir();
+  if (dir.empty()) return false;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_directory(ec)) return true;  // Mesa's entries live in two-letter folders; "index" is a file
+  return false;
 }
 
 bool shaderWarmupHelps(const std::string& glRenderer) {
@@ -135,14 +155,28 @@ void ShaderWarmup::start(const std::vector<std::vector<std::string>>& commands, 
   }
   // The environment: ours, `extraEnv` replacing a variable of the same name.
   std::vector<std::string> env;
+  std::vector<std::string> extra;  // "NAME=value" only
+  for (const std::string& x : extraEnv)
+    if (const size_t eq = x.find('='); eq != std::string::npos && eq > 0) extra.push_back(x);
   for (char** e = environ; e && *e; ++e) {
     const std::string v = *e;
     bool replaced = false;
-    for (const std::string& x : extraEnv)
-      if (x.compare(0, x.find('=') + 1, v, 0, x.find('=') + 1) == 0) replaced = true;
+    for (const std::string& x : extra) {
+      const size_t n = x.find('=') + 1;  // the name and its '='
+      if (v.compare(0, n, x, 0, n) == 0) replaced = true;
+    }
     if (!replaced) env.push_back(v);
   }
-  env.insert(env.end(), extraEnv.begin(), extraEnv.end());
+  env.insert(env.end(), extra.begin(), extra.end());
+  // Children this process does not reap would be lost to it (waitpid: ECHILD): an ignored
+  // SIGCHLD inherited from whoever started the editor is set back to the default.
+  struct sigaction old {};
+  if (sigaction(SIGCHLD, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) {
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    sigaction(SIGCHLD, &dfl, nullptr);
+  }
   std::vector<char*> envp;
   for (std::string& v : env) envp.push_back(v.data());
   envp.push_back(nullptr);
@@ -180,7 +214,9 @@ void ShaderWarmup::start(const std::vector<std::vector<std::string>>& commands, 
       break;
     }
     // Below the UI thread, as the editor's other long workers (worker_priority.h).
-    setpriority(PRIO_PROCESS, id_t(c.pid), 5);
+    errno = 0;
+    const int nice = getpriority(PRIO_PROCESS, 0);
+    setpriority(PRIO_PROCESS, id_t(c.pid), std::min((errno ? 0 : nice) + 5, 19));
     children_.push_back(c);
   }
   posix_spawnattr_destroy(&attr);
@@ -228,11 +264,15 @@ ShaderWarmup::State ShaderWarmup::poll(double timeoutS) {
       error_ = describe(c.name, c.status);
       state_ = State::Failed;
     }
-  // Ended by themselves: at the next start they would do the same (a look they cannot load,
-  // another GL). Killed by a signal: they may not have finished, so they may run again.
-  bool signalled = false;
-  for (const Child& c : children_) signalled = signalled || WIFSIGNALED(c.status);
-  if (!signalled) writeStamp();
+  // Ended by themselves, or crashed: at the next start they would do the same (a look they
+  // cannot load, another GL, a compiler that crashes). Stopped from outside (killed, terminated,
+  // interrupted, hung up: a shutdown, the OOM killer): they may not have finished, and run again.
+  bool stopped = false;
+  for (const Child& c : children_) {
+    const int sig = WIFSIGNALED(c.status) ? WTERMSIG(c.status) : 0;
+    stopped = stopped || sig == SIGKILL || sig == SIGTERM || sig == SIGINT || sig == SIGHUP;
+  }
+  if (!stopped) writeStamp();
   return state_;
 }
 

@@ -31,10 +31,15 @@ namespace eyetooth::editor {
 inline constexpr double kWarmupTimeoutS = 120.0;
 
 // Mesa's shader cache folder as Mesa 22.3 picks it ($MESA_SHADER_CACHE_DIR, else
-// $XDG_CACHE_HOME, else $HOME/.cache, else the user's home from the password database's
-// /.cache, then /mesa_shader_cache); "" when MESA_SHADER_CACHE_DISABLE turns it off (nothing
-// would be kept: no warm-up).
+// $MESA_GLSL_CACHE_DIR, else $XDG_CACHE_HOME, else $HOME/.cache, else the user's home from the
+// password database's /.cache, then /mesa_shader_cache); "" when Mesa keeps none (nothing would
+// be kept: no warm-up): MESA_SHADER_CACHE_DISABLE (or MESA_GLSL_CACHE_DISABLE) on, or a folder
+// variable set but empty.
 std::string mesaShaderCacheDir();
+// Whether that folder holds any of Mesa's entries (its two-letter folders). Mesa makes the folder
+// and its index as soon as a GL context exists: asked before the editor's, a stamp that outlived
+// a cleared cache is known for what it is.
+bool mesaShaderCacheHasEntries();
 // Whether a warm-up helps this GL renderer: a software rasterizer compiling at draw time, with
 // Mesa's disk cache on.
 bool shaderWarmupHelps(const std::string& glRenderer);
@@ -61,8 +66,9 @@ public:
   void start(const std::vector<std::vector<std::string>>& commands, const std::string& stamp,
              const std::string& logPath, const std::vector<std::string>& extraEnv = {});
   // Reaps what ended (never blocks): Running until every child exited; then Done (each exited
-  // 0) or Failed (error() says which and how), the stamp written either way. Past `timeoutS`
-  // the children are killed: Failed, no stamp.
+  // 0) or Failed (error() says which and how), the stamp written either way unless a child was
+  // stopped from outside (SIGKILL, SIGTERM, SIGINT, SIGHUP). Past `timeoutS` the children are
+  // killed: Failed, no stamp.
   State poll(double timeoutS = kWarmupTimeoutS);
   bool running() { return poll() == State::Running; }
   State state() const { return state_; }

@@ -513,7 +513,7 @@ void stepShaderWarmup(ViewportRenderers& r, const Look& look, int w, int h, bool
     std::string log;
     std::error_code ec;
     // A stamp outlives Mesa's cache when that is cleared: then it warms again.
-    if (!stamp.empty() && !fs::exists(mesaShaderCacheDir(), ec)) fs::remove(stamp, ec);
+    if (!stamp.empty() && !r.mesaCacheHadEntries) fs::remove(stamp, ec);
     if (!stamp.empty() && !fs::exists(stamp, ec)) {
       try {
         // Canonical, so that the preset's paths, rebased to this folder, name the same files

@@ -81,6 +81,9 @@ struct ViewportRenderers {
   ShaderWarmup warmup;
   bool shaderWarmup = true;
   bool verbose = false;  // the edit command's --verbose: the warm-up's start and end on stderr
+  // Whether Mesa's cache held entries before the editor's GL context made its folder
+  // (mesaShaderCacheHasEntries): without them a stamp is stale.
+  bool mesaCacheHadEntries = true;
   // Program keys the last session built (loadProgramRecord), built ahead of their first frame a
   // few per UI frame (the scene's textures are read meanwhile).
   std::deque<std::string> prebuild;

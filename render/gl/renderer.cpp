@@ -202,6 +202,7 @@ bool Renderer::stepFrame() {
     if (timer) timer->begin(name);
   };
   const bool baseline = options_.baseline;
+  f.restarted = false;
   try {
     // The scene as of this step (others may have built it since: its parts' addresses may have
     // moved, and a finished texture may have replaced one); a frame whose environment or
@@ -305,6 +306,7 @@ bool Renderer::stepFrame() {
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_STENCIL_TEST);
+    glDisable(GL_CULL_FACE);
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

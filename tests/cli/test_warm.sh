@@ -42,12 +42,20 @@ full=$(entries)
 
 # The editor's children: on the editor's own renderer only, and they end with it.
 expect_fail 1 "warm: the GL renderer is '.*', not 'Imaginary GPU'" -- warm -s 32x18 --renderer "Imaginary GPU"
-{ bash -c '"$0" warm --parent $$ -s 1280x720 >/dev/null 2>&1 & echo $! > "$1"; sleep 0.3; kill -9 $$' "$ET" "$T/warm.pid"; } 2>/dev/null
-sleep 0.7
+# The child compiles into an empty cache of its own (seconds of work): alive when its parent
+# dies, then ended within 3 s (gone, or a zombie this machine's init has not reaped yet).
+running() { local st; st=$(sed -n 's/^State:\s*\(.\).*/\1/p' "/proc/$1/status" 2>/dev/null); [[ -n $st && $st != Z ]]; }
+rm -f "$T/warm.pid"
+{ MESA_SHADER_CACHE_DIR="$T/mesa-parent" bash -c '"$0" warm --parent $$ -s 320x180 >/dev/null 2>&1 & echo $! > "$1"
+  sleep 1; kill -9 $$' "$ET" "$T/warm.pid"; } 2>/dev/null &
+for _ in $(seq 50); do [[ -s $T/warm.pid ]] && break; sleep 0.02; done
 pid=$(cat "$T/warm.pid")
-# (Ended: gone, or a zombie that this machine's init has not reaped yet.)
-state=$(sed -n 's/^State:\s*\(.\).*/\1/p' "/proc/$pid/status" 2>/dev/null)
-if [[ -n $state && $state != Z ]]; then bad "warm --parent outlived its parent ($state)"; kill "$pid"; else ok; fi
+alive_before=0; running "$pid" && alive_before=1
+wait
+for _ in $(seq 30); do running "$pid" || break; sleep 0.1; done
+if running "$pid"; then bad "warm --parent outlived its parent"; kill "$pid"
+elif [[ $alive_before != 1 ]]; then bad "warm --parent ended before its parent was killed (the test proves nothing)"
+else ok; fi
 expect_fail 2 "warm: --parent 'x'" -- warm --parent x
 
 expect_fail 2 "warm: --frames 'most': expected all, full or interaction" -- warm --frames most

@@ -71,6 +71,11 @@ grep -q "warm: the look at" "$T/cache/programs/warm.log" && grep -q "warm: inter
   ok || bad "the warm-up's log: $(cat "$T/cache/programs/warm.log")"
 out=$(edit "$START" --no-config --verbose --script "$T/warm.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ! grep -q "compiling shaders" <<<"$out" && ok || bad "a second start warmed again ($rc): $out"
+# Mesa's cache cleared (its folder is made again by the editor's own GL context): the stamp is
+# stale, and the next start warms again.
+rm -rf "$T/mesa"
+out=$(edit "$START" --no-config --verbose --script "$T/warm.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && grep -q "compiling shaders in 2 processes" <<<"$out" && ok || bad "a cleared Mesa cache did not warm again ($rc): $out"
 out=$(EYETOOTH_CACHE_DIR="$T/cache-nowarm" edit "$START" --no-config --verbose --no-shader-warmup --script "$T/warm.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ! grep -q "compiling shaders" <<<"$out" && ! compgen -G "$T/cache-nowarm/programs/warm-*" >/dev/null &&
   ok || bad "--no-shader-warmup warmed ($rc): $out"

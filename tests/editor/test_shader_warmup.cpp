@@ -55,6 +55,30 @@ ShaderWarmup::State waitFor(ShaderWarmup& w, double limitS = 20.0, double timeou
 
 bool processGone(pid_t pid) { return kill(pid, 0) != 0 && errno == ESRCH; }
 
+// Sets (or, with nullptr, unsets) an environment variable for a scope, then puts it back: an
+// early return of an ASSERT leaves nothing changed for the other tests of the binary.
+struct EnvGuard {
+  std::string name, old;
+  bool had = false;
+  EnvGuard(const char* n, const char* value) : name(n) {
+    if (const char* o = std::getenv(n)) old = o, had = true;
+    if (value) setenv(n, value, 1);
+    else unsetenv(n);
+  }
+  ~EnvGuard() {
+    if (had) setenv(name.c_str(), old.c_str(), 1);
+    else unsetenv(name.c_str());
+  }
+};
+
+// Closes a descriptor at the end of a scope.
+struct FdGuard {
+  int fd;
+  ~FdGuard() {
+    if (fd >= 0) close(fd);
+  }
+};
+
 }  // namespace
 
 TEST(ShaderWarmup, ChildrenThatSucceedWriteTheStampAndTheirLog) {
@@ -84,19 +108,20 @@ TEST(ShaderWarmup, ChildrenThatSucceedWriteTheStampAndTheirLog) {
 TEST(ShaderWarmup, ChildrenGetTheExtraEnvironmentAndNoOtherOpenFile) {
   TempDir d;
   const fs::path log = d.path / "warm.log";
-  setenv("ET_WARMUP_TEST", "old", 1);
-  const int fd = open("/dev/null", O_RDONLY);  // inherited by exec unless the spawn closes it
-  ASSERT_GE(fd, 0);
-  ASSERT_EQ(dup2(fd, 57), 57);
+  EnvGuard a("ET_WARMUP_TEST", "old"), b("ET_WARMUP_TEST_X", "keep");
+  const FdGuard fd{open("/dev/null", O_RDONLY)};  // inherited by exec unless the spawn closes it
+  ASSERT_GE(fd.fd, 0);
+  ASSERT_EQ(dup2(fd.fd, 57), 57);
+  const FdGuard fd57{57};
   ShaderWarmup w;
-  w.start({{"/bin/sh", "-c", "echo \"env=$ET_WARMUP_TEST\"; ls /proc/$$/fd | tr '\\n' ' '"}}, (d.path / "s.txt").string(),
-          log.string(), {"ET_WARMUP_TEST=new"});
+  w.start({{"/bin/sh", "-c",
+            "echo \"env=$ET_WARMUP_TEST x=$ET_WARMUP_TEST_X copies=$(env | grep -c '^ET_WARMUP_TEST=')\"; "
+            "ls /proc/$$/fd | tr '\\n' ' '"}},
+          (d.path / "s.txt").string(), log.string(), {"ET_WARMUP_TEST=new", "NO_EQUALS_SIGN"});
   EXPECT_EQ(waitFor(w), ShaderWarmup::State::Done) << w.error();
-  close(57);
-  close(fd);
-  unsetenv("ET_WARMUP_TEST");
   const std::string text = readAll(log);
-  EXPECT_NE(text.find("env=new\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("env=new x=keep copies=1\n"), std::string::npos)
+      << "the variable replaced, not added twice; a longer name kept; an entry without '=' ignored: " << text;
   EXPECT_EQ(text.find(" 57 "), std::string::npos) << "an inherited descriptor reached the child: " << text;
 }
 
@@ -126,13 +151,19 @@ TEST(ShaderWarmup, AChildThatFailsFailsItButItIsNotRetried) {
   EXPECT_EQ(w.state(), ShaderWarmup::State::Failed);
 }
 
-TEST(ShaderWarmup, AChildKilledBySignalFailsItAndWritesNoStamp) {
+TEST(ShaderWarmup, AChildStoppedFromOutsideWritesNoStampACrashedOneDoes) {
   TempDir d;
   ShaderWarmup w;
   w.start({{"/bin/true"}, {"/bin/sh", "-c", "kill -9 $$"}}, (d.path / "warm-x.txt").string(), "");
   EXPECT_EQ(waitFor(w), ShaderWarmup::State::Failed);
   EXPECT_NE(w.error().find("killed by signal 9"), std::string::npos) << w.error();
-  EXPECT_FALSE(fs::exists(d.path / "warm-x.txt"));
+  EXPECT_FALSE(fs::exists(d.path / "warm-x.txt")) << "stopped from outside: it may run again";
+  // A crash is the child's own end: it would crash the same way at the next start.
+  ShaderWarmup crash;
+  crash.start({{"/bin/sh", "-c", "kill -SEGV $$"}}, (d.path / "warm-y.txt").string(), "");
+  EXPECT_EQ(waitFor(crash), ShaderWarmup::State::Failed);
+  EXPECT_NE(crash.error().find("killed by signal 11"), std::string::npos) << crash.error();
+  EXPECT_TRUE(fs::exists(d.path / "warm-y.txt"));
 }
 
 TEST(ShaderWarmup, ACommandThatCannotStartFails) {
@@ -175,9 +206,8 @@ TEST(ShaderWarmup, TheEditorsExitKillsChildrenStillRunning) {
 
 TEST(ShaderWarmup, TheStampIsKeyedByTheGlDriverAndTheShadersText) {
   TempDir cache, shaders;
-  const char* old = std::getenv("EYETOOTH_CACHE_DIR");
-  const std::string saved = old ? old : "";
-  setenv("EYETOOTH_CACHE_DIR", cache.path.c_str(), 1);
+  EnvGuard c("EYETOOTH_CACHE_DIR", cache.path.c_str()), m("MESA_SHADER_CACHE_DIR", "/tmp/et-mesa"),
+      off("MESA_SHADER_CACHE_DISABLE", nullptr);
   const ShaderSources embedded("");
   const std::string a = shaderWarmupStampPath("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6", embedded);
   EXPECT_EQ(fs::path(a).parent_path(), cache.path / "programs");
@@ -185,12 +215,8 @@ TEST(ShaderWarmup, TheStampIsKeyedByTheGlDriverAndTheShadersText) {
   EXPECT_NE(a, shaderWarmupStampPath("NVIDIA H100/PCIe/SSE2", "4.5 (Core Profile) Mesa 22.3.6", embedded));
   EXPECT_NE(a, shaderWarmupStampPath("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 23.0.1", embedded));
   {  // Mesa's cache folder (another cache holds other variants)
-    const char* m = std::getenv("MESA_SHADER_CACHE_DIR");
-    const std::string savedM = m ? m : "";
-    setenv("MESA_SHADER_CACHE_DIR", (cache.path / "other-mesa").c_str(), 1);
+    EnvGuard other("MESA_SHADER_CACHE_DIR", (cache.path / "other-mesa").c_str());
     EXPECT_NE(a, shaderWarmupStampPath("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6", embedded));
-    if (m) setenv("MESA_SHADER_CACHE_DIR", savedM.c_str(), 1);
-    else unsetenv("MESA_SHADER_CACHE_DIR");
   }
   // A shader folder whose one file differs from the embedded copy (the rest read as embedded).
   ASSERT_GT(kEmbeddedShaderCount, 0u);
@@ -199,8 +225,6 @@ TEST(ShaderWarmup, TheStampIsKeyedByTheGlDriverAndTheShadersText) {
   std::ofstream(shaders.path / name) << kEmbeddedShaders[0].source << "\n// edited\n";
   EXPECT_NE(a, shaderWarmupStampPath("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6",
                                      ShaderSources(shaders.path.string())));
-  if (old) setenv("EYETOOTH_CACHE_DIR", saved.c_str(), 1);
-  else unsetenv("EYETOOTH_CACHE_DIR");
 }
 
 TEST(ShaderWarmup, TheEditorRunsWarmForTheLookAtRestAndForItsInteractionFramesOnItsOwnRenderer) {
@@ -216,19 +240,44 @@ TEST(ShaderWarmup, TheEditorRunsWarmForTheLookAtRestAndForItsInteractionFramesOn
 }
 
 TEST(ShaderWarmup, OnlySoftwareRasterizersWithMesasCacheOnAreWarmed) {
-  const char* oldDir = std::getenv("MESA_SHADER_CACHE_DIR");
-  const std::string savedDir = oldDir ? oldDir : "";
-  setenv("MESA_SHADER_CACHE_DIR", "/tmp/et-mesa", 1);
-  unsetenv("MESA_SHADER_CACHE_DISABLE");
+  EnvGuard dir("MESA_SHADER_CACHE_DIR", "/tmp/et-mesa"), glsl("MESA_GLSL_CACHE_DIR", nullptr),
+      off("MESA_SHADER_CACHE_DISABLE", nullptr), glslOff("MESA_GLSL_CACHE_DISABLE", nullptr);
   EXPECT_EQ(mesaShaderCacheDir(), "/tmp/et-mesa/mesa_shader_cache");
   EXPECT_TRUE(shaderWarmupHelps("llvmpipe (LLVM 15.0.6, 256 bits)"));
   EXPECT_TRUE(shaderWarmupHelps("softpipe"));
   EXPECT_FALSE(shaderWarmupHelps("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
   EXPECT_FALSE(shaderWarmupHelps("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.6, DRM 3.49, 6.1.0)"));
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-  EXPECT_EQ(mesaShaderCacheDir(), "");
-  EXPECT_FALSE(shaderWarmupHelps("llvmpipe (LLVM 15.0.6, 256 bits)")) << "nothing would be kept";
-  unsetenv("MESA_SHADER_CACHE_DISABLE");
-  if (oldDir) setenv("MESA_SHADER_CACHE_DIR", savedDir.c_str(), 1);
-  else unsetenv("MESA_SHADER_CACHE_DIR");
+  // Mesa's booleans (env_var_as_boolean) and its ways of keeping no cache.
+  for (const char* on : {"true", "TRUE", "1", "y", "Yes"}) {
+    EnvGuard disable("MESA_SHADER_CACHE_DISABLE", on);
+    EXPECT_EQ(mesaShaderCacheDir(), "") << on;
+    EXPECT_FALSE(shaderWarmupHelps("llvmpipe (LLVM 15.0.6, 256 bits)")) << "nothing would be kept: " << on;
+  }
+  {
+    EnvGuard disable("MESA_SHADER_CACHE_DISABLE", "false");
+    EXPECT_EQ(mesaShaderCacheDir(), "/tmp/et-mesa/mesa_shader_cache");
+  }
+  {
+    EnvGuard empty("MESA_SHADER_CACHE_DIR", "");
+    EXPECT_EQ(mesaShaderCacheDir(), "") << "a folder variable set but empty: Mesa cannot make it, keeps none";
+  }
+  {
+    EnvGuard unset("MESA_SHADER_CACHE_DIR", nullptr), old("MESA_GLSL_CACHE_DIR", "/tmp/et-glsl");
+    EXPECT_EQ(mesaShaderCacheDir(), "/tmp/et-glsl/mesa_shader_cache") << "the deprecated name still counts";
+  }
+  {
+    EnvGuard unset("MESA_SHADER_CACHE_DIR", nullptr), xdg("XDG_CACHE_HOME", "/tmp/et-xdg");
+    EXPECT_EQ(mesaShaderCacheDir(), "/tmp/et-xdg/mesa_shader_cache");
+  }
+}
+
+TEST(ShaderWarmup, MesasCacheHasEntriesOnlyWithItsEntryFolders) {
+  TempDir d;
+  EnvGuard dir("MESA_SHADER_CACHE_DIR", d.path.c_str()), off("MESA_SHADER_CACHE_DISABLE", nullptr);
+  EXPECT_FALSE(mesaShaderCacheHasEntries()) << "no folder yet";
+  fs::create_directories(d.path / "mesa_shader_cache");
+  std::ofstream(d.path / "mesa_shader_cache" / "index") << "x";  // what a GL context makes at once
+  EXPECT_FALSE(mesaShaderCacheHasEntries());
+  fs::create_directories(d.path / "mesa_shader_cache" / "3f");
+  EXPECT_TRUE(mesaShaderCacheHasEntries());
 }
