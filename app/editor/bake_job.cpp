@@ -2,11 +2,15 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <thread>
 
+#include "app/editor/shader_warmup.h"
 #include "app/editor/worker_priority.h"
+#include "render/core/preset.h"
 #include "render/core/baked_maps.h"
 #include "render/core/scene_parts.h"
 #include "render/offline/bake_output.h"
@@ -19,7 +23,7 @@ namespace {
 
 struct Worker {
   std::thread thread;
-  std::atomic<bool> cancel{false}, done{false};
+  std::atomic<bool> cancel{false}, done{false}, compiling{false};
   std::atomic<double> fraction{0.0}, raysPerSecond{0.0}, etaS{-1.0};
   std::mutex mutex;  // guards the strings below
   std::string currentPart, result, outputDir;
@@ -28,7 +32,38 @@ struct Worker {
 
 std::unique_ptr<Worker> g_worker;
 
-void run(Worker& w, Look look, std::vector<std::string> wanted) {
+// After a bake, once per stamp: `eyetooth warm` for the look with its maps (bake.use on), so that
+// the viewport's first frames with them find their variants in Mesa's cache (shader_warmup.h).
+// The maps are already in the bake cache, where the scene picks them up: the viewport draws
+// nothing while w.compiling. A cancel stops the warm-up (no stamp).
+void warmForBake(Worker& w, Look look, const std::string& warmStamp, const std::string& glRenderer) {
+  const std::string stamp = bakeWarmupStamp(warmStamp);
+  std::error_code ec;
+  if (stamp.empty() || std::filesystem::exists(stamp, ec)) return;
+  const std::filesystem::path dir = std::filesystem::path(stamp).parent_path();
+  const std::string preset = (dir / "warm-bake-look.json").string();
+  try {
+    look.setI(P::bake_use, 1);
+    savePresetFile(preset, look);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up for the baked maps: %s\n", e.what());
+    return;
+  }
+  w.compiling = true;
+  {
+    ShaderWarmup warm;
+    // Any size that is not a power of two, as viewports are: the maps' variants do not depend on it.
+    warm.start(warmupCommands("/proc/self/exe", preset, 640, 360, glRenderer), stamp, (dir / "warm-bake.log").string(),
+               warmupEnvironment());
+    while (warm.poll() == ShaderWarmup::State::Running && !w.cancel)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (warm.state() == ShaderWarmup::State::Failed)
+      std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up for the baked maps: %s\n", warm.error().c_str());
+  }  // (a cancelled one's children killed here)
+  w.compiling = false;
+}
+
+void run(Worker& w, Look look, std::vector<std::string> wanted, std::string warmStamp, std::string glRenderer) {
   lowerThisThreadsPriority();  // below the UI thread; the bake's row threads and Embree's inherit it
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](const std::string& msg, bool err) {
@@ -71,6 +106,11 @@ void run(Worker& w, Look look, std::vector<std::string> wanted) {
       std::lock_guard<std::mutex> lock(w.mutex);
       w.outputDir = out;
     }
+    {
+      std::lock_guard<std::mutex> lock(w.mutex);
+      w.currentPart = "compiling shaders for the baked maps";
+    }
+    warmForBake(w, look, warmStamp, glRenderer);
     char buf[160];
     std::snprintf(buf, sizeof buf, "baked %zu part(s) in %.1f s (%.2f Mrays/s); bake.use shows them", maps.size(),
                   info.seconds, info.seconds > 0 ? double(totalRays) / info.seconds * 1e-6 : 0.0);
@@ -95,7 +135,9 @@ bool stepBakeJob(BakeJob& job, const Look& look) {
     job.fraction = 0.0;
     g_worker = std::make_unique<Worker>();
     Worker* w = g_worker.get();
-    w->thread = std::thread([w, look, parts = job.parts]() { run(*w, look, parts); });
+    w->thread = std::thread([w, look, parts = job.parts, stamp = job.warmStamp, gl = job.glRenderer]() {
+      run(*w, look, parts, stamp, gl);
+    });
   }
   job.start = false;
   if (!g_worker) {
@@ -104,6 +146,7 @@ bool stepBakeJob(BakeJob& job, const Look& look) {
   }
   if (job.cancel) g_worker->cancel = true;
   job.fraction = g_worker->fraction;
+  job.compilingShaders = g_worker->compiling;
   job.raysPerSecond = g_worker->raysPerSecond;
   job.etaS = g_worker->etaS;
   {
@@ -118,10 +161,16 @@ bool stepBakeJob(BakeJob& job, const Look& look) {
     job.outputDir = g_worker->outputDir;
     job.running = false;
     job.cancel = false;
+    job.compilingShaders = false;
     g_worker.reset();
     return true;
   }
   return false;
+}
+
+std::string bakeWarmupStamp(const std::string& stamp) {
+  if (stamp.size() < 4 || stamp.compare(stamp.size() - 4, 4, ".txt") != 0) return "";
+  return stamp.substr(0, stamp.size() - 4) + "-bake.txt";
 }
 
 void stopBakeJob() {

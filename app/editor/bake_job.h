@@ -21,7 +21,17 @@ struct BakeJob {
   std::string status;               // the last result, one line
   bool statusIsError = false;
   std::string outputDir;            // where the maps went (the cache folder of the look's bake)
+  // The first start's shader warm-up stamp and GL renderer (shader_warmup.h; "" when it does
+  // not help): after a bake whose maps this GL has not drawn yet (their float formats are
+  // variants of their own: 1.1 s on llvmpipe's UI thread), the worker runs `eyetooth warm` for
+  // the look with them, and `compilingShaders` holds the viewport's frames meanwhile. Once per
+  // stamp (stamp + "-bake").
+  std::string warmStamp, glRenderer;
+  bool compilingShaders = false;
 };
+
+// The stamp of a bake's warm-up for the first start's `stamp`: "" for "".
+std::string bakeWarmupStamp(const std::string& stamp);
 
 // Starts a requested bake of `look`, mirrors the worker's progress into `job`, finishes it.
 // Call once per frame; true on the frame a bake finished (its result in job.status).

@@ -199,9 +199,11 @@ int runEditor(const EditorOptions& opt) {
                           std::chrono::duration<double>(Clock::now() - lastEvent).count() < kBusyAfterEvent;
         // A script waiting for the reference leaves the CPU to it, as an idle window does; so do
         // textures being read or generated on workers (polled every kJobPoll, not at full rate).
-        // While a first start's shader warm-up runs (shader_warmup.h) the viewport draws nothing and
-        // the two cores are the warm-up's: UI frames as events come, else every kJobPoll.
+        // While a first start's shader warm-up runs (shader_warmup.h), or a bake's (bake_job.h), the
+        // viewport draws nothing and the two cores are the warm-up's: UI frames as events come, else
+        // every kJobPoll.
         const bool jobWait = s.scriptWaitsForJob || renderers.warmup.state() == ShaderWarmup::State::Running ||
+                             s.bakeJob.compilingShaders ||
                              (!busy && (renderers.sceneLoading || renderers.a.texturesPending()));
         s.scriptWaitsForJob = false;
         if (busy && !jobWait) {

@@ -278,7 +278,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   if (r.sceneLoading) return shown();
   // A first start's shader variants compile in the warm-up's processes (shader_warmup.h): a
   // frame now would compile them again, here, on the UI thread. A screenshot does not wait.
-  if (s.screenshotPath.empty() && r.warmup.state() == ShaderWarmup::State::Running) return shown();
+  // So do a bake's maps, whose variants compile in its warm-up's processes (bake_job.h).
+  if (s.screenshotPath.empty() && (r.warmup.state() == ShaderWarmup::State::Running || s.bakeJob.compilingShaders))
+    return shown();
   // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
   // frame (the first frame settles it) and re-render while it still moves.
   const double now = std::chrono::duration<double>(t0.time_since_epoch()).count();
@@ -503,12 +505,15 @@ namespace {
 // At the first UI frame, with the viewport's size known: the warm-up's processes when this GL
 // driver (a software one), executable and shader text have no stamp; then, each frame, whether
 // they ended.
-void stepShaderWarmup(ViewportRenderers& r, const Look& look, int w, int h, bool verbose) {
+void stepShaderWarmup(ViewportRenderers& r, BakeJob& bake, const Look& look, int w, int h, bool verbose) {
   namespace fs = std::filesystem;
   if (r.warmup.state() == ShaderWarmup::State::NotStarted) {
     const GlInfo gl = queryGlInfo();
     const bool helps = r.shaderWarmup && shaderWarmupHelps(gl.renderer);
     const std::string stamp = helps ? shaderWarmupStampPath(gl.renderer, gl.version, r.shaders.sources()) : "";
+    // A bake's maps get a warm-up of their own (bake_job.h), keyed by this stamp.
+    bake.warmStamp = stamp;
+    bake.glRenderer = gl.renderer;
     std::vector<std::vector<std::string>> commands;
     std::string log;
     std::error_code ec;
@@ -572,7 +577,7 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     w = f.width;
     h = f.height;
   }
-  stepShaderWarmup(r, s.doc.look(), w, h, r.verbose);
+  stepShaderWarmup(r, s.bakeJob, s.doc.look(), w, h, r.verbose);
   const ImVec2 size(std::max(avail.x, 1.0f), std::max(avail.y, 1.0f));
   r.width = w;
   r.height = h;
@@ -657,6 +662,10 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     std::snprintf(line, sizeof line, "compiling shaders for this GL driver (its first start here)... %.0f s",
                   r.warmup.elapsedS());
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), line);
+    y -= ImGui::GetTextLineHeight() + 6.0f;
+  }
+  if (s.bakeJob.compilingShaders) {  // the last image stays up meanwhile
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "compiling shaders for the baked maps...");
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (r.a.texturesPending()) {  // the last image stays up meanwhile

@@ -341,6 +341,14 @@ wait-bake
 expect-message baked 1 part
 quit
 SCRIPT
+# The first bake on a GL driver warms its maps' shaders before the viewport draws them
+# (bake_job.h: their float textures are variants of their own), once per stamp.
+printf 'wait-scene\nset bake.size 32\nset bake.samples 2\nbake M_Face\nwait-bake\nexpect-message baked 1 part\nquit\n' > "$T/bakewarm.txt"
+out=$(EYETOOTH_CACHE_DIR="$T/bakewarm" edit "$START" --no-config --script "$T/bakewarm.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && compgen -G "$T/bakewarm/programs/warm-*-bake.txt" >/dev/null &&
+  grep -q "warm: the look at 640x360" "$T/bakewarm/programs/warm-bake.log" &&
+  python3 -c "import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))['bake']['use'] is True else 1)" "$T/bakewarm/programs/warm-bake-look.json" &&
+  ok || bad "the first bake warmed no shaders for its maps ($rc): $out $(cat "$T/bakewarm/programs/warm-bake.log" 2>&1)"
 # (A cache of its own: no shader warm-up beside the bake, section 0 has tested it.)
 out=$(EYETOOTH_CACHE_DIR="$T/bakecache" edit "$START" --no-config --no-shader-warmup --script "$T/bake.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "bake session exited $rc: $out"

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/editor/bake_job.h"
 #include "app/editor/shader_warmup.h"
 #include "render/gl/shader_source.h"
 
@@ -280,4 +281,10 @@ TEST(ShaderWarmup, MesasCacheHasEntriesOnlyWithItsEntryFolders) {
   EXPECT_FALSE(mesaShaderCacheHasEntries());
   fs::create_directories(d.path / "mesa_shader_cache" / "3f");
   EXPECT_TRUE(mesaShaderCacheHasEntries());
+}
+
+TEST(ShaderWarmup, ABakesWarmUpHasAStampOfItsOwnBesideTheFirstStarts) {
+  EXPECT_EQ(bakeWarmupStamp("/c/programs/warm-0123456789abcdef.txt"), "/c/programs/warm-0123456789abcdef-bake.txt");
+  EXPECT_EQ(bakeWarmupStamp(""), "") << "no first-start stamp (a hardware GL, --no-shader-warmup): none";
+  EXPECT_EQ(bakeWarmupStamp("/c/programs/warm"), "");
 }
