@@ -1,5 +1,6 @@
 #include "app/editor/bake_job.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "app/editor/shader_warmup.h"
 #include "app/editor/worker_priority.h"
 #include "render/core/preset.h"
+#include "render/core/shading_models.h"
 #include "render/core/baked_maps.h"
 #include "render/core/scene_parts.h"
 #include "render/offline/bake_output.h"
@@ -32,36 +34,63 @@ struct Worker {
 
 std::unique_ptr<Worker> g_worker;
 
-// After a bake, once per stamp: `eyetooth warm` for the look with its maps (bake.use on), so that
-// the viewport's first frames with them find their variants in Mesa's cache (shader_warmup.h).
-// The maps are already in the bake cache, where the scene picks them up: the viewport draws
-// nothing while w.compiling. A cancel stops the warm-up (no stamp).
-void warmForBake(Worker& w, Look look, const std::string& warmStamp, const std::string& glRenderer) {
-  const std::string stamp = bakeWarmupStamp(warmStamp);
+// A bake's shader warm-up (bake_job.h): its stamp for the shaders of the baked parts, and the
+// look the children draw, saved. "" for either when none is wanted: no first-start stamp (a
+// hardware GL, --no-shader-warmup), warmed already, or a saved look that would not find this
+// bake's folder (bakeKey hashes the mesh's path as written, and the save rebases relative ones).
+struct BakeWarm {
+  std::string stamp, preset, log;
+};
+
+BakeWarm prepareBakeWarm(Look look, const std::string& warmStamp, const SceneParts& scene,
+                         const std::vector<int>& chosen, const std::string& bakeFolder) {
+  std::string base = bakeWarmupStamp(warmStamp);
+  if (base.empty()) return {};
+  std::vector<std::string> shaders;
+  for (int i : chosen) shaders.push_back(shadingModelInfo(scene.parts[size_t(i)].model).name);
+  std::sort(shaders.begin(), shaders.end());
+  shaders.erase(std::unique(shaders.begin(), shaders.end()), shaders.end());
+  std::string models;
+  for (const std::string& m : shaders) models += (models.empty() ? "" : "+") + m;
+  BakeWarm b;
+  b.stamp = base.substr(0, base.size() - 4) + "-" + models + ".txt";  // warm-KEY-bake-skin+teeth.txt
   std::error_code ec;
-  if (stamp.empty() || std::filesystem::exists(stamp, ec)) return;
-  const std::filesystem::path dir = std::filesystem::path(stamp).parent_path();
-  const std::string preset = (dir / "warm-bake-look.json").string();
+  if (std::filesystem::exists(b.stamp, ec)) return {};
   try {
+    // Canonical, as the first start's (viewport.cpp): the rebased paths then name the same files.
+    const std::filesystem::path dir = std::filesystem::weakly_canonical(std::filesystem::path(b.stamp).parent_path());
+    std::filesystem::create_directories(dir);
+    b.preset = (dir / "warm-bake-look.json").string();
+    b.log = (dir / "warm-bake.log").string();
     look.setI(P::bake_use, 1);
-    savePresetFile(preset, look);
+    savePresetFile(b.preset, look);
+    Look saved;
+    loadPresetFile(b.preset, saved);
+    if (bakeCachePath(saved) != bakeFolder) return {};
   } catch (const std::exception& e) {
     std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up for the baked maps: %s\n", e.what());
-    return;
+    return {};
   }
-  w.compiling = true;
-  {
-    ShaderWarmup warm;
-    // Any size that is not a power of two, as viewports are: the maps' variants do not depend on it.
-    warm.start(warmupCommands("/proc/self/exe", preset, 640, 360, glRenderer), stamp, (dir / "warm-bake.log").string(),
-               warmupEnvironment());
-    while (warm.poll() == ShaderWarmup::State::Running && !w.cancel)
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (warm.state() == ShaderWarmup::State::Failed)
-      std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up for the baked maps: %s\n", warm.error().c_str());
-  }  // (a cancelled one's children killed here)
-  w.compiling = false;
+  return b;
 }
+
+// Once the maps are written: `eyetooth warm` for the look with them (bake.use on), so that the
+// viewport's first frames with them find their variants in Mesa's cache (shader_warmup.h). The
+// scene picks the maps up as soon as the bake's manifest is there: w.compiling, set before the
+// maps are written (run()), holds the viewport's frames until this returns. A cancel stops the
+// children (no stamp).
+void warmForBake(Worker& w, const BakeWarm& b, const std::string& glRenderer) {
+  {
+    std::lock_guard<std::mutex> lock(w.mutex);
+    w.currentPart = "compiling shaders for the baked maps";
+  }
+  ShaderWarmup warm;
+  // Any size that is not a power of two, as viewports are: the maps' variants do not depend on it.
+  warm.start(warmupCommands("/proc/self/exe", b.preset, 640, 360, glRenderer), b.stamp, b.log, warmupEnvironment());
+  while (warm.poll() == ShaderWarmup::State::Running && !w.cancel) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (warm.state() == ShaderWarmup::State::Failed)
+    std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up for the baked maps: %s\n", warm.error().c_str());
+}  // (a cancelled one's children killed here)
 
 void run(Worker& w, Look look, std::vector<std::string> wanted, std::string warmStamp, std::string glRenderer) {
   lowerThisThreadsPriority();  // below the UI thread; the bake's row threads and Embree's inherit it
@@ -71,62 +100,66 @@ void run(Worker& w, Look look, std::vector<std::string> wanted, std::string warm
     w.result = msg;
     w.error = err;
   };
+  BakeWarm warm;
   try {
-    SceneBuilder builder;
-    const SceneParts& scene = builder.build(look);
-    std::vector<int> chosen;
-    if (auto e = chooseBakeParts(scene, wanted, chosen); !e.empty()) throw std::runtime_error("bake: " + e);
-    const std::string out = bakeCachePath(look);
-    if (out.empty()) throw std::runtime_error("bake: no cache folder (HOME or EYETOOTH_CACHE_DIR)");
-    if (auto e = prepareBakeFolder(out); !e.empty()) throw std::runtime_error("bake: " + e);
-    RayScene rays(scene);
-    const LightStageSettings settings = LightStageSettings::fromLook(look);
-    std::vector<LightStageMaps> maps;
-    uint64_t totalRays = 0;
-    for (size_t n = 0; n < chosen.size(); ++n) {
+    char buf[160];
+    {  // the bake; its scene, rays and maps freed before the warm-up
+      SceneBuilder builder;
+      const SceneParts& scene = builder.build(look);
+      std::vector<int> chosen;
+      if (auto e = chooseBakeParts(scene, wanted, chosen); !e.empty()) throw std::runtime_error("bake: " + e);
+      const std::string out = bakeCachePath(look);
+      if (out.empty()) throw std::runtime_error("bake: no cache folder (HOME or EYETOOTH_CACHE_DIR)");
+      if (auto e = prepareBakeFolder(out); !e.empty()) throw std::runtime_error("bake: " + e);
+      RayScene rays(scene);
+      const LightStageSettings settings = LightStageSettings::fromLook(look);
+      std::vector<LightStageMaps> maps;
+      uint64_t totalRays = 0;
+      for (size_t n = 0; n < chosen.size(); ++n) {
+        {
+          std::lock_guard<std::mutex> lock(w.mutex);
+          w.currentPart = scene.parts[size_t(chosen[n])].name;
+        }
+        const auto tp = std::chrono::steady_clock::now();
+        maps.push_back(bakePart(scene, rays, chosen[n], look, settings, [&](double f, uint64_t r) {
+          const double all = (double(n) + f) / double(chosen.size());
+          const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const double elPart = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
+          w.fraction = all;
+          w.raysPerSecond = elPart > 0 ? double(r) / elPart : 0.0;
+          w.etaS = all > 0.01 ? el / all - el : -1.0;
+        }, &w.cancel));
+        totalRays += maps.back().rays;
+      }
+      const BakeRunInfo info = bakeRunInfo(
+          look, scene, settings, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), totalRays);
+      // The viewport holds its frames from before the maps can be seen until their warm-up ends.
+      warm = prepareBakeWarm(look, warmStamp, scene, chosen, out);
+      if (!warm.stamp.empty()) w.compiling = true;
+      writeBake(out, maps, info);
       {
         std::lock_guard<std::mutex> lock(w.mutex);
-        w.currentPart = scene.parts[size_t(chosen[n])].name;
+        w.outputDir = out;
       }
-      const auto tp = std::chrono::steady_clock::now();
-      maps.push_back(bakePart(scene, rays, chosen[n], look, settings, [&](double f, uint64_t r) {
-        const double all = (double(n) + f) / double(chosen.size());
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double elPart = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
-        w.fraction = all;
-        w.raysPerSecond = elPart > 0 ? double(r) / elPart : 0.0;
-        w.etaS = all > 0.01 ? el / all - el : -1.0;
-      }, &w.cancel));
-      totalRays += maps.back().rays;
+      std::snprintf(buf, sizeof buf, "baked %zu part(s) in %.1f s (%.2f Mrays/s); bake.use shows them", maps.size(),
+                    info.seconds, info.seconds > 0 ? double(totalRays) / info.seconds * 1e-6 : 0.0);
     }
-    const BakeRunInfo info = bakeRunInfo(
-        look, scene, settings, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), totalRays);
-    writeBake(out, maps, info);
-    {
-      std::lock_guard<std::mutex> lock(w.mutex);
-      w.outputDir = out;
-    }
-    {
-      std::lock_guard<std::mutex> lock(w.mutex);
-      w.currentPart = "compiling shaders for the baked maps";
-    }
-    warmForBake(w, look, warmStamp, glRenderer);
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "baked %zu part(s) in %.1f s (%.2f Mrays/s); bake.use shows them", maps.size(),
-                  info.seconds, info.seconds > 0 ? double(totalRays) / info.seconds * 1e-6 : 0.0);
+    if (!warm.stamp.empty()) warmForBake(w, warm, glRenderer);
     finish(buf, false);
   } catch (const BakeCancelled&) {
     finish("bake cancelled; nothing was written", false);
   } catch (const std::exception& e) {
     finish(e.what(), true);
   }
+  w.compiling = false;
   w.done = true;
 }
 
 }  // namespace
 
 bool stepBakeJob(BakeJob& job, const Look& look) {
-  if (job.start && !g_worker) {
+  // (A script's first action may ask before the viewport's first frame knows the warm-up.)
+  if (job.start && !g_worker && job.warmKnown) {
     job.start = false;
     job.cancel = false;
     job.running = true;
@@ -139,7 +172,7 @@ bool stepBakeJob(BakeJob& job, const Look& look) {
       run(*w, look, parts, stamp, gl);
     });
   }
-  job.start = false;
+  if (job.warmKnown) job.start = false;
   if (!g_worker) {
     job.running = false;
     return false;
@@ -147,6 +180,11 @@ bool stepBakeJob(BakeJob& job, const Look& look) {
   if (job.cancel) g_worker->cancel = true;
   job.fraction = g_worker->fraction;
   job.compilingShaders = g_worker->compiling;
+  if (job.compilingShaders) {  // the bar's last numbers are the bake's, not this step's
+    job.fraction = 1.0;
+    job.raysPerSecond = 0.0;
+    job.etaS = -1.0;
+  }
   job.raysPerSecond = g_worker->raysPerSecond;
   job.etaS = g_worker->etaS;
   {
@@ -172,6 +210,8 @@ std::string bakeWarmupStamp(const std::string& stamp) {
   if (stamp.size() < 4 || stamp.compare(stamp.size() - 4, 4, ".txt") != 0) return "";
   return stamp.substr(0, stamp.size() - 4) + "-bake.txt";
 }
+
+bool bakeCompilingShaders() { return g_worker && g_worker->compiling; }
 
 void stopBakeJob() {
   if (!g_worker) return;

@@ -26,11 +26,20 @@ struct BakeJob {
   // variants of their own: 1.1 s on llvmpipe's UI thread), the worker runs `eyetooth warm` for
   // the look with them, and `compilingShaders` holds the viewport's frames meanwhile. Once per
   // stamp (stamp + "-bake").
+  // Once per stamp and set of baked shaders ("-bake-skin+teeth"). warmKnown: the viewport's first
+  // frame has set the two (a requested start waits for it).
   std::string warmStamp, glRenderer;
-  bool compilingShaders = false;
+  bool warmKnown = false;
+  bool compilingShaders = false;  // as of this frame's stepBakeJob (the main loop's waiting)
 };
 
-// The stamp of a bake's warm-up for the first start's `stamp`: "" for "".
+// Whether the bake's warm-up holds the viewport's frames now: the worker's own flag, set before
+// its maps are written (the viewport asks it just before it would draw; `compilingShaders` may be
+// a step behind).
+bool bakeCompilingShaders();
+
+// The stem of a bake's warm-up stamps for the first start's `stamp` (warm-KEY-bake.txt; the
+// baked shaders' names go before ".txt"): "" for "".
 std::string bakeWarmupStamp(const std::string& stamp);
 
 // Starts a requested bake of `look`, mirrors the worker's progress into `job`, finishes it.

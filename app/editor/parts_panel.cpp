@@ -273,8 +273,11 @@ void bakeSection(EditorState& s) {
                       "The maps go to the bake cache; with bake.use the viewport shows them.");
   if (job.running) {
     char overlay[128];
-    std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.2f Mrays/s  ETA %.0f s", job.currentPart.c_str(),
-                  job.fraction * 100.0, job.raysPerSecond * 1e-6, job.etaS < 0 ? 0.0 : job.etaS);
+    if (job.compilingShaders)  // the maps are written; their shaders compile (bake_job.h)
+      std::snprintf(overlay, sizeof overlay, "%s...", job.currentPart.c_str());
+    else
+      std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.2f Mrays/s  ETA %.0f s", job.currentPart.c_str(),
+                    job.fraction * 100.0, job.raysPerSecond * 1e-6, job.etaS < 0 ? 0.0 : job.etaS);
     ImGui::ProgressBar(float(job.fraction), ImVec2(-80.0f, 0.0f), overlay);
     ImGui::SameLine();
     if (ImGui::Button("Cancel##bake")) job.cancel = true;

@@ -214,8 +214,8 @@ void ShaderWarmup::start(const std::vector<std::vector<std::string>>& commands, 
       break;
     }
     // Below the UI thread, as the editor's other long workers (worker_priority.h).
-    errno = 0;
-    const int nice = getpriority(PRIO_PROCESS, 0);
+    errno = 0;  // relative to the process's main thread (a bake's worker runs at +10 itself)
+    const int nice = getpriority(PRIO_PROCESS, id_t(getpid()));
     setpriority(PRIO_PROCESS, id_t(c.pid), std::min((errno ? 0 : nice) + 5, 19));
     children_.push_back(c);
   }

@@ -279,7 +279,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // A first start's shader variants compile in the warm-up's processes (shader_warmup.h): a
   // frame now would compile them again, here, on the UI thread. A screenshot does not wait.
   // So do a bake's maps, whose variants compile in its warm-up's processes (bake_job.h).
-  if (s.screenshotPath.empty() && (r.warmup.state() == ShaderWarmup::State::Running || s.bakeJob.compilingShaders))
+  if (s.screenshotPath.empty() && (r.warmup.state() == ShaderWarmup::State::Running || bakeCompilingShaders()))
     return shown();
   // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
   // frame (the first frame settles it) and re-render while it still moves.
@@ -514,11 +514,18 @@ void stepShaderWarmup(ViewportRenderers& r, BakeJob& bake, const Look& look, int
     // A bake's maps get a warm-up of their own (bake_job.h), keyed by this stamp.
     bake.warmStamp = stamp;
     bake.glRenderer = gl.renderer;
+    bake.warmKnown = true;
     std::vector<std::vector<std::string>> commands;
     std::string log;
     std::error_code ec;
     // A stamp outlives Mesa's cache when that is cleared: then it warms again.
-    if (!stamp.empty() && !r.mesaCacheHadEntries) fs::remove(stamp, ec);
+    if (!stamp.empty() && !r.mesaCacheHadEntries) {  // (and the bakes' warm-ups with it)
+      fs::remove(stamp, ec);
+      const std::string stem = bakeWarmupStamp(stamp);
+      const std::string prefix = fs::path(stem.substr(0, stem.size() - 4)).filename().string();
+      for (fs::directory_iterator it(fs::path(stamp).parent_path(), ec), end; !ec && it != end; it.increment(ec))
+        if (it->path().filename().string().rfind(prefix, 0) == 0) fs::remove(it->path(), ec);
+    }
     if (!stamp.empty() && !fs::exists(stamp, ec)) {
       try {
         // Canonical, so that the preset's paths, rebased to this folder, name the same files

@@ -342,13 +342,21 @@ expect-message baked 1 part
 quit
 SCRIPT
 # The first bake on a GL driver warms its maps' shaders before the viewport draws them
-# (bake_job.h: their float textures are variants of their own), once per stamp.
+# (bake_job.h: their float textures are variants of their own), once per stamp. Caches of its
+# own, eyetooth's and Mesa's (the later sections keep theirs).
 printf 'wait-scene\nset bake.size 32\nset bake.samples 2\nbake M_Face\nwait-bake\nexpect-message baked 1 part\nquit\n' > "$T/bakewarm.txt"
-out=$(EYETOOTH_CACHE_DIR="$T/bakewarm" edit "$START" --no-config --script "$T/bakewarm.txt" 2>&1); rc=$?
-[[ $rc -eq 0 ]] && compgen -G "$T/bakewarm/programs/warm-*-bake.txt" >/dev/null &&
+out=$(MESA_SHADER_CACHE_DIR="$T/mesa-bake" EYETOOTH_CACHE_DIR="$T/bakewarm" edit "$START" --no-config --script "$T/bakewarm.txt" 2>&1); rc=$?
+[[ $rc -eq 0 ]] && compgen -G "$T/bakewarm/programs/warm-*-bake-skin.txt" >/dev/null &&
   grep -q "warm: the look at 640x360" "$T/bakewarm/programs/warm-bake.log" &&
   python3 -c "import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))['bake']['use'] is True else 1)" "$T/bakewarm/programs/warm-bake-look.json" &&
   ok || bad "the first bake warmed no shaders for its maps ($rc): $out $(cat "$T/bakewarm/programs/warm-bake.log" 2>&1)"
+rm -f "$T/bakewarm/programs/warm-bake.log"
+out=$(MESA_SHADER_CACHE_DIR="$T/mesa-bake" EYETOOTH_CACHE_DIR="$T/bakewarm" edit "$START" --no-config --script "$T/bakewarm.txt" 2>&1); rc=$?
+[[ $rc -eq 0 && ! -e $T/bakewarm/programs/warm-bake.log ]] && ok || bad "a second bake warmed its maps again ($rc): $out"
+# Mesa's cache cleared: the bakes' stamps go with the first start's, and the next bake warms again.
+rm -rf "$T/mesa-bake"
+out=$(MESA_SHADER_CACHE_DIR="$T/mesa-bake" EYETOOTH_CACHE_DIR="$T/bakewarm" edit "$START" --no-config --script "$T/bakewarm.txt" 2>&1); rc=$?
+[[ $rc -eq 0 && -e $T/bakewarm/programs/warm-bake.log ]] && ok || bad "a cleared Mesa cache's next bake did not warm ($rc): $out"
 # (A cache of its own: no shader warm-up beside the bake, section 0 has tested it.)
 out=$(EYETOOTH_CACHE_DIR="$T/bakecache" edit "$START" --no-config --no-shader-warmup --script "$T/bake.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ok || bad "bake session exited $rc: $out"

@@ -284,6 +284,7 @@ TEST(ShaderWarmup, MesasCacheHasEntriesOnlyWithItsEntryFolders) {
 }
 
 TEST(ShaderWarmup, ABakesWarmUpHasAStampOfItsOwnBesideTheFirstStarts) {
+  // (bake_job.cpp adds the baked shaders' names: warm-KEY-bake-skin.txt)
   EXPECT_EQ(bakeWarmupStamp("/c/programs/warm-0123456789abcdef.txt"), "/c/programs/warm-0123456789abcdef-bake.txt");
   EXPECT_EQ(bakeWarmupStamp(""), "") << "no first-start stamp (a hardware GL, --no-shader-warmup): none";
   EXPECT_EQ(bakeWarmupStamp("/c/programs/warm"), "");
