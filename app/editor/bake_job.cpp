@@ -44,8 +44,6 @@ struct BakeWarm {
 
 BakeWarm prepareBakeWarm(Look look, const std::string& warmStamp, const SceneParts& scene,
                          const std::vector<int>& chosen, const std::string& bakeFolder) {
-  std::string base = bakeWarmupStamp(warmStamp);
-  if (base.empty()) return {};
   std::vector<std::string> shaders;
   for (int i : chosen) shaders.push_back(shadingModelInfo(scene.parts[size_t(i)].model).name);
   std::sort(shaders.begin(), shaders.end());
@@ -53,17 +51,13 @@ BakeWarm prepareBakeWarm(Look look, const std::string& warmStamp, const ScenePar
   std::string models;
   for (const std::string& m : shaders) models += (models.empty() ? "" : "+") + m;
   BakeWarm b;
-  b.stamp = base.substr(0, base.size() - 4) + "-" + models + ".txt";  // warm-KEY-bake-skin+teeth.txt
+  b.stamp = bakeWarmupStamp(warmStamp, models);
   std::error_code ec;
-  if (std::filesystem::exists(b.stamp, ec)) return {};
+  if (b.stamp.empty() || std::filesystem::exists(b.stamp, ec)) return {};
   try {
-    // Canonical, as the first start's (viewport.cpp): the rebased paths then name the same files.
-    const std::filesystem::path dir = std::filesystem::weakly_canonical(std::filesystem::path(b.stamp).parent_path());
-    std::filesystem::create_directories(dir);
-    b.preset = (dir / "warm-bake-look.json").string();
-    b.log = (dir / "warm-bake.log").string();
     look.setI(P::bake_use, 1);
-    savePresetFile(b.preset, look);
+    b.preset = saveWarmupLook(b.stamp, "warm-bake-look.json", look);
+    b.log = (std::filesystem::path(b.preset).parent_path() / "warm-bake.log").string();
     Look saved;
     loadPresetFile(b.preset, saved);
     if (bakeCachePath(saved) != bakeFolder) return {};
@@ -86,7 +80,7 @@ void warmForBake(Worker& w, const BakeWarm& b, const std::string& glRenderer) {
   }
   ShaderWarmup warm;
   // Any size that is not a power of two, as viewports are: the maps' variants do not depend on it.
-  warm.start(warmupCommands("/proc/self/exe", b.preset, 640, 360, glRenderer), b.stamp, b.log, warmupEnvironment());
+  warm.start(warmupCommands(b.preset, 640, 360, glRenderer), b.stamp, b.log, warmupEnvironment());
   while (warm.poll() == ShaderWarmup::State::Running && !w.cancel) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   if (warm.state() == ShaderWarmup::State::Failed)
     std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up for the baked maps: %s\n", warm.error().c_str());
@@ -179,12 +173,6 @@ bool stepBakeJob(BakeJob& job, const Look& look) {
   }
   if (job.cancel) g_worker->cancel = true;
   job.fraction = g_worker->fraction;
-  job.compilingShaders = g_worker->compiling;
-  if (job.compilingShaders) {  // the bar's last numbers are the bake's, not this step's
-    job.fraction = 1.0;
-    job.raysPerSecond = 0.0;
-    job.etaS = -1.0;
-  }
   job.raysPerSecond = g_worker->raysPerSecond;
   job.etaS = g_worker->etaS;
   {
@@ -199,16 +187,10 @@ bool stepBakeJob(BakeJob& job, const Look& look) {
     job.outputDir = g_worker->outputDir;
     job.running = false;
     job.cancel = false;
-    job.compilingShaders = false;
     g_worker.reset();
     return true;
   }
   return false;
-}
-
-std::string bakeWarmupStamp(const std::string& stamp) {
-  if (stamp.size() < 4 || stamp.compare(stamp.size() - 4, 4, ".txt") != 0) return "";
-  return stamp.substr(0, stamp.size() - 4) + "-bake.txt";
 }
 
 bool bakeCompilingShaders() { return g_worker && g_worker->compiling; }

@@ -24,23 +24,16 @@ struct BakeJob {
   // The first start's shader warm-up stamp and GL renderer (shader_warmup.h; "" when it does
   // not help): after a bake whose maps this GL has not drawn yet (their float formats are
   // variants of their own: 1.1 s on llvmpipe's UI thread), the worker runs `eyetooth warm` for
-  // the look with them, and `compilingShaders` holds the viewport's frames meanwhile. Once per
-  // stamp (stamp + "-bake").
-  // Once per stamp and set of baked shaders ("-bake-skin+teeth"). warmKnown: the viewport's first
-  // frame has set the two (a requested start waits for it).
+  // the look with them, and bakeCompilingShaders() holds the viewport's frames meanwhile. Once
+  // per stamp and set of baked shaders (bakeWarmupStamp). warmKnown: the viewport's first frame
+  // has set the two (a requested start waits for it).
   std::string warmStamp, glRenderer;
   bool warmKnown = false;
-  bool compilingShaders = false;  // as of this frame's stepBakeJob (the main loop's waiting)
 };
 
 // Whether the bake's warm-up holds the viewport's frames now: the worker's own flag, set before
-// its maps are written (the viewport asks it just before it would draw; `compilingShaders` may be
-// a step behind).
+// its maps are written (the viewport asks it just before it would draw).
 bool bakeCompilingShaders();
-
-// The stem of a bake's warm-up stamps for the first start's `stamp` (warm-KEY-bake.txt; the
-// baked shaders' names go before ".txt"): "" for "".
-std::string bakeWarmupStamp(const std::string& stamp);
 
 // Starts a requested bake of `look`, mirrors the worker's progress into `job`, finishes it.
 // Call once per frame; true on the frame a bake finished (its result in job.status).

@@ -202,8 +202,7 @@ int runEditor(const EditorOptions& opt) {
         // While a first start's shader warm-up runs (shader_warmup.h), or a bake's (bake_job.h), the
         // viewport draws nothing and the two cores are the warm-up's: UI frames as events come, else
         // every kJobPoll.
-        const bool jobWait = s.scriptWaitsForJob || renderers.warmup.state() == ShaderWarmup::State::Running ||
-                             s.bakeJob.compilingShaders ||
+        const bool jobWait = s.scriptWaitsForJob || renderers.shadersCompiling() ||
                              (!busy && (renderers.sceneLoading || renderers.a.texturesPending()));
         s.scriptWaitsForJob = false;
         if (busy && !jobWait) {

@@ -273,7 +273,7 @@ void bakeSection(EditorState& s) {
                       "The maps go to the bake cache; with bake.use the viewport shows them.");
   if (job.running) {
     char overlay[128];
-    if (job.compilingShaders)  // the maps are written; their shaders compile (bake_job.h)
+    if (bakeCompilingShaders())  // the maps are written; their shaders compile (bake_job.h)
       std::snprintf(overlay, sizeof overlay, "%s...", job.currentPart.c_str());
     else
       std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.2f Mrays/s  ETA %.0f s", job.currentPart.c_str(),

@@ -20,6 +20,7 @@
 #include "render/core/atomic_file.h"
 #include "render/core/cache_dir.h"
 #include "render/core/fnv.h"
+#include "render/core/preset.h"
 #include "render/gl/shader_source.h"
 
 extern char** environ;
@@ -98,14 +99,48 @@ std::string shaderWarmupStampPath(const std::string& glRenderer, const std::stri
   return dir + "/warm-" + hex16(h) + ".txt";
 }
 
-std::vector<std::vector<std::string>> warmupCommands(const std::string& exe, const std::string& presetPath, int w,
-                                                     int h, const std::string& glRenderer) {
+std::vector<std::vector<std::string>> warmupCommands(const std::string& presetPath, int w, int h,
+                                                     const std::string& glRenderer) {
   const std::string size = std::to_string(w) + "x" + std::to_string(h);
   std::vector<std::vector<std::string>> out;
   for (const char* frames : {"full", "interaction"})
-    out.push_back({exe, "warm", "--preset", presetPath, "--size", size, "--frames", frames, "--gl", "surfaceless",
-                   "--renderer", glRenderer, "--parent", std::to_string(getpid()), "--verbose"});
+    out.push_back({"/proc/self/exe", "warm", "--preset", presetPath, "--size", size, "--frames", frames, "--gl",
+                   "surfaceless", "--renderer", glRenderer, "--parent", std::to_string(getpid()), "--verbose"});
   return out;
+}
+
+namespace {
+
+// "warm-KEY" of ".../warm-KEY.txt"; "" for anything else.
+std::string stampStem(const std::string& stamp) {
+  if (stamp.size() < 4 || stamp.compare(stamp.size() - 4, 4, ".txt") != 0) return "";
+  return stamp.substr(0, stamp.size() - 4);
+}
+
+}  // namespace
+
+std::string bakeWarmupStamp(const std::string& stamp, const std::string& shaders) {
+  const std::string stem = stampStem(stamp);
+  return stem.empty() ? "" : stem + "-bake-" + shaders + ".txt";
+}
+
+void dropWarmupStamps(const std::string& stamp) {
+  namespace fs = std::filesystem;
+  const std::string stem = stampStem(stamp);
+  if (stem.empty()) return;
+  std::error_code ec;
+  fs::remove(stamp, ec);
+  const std::string bakes = fs::path(stem).filename().string() + "-bake-";
+  for (fs::directory_iterator it(fs::path(stamp).parent_path(), ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().filename().string().rfind(bakes, 0) == 0) fs::remove(it->path(), ec);
+}
+
+std::string saveWarmupLook(const std::string& stamp, const std::string& name, const Look& look) {
+  const std::filesystem::path dir = std::filesystem::weakly_canonical(std::filesystem::path(stamp).parent_path());
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  savePresetFile(path, look);
+  return path;
 }
 
 std::vector<std::string> warmupEnvironment() { return {"LIBGL_ALWAYS_SOFTWARE=1"}; }

@@ -23,6 +23,7 @@
 #include <vector>
 
 namespace eyetooth {
+class Look;
 class ShaderSources;
 }
 
@@ -92,11 +93,21 @@ private:
   std::chrono::steady_clock::time_point started_{};
 };
 
-// The commands the editor runs: `exe warm` (exe: this executable, "/proc/self/exe") for the look
-// in `presetPath` at a viewport of w×h on `glRenderer` only, ending with this process, once for
-// the look at rest and once for its interaction frames.
-std::vector<std::vector<std::string>> warmupCommands(const std::string& exe, const std::string& presetPath, int w,
-                                                     int h, const std::string& glRenderer);
+// The commands the editor runs: this executable's (/proc/self/exe) `warm` for the look in
+// `presetPath` at a viewport of w×h on `glRenderer` only, ending with this process, once for the
+// look at rest and once for its interaction frames.
+std::vector<std::vector<std::string>> warmupCommands(const std::string& presetPath, int w, int h,
+                                                     const std::string& glRenderer);
+
+// The stamp of a bake's warm-up beside the first start's `stamp` (warm-KEY.txt) for the baked
+// parts' shaders (`shaders`, e.g. "skin+teeth"): warm-KEY-bake-skin+teeth.txt; "" for "".
+std::string bakeWarmupStamp(const std::string& stamp, const std::string& shaders);
+// Removes `stamp` and the bakes' stamps beside it (a cleared Mesa cache: all of them are stale).
+void dropWarmupStamps(const std::string& stamp);
+// Saves `look` as `name` in the stamp's folder, taken canonical so that the preset's paths,
+// rebased to that folder, name the same files when the cache is reached through a symbolic
+// link; returns the file's path. Throws what savePresetFile throws.
+std::string saveWarmupLook(const std::string& stamp, const std::string& name, const Look& look);
 // What the children's environment adds: the software rasterizer the editor draws with.
 std::vector<std::string> warmupEnvironment();
 

@@ -279,8 +279,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
   // A first start's shader variants compile in the warm-up's processes (shader_warmup.h): a
   // frame now would compile them again, here, on the UI thread. A screenshot does not wait.
   // So do a bake's maps, whose variants compile in its warm-up's processes (bake_job.h).
-  if (s.screenshotPath.empty() && (r.warmup.state() == ShaderWarmup::State::Running || bakeCompilingShaders()))
-    return shown();
+  if (s.screenshotPath.empty() && r.shadersCompiling()) return shown();
   // The pupil adapts in real time (spec 1.5): advance it by the wall time since the last
   // frame (the first frame settles it) and re-render while it still moves.
   const double now = std::chrono::duration<double>(t0.time_since_epoch()).count();
@@ -519,23 +518,12 @@ void stepShaderWarmup(ViewportRenderers& r, BakeJob& bake, const Look& look, int
     std::string log;
     std::error_code ec;
     // A stamp outlives Mesa's cache when that is cleared: then it warms again.
-    if (!stamp.empty() && !r.mesaCacheHadEntries) {  // (and the bakes' warm-ups with it)
-      fs::remove(stamp, ec);
-      const std::string stem = bakeWarmupStamp(stamp);
-      const std::string prefix = fs::path(stem.substr(0, stem.size() - 4)).filename().string();
-      for (fs::directory_iterator it(fs::path(stamp).parent_path(), ec), end; !ec && it != end; it.increment(ec))
-        if (it->path().filename().string().rfind(prefix, 0) == 0) fs::remove(it->path(), ec);
-    }
+    if (!stamp.empty() && !r.mesaCacheHadEntries) dropWarmupStamps(stamp);  // (the bakes' too)
     if (!stamp.empty() && !fs::exists(stamp, ec)) {
       try {
-        // Canonical, so that the preset's paths, rebased to this folder, name the same files
-        // when the cache is reached through a symbolic link.
-        const fs::path dir = fs::weakly_canonical(fs::path(stamp).parent_path());
-        fs::create_directories(dir);
-        const std::string preset = (dir / "warm-look.json").string();
-        savePresetFile(preset, look);
-        commands = warmupCommands("/proc/self/exe", preset, w, h, gl.renderer);
-        log = (dir / "warm.log").string();
+        const std::string preset = saveWarmupLook(stamp, "warm-look.json", look);
+        commands = warmupCommands(preset, w, h, gl.renderer);
+        log = (fs::path(preset).parent_path() / "warm.log").string();
       } catch (const std::exception& e) {
         std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up: %s\n", e.what());
       }
@@ -671,7 +659,7 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), line);
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
-  if (s.bakeJob.compilingShaders) {  // the last image stays up meanwhile
+  if (bakeCompilingShaders()) {  // the last image stays up meanwhile
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "compiling shaders for the baked maps...");
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }

@@ -80,6 +80,10 @@ struct ViewportRenderers {
   // edit command's --no-shader-warmup) draws at once.
   ShaderWarmup warmup;
   bool shaderWarmup = true;
+  // Shader variants compile in warm-up processes now (the first start's, or a bake's:
+  // bake_job.h): the viewport draws nothing, and the main loop leaves the cores to them.
+  // (The state as stepShaderWarmup last polled it: it reports the warm-up's end.)
+  bool shadersCompiling() const { return warmup.state() == ShaderWarmup::State::Running || bakeCompilingShaders(); }
   bool verbose = false;  // the edit command's --verbose: the warm-up's start and end on stderr
   // Whether Mesa's cache held entries before the editor's GL context made its folder
   // (mesaShaderCacheHasEntries): without them a stamp is stale.

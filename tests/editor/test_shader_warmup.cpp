@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 
 #include "app/editor/bake_job.h"
 #include "app/editor/shader_warmup.h"
+#include "render/core/preset.h"
 #include "render/gl/shader_source.h"
 
 using namespace eyetooth;
@@ -229,7 +231,7 @@ TEST(ShaderWarmup, TheStampIsKeyedByTheGlDriverAndTheShadersText) {
 }
 
 TEST(ShaderWarmup, TheEditorRunsWarmForTheLookAtRestAndForItsInteractionFramesOnItsOwnRenderer) {
-  const auto c = warmupCommands("/proc/self/exe", "/c/warm-look.json", 1152, 786, "llvmpipe (LLVM 15.0.6, 256 bits)");
+  const auto c = warmupCommands("/c/warm-look.json", 1152, 786, "llvmpipe (LLVM 15.0.6, 256 bits)");
   ASSERT_EQ(c.size(), 2u);
   const std::vector<std::string> full = {"/proc/self/exe", "warm", "--preset", "/c/warm-look.json", "--size", "1152x786",
                                          "--frames", "full", "--gl", "surfaceless", "--renderer",
@@ -284,8 +286,41 @@ TEST(ShaderWarmup, MesasCacheHasEntriesOnlyWithItsEntryFolders) {
 }
 
 TEST(ShaderWarmup, ABakesWarmUpHasAStampOfItsOwnBesideTheFirstStarts) {
-  // (bake_job.cpp adds the baked shaders' names: warm-KEY-bake-skin.txt)
-  EXPECT_EQ(bakeWarmupStamp("/c/programs/warm-0123456789abcdef.txt"), "/c/programs/warm-0123456789abcdef-bake.txt");
-  EXPECT_EQ(bakeWarmupStamp(""), "") << "no first-start stamp (a hardware GL, --no-shader-warmup): none";
-  EXPECT_EQ(bakeWarmupStamp("/c/programs/warm"), "");
+  EXPECT_EQ(bakeWarmupStamp("/c/programs/warm-0123456789abcdef.txt", "skin+teeth"),
+            "/c/programs/warm-0123456789abcdef-bake-skin+teeth.txt");
+  EXPECT_EQ(bakeWarmupStamp("", "skin"), "") << "no first-start stamp (a hardware GL, --no-shader-warmup): none";
+  EXPECT_EQ(bakeWarmupStamp("/c/programs/warm", "skin"), "");
+}
+
+TEST(ShaderWarmup, AStaleStampGoesWithItsBakesStampsOnly) {
+  TempDir d;
+  const fs::path stamp = d.path / "warm-aaaa.txt";
+  for (const char* f : {"warm-aaaa.txt", "warm-aaaa-bake-skin.txt", "warm-aaaa-bake-skin+teeth.txt", "warm-bbbb.txt",
+                        "warm-bbbb-bake-skin.txt", "warm-look.json", "editor.txt"})
+    std::ofstream(d.path / f) << "x";
+  dropWarmupStamps(stamp.string());
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(d.path)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"editor.txt", "warm-bbbb-bake-skin.txt", "warm-bbbb.txt", "warm-look.json"}))
+      << "another build's stamps and the other files stay";
+}
+
+TEST(ShaderWarmup, TheSavedLookNamesTheSameFilesThroughALinkedCacheFolder) {
+  TempDir d;
+  const fs::path real = d.path / "real" / "cache" / "programs", link = d.path / "link";
+  fs::create_directories(real);
+  fs::create_directory_symlink(d.path / "real" / "cache", link);
+  fs::create_directories(d.path / "heads");
+  std::ofstream(d.path / "heads" / "head.obj") << "v 0 0 0\n";
+  Look look;  // a mesh path relative to the look's folder: the save rebases it to the cache's
+  ASSERT_EQ(applyOverride("scene.mesh=head.obj", look), "");
+  look.baseDir = (d.path / "heads").string();
+  const std::string preset = saveWarmupLook((link / "programs" / "warm-aaaa.txt").string(), "warm-look.json", look);
+  EXPECT_EQ(fs::path(preset), real / "warm-look.json") << "the canonical folder";
+  Look loaded;
+  loadPresetFile(preset, loaded);
+  const std::string mesh = resolveLookPath(loaded, loaded.path(P::scene_mesh));
+  std::error_code ec;
+  EXPECT_TRUE(fs::equivalent(mesh, d.path / "heads" / "head.obj", ec)) << loaded.path(P::scene_mesh) << " -> " << mesh;
 }
