@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/core/deflate.h"
+
 namespace eyetooth {
 
 static_assert(sizeof(Imath::half) == 2, "half is 16 bits");
@@ -25,25 +27,6 @@ template <typename T>
 void append(std::vector<char>& out, T v) {
   const char* p = reinterpret_cast<const char*>(&v);
   out.insert(out.end(), p, p + sizeof(T));
-}
-
-// One libdeflate compressor per thread and level (allocating one costs ~0.5 MB of tables).
-libdeflate_compressor* compressorFor(int level) {
-  struct Cached {
-    int level = -1;
-    libdeflate_compressor* c = nullptr;
-    ~Cached() {
-      if (c) libdeflate_free_compressor(c);
-    }
-  };
-  thread_local Cached cached;
-  if (cached.level != level) {
-    if (cached.c) libdeflate_free_compressor(cached.c);
-    cached.c = libdeflate_alloc_compressor(level);
-    cached.level = cached.c ? level : -1;
-    if (!cached.c) throw std::runtime_error("EXR zip: no compressor for level " + std::to_string(level));
-  }
-  return cached.c;
 }
 
 size_t fileBytes(ExrPixel p) { return p == ExrPixel::Half ? 2 : 4; }
@@ -126,7 +109,7 @@ size_t zipExrBlock(const std::vector<unsigned char>& data, int level, std::vecto
   if (out.size() < n) out.resize(n);
   // Room for one byte less than the data: a stream that is not smaller does not fit, and the
   // chunk keeps the data (the reader tells the two apart by the size).
-  return libdeflate_zlib_compress(compressorFor(std::clamp(level, 0, 12)), scratch.data(), n, out.data(), n - 1);
+  return libdeflate_zlib_compress(deflateCompressorFor(std::clamp(level, 0, 12), "EXR zip"), scratch.data(), n, out.data(), n - 1);
 }
 
 std::vector<char> encodeScanlineExr(const Imf::Header& header, const std::vector<const ExrChannel*>& inFileOrder,

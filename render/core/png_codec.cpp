@@ -1,17 +1,21 @@
-// PNG reading and writing with libpng 1.6. libpng reports errors by longjmp: every function
-// here that calls into it sets its jump buffer first and keeps no C++ object with a destructor
-// alive between that setjmp and the libpng calls (the buffers they fill are made beforehand).
+// PNG reading with libpng 1.6, writing by our own chunk writer with libdeflate's zlib streams.
+// libpng reports errors by longjmp: every function here that calls into it sets its jump buffer
+// first and keeps no C++ object with a destructor alive between that setjmp and the libpng calls
+// (the buffers they fill are made beforehand).
 #include "render/core/png_codec.h"
 
+#include <libdeflate.h>
 #include <png.h>
 
 #include <algorithm>
 #include <cmath>
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 
+#include "render/core/deflate.h"
 #include "render/core/image_read.h"
 
 namespace eyetooth {
@@ -151,36 +155,35 @@ private:
   std::unique_ptr<png_bytep[]> rows_;
 };
 
-struct Sink {
-  std::vector<unsigned char>* bytes;
-  bool outOfMemory = false;
-};
-
-void writeBytes(png_structp png, png_bytep data, png_size_t n) {
-  auto* s = static_cast<Sink*>(png_get_io_ptr(png));
-  try {
-    s->bytes->insert(s->bytes->end(), data, data + n);
-  } catch (const std::bad_alloc&) {
-    s->outOfMemory = true;
-    png_error(png, "out of memory");
-  }
+// The PNG file format (ISO/IEC 15948, "PNG Specification, 2nd edition"): the signature, then
+// chunks of a big-endian length, a four-byte type, the data and a CRC-32 of type and data.
+void putU32(unsigned char* p, uint32_t v) {
+  p[0] = (unsigned char)(v >> 24);
+  p[1] = (unsigned char)(v >> 16);
+  p[2] = (unsigned char)(v >> 8);
+  p[3] = (unsigned char)v;
 }
-void flushBytes(png_structp) {}
 
-// The libpng calls of encodePng8, after every buffer is made (see the top of the file).
-// stripFiller: each input pixel has a fourth byte that the file (RGB) does not keep.
-bool encodeRows(png_structp png, png_infop info, int w, int h, int type, int level, bool stripFiller,
-                png_bytep* rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  png_set_compression_level(png, level);
-  png_write_info(png, info);
-  if (stripFiller) png_set_filler(png, 0, PNG_FILLER_AFTER);
-  png_write_image(png, rows);
-  png_write_end(png, info);
-  return true;
+void appendChunk(std::vector<unsigned char>& out, const char type[4], const unsigned char* data, size_t n) {
+  const size_t at = out.size();
+  out.resize(at + 12 + n);
+  unsigned char* p = out.data() + at;
+  putU32(p, uint32_t(n));
+  std::memcpy(p + 4, type, 4);
+  if (n) std::memcpy(p + 8, data, n);
+  putU32(p + 8 + n, libdeflate_crc32(0, p + 4, 4 + n));
+}
+
+// Filter type 2 ("Up") for every row: each byte less the byte above it (the first row: as is).
+// A fixed filter instead of libpng's per-row choice among the five by the least sum of absolute
+// values: on rendered 1280x720 frames the files are within -2..+3 % of libpng's at zlib level 4,
+// and the choice alone cost more than the whole encode does now (docs/PERFORMANCE.md).
+void filterUp(const unsigned char* row, const unsigned char* above, size_t n, unsigned char* out) {
+  if (!above) {
+    std::memcpy(out, row, n);
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) out[i] = (unsigned char)(row[i] - above[i]);
 }
 
 }  // namespace
@@ -201,25 +204,67 @@ std::string encodePng8(const unsigned char* const* rows, int w, int h, int inCha
   if (channels < 1 || channels > 4) return "a PNG holds 1 to 4 channels";
   if (inChannels != channels && !(inChannels == 4 && channels == 3)) return "rows of this many channels do not make this PNG";
   if (w <= 0 || h <= 0) return "image has no pixels";
-  static const int kTypes[4] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
-                                PNG_COLOR_TYPE_RGB_ALPHA};
-  std::vector<png_bytep> rowPointers(static_cast<size_t>(h));
-  for (int y = 0; y < h; ++y) rowPointers[size_t(y)] = const_cast<png_bytep>(rows[y]);  // libpng only reads them
-  bytes.clear();
-  bytes.reserve(size_t(w) * size_t(h) * size_t(channels) / 2);
-  ErrorSink sink;
-  Sink out{&bytes};
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, onError, onWarning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    return "out of memory";
+  if (w > kPngMaxDimension || h > kPngMaxDimension) return "a PNG is at most 2^31 - 1 pixels wide and high";
+  static const unsigned char kColourTypes[4] = {0, 4, 2, 6};  // grey, grey + alpha, RGB, RGBA
+  const size_t rowBytes = size_t(w) * size_t(channels);
+  try {
+    // The image data: a filter-type byte before each row, then the row filtered. Kept per thread:
+    // a turntable's writer threads encode a frame each, and fresh memory costs page faults.
+    thread_local std::vector<unsigned char> filtered, strip[2];
+    filtered.resize((rowBytes + 1) * size_t(h));
+    if (inChannels != channels) {
+      strip[0].resize(rowBytes);
+      strip[1].resize(rowBytes);
+    }
+    const unsigned char* above = nullptr;
+    for (size_t y = 0; y < size_t(h); ++y) {
+      const unsigned char* row = rows[y];
+      if (inChannels != channels) {  // RGBA in, RGB out: drop each pixel's fourth byte first
+        unsigned char* rgb = strip[y & 1].data();
+        for (size_t x = 0; x < size_t(w); ++x) std::memcpy(rgb + 3 * x, row + 4 * x, 3);
+        row = rgb;
+      }
+      unsigned char* out = filtered.data() + y * (rowBytes + 1);
+      out[0] = 2;
+      filterUp(row, above, rowBytes, out + 1);
+      above = row;
+    }
+    libdeflate_compressor* z = deflateCompressorFor(std::clamp(level, 0, 12), "PNG");
+    const size_t bound = libdeflate_zlib_compress_bound(z, filtered.size());
+    bytes.clear();
+    bytes.reserve(8 + 25 + 13 + 16 + 44 + 12 + bound + 12);
+    static const unsigned char kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+    bytes.insert(bytes.end(), kSignature, kSignature + 8);
+    unsigned char ihdr[13] = {};
+    putU32(ihdr, uint32_t(w));
+    putU32(ihdr + 4, uint32_t(h));
+    ihdr[8] = 8;  // bits per sample; compression, filter method and interlace 0
+    ihdr[9] = kColourTypes[channels - 1];
+    appendChunk(bytes, "IHDR", ihdr, sizeof ihdr);
+    // Tagged sRGB as libpng's png_set_sRGB_gAMA_and_cHRM does: sRGB (perceptual intent) and, for
+    // readers that know only those, gAMA 1/2.2 and cHRM of the sRGB primaries and D65 (x 100000).
+    const unsigned char intent = 0;
+    appendChunk(bytes, "sRGB", &intent, 1);
+    unsigned char gama[4];
+    putU32(gama, 45455);
+    appendChunk(bytes, "gAMA", gama, 4);
+    static const uint32_t kChrm[8] = {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
+    unsigned char chrm[32];
+    for (int i = 0; i < 8; ++i) putU32(chrm + 4 * i, kChrm[i]);
+    appendChunk(bytes, "cHRM", chrm, sizeof chrm);
+    // IDAT: the zlib stream compressed in place after its chunk's length and type.
+    const size_t at = bytes.size();
+    bytes.resize(at + 8 + bound + 4);
+    const size_t n = libdeflate_zlib_compress(z, filtered.data(), filtered.size(), bytes.data() + at + 8, bound);
+    if (n == 0 || n > size_t(kPngMaxDimension)) return "PNG encoding failed: the compressed image does not fit a chunk";
+    putU32(bytes.data() + at, uint32_t(n));
+    std::memcpy(bytes.data() + at + 4, "IDAT", 4);
+    putU32(bytes.data() + at + 8 + n, libdeflate_crc32(0, bytes.data() + at + 4, 4 + n));
+    bytes.resize(at + 12 + n);
+    appendChunk(bytes, "IEND", nullptr, 0);
+  } catch (const std::bad_alloc&) {
+    return "out of memory for a " + std::to_string(w) + "x" + std::to_string(h) + " PNG";
   }
-  png_set_write_fn(png, &out, writeBytes, flushBytes);
-  const bool ok = encodeRows(png, info, w, h, kTypes[channels - 1], std::clamp(level, 0, 9), inChannels != channels,
-                             rowPointers.data());
-  png_destroy_write_struct(&png, &info);
-  if (!ok) return std::string("PNG encoding failed: ") + sink.message;
   return "";
 }
 

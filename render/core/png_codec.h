@@ -1,5 +1,6 @@
-// PNG through libpng directly (render/core/image_read.h says why not through OIIO).
-// Reading: imageio::openPng. Writing: encodePng, used by writeImage().
+// PNG without OIIO (render/core/image_read.h says why). Reading: imageio::openPng, through
+// libpng. Writing: encodePng, used by writeImage(), and encodePng8: our own chunk writer, one
+// IDAT deflated by libdeflate (render/core/deflate.h).
 #pragma once
 #include <string>
 #include <vector>
@@ -8,10 +9,12 @@
 
 namespace eyetooth {
 
-// zlib level of every PNG eyetooth writes: 0 (none) .. 9 (smallest). 4, as OpenEXR 3.1.3 chose
-// for its zip: on a 1280x720 turntable frame zlib takes 20 ms at 4 and 65 ms at 6 (libpng's and
-// OIIO's default) for a file 5 % larger (docs/PERFORMANCE.md).
-constexpr int kPngCompressionLevel = 4;
+// libdeflate level of every PNG eyetooth writes: 0 (stored) .. 12 (smallest). At 2, with every
+// row filtered "Up", a rendered 1280x720 frame takes ~17-24 ms to encode (filter and deflate)
+// against 42-67 ms through libpng at zlib level 4 (its adaptive filters and zlib), for a file
+// within -2..+3 % of that one's size (docs/PERFORMANCE.md).
+constexpr int kPngCompressionLevel = 2;
+constexpr int kPngMaxDimension = 0x7fffffff;  // the format's limit on width, height and chunk size
 
 // Encodes the first `channels` (1..4; 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA) of `image` as an
 // 8-bit PNG tagged sRGB (sRGB, gAMA and cHRM chunks). Values are display-encoded [0,1]; each

@@ -97,6 +97,81 @@ TEST(PngCodec, WritesEightBitSrgbThatOiioReadsBackExactly) {
   }
 }
 
+// encodePng8 is our own PNG writer (chunks, the "Up" filter, libdeflate): every colour type, the
+// RGBA rows written as RGB, rows that differ from the one above (the filter's input) and rows
+// that repeat, each chunk's CRC-32 (libpng only warns about a bad one in an ancillary chunk, and
+// the reader here ignores warnings), and a stream that compresses what is compressible.
+TEST(PngCodec, OwnWriterRoundTripsEveryLayoutWithValidChunks) {
+  TempDir t;
+  auto u32 = [](const std::vector<unsigned char>& b, size_t i) {
+    return (uint32_t(b[i]) << 24) | (uint32_t(b[i + 1]) << 16) | (uint32_t(b[i + 2]) << 8) | uint32_t(b[i + 3]);
+  };
+  const int w = 53, h = 29;
+  for (auto [in, c] : {std::pair{1, 1}, std::pair{2, 2}, std::pair{3, 3}, std::pair{4, 4}, std::pair{4, 3}}) {
+    std::mt19937 rng(unsigned(17 * in + c));
+    std::vector<unsigned char> px(size_t(w * h * in));
+    for (size_t i = 0; i < px.size(); ++i) px[i] = (unsigned char)rng();
+    // Rows 10..14 the same as row 9: the filter's output there is all zero.
+    for (int y = 10; y < 15; ++y) std::copy_n(&px[size_t(9 * w * in)], size_t(w * in), &px[size_t(y * w * in)]);
+    std::vector<const unsigned char*> rows(h);
+    for (int y = 0; y < h; ++y) rows[size_t(y)] = &px[size_t(y * w * in)];
+    std::vector<unsigned char> bytes;
+    ASSERT_EQ(encodePng8(rows.data(), w, h, in, c, bytes), "") << in << " -> " << c;
+    // Chunks: lengths, types in order, CRCs over type and data (an independent CRC-32 here).
+    std::vector<std::string> types;
+    size_t i = 8;
+    for (; i + 12 <= bytes.size(); ) {
+      const uint32_t n = u32(bytes, i);
+      ASSERT_LE(i + 12 + n, bytes.size());
+      uint32_t crc = 0xffffffffu;
+      for (size_t k = i + 4; k < i + 8 + n; ++k) {
+        crc ^= bytes[k];
+        for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+      }
+      types.emplace_back(reinterpret_cast<const char*>(&bytes[i + 4]), 4);
+      EXPECT_EQ(u32(bytes, i + 8 + n), ~crc) << types.back();
+      i += 12 + n;
+    }
+    EXPECT_EQ(i, bytes.size());
+    EXPECT_EQ(types, (std::vector<std::string>{"IHDR", "sRGB", "gAMA", "cHRM", "IDAT", "IEND"}));
+    // Pixels: through OIIO (an independent reader) and through ours.
+    const std::string path = t / ("own" + std::to_string(in) + std::to_string(c) + ".png");
+    {
+      std::ofstream f(path, std::ios::binary);
+      f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    }
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto oiio = OIIO::ImageInput::open(path, &config);
+    ASSERT_TRUE(oiio) << OIIO::geterror();
+    ASSERT_EQ(oiio->spec().nchannels, c);
+    std::vector<unsigned char> got(size_t(w * h * c));
+    ASSERT_TRUE(oiio->read_image(0, 0, 0, c, OIIO::TypeDesc::UINT8, got.data()));
+    std::unique_ptr<imageio::Input> ours;
+    ASSERT_EQ(imageio::open("png", path, bytes.data(), bytes.size(), ours), "");
+    std::vector<int> all;
+    for (int k = 0; k < c; ++k) all.push_back(k);
+    std::vector<float> v(size_t(w * h * c));
+    ASSERT_EQ(ours->read(0, h, all, v.data()), "");
+    for (size_t p = 0; p < size_t(w * h); ++p)
+      for (size_t k = 0; k < size_t(c); ++k) {
+        const int want = px[p * size_t(in) + k];
+        ASSERT_EQ(int(got[p * size_t(c) + k]), want) << "pixel " << p << " channel " << k << ", " << in << " -> " << c;
+        ASSERT_EQ(int(std::lround(v[p * size_t(c) + k] * 255.0f)), want) << "pixel " << p << " (our reader)";
+      }
+  }
+  // Compressible input compresses: a 256x256 RGB ramp (each row the one above plus a constant).
+  std::vector<unsigned char> ramp(256 * 256 * 3);
+  for (size_t y = 0; y < 256; ++y)
+    for (size_t x = 0; x < 256 * 3; ++x) ramp[y * 768 + x] = (unsigned char)(x / 3 + y);
+  std::vector<const unsigned char*> rows(256);
+  for (size_t y = 0; y < 256; ++y) rows[y] = &ramp[y * 768];
+  std::vector<unsigned char> bytes;
+  ASSERT_EQ(encodePng8(rows.data(), 256, 256, 3, 3, bytes), "");
+  EXPECT_LT(bytes.size(), ramp.size() / 50) << "the ramp's rows should filter to repeats";
+  EXPECT_NE(encodePng8(rows.data(), 256, 256, 3, 2, bytes), "");
+}
+
 TEST(PngCodec, ClampsRoundsAndNeverWritesNan) {
   Image img(4, 1, 1);
   img.pixels = {-1.0f, std::nanf(""), 0.5f / 255.0f + 1e-4f, 7.0f};
