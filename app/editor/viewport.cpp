@@ -331,7 +331,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       // It is also the first image up (the viewport scales it) while the first full frame
       // refines, and its time sets the first drag's size (InteractionScale::settle).
       // One of its steps per UI frame: its first-time costs (program builds, llvmpipe's shader
-      // variants, the shadow maps' storage) were 270 ms in one frame; a step is at most ~120.
+      // variants, the shadow maps' storage) were 270 ms in one frame; its surface pass is in
+      // bands and their parts' draws in calls (RenderOptions::surfaceMsPerStep), so a step is at
+      // most ~45 ms (warm caches; it was 70-80 with one band).
       // A screenshot runs them all at once and goes on to its own frame.
       const bool whole = !s.screenshotPath.empty();
       r.warming = true;
@@ -346,7 +348,9 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       const Look warmLook = interactionLook(lookA);
       r.a.setPreviewGeometry(true);  // as the interaction frames it stands for
       if (!r.a.framePendingFor(warmLook, f.width, f.height)) {
-        r.a.beginFrame(warmLook, f.width, f.height, 1);
+        // In bands (cut by the band prior), as a refined frame: at the start divisor (2: a
+        // quarter of the viewport's pixels) its surface pass in one step was 70-80 ms.
+        r.a.beginFrame(warmLook, f.width, f.height, ViewportRenderers::kWarmFrameBands);
         r.warmMs = 0.0;
       }
       bool warmed = false;

@@ -25,6 +25,7 @@ struct ViewportRenderers {
     o.backgroundTextures = true;  // new iris/sclera textures are made off the UI thread
     o.shadowTrianglesPerStep = kShadowTrianglesPerStep;
     o.allocationMsPerStep = kAllocationMsPerStep;
+    o.surfaceMsPerStep = kSurfaceMsPerStep;
     a.setOptions(o);
     b.setOptions(o);
     // A new environment map prefilters in steps of about this long between frames, the previous
@@ -39,6 +40,13 @@ struct ViewportRenderers {
   // A new size's frame targets and shadow maps allocated in calls of about this many ms
   // (RenderOptions::allocationMsPerStep: a view's first frame at 1280×720 zero-fills ~105 ms).
   static constexpr double kAllocationMsPerStep = 30.0;
+  // A surface band's draws in calls of about this many ms of CPU time (RenderOptions::
+  // surfaceMsPerStep): the first frame of a material in a new state compiles llvmpipe's variants
+  // in its draws (startup's first interaction frame: 80 ms in one step, every material at once).
+  static constexpr double kSurfaceMsPerStep = 20.0;
+  // The startup's interaction frame (renderViewport: the first image, its programs' variants
+  // compiled, the first drag's divisor) renders its surface pass in this many bands, a step each.
+  static constexpr int kWarmFrameBands = 3;
   // The refined frame at rest renders in steps (Renderer::beginFrame: the surface pass in bands)
   // of about this many ms per UI frame (less what the scene rebuild and the environment took of
   // it), the last complete image (shownA) up meanwhile; a band

@@ -1,6 +1,7 @@
 #include "render/gl/pass_surface.h"
 
 #include <algorithm>
+#include <chrono>
 #include <glm/gtc/type_ptr.hpp>
 #include <vector>
 
@@ -60,17 +61,22 @@ void setRimUniforms(ShaderProgram& prog, const OcclusionRim& rim) {
 
 }  // namespace
 
-void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
-                    FrameTargets& t, SurfaceShading shading, PassTimer* timer) {
+bool runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
+                    FrameTargets& t, SurfaceShading shading, PassTimer* timer, SurfaceCursor* cursor, double msPerCall) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   const bool baseline = shading == SurfaceShading::Baseline;
+  const size_t first = cursor ? std::min(cursor->object, scene.objects.size()) : 0;
   t.surfaceFbo.bind(t.width, t.height);
   const glm::vec3 bg = look.v3(P::background_color);
   const float clearColor[4] = {bg.r, bg.g, bg.b, 0.0f};  // alpha 0: background
   const float clearDepth = 1.0f;
   const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  glClearNamedFramebufferfv(t.surfaceFbo.id(), GL_COLOR, 0, clearColor);
-  for (int i = 1; i <= 3; ++i) glClearNamedFramebufferfv(t.surfaceFbo.id(), GL_COLOR, i, zero);
-  glClearNamedFramebufferfi(t.surfaceFbo.id(), GL_DEPTH_STENCIL, 0, clearDepth, 0);
+  if (first == 0) {
+    glClearNamedFramebufferfv(t.surfaceFbo.id(), GL_COLOR, 0, clearColor);
+    for (int i = 1; i <= 3; ++i) glClearNamedFramebufferfv(t.surfaceFbo.id(), GL_COLOR, i, zero);
+    glClearNamedFramebufferfi(t.surfaceFbo.id(), GL_DEPTH_STENCIL, 0, clearDepth, 0);
+  }
   glEnable(GL_DEPTH_TEST);
   // Stencil 1 where an eyeball part (sclera, iris, cornea) is the nearest surface, so overlays
   // such as the eye-occlusion shell darken the eye and never the lids or corners' skin below them.
@@ -94,7 +100,9 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   ShaderProgram* current = nullptr;
   bool overlays = false;
-  for (const SceneObject& o : scene.objects) {
+  size_t stoppedAt = 0;  // the next object, when this call stops before the last (0: it did not)
+  for (size_t index = first; index < scene.objects.size(); ++index) {
+    const SceneObject& o = scene.objects[index];
     if (o.blend == BlendMode::None || (baseline && o.blend != BlendMode::Opaque)) continue;
     if (o.blend != BlendMode::Opaque && !overlays) {
       // Overlays (scene.build sorts them last): depth-tested, no depth writes, and only the
@@ -172,6 +180,11 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     }
     o.mesh->draw(scene.drawsPreview(o));
     if (timer) timer->begin("surface");
+    if (cursor && msPerCall > 0.0 && index + 1 < scene.objects.size() &&
+        std::chrono::duration<double, std::milli>(Clock::now() - start).count() > msPerCall) {
+      stoppedAt = index + 1;
+      break;
+    }
   }
   glStencilMask(0xFF);
   glDisable(GL_STENCIL_TEST);
@@ -183,6 +196,8 @@ void runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   glFrontFace(GL_CCW);
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
+  if (cursor) cursor->object = stoppedAt;
+  return stoppedAt == 0;
 }
 
 }  // namespace eyetooth

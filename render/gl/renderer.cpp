@@ -80,6 +80,8 @@ struct Renderer::Frame {
   unsigned environment = 0;   // EnvironmentGpu::generation() at the first step
   unsigned textures = 0;      // SceneAssets::textureGeneration() at the first step
   bool restarted = false;     // the last step began the frame again (ran step 0's work instead)
+  SurfaceCursor surfaceCursor;  // the band's progress over its step's calls (surfaceMsPerStep)
+  double stepSoFarMs = 0.0;     // advanceFrame: the current step's earlier calls, when it repeats
 };
 
 Renderer::Renderer(ShaderLibrary& shaders) : shaders_(shaders) {}
@@ -113,7 +115,8 @@ void Renderer::beginFrame(const Look& look, int width, int height, int surfaceBa
   f->bandMs.assign(size_t(f->bands), -1.0);
   if (f->bands != stepBands_) {
     // The bands are other work now: each is predicted at the old bands' total over the new
-    // count (unknown: 0, it runs), the steps around them keep their times.
+    // count (unknown: 0, which advanceFrame predicts at half its budget), the steps around them
+    // keep their times.
     std::vector<double> ms(size_t(frameSteps(f->bands)), 0.0);
     if (stepBands_ > 0 && stepMs_.size() == size_t(frameSteps(stepBands_))) {
       double bandsMs = 0.0;
@@ -156,7 +159,11 @@ bool Renderer::advanceFrame(double budgetMs) {
   bool first = true;
   while (frame_) {
     const size_t step = size_t(frame_->next);
-    if (!first && msSince(start) + stepMs_[step] > budgetMs) return false;
+    // A step never timed (a new size or band count: 0) is predicted at half the budget: it runs
+    // first in a UI frame, or after short ones. Predicted at 0, the first refined frame's
+    // unknown steps all ran in the UI frame that began them (57-60 ms of steps after 4).
+    const double predicted = stepMs_[step] > 0.0 ? stepMs_[step] : 0.5 * budgetMs;
+    if (!first && msSince(start) + predicted > budgetMs) return false;
     first = false;
     const auto t = Clock::now();
     const bool done = stepFrame();
@@ -166,21 +173,32 @@ bool Renderer::advanceFrame(double budgetMs) {
     const size_t ran = frame_ && frame_->restarted ? 0 : step;
     if (ran != step) pendingMs_ = 0.0;  // and the frame's time is that of the frame begun again
     if (frame_) frame_->restarted = false;
-    stepMs_[ran] = msSince(t);
+    stepMs_[ran] = msSince(t);  // a repeating step's last call: what its next call is predicted at
     pendingMs_ += stepMs_[ran];
     if (done) {
       steppedFrameMs_ = pendingMs_;
       return true;
     }
-    // A band just ran (a frame begun again from its first step times its bands again).
     Frame& f = *frame_;
+    if (ran != step) {
+      f.stepSoFarMs = 0.0;
+      continue;
+    }
+    if (f.next == int(step)) {  // this step again (shadow maps, mask or a band in several calls)
+      f.stepSoFarMs += stepMs_[step];
+      continue;
+    }
+    const double stepTotalMs = f.stepSoFarMs + stepMs_[step];
+    f.stepSoFarMs = 0.0;
+    // A band just ran (a frame begun again from its first step times its bands again).
     const int band = int(step) - kFirstBandStep;
     if (band >= 0 && band < f.bands && f.next == int(step) + 1) {
       // The bands stay as beginFrame cut them, whatever this one cost: the measurement is of
       // this framing (hasBandMeasurement), and re-cutting the rest into equal rows after a
       // mispredicted band (its time is spread evenly over its rows, so a cut inside the eyes
       // predicts badly) put the eyes-and-teeth scene's iris rows into one band of 60-110 ms.
-      f.bandMs[size_t(band)] = stepMs_[step];
+      // A band drawn in several calls (its first draws' compiles: surfaceMsPerStep) counts whole.
+      f.bandMs[size_t(band)] = stepTotalMs;
       if (band == f.bands - 1 &&
           std::all_of(f.bandMs.begin(), f.bandMs.end(), [](double ms) { return ms >= 0.0; })) {
         bandRows_ = f.rows;
@@ -215,6 +233,7 @@ bool Renderer::stepFrame() {
     }
     if (f.next == 0) {
       f.maskCursor = ShadowMaskCursor();  // (again, for a frame begun again)
+      f.surfaceCursor = SurfaceCursor();
       if (options_.allocationMsPerStep > 0.0 && (targets_.width != f.width || targets_.height != f.height)) {
         targets_.ensureSome(f.width, f.height, options_.allocationMsPerStep);
         return false;  // this step again: the rest of the targets, or the shadow maps, in the next call
@@ -271,9 +290,14 @@ bool Renderer::stepFrame() {
         glScissor(0, y0, f.width, y1 - y0);
       }
       pass("surface");
-      runSurfacePass(shaders_, f.scene, f.camera, look, targets_,
-                     baseline ? SurfaceShading::Baseline : SurfaceShading::Look, timer);
+      const bool drawn = runSurfacePass(shaders_, f.scene, f.camera, look, targets_,
+                                        baseline ? SurfaceShading::Baseline : SurfaceShading::Look, timer,
+                                        &f.surfaceCursor, options_.surfaceMsPerStep);
       glDisable(GL_SCISSOR_TEST);
+      if (!drawn) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return false;  // this band again: the parts after the cursor
+      }
     } else if (f.next < kFirstBandStep + f.bands + 2) {
       // The AO's estimate (after the background), then its blur: two steps. The baseline has none.
       const bool estimate = f.next == kFirstBandStep + f.bands;

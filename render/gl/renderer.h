@@ -55,6 +55,12 @@ struct RenderOptions {
   // first frame at 1280×720 allocated 85 ms of targets and 20 ms of maps in the step that drew the
   // maps (the A/B views' opening, 228 ms). A whole render() is the same either way.
   double allocationMsPerStep = 0.0;
+  // A surface band's parts drawn in calls of about this many ms of their draws' CPU time
+  // (runSurfacePass's msPerCall: llvmpipe compiles a program's draw-time variant inside its first
+  // draw), the band's step repeating until they are all drawn; 0: in one. The editor sets it: the
+  // startup's first interaction frame drew every material for the first time in one 80 ms step.
+  // A whole render() is the same either way.
+  double surfaceMsPerStep = 0.0;
 };
 
 class Renderer {

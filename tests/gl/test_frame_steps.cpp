@@ -96,6 +96,50 @@ TEST_F(PerformanceGl, SkinsShadowMaskInStepsIsTheMaskOfOneCall) {
   EXPECT_GE(withMask - without, 4) << "the mask was not drawn in steps: " << withMask << " vs " << without;
 }
 
+// A surface band's parts drawn over several calls (RenderOptions::surfaceMsPerStep, the
+// editor's: llvmpipe compiles a program's draw-time variant inside its first draw, and the
+// startup's first frame drew every material in one 80 ms step). With no time to spare every
+// call draws one part and the band's step repeats; the frame is bit for bit the one drawn in
+// one call, its overlays (blended over the eyes after the opaque parts) included, also when a
+// frame is begun again half-way through a band.
+TEST_F(PerformanceGl, SurfaceBandsDrawnInCallsAreTheWholeFrame) {
+  Look look = eyesLook();
+  look.setI(P::scene_model, 4);  // the head: skin, teeth, eyes, lashes, occlusion and tear film
+  look.setI(P::shadow_resolution, 512);
+  Renderer whole(shaders());
+  const Image expected = render(whole, look, 96, 64);
+  const Image expectedNormals = whole.readAov(Aov::Normal, look);
+
+  RenderOptions o;
+  o.surfaceMsPerStep = 1e-9;
+  Renderer stepped(shaders());
+  stepped.setOptions(o);
+  stepped.updatePupil(look, -1.0);
+  // Half-way through the first band, the frame begun again (a new edit, then back).
+  Look other = look;
+  other.setF(P::scene_rotation_y, 25.0f);
+  stepped.beginFrame(other, 96, 64, 2);
+  for (int i = 0; i < Renderer::kFirstBandStep + 2; ++i) EXPECT_FALSE(stepped.stepFrame());
+  stepped.beginFrame(look, 96, 64, 2);
+  int steps = 1;
+  while (!stepped.stepFrame()) ++steps;
+  // Each band a call per part drawn: the head's look draws at least 8 parts.
+  EXPECT_GE(steps, Renderer::frameSteps(2) + 2 * 7) << "the bands' parts were not drawn in calls";
+  EXPECT_TRUE(samePixels(expected, stepped.readLinear(look))) << "the bands drawn in calls differ";
+  EXPECT_TRUE(samePixels(expectedNormals, stepped.readAov(Aov::Normal, look)));
+  // And through render(), which runs every step and call.
+  stepped.render(look, 96, 64);
+  EXPECT_TRUE(samePixels(expected, stepped.readLinear(look)));
+
+  // Without the option a band is one call.
+  Renderer once(shaders());
+  once.updatePupil(look, -1.0);
+  once.beginFrame(look, 96, 64, 2);
+  steps = 1;
+  while (!once.stepFrame()) ++steps;
+  EXPECT_EQ(steps, Renderer::frameSteps(2));
+}
+
 // The editor's refined frame in steps (Renderer::beginFrame/stepFrame): the surface pass in
 // scissored bands, then the screen-space passes. Bit for bit the frame render() makes, in
 // frameSteps(bands) steps; a frame dropped half-way (a new edit) leaves nothing behind.
