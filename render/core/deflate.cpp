@@ -8,21 +8,20 @@
 namespace eyetooth {
 
 libdeflate_compressor* deflateCompressorFor(int level, const char* what) {
+  // One per level: a turntable's writer thread deflates the EXR at one level and the PNG at another.
   struct Cached {
-    int level = -1;
-    libdeflate_compressor* c = nullptr;
+    libdeflate_compressor* c[13] = {};
     ~Cached() {
-      if (c) libdeflate_free_compressor(c);
+      for (libdeflate_compressor* x : c)
+        if (x) libdeflate_free_compressor(x);
     }
   };
   thread_local Cached cached;
-  if (cached.level != level) {
-    if (cached.c) libdeflate_free_compressor(cached.c);
-    cached.c = libdeflate_alloc_compressor(level);
-    cached.level = cached.c ? level : -1;
-    if (!cached.c) throw std::runtime_error(std::string(what) + ": no compressor for level " + std::to_string(level));
-  }
-  return cached.c;
+  if (level < 0 || level > 12) throw std::runtime_error(std::string(what) + ": no deflate level " + std::to_string(level));
+  libdeflate_compressor*& c = cached.c[level];
+  if (!c) c = libdeflate_alloc_compressor(level);
+  if (!c) throw std::runtime_error(std::string(what) + ": no compressor for level " + std::to_string(level));
+  return c;
 }
 
 }  // namespace eyetooth

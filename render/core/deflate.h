@@ -8,9 +8,9 @@ struct libdeflate_compressor;
 
 namespace eyetooth {
 
-// This thread's compressor for `level` (0..12), allocated on first use and kept until the
-// thread ends or asks for another level (one costs ~0.5 MB of tables). Throws
-// std::runtime_error when libdeflate cannot allocate it; `what` names the caller in the message.
+// This thread's compressor for `level` (0..12), allocated on its first use and kept until the
+// thread ends (one costs ~0.5 MB of tables). Throws std::runtime_error for another level or
+// when libdeflate cannot allocate it; `what` names the caller in the message.
 libdeflate_compressor* deflateCompressorFor(int level, const char* what);
 
 }  // namespace eyetooth

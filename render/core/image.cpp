@@ -79,7 +79,7 @@ void writeImage(const std::string& path, const Image& image, const ImageWriteOpt
     writeExrLayers(path, {layer}, o);
     return;
   }
-  // 8-bit display files: PNG with libpng, JPEG (RGB only) through the image module.
+  // 8-bit display files: PNG by our own writer (png_codec.h), JPEG (RGB only) through the image module.
   std::vector<unsigned char> bytes;
   const std::string e = kind == ImageFileKind::Png
                             ? encodePng(image, image.channels, bytes)

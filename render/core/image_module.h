@@ -2,7 +2,7 @@
 // when an artist brings them (JPEG, Radiance HDR). Debian's OIIO 2.4 links ~240 libraries
 // (OpenCV, DCMTK, FFmpeg, OpenVDB, ...) with BIND_NOW; a process that links it spends 0.4-0.6 s
 // in the dynamic loader before main() on this machine, which is most of `eyetooth --help` and a
-// quarter of a still. EXR and PNG go through OpenEXR and libpng directly; this module is loaded
+// quarter of a still. EXR goes through OpenEXR and PNG through libpng (reading) and our own writer; this module is loaded
 // the first time anything else is asked for (docs/PERFORMANCE.md "Process start").
 //
 // The module is libeyetooth_oiio.so (render/core/oiio_module.cpp), found in this order:

@@ -201,16 +201,24 @@ std::string openPng(const std::string& path, const unsigned char* memory, size_t
 
 std::string encodePng8(const unsigned char* const* rows, int w, int h, int inChannels, int channels,
                        std::vector<unsigned char>& bytes, int level) {
+  bytes.clear();
   if (channels < 1 || channels > 4) return "a PNG holds 1 to 4 channels";
   if (inChannels != channels && !(inChannels == 4 && channels == 3)) return "rows of this many channels do not make this PNG";
   if (w <= 0 || h <= 0) return "image has no pixels";
-  if (w > kPngMaxDimension || h > kPngMaxDimension) return "a PNG is at most 2^31 - 1 pixels wide and high";
   static const unsigned char kColourTypes[4] = {0, 4, 2, 6};  // grey, grey + alpha, RGB, RGBA
   const size_t rowBytes = size_t(w) * size_t(channels);
+  // Kept per thread (a turntable's writer threads encode a frame each, and fresh memory costs
+  // page faults), but not beyond this: a 4K bake's buffers are not held for the thread's life.
+  constexpr size_t kKeepBytes = size_t(64) << 20;
+  thread_local std::vector<unsigned char> filtered, strip[2], zlib;
+  struct Trim {
+    ~Trim() {
+      for (std::vector<unsigned char>* v : {&filtered, &strip[0], &strip[1], &zlib})
+        if (v->capacity() > kKeepBytes) std::vector<unsigned char>().swap(*v);
+    }
+  } trim;
   try {
-    // The image data: a filter-type byte before each row, then the row filtered. Kept per thread:
-    // a turntable's writer threads encode a frame each, and fresh memory costs page faults.
-    thread_local std::vector<unsigned char> filtered, strip[2];
+    // The image data: a filter-type byte before each row, then the row filtered.
     filtered.resize((rowBytes + 1) * size_t(h));
     if (inChannels != channels) {
       strip[0].resize(rowBytes);
@@ -230,9 +238,10 @@ std::string encodePng8(const unsigned char* const* rows, int w, int h, int inCha
       above = row;
     }
     libdeflate_compressor* z = deflateCompressorFor(std::clamp(level, 0, 12), "PNG");
-    const size_t bound = libdeflate_zlib_compress_bound(z, filtered.size());
-    bytes.clear();
-    bytes.reserve(8 + 25 + 13 + 16 + 44 + 12 + bound + 12);
+    zlib.resize(libdeflate_zlib_compress_bound(z, filtered.size()));
+    const size_t n = libdeflate_zlib_compress(z, filtered.data(), filtered.size(), zlib.data(), zlib.size());
+    if (n == 0) return "PNG encoding failed: libdeflate compressed nothing";
+    bytes.reserve(8 + 25 + 13 + 16 + 44 + n + 12 * (n / kIdatBytes + 1) + 12);
     static const unsigned char kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
     bytes.insert(bytes.end(), kSignature, kSignature + 8);
     unsigned char ihdr[13] = {};
@@ -246,24 +255,21 @@ std::string encodePng8(const unsigned char* const* rows, int w, int h, int inCha
     const unsigned char intent = 0;
     appendChunk(bytes, "sRGB", &intent, 1);
     unsigned char gama[4];
-    putU32(gama, 45455);
+    putU32(gama, kPngGamma);
     appendChunk(bytes, "gAMA", gama, 4);
-    static const uint32_t kChrm[8] = {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
     unsigned char chrm[32];
-    for (int i = 0; i < 8; ++i) putU32(chrm + 4 * i, kChrm[i]);
+    for (int i = 0; i < 8; ++i) putU32(chrm + 4 * i, kPngChromaticities[i]);
     appendChunk(bytes, "cHRM", chrm, sizeof chrm);
-    // IDAT: the zlib stream compressed in place after its chunk's length and type.
-    const size_t at = bytes.size();
-    bytes.resize(at + 8 + bound + 4);
-    const size_t n = libdeflate_zlib_compress(z, filtered.data(), filtered.size(), bytes.data() + at + 8, bound);
-    if (n == 0 || n > size_t(kPngMaxDimension)) return "PNG encoding failed: the compressed image does not fit a chunk";
-    putU32(bytes.data() + at, uint32_t(n));
-    std::memcpy(bytes.data() + at + 4, "IDAT", 4);
-    putU32(bytes.data() + at + 8 + n, libdeflate_crc32(0, bytes.data() + at + 4, 4 + n));
-    bytes.resize(at + 12 + n);
+    // The zlib stream in IDAT chunks of at most kIdatBytes (a chunk holds < 2^31 bytes).
+    for (size_t at = 0; at < n; at += kIdatBytes)
+      appendChunk(bytes, "IDAT", zlib.data() + at, std::min(kIdatBytes, n - at));
     appendChunk(bytes, "IEND", nullptr, 0);
   } catch (const std::bad_alloc&) {
+    bytes.clear();
     return "out of memory for a " + std::to_string(w) + "x" + std::to_string(h) + " PNG";
+  } catch (const std::exception& e) {
+    bytes.clear();
+    return std::string("PNG encoding failed: ") + e.what();
   }
   return "";
 }

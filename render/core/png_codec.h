@@ -2,6 +2,7 @@
 // libpng. Writing: encodePng, used by writeImage(), and encodePng8: our own chunk writer, one
 // IDAT deflated by libdeflate (render/core/deflate.h).
 #pragma once
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,12 @@ namespace eyetooth {
 // against 42-67 ms through libpng at zlib level 4 (its adaptive filters and zlib), for a file
 // within -2..+3 % of that one's size (docs/PERFORMANCE.md).
 constexpr int kPngCompressionLevel = 2;
-constexpr int kPngMaxDimension = 0x7fffffff;  // the format's limit on width, height and chunk size
+// What every PNG's gAMA (1/2.2 x 100000) and cHRM (white, red, green, blue x and y of sRGB and D65,
+// x 100000) chunks hold, beside its sRGB chunk (libpng's png_set_sRGB_gAMA_and_cHRM values).
+constexpr unsigned kPngGamma = 45455;
+constexpr unsigned kPngChromaticities[8] = {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
+// The zlib stream goes into IDAT chunks of at most this many bytes (the format allows < 2^31).
+constexpr size_t kIdatBytes = size_t(1) << 30;
 
 // Encodes the first `channels` (1..4; 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA) of `image` as an
 // 8-bit PNG tagged sRGB (sRGB, gAMA and cHRM chunks). Values are display-encoded [0,1]; each

@@ -66,7 +66,8 @@ bool runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const bool baseline = shading == SurfaceShading::Baseline;
-  const size_t first = cursor ? std::min(cursor->object, scene.objects.size()) : 0;
+  // A cursor into another list of parts (the scene rebuilt between calls) starts the band over.
+  const size_t first = cursor && cursor->objects == scene.objects.size() ? std::min(cursor->object, scene.objects.size()) : 0;
   t.surfaceFbo.bind(t.width, t.height);
   const glm::vec3 bg = look.v3(P::background_color);
   const float clearColor[4] = {bg.r, bg.g, bg.b, 0.0f};  // alpha 0: background
@@ -99,11 +100,15 @@ bool runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   if (scene.shadowMask && !baseline) glBindTextureUnit(ET_TEX_SHADOW_MASK, scene.shadowMask->id());
   const glm::mat4 viewProj = camera.projection(float(t.width) / float(t.height)) * camera.view();
   ShaderProgram* current = nullptr;
+  auto drawn = [&](const SceneObject& o) { return o.blend != BlendMode::None && (!baseline || o.blend == BlendMode::Opaque); };
+  size_t lastDrawn = 0;  // the last object this pass draws: a call never stops just before what it skips
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    if (drawn(scene.objects[i])) lastDrawn = i;
   bool overlays = false;
   size_t stoppedAt = 0;  // the next object, when this call stops before the last (0: it did not)
   for (size_t index = first; index < scene.objects.size(); ++index) {
     const SceneObject& o = scene.objects[index];
-    if (o.blend == BlendMode::None || (baseline && o.blend != BlendMode::Opaque)) continue;
+    if (!drawn(o)) continue;
     if (o.blend != BlendMode::Opaque && !overlays) {
       // Overlays (scene.build sorts them last): depth-tested, no depth writes, and only the
       // radiance (and, for wet layers, the specular AOV) changes; normal and material stay.
@@ -180,7 +185,7 @@ bool runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
     }
     o.mesh->draw(scene.drawsPreview(o));
     if (timer) timer->begin("surface");
-    if (cursor && msPerCall > 0.0 && index + 1 < scene.objects.size() &&
+    if (cursor && msPerCall > 0.0 && index < lastDrawn &&
         std::chrono::duration<double, std::milli>(Clock::now() - start).count() > msPerCall) {
       stoppedAt = index + 1;
       break;
@@ -196,7 +201,10 @@ bool runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& ca
   glFrontFace(GL_CCW);
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
-  if (cursor) cursor->object = stoppedAt;
+  if (cursor) {
+    cursor->object = stoppedAt;
+    cursor->objects = scene.objects.size();
+  }
   return stoppedAt == 0;
 }
 

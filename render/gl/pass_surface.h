@@ -19,17 +19,20 @@ class ShaderLibrary;
 enum class SurfaceShading { Look, Baseline };
 
 // A surface pass drawn over several calls (Renderer's stepped frames): the next of
-// scene.objects to draw; 0 before the first call (which clears the targets).
+// scene.objects to draw (0 before the first call, which clears the targets), and how many
+// objects the scene had then (a call that finds another count draws the band again from 0).
 struct SurfaceCursor {
   size_t object = 0;
+  size_t objects = 0;
 };
 
 // With `cursor` and `msPerCall` > 0 the pass stops after the draw that takes this call past
-// `msPerCall` of CPU time, and returns false: the next call goes on from the cursor. On a CPU
-// rasterizer a draw's CPU time is its vertex work and, at a program's first draw in a new state,
-// llvmpipe's compile of its draw-time variant (~10-40 ms each, from Mesa's disk cache too); the
-// rasterization runs on its threads meanwhile. True when every object is drawn (the cursor is
-// then back at 0). Without a cursor: the whole pass, always true. The image is the same either way.
+// `msPerCall` ms since it began, when a part to draw is left, and returns false: the next call
+// goes on from the cursor. On a CPU rasterizer a draw's time on this thread is its vertex work
+// and, at a program's first draw in a new state, llvmpipe's compile of its draw-time variant
+// (~5-40 ms each, from Mesa's disk cache too); the rasterization runs on its threads meanwhile.
+// True when every object is drawn (the cursor is then back at 0). Without a cursor: the whole
+// pass, always true. The image is the same either way.
 bool runSurfacePass(ShaderLibrary& shaders, const Scene& scene, const Camera& camera, const Look& look,
                     FrameTargets& targets, SurfaceShading shading = SurfaceShading::Look,
                     PassTimer* timer = nullptr, SurfaceCursor* cursor = nullptr, double msPerCall = 0.0);

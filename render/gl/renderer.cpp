@@ -173,7 +173,7 @@ bool Renderer::advanceFrame(double budgetMs) {
     const size_t ran = frame_ && frame_->restarted ? 0 : step;
     if (ran != step) pendingMs_ = 0.0;  // and the frame's time is that of the frame begun again
     if (frame_) frame_->restarted = false;
-    stepMs_[ran] = msSince(t);  // a repeating step's last call: what its next call is predicted at
+    stepMs_[ran] = msSince(t);  // while a step repeats, its last call: what its next call is predicted at
     pendingMs_ += stepMs_[ran];
     if (done) {
       steppedFrameMs_ = pendingMs_;
@@ -188,7 +188,11 @@ bool Renderer::advanceFrame(double budgetMs) {
       f.stepSoFarMs += stepMs_[step];
       continue;
     }
+    // A step done over several calls is predicted whole next time (its first call there may do
+    // it all: a band whose compiles are behind it), and the new bands' prediction from the old
+    // ones (beginFrame) takes the whole bands.
     const double stepTotalMs = f.stepSoFarMs + stepMs_[step];
+    stepMs_[step] = stepTotalMs;
     f.stepSoFarMs = 0.0;
     // A band just ran (a frame begun again from its first step times its bands again).
     const int band = int(step) - kFirstBandStep;
@@ -197,8 +201,7 @@ bool Renderer::advanceFrame(double budgetMs) {
       // this framing (hasBandMeasurement), and re-cutting the rest into equal rows after a
       // mispredicted band (its time is spread evenly over its rows, so a cut inside the eyes
       // predicts badly) put the eyes-and-teeth scene's iris rows into one band of 60-110 ms.
-      // A band drawn in several calls (its first draws' compiles: surfaceMsPerStep) counts whole.
-      f.bandMs[size_t(band)] = stepTotalMs;
+      f.bandMs[size_t(band)] = stepTotalMs;  // (drawn in several calls: surfaceMsPerStep, their sum)
       if (band == f.bands - 1 &&
           std::all_of(f.bandMs.begin(), f.bandMs.end(), [](double ms) { return ms >= 0.0; })) {
         bandRows_ = f.rows;

@@ -55,9 +55,9 @@ struct RenderOptions {
   // first frame at 1280×720 allocated 85 ms of targets and 20 ms of maps in the step that drew the
   // maps (the A/B views' opening, 228 ms). A whole render() is the same either way.
   double allocationMsPerStep = 0.0;
-  // A surface band's parts drawn in calls of about this many ms of their draws' CPU time
-  // (runSurfacePass's msPerCall: llvmpipe compiles a program's draw-time variant inside its first
-  // draw), the band's step repeating until they are all drawn; 0: in one. The editor sets it: the
+  // A surface band's parts drawn in calls of about this many ms each (runSurfacePass's msPerCall,
+  // the time since the call began: llvmpipe compiles a program's draw-time variant inside its
+  // first draw), the band's step repeating until they are all drawn; 0: in one. The editor sets it: the
   // startup's first interaction frame drew every material for the first time in one 80 ms step.
   // A whole render() is the same either way.
   double surfaceMsPerStep = 0.0;
@@ -109,6 +109,9 @@ public:
   bool advanceFrame(double budgetMs);
   // All the steps' time of the last frame advanceFrame() completed, ms (0: none yet).
   double steppedFrameMs() const { return steppedFrameMs_; }
+  // Each step's time as advanceFrame() last measured it, ms (frameSteps(bands) entries; 0: never
+  // run). A step run over several calls has their sum; so a frame's add up to steppedFrameMs().
+  const std::vector<double>& stepTimesMs() const { return stepMs_; }
   // Steps of a frame of `surfaceBands` bands (beginFrame).
   static int frameSteps(int surfaceBands) { return kFirstBandStep + surfaceBands + 3; }
   static constexpr int kFirstBandStep = 2;  // the surface pass's first band (after shadow maps and mask)
@@ -190,7 +193,9 @@ private:
   std::unique_ptr<ShadowMaps> shadows_;  // created with the first frame (needs the GL context)
   struct Frame;
   std::unique_ptr<Frame> frame_;  // the frame in steps (beginFrame), or null
-  std::vector<double> stepMs_;    // advanceFrame: each step's last time, ms (for the bands of stepBands_)
+  // advanceFrame: each step's time in the last frame, all of its calls (while it repeats, its
+  // last call's), ms (for the bands of stepBands_)
+  std::vector<double> stepMs_;
   int stepBands_ = 0;
   // The last frame whose bands advanceFrame timed all: their boundaries, times and the height.
   std::vector<int> bandRows_;

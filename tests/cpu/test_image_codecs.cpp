@@ -130,6 +130,14 @@ TEST(PngCodec, OwnWriterRoundTripsEveryLayoutWithValidChunks) {
       }
       types.emplace_back(reinterpret_cast<const char*>(&bytes[i + 4]), 4);
       EXPECT_EQ(u32(bytes, i + 8 + n), ~crc) << types.back();
+      // sRGB's rendering intent perceptual, gAMA 1/2.2, cHRM the sRGB primaries and D65 (x 100000).
+      if (types.back() == "sRGB") EXPECT_TRUE(n == 1 && bytes[i + 8] == 0);
+      if (types.back() == "gAMA") EXPECT_TRUE(n == 4 && u32(bytes, i + 8) == 45455u);
+      if (types.back() == "cHRM") {
+        ASSERT_EQ(n, 32u);
+        const uint32_t want[8] = {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
+        for (int k = 0; k < 8; ++k) EXPECT_EQ(u32(bytes, i + 8 + 4 * size_t(k)), want[k]) << "cHRM value " << k;
+      }
       i += 12 + n;
     }
     EXPECT_EQ(i, bytes.size());

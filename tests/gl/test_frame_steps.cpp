@@ -100,8 +100,8 @@ TEST_F(PerformanceGl, SkinsShadowMaskInStepsIsTheMaskOfOneCall) {
 // editor's: llvmpipe compiles a program's draw-time variant inside its first draw, and the
 // startup's first frame drew every material in one 80 ms step). With no time to spare every
 // call draws one part and the band's step repeats; the frame is bit for bit the one drawn in
-// one call, its overlays (blended over the eyes after the opaque parts) included, also when a
-// frame is begun again half-way through a band.
+// one call, its overlays (blended over the eyes after the opaque parts) included, also after a
+// new frame begun half-way through a band; timed by advanceFrame, a band's calls count together.
 TEST_F(PerformanceGl, SurfaceBandsDrawnInCallsAreTheWholeFrame) {
   Look look = eyesLook();
   look.setI(P::scene_model, 4);  // the head: skin, teeth, eyes, lashes, occlusion and tear film
@@ -131,6 +131,20 @@ TEST_F(PerformanceGl, SurfaceBandsDrawnInCallsAreTheWholeFrame) {
   stepped.render(look, 96, 64);
   EXPECT_TRUE(samePixels(expected, stepped.readLinear(look)));
 
+  // Timed by advanceFrame, each band's calls count together: the steps' times add up to the
+  // frame's, and the bands' measurement is their steps' (the next frame's cut and pace).
+  Renderer timed(shaders());
+  timed.setOptions(o);
+  timed.updatePupil(look, -1.0);
+  timed.beginFrame(look, 96, 64, 2);
+  while (!timed.advanceFrame(1e9)) {
+  }
+  double sum = 0.0;
+  for (double ms : timed.stepTimesMs()) sum += ms;
+  EXPECT_EQ(timed.stepTimesMs().size(), size_t(Renderer::frameSteps(2)));
+  EXPECT_NEAR(sum, timed.steppedFrameMs(), 1e-9 * timed.steppedFrameMs()) << "a band's calls were not summed";
+  EXPECT_TRUE(samePixels(expected, timed.readLinear(look)));
+
   // Without the option a band is one call.
   Renderer once(shaders());
   once.updatePupil(look, -1.0);
@@ -138,6 +152,42 @@ TEST_F(PerformanceGl, SurfaceBandsDrawnInCallsAreTheWholeFrame) {
   steps = 1;
   while (!once.stepFrame()) ++steps;
   EXPECT_EQ(steps, Renderer::frameSteps(2));
+}
+
+// A frame begun again from its first step half-way through a band drawn in calls (a new
+// environment finished meanwhile: Renderer::stepFrame's restart) draws that band again from its
+// first part, cleared: the frame is the whole one of the new environment.
+TEST_F(PerformanceGl, ABandInCallsStartsOverWithItsFrame) {
+  TempCacheDir cache;
+  Look studio = eyesLook();
+  studio.setI(P::scene_model, 4);
+  studio.setI(P::shadow_resolution, 512);
+  Look sky = studio;
+  sky.setI(P::env_builtin, 1);
+  Renderer whole(shaders());
+  const Image skyWhole = render(whole, sky, 96, 64);
+
+  TempCacheDir fresh;  // the sky computed in steps, not read from the disk cache in one
+  Renderer stepped(shaders());
+  RenderOptions o;
+  o.surfaceMsPerStep = 1e-9;
+  stepped.setOptions(o);
+  stepped.environment().setStepBudgetMs(1e-6);
+  render(stepped, studio, 96, 64);
+  stepped.updatePupil(sky, -1.0);
+  stepped.beginFrame(sky, 96, 64, 2);  // begun with the studio's maps: the sky's are pending
+  for (int i = 0; i < Renderer::kFirstBandStep + 2; ++i) ASSERT_FALSE(stepped.stepFrame());
+  ASSERT_TRUE(stepped.environment().pending());
+  for (int i = 0; stepped.environment().loading(); ++i) {
+    ASSERT_LT(i, 20000) << "the worker never finished loading the sky";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(stepped.environment().finish());
+  stepped.updatePupil(sky, -1.0);  // settled under the sky, as the whole frame's (the restart takes it)
+  int steps = 0;
+  while (!stepped.stepFrame()) ++steps;
+  EXPECT_GE(steps, Renderer::frameSteps(2) + 2) << "the frame was not begun again";
+  EXPECT_TRUE(samePixels(skyWhole, stepped.readLinear(sky))) << "the band begun again kept its old parts";
 }
 
 // The editor's refined frame in steps (Renderer::beginFrame/stepFrame): the surface pass in
