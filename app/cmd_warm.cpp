@@ -7,7 +7,8 @@
 // milliseconds. The editor runs this command once per GL driver and eyetooth build on its first
 // start (app/editor/shader_warmup.h) so that its UI thread never waits for those compiles: the
 // same renderer, the same scene and the same frames the viewport draws first (the look at the
-// viewport's size, then its interaction frames at each divisor), nothing written but the caches.
+// viewport's size, then its interaction frames at each divisor), nothing written but the caches
+// and, with --program-record, the list of the programs built (the editor builds them ahead).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include "app/look_args.h"
 #include "app/shared_options.h"
 #include "app/timing.h"
+#include "render/core/atomic_file.h"
 #include "render/core/framing.h"
 #include "render/core/interaction.h"
 #include "render/core/mesh_import.h"
@@ -43,6 +45,7 @@ int cmdWarm(const std::vector<std::string>& argv) {
       cli::group("Pipeline", {
           {"renderer", "NAME", "Fail (exit 1) unless the GL renderer is NAME: the variants are the driver's own (the editor passes its own)"},
           {"parent", "PID", "End when process PID, the one that started this one, ends (the editor's children)"},
+          {"program-record", "FILE", "Also write the keys of the programs the frames built to FILE, one a line (the editor builds them ahead of its first frame)"},
       }),
   });
   cli::ParsedArgs args;
@@ -109,9 +112,17 @@ int cmdWarm(const std::vector<std::string>& argv) {
         return kExitUsage;
       }
     renderer.updatePupil(look, -1.0);
+    // In bands, as the editor draws its frames: a band's clears are scissored, and Mesa clears a
+    // scissored target by drawing a quad, through variants of their own (64 ms to compile at
+    // the editor's first banded frame otherwise).
+    auto render = [&renderer](const Look& l, int fw, int fh) {
+      renderer.beginFrame(l, fw, fh, 2);
+      while (!renderer.stepFrame()) {
+      }
+    };
     auto tPhase = SteadyClock::now();
     if (frames != "interaction") {
-      renderer.render(look, w, h);
+      render(look, w, h);
       glFinish();
       // A map that did not load: the frame drew (with the fallback), its variants compiled.
       if (!renderer.environment().error().empty())
@@ -130,12 +141,17 @@ int cmdWarm(const std::vector<std::string>& argv) {
     for (int d = kInteractionStartDivisor; d <= kInteractionMaxDivisor && frames != "full"; ++d) {
       tPhase = SteadyClock::now();
       const int iw = std::max(1, w / d), ih = std::max(1, h / d);
-      renderer.render(moving, iw, ih);
+      render(moving, iw, ih);
       glFinish();
       if (verbose) std::fprintf(stderr, "eyetooth: warm: interaction frame %dx%d: %.0f ms\n", iw, ih, msSince(tPhase));
     }
     for (const std::string& warning : renderer.sceneWarnings())
       std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());
+    if (args.has("program-record")) {
+      std::string text;
+      for (const std::string& key : shaders.usedKeys()) text += key + "\n";
+      writeFileAtomically(args.get("program-record"), text);
+    }
     if (verbose) std::fprintf(stderr, "eyetooth: warm: total %.0f ms\n", msSince(t0));
   } catch (const MeshImportError& e) {  // bad input: the mesh file
     printError(std::string("warm: ") + e.what());

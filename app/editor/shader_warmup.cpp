@@ -16,6 +16,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
 
 #include "render/core/atomic_file.h"
 #include "render/core/cache_dir.h"
@@ -100,13 +103,34 @@ std::string shaderWarmupStampPath(const std::string& glRenderer, const std::stri
 }
 
 std::vector<std::vector<std::string>> warmupCommands(const std::string& presetPath, int w, int h,
-                                                     const std::string& glRenderer) {
+                                                     const std::string& glRenderer,
+                                                     const std::vector<std::string>& programRecords) {
   const std::string size = std::to_string(w) + "x" + std::to_string(h);
   std::vector<std::vector<std::string>> out;
-  for (const char* frames : {"full", "interaction"})
+  for (const char* frames : {"full", "interaction"}) {
     out.push_back({"/proc/self/exe", "warm", "--preset", presetPath, "--size", size, "--frames", frames, "--gl",
                    "surfaceless", "--renderer", glRenderer, "--parent", std::to_string(getpid()), "--verbose"});
+    if (out.size() <= programRecords.size()) {
+      out.back().push_back("--program-record");
+      out.back().push_back(programRecords[out.size() - 1]);
+    }
+  }
   return out;
+}
+
+std::vector<std::string> takeProgramRecords(const std::vector<std::string>& paths, size_t max) {
+  std::vector<std::string> keys;
+  std::set<std::string> seen;
+  for (const std::string& path : paths) {
+    std::ifstream in(path);
+    std::string line;
+    while (keys.size() < max && std::getline(in, line))
+      if (!line.empty() && line.size() <= 1000 && seen.insert(line).second) keys.push_back(line);
+    in.close();
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+  return keys;
 }
 
 namespace {

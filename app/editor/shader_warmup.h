@@ -95,9 +95,16 @@ private:
 
 // The commands the editor runs: this executable's (/proc/self/exe) `warm` for the look in
 // `presetPath` at a viewport of w×h on `glRenderer` only, ending with this process, once for the
-// look at rest and once for its interaction frames.
+// look at rest and once for its interaction frames. `programRecords` (none, or one path per
+// command): each child also writes the keys of the programs it built there (`warm
+// --program-record`), for an editor without a record of its own (a first start) to build them
+// ahead of its first frame instead of in its steps (70 ms before the first draw of one).
 std::vector<std::vector<std::string>> warmupCommands(const std::string& presetPath, int w, int h,
-                                                     const std::string& glRenderer);
+                                                     const std::string& glRenderer,
+                                                     const std::vector<std::string>& programRecords = {});
+// Reads the records at `paths` (missing ones: nothing) and removes them: their keys in order,
+// each once, at most `max`, none longer than 1000 characters.
+std::vector<std::string> takeProgramRecords(const std::vector<std::string>& paths, size_t max);
 
 // The stamp of a bake's warm-up beside the first start's `stamp` (warm-KEY.txt) for the baked
 // parts' shaders (`shaders`, e.g. "skin+teeth"): warm-KEY-bake-skin+teeth.txt; "" for "".

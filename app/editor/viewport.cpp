@@ -337,6 +337,7 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       // A screenshot runs them all at once and goes on to its own frame.
       const bool whole = !s.screenshotPath.empty();
       r.warming = true;
+      if (!whole && !r.prebuild.empty() && !r.a.framePending()) return shown();  // its programs first (drawViewport)
       // Textures uploaded (or an environment's step) took this UI frame: the next one, but
       // never more than a few frames later.
       if (!whole && stepBudget() < 0.5 * ViewportRenderers::kFrameStepMs && r.warmDeferred < 3) {
@@ -526,8 +527,16 @@ void stepShaderWarmup(ViewportRenderers& r, BakeJob& bake, const Look& look, int
     if (!stamp.empty() && !fs::exists(stamp, ec)) {
       try {
         const std::string preset = saveWarmupLook(stamp, "warm-look.json", look);
-        commands = warmupCommands(preset, w, h, gl.renderer);
-        log = (fs::path(preset).parent_path() / "warm.log").string();
+        const fs::path dir = fs::path(preset).parent_path();
+        // Without a record of the last session's programs (a first start), the children's.
+        r.warmupRecords.clear();
+        if (r.prebuild.empty())
+          for (const char* name : {"warm-programs-full.txt", "warm-programs-interaction.txt"}) {
+            r.warmupRecords.push_back((dir / name).string());
+            fs::remove(r.warmupRecords.back(), ec);  // a record of another start's children
+          }
+        commands = warmupCommands(preset, w, h, gl.renderer, r.warmupRecords);
+        log = (dir / "warm.log").string();
       } catch (const std::exception& e) {
         std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up: %s\n", e.what());
       }
@@ -543,6 +552,14 @@ void stepShaderWarmup(ViewportRenderers& r, BakeJob& bake, const Look& look, int
   }
   const bool wasRunning = r.warmup.state() == ShaderWarmup::State::Running;
   const ShaderWarmup::State now = r.warmup.poll();
+  if (wasRunning && now != ShaderWarmup::State::Running && !r.warmupRecords.empty()) {
+    // Built ahead of the first frame (prebuildPrograms), so its steps find them built.
+    if (r.prebuild.empty()) {
+      for (std::string& key : takeProgramRecords(r.warmupRecords, kMaxProgramRecord)) r.prebuild.push_back(std::move(key));
+      if (verbose) std::fprintf(stderr, "eyetooth: edit: %zu programs the warm-up used, built ahead\n", r.prebuild.size());
+    }
+    r.warmupRecords.clear();
+  }
   if (wasRunning && now == ShaderWarmup::State::Failed)
     std::fprintf(stderr, "eyetooth: edit: warning: shader warm-up: %s (the first frames compile here)\n",
                  r.warmup.error().c_str());
@@ -581,12 +598,14 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   r.width = w;
   r.height = h;
   s.scene.aspect = size.x / size.y;
-  // The last session's programs, built while the scene's textures are read (~85 ms of builds
-  // from Mesa's cache at startup), and after the warm-up frame; not during its steps, which
-  // they would only lengthen.
+  // The last session's programs (or a first start's warm-up children's), built while the
+  // scene's textures are read (~85 ms of builds from Mesa's cache at startup) and before the
+  // warm-up frame, which waits for them (built in its steps, a first start's took 70 ms before
+  // the first draw of one); the rest after it, in less of each UI frame. Not in the first UI
+  // frame, which has ImGui's own first costs (~60 ms).
   const bool warmingShaders = r.warmup.state() == ShaderWarmup::State::Running;
-  if (!r.prebuild.empty() && (r.sceneLoading || warmingShaders || r.interactionWarm))
-    prebuildPrograms(r, r.sceneLoading || warmingShaders ? 30.0 : 10.0);
+  if (!r.prebuild.empty() && (r.sceneLoading || warmingShaders || r.warming || r.interactionWarm))
+    prebuildPrograms(r, r.interactionWarm ? 10.0 : 30.0);
   // While a turntable export runs, the viewport renders nothing (renderViewport).
   if (!s.exportJob.running) syncScene(s, r);
   ImDrawList* dl = ImGui::GetWindowDrawList();

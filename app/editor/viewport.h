@@ -99,6 +99,9 @@ struct ViewportRenderers {
   // Program keys the last session built (loadProgramRecord), built ahead of their first frame a
   // few per UI frame (the scene's textures are read meanwhile).
   std::deque<std::string> prebuild;
+  // The program records a first start's warm-up children write (warmupCommands), read into
+  // `prebuild` when they end.
+  std::vector<std::string> warmupRecords;
   // The warm-up interaction frame is in its steps (one a UI frame), and their time so far.
   bool warming = false;
   double warmMs = 0.0;

@@ -21,6 +21,15 @@ out=$("$ET" warm -s 320x180 --verbose 2>&1); rc=$?
 grep -q "warm: the look at 320x180" <<<"$out" && grep -q "warm: interaction frame 160x90" <<<"$out" &&
   grep -q "warm: interaction frame 53x30" <<<"$out" && ok || bad "warm --verbose names its frames: $out"
 [[ -z $(ls -A "$T/work") ]] && ok || bad "warm wrote files into the working folder: $(ls -A "$T/work")"
+# --program-record: the keys of the programs its frames built, one a line (the editor builds them
+# ahead of its first frame on a first start), the surface's and the shadow maps' among them.
+"$ET" warm -s 64x36 --program-record "$T/programs.txt" >/dev/null 2>&1 || bad "warm --program-record failed"
+if [[ -f $T/programs.txt ]]; then
+  lines=$(wc -l < "$T/programs.txt")
+  [[ $lines -ge 8 ]] && grep -q '^surface.vert|skin.frag' "$T/programs.txt" &&
+    grep -q '^shadow_caster.vert|' "$T/programs.txt" && ! grep -qv '^[a-z_]*\.vert|[a-z_]*\.frag' "$T/programs.txt" &&
+    ok || bad "warm --program-record wrote $lines lines: $(head -3 "$T/programs.txt")"
+else bad "warm --program-record wrote no file"; fi
 warmed=$(entries)
 [[ $warmed -ge 20 ]] && ok || bad "warm left $warmed entries in Mesa's cache"
 

@@ -69,6 +69,10 @@ grep -q "compiling shaders in 2 processes" <<<"$out" && grep -q "shaders compile
 compgen -G "$T/cache/programs/warm-*.txt" >/dev/null && ok || bad "no warm-up stamp in $T/cache/programs"
 grep -q "warm: the look at" "$T/cache/programs/warm.log" && grep -q "warm: interaction frame" "$T/cache/programs/warm.log" &&
   ok || bad "the warm-up's log: $(cat "$T/cache/programs/warm.log")"
+# With no record of a last session's programs, the children's are built ahead of the first frame
+# (their records read, then gone); the session's own record is written at its end.
+grep -qE "edit: [1-9][0-9]* programs the warm-up used, built ahead" <<<"$out" && ! compgen -G "$T/cache/programs/warm-programs-*" >/dev/null &&
+  [[ -s $T/cache/programs/editor.txt ]] && ok || bad "a first start did not build the warm-up's programs ahead: $out"
 out=$(edit "$START" --no-config --verbose --script "$T/warm.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ! grep -q "compiling shaders" <<<"$out" && ok || bad "a second start warmed again ($rc): $out"
 # Mesa's cache cleared (its folder is made again by the editor's own GL context): the stamp is

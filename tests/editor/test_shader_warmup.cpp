@@ -242,6 +242,32 @@ TEST(ShaderWarmup, TheEditorRunsWarmForTheLookAtRestAndForItsInteractionFramesOn
   EXPECT_EQ(warmupEnvironment(), std::vector<std::string>{"LIBGL_ALWAYS_SOFTWARE=1"});
 }
 
+// A first start (no record of the last session's programs): each child also records the
+// programs it built, which the editor builds ahead of its first frame (viewport.cpp).
+TEST(ShaderWarmup, AFirstStartsChildrenRecordTheirProgramsForTheEditorToBuildAhead) {
+  const auto c = warmupCommands("/c/warm-look.json", 64, 48, "llvmpipe", {"/c/full.txt", "/c/moving.txt"});
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(std::vector<std::string>(c[0].end() - 2, c[0].end()), (std::vector<std::string>{"--program-record", "/c/full.txt"}));
+  EXPECT_EQ(std::vector<std::string>(c[1].end() - 2, c[1].end()), (std::vector<std::string>{"--program-record", "/c/moving.txt"}));
+  EXPECT_EQ(c[1][7], "interaction");
+  for (const auto& cmd : warmupCommands("/c/warm-look.json", 64, 48, "llvmpipe"))
+    EXPECT_EQ(std::count(cmd.begin(), cmd.end(), "--program-record"), 0);
+
+  // Both records' keys in order, each once, blank and overlong lines left out, at most `max`;
+  // the files are gone after, a missing one is nothing.
+  TempDir t;
+  const std::string a = (t.path / "a.txt").string(), b = (t.path / "b.txt").string();
+  std::ofstream(a) << "surface.vert|skin.frag\n\nshadow_caster.vert|shadow_caster.frag\n";
+  std::ofstream(b) << "surface.vert|skin.frag\n" << std::string(1001, 'x') << "\npost_fullscreen.vert|post_ao.frag\n";
+  const std::vector<std::string> keys = takeProgramRecords({a, (t.path / "missing.txt").string(), b}, 10);
+  EXPECT_EQ(keys, (std::vector<std::string>{"surface.vert|skin.frag", "shadow_caster.vert|shadow_caster.frag",
+                                            "post_fullscreen.vert|post_ao.frag"}));
+  EXPECT_FALSE(fs::exists(a));
+  EXPECT_FALSE(fs::exists(b));
+  std::ofstream(a) << "1\n2\n3\n";
+  EXPECT_EQ(takeProgramRecords({a}, 2), (std::vector<std::string>{"1", "2"}));
+}
+
 TEST(ShaderWarmup, OnlySoftwareRasterizersWithMesasCacheOnAreWarmed) {
   EnvGuard dir("MESA_SHADER_CACHE_DIR", "/tmp/et-mesa"), glsl("MESA_GLSL_CACHE_DIR", nullptr),
       off("MESA_SHADER_CACHE_DISABLE", nullptr), glslOff("MESA_GLSL_CACHE_DISABLE", nullptr);
