@@ -147,10 +147,14 @@ int cmdWarm(const std::vector<std::string>& argv) {
     }
     for (const std::string& warning : renderer.sceneWarnings())
       std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());
-    if (args.has("program-record")) {
+    if (args.has("program-record")) {  // a help, not the job: the caches are warm either way
       std::string text;
       for (const std::string& key : shaders.usedKeys()) text += key + "\n";
-      writeFileAtomically(args.get("program-record"), text);
+      try {
+        writeFileAtomically(args.get("program-record"), text);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "eyetooth: warning: warm: --program-record: %s\n", e.what());
+      }
     }
     if (verbose) std::fprintf(stderr, "eyetooth: warm: total %.0f ms\n", msSince(t0));
   } catch (const MeshImportError& e) {  // bad input: the mesh file

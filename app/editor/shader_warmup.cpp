@@ -118,15 +118,25 @@ std::vector<std::vector<std::string>> warmupCommands(const std::string& presetPa
   return out;
 }
 
-std::vector<std::string> takeProgramRecords(const std::vector<std::string>& paths, size_t max) {
+std::vector<std::string> readProgramRecords(const std::vector<std::string>& paths, size_t max) {
   std::vector<std::string> keys;
   std::set<std::string> seen;
   for (const std::string& path : paths) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > kMaxProgramRecordBytes ||
+        ec)
+      continue;
     std::ifstream in(path);
     std::string line;
     while (keys.size() < max && std::getline(in, line))
-      if (!line.empty() && line.size() <= 1000 && seen.insert(line).second) keys.push_back(line);
-    in.close();
+      if (!line.empty() && line.size() < 1000 && seen.insert(line).second) keys.push_back(line);
+  }
+  return keys;
+}
+
+std::vector<std::string> takeProgramRecords(const std::vector<std::string>& paths, size_t max) {
+  std::vector<std::string> keys = readProgramRecords(paths, max);
+  for (const std::string& path : paths) {
     std::error_code ec;
     std::filesystem::remove(path, ec);
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -337,7 +338,10 @@ const Texture2D& renderViewport(EditorState& s, ViewportRenderers& r, int w, int
       // A screenshot runs them all at once and goes on to its own frame.
       const bool whole = !s.screenshotPath.empty();
       r.warming = true;
-      if (!whole && !r.prebuild.empty() && !r.a.framePending()) return shown();  // its programs first (drawViewport)
+      if (!whole && r.prebuildAhead > 0 && !r.a.framePending()) return shown();  // its programs first (drawViewport)
+      if (r.verbose && !whole && !r.a.framePending())
+        std::fprintf(stderr, "eyetooth: edit: the warm-up frame begins, %zu of the warm-up's programs left to build\n",
+                     r.prebuildAhead);
       // Textures uploaded (or an environment's step) took this UI frame: the next one, but
       // never more than a few frames later.
       if (!whole && stepBudget() < 0.5 * ViewportRenderers::kFrameStepMs && r.warmDeferred < 3) {
@@ -468,13 +472,8 @@ std::string programRecordPath() {
 
 void loadProgramRecord(ViewportRenderers& r) {
   const std::string path = programRecordPath();
-  std::error_code ec;
-  if (path.empty() || !std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > (1u << 20))
-    return;
-  std::ifstream in(path);
-  std::string line;
-  while (r.prebuild.size() < kMaxProgramRecord && std::getline(in, line))
-    if (!line.empty() && line.size() < 1000) r.prebuild.push_back(line);
+  if (path.empty()) return;
+  for (std::string& key : readProgramRecords({path}, kMaxProgramRecord)) r.prebuild.push_back(std::move(key));
 }
 
 void saveProgramRecord(const ViewportRenderers& r) {
@@ -499,8 +498,9 @@ void prebuildPrograms(ViewportRenderers& r, double budgetMs) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   while (!r.prebuild.empty() && std::chrono::duration<double, std::milli>(Clock::now() - start).count() < budgetMs) {
-    r.shaders.prebuild(r.prebuild.front());
+    r.shaders.prebuild(r.prebuild.front());  // (one that no longer builds is dropped too)
     r.prebuild.pop_front();
+    if (r.prebuildAhead > 0) --r.prebuildAhead;
   }
 }
 
@@ -528,13 +528,13 @@ void stepShaderWarmup(ViewportRenderers& r, BakeJob& bake, const Look& look, int
       try {
         const std::string preset = saveWarmupLook(stamp, "warm-look.json", look);
         const fs::path dir = fs::path(preset).parent_path();
-        // Without a record of the last session's programs (a first start), the children's.
+        // The children's programs: a first start has no record of its own, and after a new build
+        // or a changed shader the last session's may name programs that are no more.
         r.warmupRecords.clear();
-        if (r.prebuild.empty())
-          for (const char* name : {"warm-programs-full.txt", "warm-programs-interaction.txt"}) {
-            r.warmupRecords.push_back((dir / name).string());
-            fs::remove(r.warmupRecords.back(), ec);  // a record of another start's children
-          }
+        for (const char* name : {"warm-programs-full.txt", "warm-programs-interaction.txt"}) {
+          r.warmupRecords.push_back((dir / name).string());
+          fs::remove(r.warmupRecords.back(), ec);  // a record of another start's children
+        }
         commands = warmupCommands(preset, w, h, gl.renderer, r.warmupRecords);
         log = (dir / "warm.log").string();
       } catch (const std::exception& e) {
@@ -553,11 +553,15 @@ void stepShaderWarmup(ViewportRenderers& r, BakeJob& bake, const Look& look, int
   const bool wasRunning = r.warmup.state() == ShaderWarmup::State::Running;
   const ShaderWarmup::State now = r.warmup.poll();
   if (wasRunning && now != ShaderWarmup::State::Running && !r.warmupRecords.empty()) {
-    // Built ahead of the first frame (prebuildPrograms), so its steps find them built.
-    if (r.prebuild.empty()) {
-      for (std::string& key : takeProgramRecords(r.warmupRecords, kMaxProgramRecord)) r.prebuild.push_back(std::move(key));
-      if (verbose) std::fprintf(stderr, "eyetooth: edit: %zu programs the warm-up used, built ahead\n", r.prebuild.size());
-    }
+    // Built ahead of the warm-up frame (prebuildPrograms), in front of the last session's record,
+    // so that its steps find them built.
+    std::vector<std::string> keys = takeProgramRecords(r.warmupRecords, kMaxProgramRecord);
+    const std::set<std::string> children(keys.begin(), keys.end());
+    for (std::string& key : r.prebuild)
+      if (!children.count(key)) keys.push_back(std::move(key));
+    r.prebuildAhead = children.size();
+    r.prebuild.assign(std::make_move_iterator(keys.begin()), std::make_move_iterator(keys.end()));
+    if (verbose) std::fprintf(stderr, "eyetooth: edit: %zu programs the warm-up used, built ahead\n", r.prebuildAhead);
     r.warmupRecords.clear();
   }
   if (wasRunning && now == ShaderWarmup::State::Failed)
@@ -598,14 +602,14 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
   r.width = w;
   r.height = h;
   s.scene.aspect = size.x / size.y;
-  // The last session's programs (or a first start's warm-up children's), built while the
-  // scene's textures are read (~85 ms of builds from Mesa's cache at startup) and before the
-  // warm-up frame, which waits for them (built in its steps, a first start's took 70 ms before
-  // the first draw of one); the rest after it, in less of each UI frame. Not in the first UI
-  // frame, which has ImGui's own first costs (~60 ms).
+  // Programs built ahead (`prebuild`): while the scene's textures are read (~85 ms of builds from
+  // Mesa's cache at startup), while a warm-up runs, and before the warm-up frame, which waits for
+  // the warm-up's (built in its steps, a first start's took 70 ms before the first draw of one);
+  // the rest after it, and during a drag, in less of each UI frame. Not in a first UI frame that
+  // starts none of those (it has ImGui's own first costs, ~60 ms).
   const bool warmingShaders = r.warmup.state() == ShaderWarmup::State::Running;
   if (!r.prebuild.empty() && (r.sceneLoading || warmingShaders || r.warming || r.interactionWarm))
-    prebuildPrograms(r, r.interactionWarm ? 10.0 : 30.0);
+    prebuildPrograms(r, r.interactionWarm || interacting ? 10.0 : 30.0);
   // While a turntable export runs, the viewport renders nothing (renderViewport).
   if (!s.exportJob.running) syncScene(s, r);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -680,6 +684,10 @@ void drawViewport(EditorState& s, ViewportRenderers& r) {
     std::snprintf(line, sizeof line, "compiling shaders for this GL driver (its first start here)... %.0f s",
                   r.warmup.elapsedS());
     overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), line);
+    y -= ImGui::GetTextLineHeight() + 6.0f;
+  }
+  if (r.prebuildAhead > 0 && !warmingShaders) {
+    overlayText(dl, ImVec2(origin.x + 10, y), IM_COL32(255, 255, 255, 220), "building shaders...");
     y -= ImGui::GetTextLineHeight() + 6.0f;
   }
   if (bakeCompilingShaders()) {  // the last image stays up meanwhile

@@ -96,11 +96,15 @@ struct ViewportRenderers {
   // Whether Mesa's cache held entries before the editor's GL context made its folder
   // (mesaShaderCacheHasEntries): without them a stamp is stale.
   bool mesaCacheHadEntries = true;
-  // Program keys the last session built (loadProgramRecord), built ahead of their first frame a
-  // few per UI frame (the scene's textures are read meanwhile).
+  // Program keys to build ahead of their first frame, a few per UI frame (prebuildPrograms):
+  // the last session's (loadProgramRecord), read while the scene's textures are, and, when a
+  // warm-up ran, its children's in front of them.
   std::deque<std::string> prebuild;
-  // The program records a first start's warm-up children write (warmupCommands), read into
-  // `prebuild` when they end.
+  // The first this many of `prebuild` are the warm-up children's: the warm-up frame waits for
+  // them (the programs of the frames it and the refined frame draw).
+  size_t prebuildAhead = 0;
+  // The program records the warm-up's children write (warmupCommands), read into `prebuild`
+  // when they end.
   std::vector<std::string> warmupRecords;
   // The warm-up interaction frame is in its steps (one a UI frame), and their time so far.
   bool warming = false;

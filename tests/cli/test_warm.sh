@@ -23,7 +23,8 @@ grep -q "warm: the look at 320x180" <<<"$out" && grep -q "warm: interaction fram
 [[ -z $(ls -A "$T/work") ]] && ok || bad "warm wrote files into the working folder: $(ls -A "$T/work")"
 # --program-record: the keys of the programs its frames built, one a line (the editor builds them
 # ahead of its first frame on a first start), the surface's and the shadow maps' among them.
-"$ET" warm -s 64x36 --program-record "$T/programs.txt" >/dev/null 2>&1 || bad "warm --program-record failed"
+MESA_SHADER_CACHE_DIR="$T/mesa-record" "$ET" warm -s 64x36 --program-record "$T/programs.txt" >/dev/null 2>&1 ||
+  bad "warm --program-record failed"
 if [[ -f $T/programs.txt ]]; then
   lines=$(wc -l < "$T/programs.txt")
   [[ $lines -ge 8 ]] && grep -q '^surface.vert|skin.frag' "$T/programs.txt" &&

@@ -73,6 +73,8 @@ grep -q "warm: the look at" "$T/cache/programs/warm.log" && grep -q "warm: inter
 # (their records read, then gone); the session's own record is written at its end.
 grep -qE "edit: [1-9][0-9]* programs the warm-up used, built ahead" <<<"$out" && ! compgen -G "$T/cache/programs/warm-programs-*" >/dev/null &&
   [[ -s $T/cache/programs/editor.txt ]] && ok || bad "a first start did not build the warm-up's programs ahead: $out"
+grep -q "the warm-up frame begins, 0 of the warm-up's programs left to build" <<<"$out" &&
+  ok || bad "the warm-up frame did not wait for the warm-up's programs: $out"
 out=$(edit "$START" --no-config --verbose --script "$T/warm.txt" 2>&1); rc=$?
 [[ $rc -eq 0 ]] && ! grep -q "compiling shaders" <<<"$out" && ok || bad "a second start warmed again ($rc): $out"
 # Mesa's cache cleared (its folder is made again by the editor's own GL context): the stamp is

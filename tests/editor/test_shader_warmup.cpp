@@ -266,6 +266,13 @@ TEST(ShaderWarmup, AFirstStartsChildrenRecordTheirProgramsForTheEditorToBuildAhe
   EXPECT_FALSE(fs::exists(b));
   std::ofstream(a) << "1\n2\n3\n";
   EXPECT_EQ(takeProgramRecords({a}, 2), (std::vector<std::string>{"1", "2"}));
+  // Not a regular file, or too big to be a record: nothing (read as the editor's own record is).
+  fs::create_directories(t.path / "dir.txt");
+  std::ofstream(b) << std::string(kMaxProgramRecordBytes, 'k') << "\nkey\n";
+  EXPECT_TRUE(readProgramRecords({(t.path / "dir.txt").string(), b}, 10).empty());
+  std::ofstream(a) << "key\n";
+  EXPECT_EQ(readProgramRecords({a}, 10), std::vector<std::string>{"key"});
+  EXPECT_TRUE(fs::exists(a)) << "reading a record removed it";
 }
 
 TEST(ShaderWarmup, OnlySoftwareRasterizersWithMesasCacheOnAreWarmed) {
