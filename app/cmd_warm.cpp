@@ -25,7 +25,6 @@
 #include "app/look_args.h"
 #include "app/shared_options.h"
 #include "app/timing.h"
-#include "render/core/atomic_file.h"
 #include "render/core/framing.h"
 #include "render/core/interaction.h"
 #include "render/core/mesh_import.h"
@@ -115,14 +114,10 @@ int cmdWarm(const std::vector<std::string>& argv) {
     // In bands, as the editor draws its frames: a band's clears are scissored, and Mesa clears a
     // scissored target by drawing a quad, through variants of their own (64 ms to compile at
     // the editor's first banded frame otherwise).
-    auto render = [&renderer](const Look& l, int fw, int fh) {
-      renderer.beginFrame(l, fw, fh, 2);
-      while (!renderer.stepFrame()) {
-      }
-    };
+    constexpr int kBands = 2;
     auto tPhase = SteadyClock::now();
     if (frames != "interaction") {
-      render(look, w, h);
+      renderer.render(look, w, h, kBands);
       glFinish();
       // A map that did not load: the frame drew (with the fallback), its variants compiled.
       if (!renderer.environment().error().empty())
@@ -141,17 +136,15 @@ int cmdWarm(const std::vector<std::string>& argv) {
     for (int d = kInteractionStartDivisor; d <= kInteractionMaxDivisor && frames != "full"; ++d) {
       tPhase = SteadyClock::now();
       const int iw = std::max(1, w / d), ih = std::max(1, h / d);
-      render(moving, iw, ih);
+      renderer.render(moving, iw, ih, kBands);
       glFinish();
       if (verbose) std::fprintf(stderr, "eyetooth: warm: interaction frame %dx%d: %.0f ms\n", iw, ih, msSince(tPhase));
     }
     for (const std::string& warning : renderer.sceneWarnings())
       std::fprintf(stderr, "eyetooth: warning: %s\n", warning.c_str());
     if (args.has("program-record")) {  // a help, not the job: the caches are warm either way
-      std::string text;
-      for (const std::string& key : shaders.usedKeys()) text += key + "\n";
       try {
-        writeFileAtomically(args.get("program-record"), text);
+        writeProgramRecord(args.get("program-record"), shaders.usedKeys(), shaders.usedKeys().size());
       } catch (const std::exception& e) {
         std::fprintf(stderr, "eyetooth: warning: warm: --program-record: %s\n", e.what());
       }

@@ -24,6 +24,7 @@
 #include "render/core/cache_dir.h"
 #include "render/core/fnv.h"
 #include "render/core/preset.h"
+#include "render/gl/shader_program.h"
 #include "render/gl/shader_source.h"
 
 extern char** environ;
@@ -116,22 +117,6 @@ std::vector<std::vector<std::string>> warmupCommands(const std::string& presetPa
     }
   }
   return out;
-}
-
-std::vector<std::string> readProgramRecords(const std::vector<std::string>& paths, size_t max) {
-  std::vector<std::string> keys;
-  std::set<std::string> seen;
-  for (const std::string& path : paths) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > kMaxProgramRecordBytes ||
-        ec)
-      continue;
-    std::ifstream in(path);
-    std::string line;
-    while (keys.size() < max && std::getline(in, line))
-      if (!line.empty() && line.size() < 1000 && seen.insert(line).second) keys.push_back(line);
-  }
-  return keys;
 }
 
 std::vector<std::string> takeProgramRecords(const std::vector<std::string>& paths, size_t max) {

@@ -102,12 +102,8 @@ private:
 std::vector<std::vector<std::string>> warmupCommands(const std::string& presetPath, int w, int h,
                                                      const std::string& glRenderer,
                                                      const std::vector<std::string>& programRecords = {});
-// The program keys in the records at `paths` (one a line): in order, each once, at most `max`;
-// blank lines and lines of 1000 characters or more left out; a missing file, one that is not a
-// regular file or one over kMaxProgramRecordBytes: nothing.
-inline constexpr size_t kMaxProgramRecordBytes = size_t(1) << 20;
-std::vector<std::string> readProgramRecords(const std::vector<std::string>& paths, size_t max);
-// The same, and the files removed (the warm-up children's records, once read).
+// readProgramRecords (render/gl/shader_program.h) of the children's records, then the files
+// removed.
 std::vector<std::string> takeProgramRecords(const std::vector<std::string>& paths, size_t max);
 
 // The stamp of a bake's warm-up beside the first start's `stamp` (warm-KEY.txt) for the baked

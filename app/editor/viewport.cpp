@@ -15,7 +15,6 @@
 #include "app/editor/editor_actions.h"
 #include "app/editor/parts_panel.h"
 #include "app/editor/scene_actions.h"
-#include "render/core/atomic_file.h"
 #include "render/core/cache_dir.h"
 #include "render/core/camera.h"
 #include "render/core/framing.h"
@@ -479,16 +478,14 @@ void loadProgramRecord(ViewportRenderers& r) {
 void saveProgramRecord(const ViewportRenderers& r) {
   const std::string path = programRecordPath();
   if (path.empty()) return;
-  std::string text;
   const std::vector<std::string> keys = r.shaders.usedKeys();
   // A session that drew no frame (a script that failed at once, a window closed while the
   // textures loaded) keeps the last record: an empty one would make the next start build its
   // programs in its first frames again.
   if (keys.empty()) return;
-  for (size_t i = 0; i < keys.size() && i < kMaxProgramRecord; ++i) text += keys[i] + "\n";
   try {
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-    writeFileAtomically(path, text.data(), text.size());
+    writeProgramRecord(path, keys, kMaxProgramRecord);
   } catch (const std::exception&) {
     // A cache: the next start builds its programs in its first frames instead.
   }

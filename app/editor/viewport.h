@@ -40,9 +40,9 @@ struct ViewportRenderers {
   // A new size's frame targets and shadow maps allocated in calls of about this many ms
   // (RenderOptions::allocationMsPerStep: a view's first frame at 1280×720 zero-fills ~105 ms).
   static constexpr double kAllocationMsPerStep = 30.0;
-  // A surface band's draws in calls of about this many ms of CPU time (RenderOptions::
-  // surfaceMsPerStep): the first frame of a material in a new state compiles llvmpipe's variants
-  // in its draws (startup's first interaction frame: 80 ms in one step, every material at once).
+  // A surface band's draws in calls of about this many ms each (RenderOptions::surfaceMsPerStep):
+  // the first frame of a material in a new state compiles llvmpipe's variants in its draws
+  // (startup's first interaction frame: 80 ms in one step, every material at once).
   static constexpr double kSurfaceMsPerStep = 20.0;
   // The startup's interaction frame (renderViewport: the first image, its programs' variants
   // compiled, the first drag's divisor) renders its surface pass in this many bands, a step each.

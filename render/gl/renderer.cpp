@@ -87,8 +87,8 @@ struct Renderer::Frame {
 Renderer::Renderer(ShaderLibrary& shaders) : shaders_(shaders) {}
 Renderer::~Renderer() = default;
 
-void Renderer::render(const Look& look, int width, int height) {
-  beginFrame(look, width, height, 1);
+void Renderer::render(const Look& look, int width, int height, int surfaceBands) {
+  beginFrame(look, width, height, surfaceBands);
   while (!stepFrame()) {
   }
 }

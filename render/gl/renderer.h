@@ -69,8 +69,8 @@ public:
   ~Renderer();
 
   // Renders one frame of `look` at w×h (1..kMaxImageDim) with the current pupil state:
-  // beginFrame(look, w, h, 1) and every step.
-  void render(const Look& look, int width, int height);
+  // beginFrame(look, w, h, surfaceBands) and every step (the same image for any band count).
+  void render(const Look& look, int width, int height, int surfaceBands = 1);
   // The same frame in steps (the editor's refined frame at rest, issue 14: no UI frame longer
   // than ~100 ms on a CPU rasterizer): the scene, environment and shadow maps; skin's shadow
   // mask (render/gl/pass_shadow_mask.h, when the look asks for one); the surface pass

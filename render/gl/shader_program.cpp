@@ -3,8 +3,12 @@
 #include "render/core/shading_models.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
 #include <stdexcept>
 
+#include "render/core/atomic_file.h"
 #include "render/core/params.h"
 #include "shaders/common_constants.h"
 
@@ -209,6 +213,28 @@ bool ShaderLibrary::reloadChanged() {
     }
   }
   return rebuilt;
+}
+
+std::vector<std::string> readProgramRecords(const std::vector<std::string>& paths, size_t max) {
+  std::vector<std::string> keys;
+  std::set<std::string> seen;
+  for (const std::string& path : paths) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > kMaxProgramRecordBytes ||
+        ec)
+      continue;
+    std::ifstream in(path);
+    std::string line;
+    while (keys.size() < max && std::getline(in, line))
+      if (!line.empty() && line.size() < 1000 && seen.insert(line).second) keys.push_back(line);
+  }
+  return keys;
+}
+
+void writeProgramRecord(const std::string& path, const std::vector<std::string>& keys, size_t max) {
+  std::string text;
+  for (size_t i = 0; i < keys.size() && i < max; ++i) text += keys[i] + "\n";
+  writeFileAtomically(path, text.data(), text.size());
 }
 
 }  // namespace eyetooth

@@ -79,4 +79,14 @@ private:
   std::unordered_map<std::string, uint64_t> firstUse_;  // by key: the sequence number of its first get()
 };
 
+// A program record: usedKeys() written one key a line (writeProgramRecord, atomically), the
+// editor's at exit and `eyetooth warm --program-record`'s; read back for ShaderLibrary::prebuild.
+// readProgramRecords: the keys of the files at `paths` in order, each once, at most `max`; blank
+// lines and lines of 1000 characters or more left out; a missing file, one that is not a regular
+// file or one over kMaxProgramRecordBytes: nothing.
+inline constexpr size_t kMaxProgramRecordBytes = size_t(1) << 20;
+std::vector<std::string> readProgramRecords(const std::vector<std::string>& paths, size_t max);
+// Throws what writeFileAtomically throws.
+void writeProgramRecord(const std::string& path, const std::vector<std::string>& keys, size_t max);
+
 }  // namespace eyetooth

@@ -19,6 +19,7 @@
 
 #include "app/editor/bake_job.h"
 #include "app/editor/shader_warmup.h"
+#include "render/gl/shader_program.h"
 #include "render/core/preset.h"
 #include "render/gl/shader_source.h"
 

@@ -142,6 +142,7 @@ TEST_F(PerformanceGl, SurfaceBandsDrawnInCallsAreTheWholeFrame) {
   double sum = 0.0;
   for (double ms : timed.stepTimesMs()) sum += ms;
   EXPECT_EQ(timed.stepTimesMs().size(), size_t(Renderer::frameSteps(2)));
+  // The same times added in another order: equal but for rounding (one call's time is ~1e-3 ms).
   EXPECT_NEAR(sum, timed.steppedFrameMs(), 1e-9 * timed.steppedFrameMs()) << "a band's calls were not summed";
   EXPECT_TRUE(samePixels(expected, timed.readLinear(look)));
 
